@@ -1,0 +1,206 @@
+#pragma once
+// The wire messages of the aquapool protocol, as plain values. No I/O here: codec.hpp
+// turns them into bytes and back.
+//
+// Frame layout (all integers little-endian):
+//   u32 magic "AQPL" | u16 protocol version | u16 message type | u32 request id | u32 payload length
+// followed by the payload. Replies echo the request id of the request they answer;
+// messages the server pushes on its own (Update, BarrierRelease) carry request id 0.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "protocol/error.hpp"
+
+namespace aquapool::protocol {
+
+inline constexpr std::uint32_t kMagic = 0x4c505141;  // bytes 'A' 'Q' 'P' 'L'
+inline constexpr std::uint16_t kProtocolVersion = 1;
+inline constexpr std::size_t kHeaderSize = 16;
+inline constexpr std::uint32_t kDefaultMaxMessageSize = 1u << 20;
+inline constexpr std::size_t kMaxNameLength = 128;
+inline constexpr std::size_t kNonceSize = 32;
+inline constexpr std::size_t kProofSize = 32;  // HMAC-SHA256
+
+using Nonce = std::array<std::uint8_t, kNonceSize>;
+using Proof = std::array<std::uint8_t, kProofSize>;
+using Bytes = std::vector<std::byte>;
+
+enum class PoolKind : std::uint8_t { Projector = 1, Pipe = 2, Sensor = 3, Data = 4 };
+
+// Server → client, first thing on every connection: a fresh nonce the client must
+// sign. A fresh nonce per connection is what makes a recorded handshake useless.
+struct Challenge {
+  Nonce server_nonce{};
+  std::string server_name;
+};
+
+// Client → server. proof = HMAC-SHA256(token, "aquapool-client" | server_nonce |
+// client_nonce | client_name | role); the token itself never crosses the wire.
+struct Handshake {
+  std::string client_name;
+  std::string role;
+  Nonce client_nonce{};
+  Proof proof{};
+};
+
+// Server → client. server_proof = HMAC-SHA256(token, "aquapool-server" | client_nonce |
+// server_nonce) lets the client know it reached a server holding the same secret.
+struct Welcome {
+  std::uint64_t session_id = 0;
+  Proof server_proof{};
+};
+
+// element_size 0 asks for the kind's fixed size; data pools may choose any size that
+// is a positive multiple of 4 (a block of floats).
+struct Allocate {
+  std::string name;
+  PoolKind kind = PoolKind::Data;
+  std::uint32_t element_count = 0;
+  std::uint32_t element_size = 0;
+};
+
+struct Attach {
+  std::string name;
+};
+
+struct PoolInfo {
+  std::uint32_t pool_id = 0;
+  std::string name;
+  PoolKind kind = PoolKind::Data;
+  std::uint32_t element_size = 0;
+  std::uint32_t element_count = 0;
+  std::uint64_t version = 0;
+};
+
+struct ListPools {};
+
+struct PoolList {
+  std::vector<PoolInfo> pools;
+};
+
+struct Subscribe {
+  std::uint32_t pool_id = 0;
+};
+
+struct Unsubscribe {
+  std::uint32_t pool_id = 0;
+};
+
+// A run of consecutive elements: bytes holds count × element_size bytes.
+struct ElementRange {
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+  Bytes bytes;
+};
+
+// One atomic commit to one pool. present_at_ns is the server-clock time at which the
+// writer wants the state shown (0 = as soon as possible); `locked` sync mode uses it.
+struct WriteBatch {
+  std::uint32_t pool_id = 0;
+  std::int64_t present_at_ns = 0;
+  std::vector<ElementRange> ranges;
+};
+
+struct WriteAck {
+  std::uint32_t pool_id = 0;
+  std::uint64_t version = 0;
+  std::int64_t commit_time_ns = 0;
+};
+
+// Server → subscriber: the elements changed since the subscriber's last update, with
+// their values as of `version`. Several commits may be coalesced into one update.
+struct Update {
+  std::uint32_t pool_id = 0;
+  std::uint64_t version = 0;
+  std::int64_t commit_time_ns = 0;
+  std::int64_t present_at_ns = 0;
+  std::uint32_t commits = 1;  // how many commits this update covers (>1: coalesced)
+  std::vector<ElementRange> ranges;
+};
+
+// The whole pool as of `version`: sent first on subscribe.
+struct Snapshot {
+  PoolInfo pool;
+  std::int64_t commit_time_ns = 0;
+  std::int64_t present_at_ns = 0;
+  Bytes data;
+};
+
+// NTP-style clock exchange: t1 client send, t2 server receive, t3 server send; the
+// client adds t4 on receipt. All times are nanoseconds on each side's steady clock.
+struct ClockPing {
+  std::int64_t t1 = 0;
+};
+
+struct ClockPong {
+  std::int64_t t1 = 0;
+  std::int64_t t2 = 0;
+  std::int64_t t3 = 0;
+};
+
+// A swap barrier: each member reports the frame it finished and the version it drew;
+// the server releases the frame when `expected` members of the group have arrived.
+struct BarrierArrive {
+  std::string group;
+  std::uint64_t frame = 0;
+  std::uint64_t version = 0;
+  std::uint32_t expected = 0;
+};
+
+struct BarrierRelease {
+  std::string group;
+  std::uint64_t frame = 0;
+};
+
+struct ErrorMessage {
+  ErrorCode code = ErrorCode::Internal;
+  std::string message;
+};
+
+struct Ack {};
+struct Bye {};
+
+enum class MessageType : std::uint16_t {
+  Challenge = 1,
+  Handshake = 2,
+  Welcome = 3,
+  Allocate = 4,
+  Attach = 5,
+  PoolInfo = 6,
+  ListPools = 7,
+  PoolList = 8,
+  Subscribe = 9,
+  Unsubscribe = 10,
+  WriteBatch = 11,
+  WriteAck = 12,
+  Update = 13,
+  Snapshot = 14,
+  ClockPing = 15,
+  ClockPong = 16,
+  BarrierArrive = 17,
+  BarrierRelease = 18,
+  Error = 19,
+  Ack = 20,
+  Bye = 21,
+};
+
+// The alternatives are in MessageType order, so index() + 1 is the wire type.
+using Message = std::variant<Challenge, Handshake, Welcome, Allocate, Attach, PoolInfo, ListPools,
+                             PoolList, Subscribe, Unsubscribe, WriteBatch, WriteAck, Update, Snapshot,
+                             ClockPing, ClockPong, BarrierArrive, BarrierRelease, ErrorMessage, Ack,
+                             Bye>;
+
+MessageType type_of(const Message& message);
+std::string_view message_type_name(MessageType type);
+
+struct Envelope {
+  std::uint32_t request_id = 0;
+  Message message;
+};
+
+}  // namespace aquapool::protocol
