@@ -1,6 +1,7 @@
 #pragma once
 // The wire messages of the aquapool protocol, as plain values. No I/O here: codec.hpp
-// turns them into bytes and back.
+// turns them into bytes and back. Each compares member by member, so a decoded
+// message can be checked against the one that was encoded.
 //
 // Frame layout (all integers little-endian):
 //   u32 magic "AQPL" | u16 protocol version | u16 message type | u32 request id | u32 payload length
@@ -37,6 +38,8 @@ enum class PoolKind : std::uint8_t { Projector = 1, Pipe = 2, Sensor = 3, Data =
 struct Challenge {
   Nonce server_nonce{};
   std::string server_name;
+
+  bool operator==(const Challenge&) const = default;
 };
 
 // Client → server. proof = HMAC-SHA256(token, "aquapool-client" | server_nonce |
@@ -46,6 +49,8 @@ struct Handshake {
   std::string role;
   Nonce client_nonce{};
   Proof proof{};
+
+  bool operator==(const Handshake&) const = default;
 };
 
 // Server → client. server_proof = HMAC-SHA256(token, "aquapool-server" | client_nonce |
@@ -53,6 +58,8 @@ struct Handshake {
 struct Welcome {
   std::uint64_t session_id = 0;
   Proof server_proof{};
+
+  bool operator==(const Welcome&) const = default;
 };
 
 // element_size 0 asks for the kind's fixed size; data pools may choose any size that
@@ -62,10 +69,14 @@ struct Allocate {
   PoolKind kind = PoolKind::Data;
   std::uint32_t element_count = 0;
   std::uint32_t element_size = 0;
+
+  bool operator==(const Allocate&) const = default;
 };
 
 struct Attach {
   std::string name;
+
+  bool operator==(const Attach&) const = default;
 };
 
 struct PoolInfo {
@@ -75,20 +86,30 @@ struct PoolInfo {
   std::uint32_t element_size = 0;
   std::uint32_t element_count = 0;
   std::uint64_t version = 0;
+
+  bool operator==(const PoolInfo&) const = default;
 };
 
-struct ListPools {};
+struct ListPools {
+  bool operator==(const ListPools&) const = default;
+};
 
 struct PoolList {
   std::vector<PoolInfo> pools;
+
+  bool operator==(const PoolList&) const = default;
 };
 
 struct Subscribe {
   std::uint32_t pool_id = 0;
+
+  bool operator==(const Subscribe&) const = default;
 };
 
 struct Unsubscribe {
   std::uint32_t pool_id = 0;
+
+  bool operator==(const Unsubscribe&) const = default;
 };
 
 // A run of consecutive elements: bytes holds count × element_size bytes.
@@ -96,6 +117,8 @@ struct ElementRange {
   std::uint32_t first = 0;
   std::uint32_t count = 0;
   Bytes bytes;
+
+  bool operator==(const ElementRange&) const = default;
 };
 
 // One atomic commit to one pool. present_at_ns is the server-clock time at which the
@@ -104,12 +127,16 @@ struct WriteBatch {
   std::uint32_t pool_id = 0;
   std::int64_t present_at_ns = 0;
   std::vector<ElementRange> ranges;
+
+  bool operator==(const WriteBatch&) const = default;
 };
 
 struct WriteAck {
   std::uint32_t pool_id = 0;
   std::uint64_t version = 0;
   std::int64_t commit_time_ns = 0;
+
+  bool operator==(const WriteAck&) const = default;
 };
 
 // Server → subscriber: the elements changed since the subscriber's last update, with
@@ -121,6 +148,8 @@ struct Update {
   std::int64_t present_at_ns = 0;
   std::uint32_t commits = 1;  // how many commits this update covers (>1: coalesced)
   std::vector<ElementRange> ranges;
+
+  bool operator==(const Update&) const = default;
 };
 
 // The whole pool as of `version`: sent first on subscribe.
@@ -129,18 +158,24 @@ struct Snapshot {
   std::int64_t commit_time_ns = 0;
   std::int64_t present_at_ns = 0;
   Bytes data;
+
+  bool operator==(const Snapshot&) const = default;
 };
 
 // NTP-style clock exchange: t1 client send, t2 server receive, t3 server send; the
 // client adds t4 on receipt. All times are nanoseconds on each side's steady clock.
 struct ClockPing {
   std::int64_t t1 = 0;
+
+  bool operator==(const ClockPing&) const = default;
 };
 
 struct ClockPong {
   std::int64_t t1 = 0;
   std::int64_t t2 = 0;
   std::int64_t t3 = 0;
+
+  bool operator==(const ClockPong&) const = default;
 };
 
 // A swap barrier: each member reports the frame it finished and the version it drew;
@@ -150,20 +185,30 @@ struct BarrierArrive {
   std::uint64_t frame = 0;
   std::uint64_t version = 0;
   std::uint32_t expected = 0;
+
+  bool operator==(const BarrierArrive&) const = default;
 };
 
 struct BarrierRelease {
   std::string group;
   std::uint64_t frame = 0;
+
+  bool operator==(const BarrierRelease&) const = default;
 };
 
 struct ErrorMessage {
   ErrorCode code = ErrorCode::Internal;
   std::string message;
+
+  bool operator==(const ErrorMessage&) const = default;
 };
 
-struct Ack {};
-struct Bye {};
+struct Ack {
+  bool operator==(const Ack&) const = default;
+};
+struct Bye {
+  bool operator==(const Bye&) const = default;
+};
 
 enum class MessageType : std::uint16_t {
   Challenge = 1,
@@ -201,6 +246,8 @@ std::string_view message_type_name(MessageType type);
 struct Envelope {
   std::uint32_t request_id = 0;
   Message message;
+
+  bool operator==(const Envelope&) const = default;
 };
 
 }  // namespace aquapool::protocol
