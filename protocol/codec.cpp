@@ -93,6 +93,9 @@ void put(ByteWriter& w, const BarrierArrive& m) {
 void put(ByteWriter& w, const BarrierRelease& m) {
   w.string(m.group);
   w.integer(m.frame);
+  w.integer(m.version);
+  w.integer(m.present_at_ns);
+  w.integer(m.members);
 }
 void put(ByteWriter& w, const ErrorMessage& m) {
   w.integer(static_cast<std::uint16_t>(m.code));
@@ -196,6 +199,9 @@ void get(ByteReader& r, BarrierArrive& m) {
 void get(ByteReader& r, BarrierRelease& m) {
   m.group = r.string("barrier group", kMaxNameLength);
   m.frame = r.integer<std::uint64_t>("frame");
+  m.version = r.integer<std::uint64_t>("release version");
+  m.present_at_ns = r.integer<std::int64_t>("present-at time");
+  m.members = r.integer<std::uint32_t>("members arrived");
 }
 void get(ByteReader& r, ErrorMessage& m) {
   m.code = static_cast<ErrorCode>(r.integer<std::uint16_t>("error code"));

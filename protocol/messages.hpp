@@ -178,8 +178,11 @@ struct ClockPong {
   bool operator==(const ClockPong&) const = default;
 };
 
-// A swap barrier: each member reports the frame it finished and the version it drew;
-// the server releases the frame when `expected` members of the group have arrived.
+// A frame barrier: each member reports the frame it is about to draw and the newest
+// version it holds; when `expected` members of the group have arrived the server
+// releases the frame to all of them with the version they all hold (the minimum
+// reported) and a server-clock time at which to present it, so that the members
+// draw the same state and swap together.
 struct BarrierArrive {
   std::string group;
   std::uint64_t frame = 0;
