@@ -195,6 +195,9 @@ struct BarrierArrive {
 struct BarrierRelease {
   std::string group;
   std::uint64_t frame = 0;
+  std::uint64_t version = 0;       // the minimum version the members reported
+  std::int64_t present_at_ns = 0;  // server clock
+  std::uint32_t members = 0;       // how many arrived before the release
 
   bool operator==(const BarrierRelease&) const = default;
 };
