@@ -46,7 +46,7 @@ std::vector<Envelope> all_messages() {
       {15, ClockPing{-1}},
       {16, ClockPong{100, 200, 300}},
       {17, BarrierArrive{"wall", 1000, 79, 4}},
-      {0, BarrierRelease{"wall", 1000}},
+      {0, BarrierRelease{"wall", 1000, 78, 1'700'000'000'033'000'000, 3}},
       {18, ErrorMessage{ErrorCode::IndexOutOfRange, "elements 10..13 are outside pool 'scene' of 12 elements"}},
       {19, Ack{}},
       {0xffffffff, Bye{}},
