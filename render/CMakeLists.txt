@@ -1,1 +1,21 @@
-# filled in by its component
+add_library(aquapool_render
+  camera.cpp
+  effect_registry.cpp
+  effects/fan_rotation.cpp
+  image.cpp
+  json_reader.cpp
+  objects/fan.cpp
+  osmesa_context.cpp
+  renderer.cpp
+  scene_file.cpp
+  view.cpp
+  world.cpp
+)
+# pools is used for its element types only (projector, pipe, channel, eye).
+target_link_libraries(aquapool_render
+  PUBLIC aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::OSMESA
+  PRIVATE aquapool_warnings)
+
+add_executable(aquapool-render aquapool_render_main.cpp)
+target_link_libraries(aquapool-render PRIVATE aquapool_render CLI11::CLI11 aquapool_warnings)
+set_target_properties(aquapool-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,43 @@
+#pragma once
+// The off-screen GL context, behind the smallest interface the renderer needs, so that
+// scenes, effects and the camera never see the back end. OSMesa is the one back end
+// today (osmesa_context.cpp is the only file that includes <GL/osmesa.h>); Mesa removed
+// OSMesa in 25.1, and an EGL surfaceless context with a framebuffer object can
+// implement this same interface.
+//
+// The context gives a compatibility-profile GL (fixed-function 1.x/2.1 calls work)
+// with an RGBA8 colour buffer and a 24-bit depth buffer.
+// Thread safety: none. A context is current on the thread that called make_current.
+
+#include <cstdint>
+#include <memory>
+
+#include "render/image.hpp"
+
+namespace aquapool::render {
+
+class OffscreenContext {
+ public:
+  virtual ~OffscreenContext() = default;
+  OffscreenContext() = default;
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  // Binds the context and its buffer to the calling thread. Throws ContextError.
+  virtual void make_current() = 0;
+  // Reallocates the colour and depth buffers (contents are undefined afterwards) and
+  // makes the context current. Throws ContextError for a zero or oversized size.
+  virtual void resize(std::uint32_t width, std::uint32_t height) = 0;
+  virtual std::uint32_t width() const = 0;
+  virtual std::uint32_t height() const = 0;
+  // Waits for GL to finish and returns the colour buffer, top row first.
+  virtual Image read_pixels() = 0;
+};
+
+// The default back end (OSMesa, llvmpipe). Before the first context of the process is
+// created this sets LP_NUM_THREADS=1 unless the environment already sets it: one
+// rasterizer thread keeps frames bit-identical between processes (docs/RENDER.md).
+// Throws ContextError.
+std::unique_ptr<OffscreenContext> create_offscreen_context(std::uint32_t width, std::uint32_t height);
+
+}  // namespace aquapool::render

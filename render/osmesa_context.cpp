@@ -1,0 +1,109 @@
+// The OSMesa back end of OffscreenContext: everything OSMesa-specific is in this file.
+
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "render/error.hpp"
+#include "render/gl_context.hpp"
+
+namespace aquapool::render {
+
+namespace {
+
+constexpr std::size_t kBytesPerPixel = 4;
+// OSMesa's own limit (SWRAST_MAX_WIDTH/HEIGHT in Mesa 22).
+constexpr std::uint32_t kMaxSide = 16384;
+
+void pin_rasterizer_threads() {
+  // llvmpipe reads LP_NUM_THREADS when its screen is created, i.e. with the first
+  // context of the process; overwrite = 0 keeps a value the user chose.
+  setenv("LP_NUM_THREADS", "1", 0);
+}
+
+void check_size(std::uint32_t width, std::uint32_t height) {
+  if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide) {
+    throw ContextError("OSMesa context: size " + std::to_string(width) + "x" + std::to_string(height) +
+                       " must be between 1x1 and " + std::to_string(kMaxSide) + "x" +
+                       std::to_string(kMaxSide));
+  }
+}
+
+class OsMesaContext final : public OffscreenContext {
+ public:
+  OsMesaContext(std::uint32_t width, std::uint32_t height) {
+    check_size(width, height);
+    pin_rasterizer_threads();
+    const int attributes[] = {
+        OSMESA_FORMAT, OSMESA_RGBA,
+        OSMESA_DEPTH_BITS, 24,
+        OSMESA_STENCIL_BITS, 0,
+        OSMESA_ACCUM_BITS, 0,
+        OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
+        OSMESA_CONTEXT_MAJOR_VERSION, 2,
+        OSMESA_CONTEXT_MINOR_VERSION, 1,
+        0,
+    };
+    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (context_ == nullptr) {
+      throw ContextError("OSMesaCreateContextAttribs failed (RGBA8, depth 24, compatibility GL 2.1)");
+    }
+    resize(width, height);
+  }
+
+  ~OsMesaContext() override {
+    // Unbind first so the thread is not left current on a destroyed context.
+    if (OSMesaGetCurrentContext() == context_) {
+      OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    }
+    OSMesaDestroyContext(context_);
+  }
+
+  void make_current() override {
+    if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(width_),
+                          static_cast<GLsizei>(height_)) == GL_FALSE) {
+      throw ContextError("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
+                         std::to_string(height_) + " buffer");
+    }
+  }
+
+  void resize(std::uint32_t width, std::uint32_t height) override {
+    check_size(width, height);
+    width_ = width;
+    height_ = height;
+    buffer_.assign(std::size_t{width} * height * kBytesPerPixel, 0);
+    make_current();
+  }
+
+  std::uint32_t width() const override { return width_; }
+  std::uint32_t height() const override { return height_; }
+
+  Image read_pixels() override {
+    make_current();
+    glFinish();
+    // OSMesa's buffer has its first row at the bottom (OSMESA_Y_UP defaults to 1).
+    Image image(width_, height_);
+    const std::size_t row = std::size_t{width_} * kBytesPerPixel;
+    for (std::uint32_t y = 0; y < height_; ++y) {
+      const auto src = buffer_.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row);
+      std::copy_n(src, row, image.bytes().begin() + static_cast<std::ptrdiff_t>(y * row));
+    }
+    return image;
+  }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  std::uint32_t width_ = 0, height_ = 0;
+  std::vector<std::uint8_t> buffer_;
+};
+
+}  // namespace
+
+std::unique_ptr<OffscreenContext> create_offscreen_context(std::uint32_t width, std::uint32_t height) {
+  return std::make_unique<OsMesaContext>(width, height);
+}
+
+}  // namespace aquapool::render

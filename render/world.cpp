@@ -1,0 +1,26 @@
+#include "render/world.hpp"
+
+namespace aquapool::render {
+
+namespace {
+
+FrameState initial_state(const Scene& scene) {
+  FrameState state;
+  state.fan_angle_deg.assign(scene.fans.size(), 0.0);
+  return state;
+}
+
+}  // namespace
+
+World::World(Scene scene, const EffectRegistry& registry) : scene_(std::move(scene)), state_(initial_state(scene_)) {
+  effects_.reserve(scene_.effects.size());
+  for (const EffectSpec& spec : scene_.effects) effects_.push_back(registry.create(spec, scene_));
+}
+
+void World::step(const SimulationInput& input) {
+  for (const auto& effect : effects_) effect->step(input);
+  state_ = initial_state(scene_);
+  for (const auto& effect : effects_) effect->apply(state_);
+}
+
+}  // namespace aquapool::render
