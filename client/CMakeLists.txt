@@ -1,1 +1,17 @@
-# filled in by its component
+add_library(aquapool_client
+  client.cpp
+  clock_sync.cpp
+  replica.cpp
+  tcp_transport.cpp
+)
+target_link_libraries(aquapool_client
+  PUBLIC aquapool_pools aquapool_protocol Threads::Threads
+  PRIVATE Boost::headers spdlog::spdlog aquapool_warnings)
+
+add_executable(aquapool-ctl ctl/main.cpp ctl/commands.cpp)
+target_link_libraries(aquapool-ctl PRIVATE aquapool_client CLI11::CLI11 spdlog::spdlog aquapool_warnings)
+set_target_properties(aquapool-ctl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_executable(aquapool_client_example examples/mirror_pool.cpp)
+target_link_libraries(aquapool_client_example PRIVATE aquapool_client aquapool_warnings)
+set_target_properties(aquapool_client_example PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,98 @@
+// aquapool-ctl: inspect and poke a running aquapoold.
+//   aquapool-ctl --server 127.0.0.1:7400 --token-file token --role admin list
+//   aquapool-ctl ... dump POOL | write POOL INDEX JSON | watch POOL [--count N] [--seconds S]
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "client/ctl/commands.hpp"
+
+namespace {
+
+using aquapool::protocol::ErrorCode;
+using aquapool::protocol::ProtocolError;
+
+std::string read_token(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ProtocolError(ErrorCode::InvalidArgument, "cannot read token file '" + path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
+  auto token = text.str();
+  // Editors add a final newline; the token is the file's text without it.
+  while (!token.empty() && (token.back() == '\n' || token.back() == '\r')) token.pop_back();
+  return token;
+}
+
+void parse_server(const std::string& server, aquapool::client::ClientOptions& options) {
+  const auto colon = server.rfind(':');
+  if (colon == std::string::npos) throw ProtocolError(ErrorCode::InvalidArgument, "--server wants HOST:PORT, got '" + server + "'");
+  options.host = server.substr(0, colon);
+  const auto port = std::stoul(server.substr(colon + 1));
+  if (port == 0 || port > 65535) throw ProtocolError(ErrorCode::InvalidArgument, "port " + std::to_string(port) + " is not in 1..65535");
+  options.port = static_cast<std::uint16_t>(port);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Logs go to stderr so that stdout carries only the command's output.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("aquapool-ctl"));
+  spdlog::set_level(spdlog::level::warn);
+
+  CLI::App app{"aquapool-ctl: list, dump, write and watch the pools of an aquapoold"};
+  app.require_subcommand(1);
+  std::string server = "127.0.0.1:7400";
+  std::string token_file;
+  aquapool::client::ClientOptions options;
+  options.client_name = "aquapool-ctl";
+  app.add_option("--server", server, "HOST:PORT of the pool server")->capture_default_str();
+  app.add_option("--token-file", token_file, "file holding the shared token (none: empty token)");
+  app.add_option("--role", options.role, "role to connect as")->capture_default_str();
+
+  app.add_subcommand("list", "pools with kind, element size, count and version");
+  std::string pool;
+  std::uint32_t index = 0;
+  std::string fields;
+  auto* dump = app.add_subcommand("dump", "a pool's elements as JSON, with version and commit time");
+  dump->add_option("POOL", pool)->required();
+  auto* write = app.add_subcommand("write", "merge JSON fields onto one element; prints the new version");
+  write->add_option("POOL", pool)->required();
+  write->add_option("INDEX", index)->required();
+  write->add_option("JSON", fields, "fields to replace, e.g. '{\"eye\":[0,1.7,0]}'")->required();
+  auto* watch = app.add_subcommand("watch", "print each update: version, commits, changed values, latency");
+  watch->add_option("POOL", pool)->required();
+  aquapool::client::ctl::WatchLimits limits;
+  watch->add_option("--count", limits.count, "stop after this many updates");
+  watch->add_option("--seconds", limits.seconds, "stop after this long");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    parse_server(server, options);
+    if (!token_file.empty()) options.token = read_token(token_file);
+    // One-shot commands fail rather than wait for a server that went away.
+    options.reconnect = watch->parsed();
+    aquapool::client::Client client(options);
+    if (dump->parsed()) {
+      aquapool::client::ctl::dump_pool(client, pool, std::cout);
+    } else if (write->parsed()) {
+      aquapool::client::ctl::write_element(client, pool, index, fields, std::cout);
+    } else if (watch->parsed()) {
+      aquapool::client::ctl::watch_pool(client, pool, limits, std::cout);
+    } else {
+      aquapool::client::ctl::list_pools(client, std::cout);
+    }
+  } catch (const ProtocolError& error) {
+    std::cerr << "aquapool-ctl: " << error.what() << '\n';  // what() starts with the error's name
+    return 1;
+  } catch (const std::exception& error) {
+    std::cerr << "aquapool-ctl: " << error.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

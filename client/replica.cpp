@@ -1,0 +1,60 @@
+#include "client/replica.hpp"
+
+#include <stdexcept>
+
+namespace aquapool::client {
+
+namespace {
+
+pools::Pool pool_from(const protocol::Snapshot& snapshot) {
+  pools::Pool pool(snapshot.pool);
+  pool.apply_snapshot(snapshot);
+  return pool;
+}
+
+}  // namespace
+
+Replica::Replica(const protocol::Snapshot& snapshot) : working_(pool_from(snapshot)), published_(working_) {}
+
+bool Replica::apply_update(const protocol::Update& update) {
+  if (!working_.apply_update(update)) return false;
+  publish();
+  return true;
+}
+
+bool Replica::apply_snapshot(const protocol::Snapshot& snapshot) {
+  const bool epoch_changed = snapshot.pool.version < working_.version();
+  working_.apply_snapshot(snapshot);
+  publish();
+  return epoch_changed;
+}
+
+void Replica::publish() {
+  // The back slot is two publications old; a whole copy is simpler than replaying
+  // what it missed, and the pool size limit keeps it small.
+  published_.back() = working_;
+  published_.publish();
+}
+
+ReplicaReader::ReplicaReader(std::shared_ptr<Replica> replica) : replica_(std::move(replica)) {
+  if (!replica_->claim_reader()) {
+    throw std::logic_error("pool '" + replica_->working().info().name +
+                           "' already has a ReplicaReader; the replica allows one reader thread per pool");
+  }
+}
+
+ReplicaReader::ReplicaReader(ReplicaReader&& other) noexcept : replica_(std::move(other.replica_)) {}
+
+ReplicaReader& ReplicaReader::operator=(ReplicaReader&& other) noexcept {
+  if (this != &other) {
+    if (replica_) replica_->release_reader();
+    replica_ = std::move(other.replica_);
+  }
+  return *this;
+}
+
+ReplicaReader::~ReplicaReader() {
+  if (replica_) replica_->release_reader();
+}
+
+}  // namespace aquapool::client
