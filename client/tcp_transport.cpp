@@ -72,6 +72,7 @@ class TcpTransport::Session {
         resolver_(io_),
         phase_timer_(io_),
         backoff_timer_(io_),
+        pool_retry_timer_(io_),
         backoff_(options_.backoff_initial),
         thread_([this] { run(); }) {}
 
@@ -216,6 +217,7 @@ class TcpTransport::Session {
   tcp::resolver resolver_;
   asio::steady_timer phase_timer_;
   asio::steady_timer backoff_timer_;
+  asio::steady_timer pool_retry_timer_;
 
   // Shared with caller threads.
   mutable std::mutex state_mutex_;
@@ -246,6 +248,7 @@ class TcpTransport::Session {
   std::map<std::string, PoolEntry> pools_;
   std::unordered_map<std::uint32_t, std::shared_ptr<SubscriptionHandlers>> subscribed_by_id_;
   std::size_t resync_outstanding_ = 0;
+  std::chrono::milliseconds pool_retry_delay_{0};
 
   std::thread thread_;  // last: starts once everything above exists
 
@@ -475,6 +478,7 @@ class TcpTransport::Session {
     ++generation_;
     phase_timer_.cancel();
     backoff_timer_.cancel();
+    pool_retry_timer_.cancel();
     resolver_.cancel();
     close_waiter_ = waiter;
     if (open) {
@@ -652,14 +656,22 @@ class TcpTransport::Session {
   void start_resync() {
     phase_ = Phase::Resyncing;
     arm_phase_timer(options_.request_timeout, "re-attaching pools on " + endpoint());
+    pool_retry_delay_ = options_.backoff_initial;
+    for (auto& [name, entry] : pools_) entry.attached = false;
+    if (!reattach_missing_pools()) become_ready();
+  }
+
+  // Attaches (or re-allocates) every pool not attached on this connection, and
+  // resubscribes those subscribed; false when there was none.
+  bool reattach_missing_pools() {
     resync_outstanding_ = 0;
-    for (auto& [name, entry] : pools_) {
-      entry.attached = false;
+    for (const auto& [name, entry] : pools_) {
+      if (entry.attached) continue;
       Message request = entry.allocated ? Message{*entry.allocated} : Message{protocol::Attach{name}};
       send_internal(std::move(request), [this, name](const Message& reply) { on_resync_attached(name, reply); });
       ++resync_outstanding_;
     }
-    if (resync_outstanding_ == 0) become_ready();
+    return resync_outstanding_ > 0;
   }
 
   void send_internal(Message request, std::function<void(const Message&)> on_reply) {
@@ -680,8 +692,8 @@ class TcpTransport::Session {
         return;
       }
     } else {
-      spdlog::error("aquapool client '{}': pool '{}' could not be re-attached on {}: {}", options_.client_name, name,
-                    endpoint(), describe(reply));
+      spdlog::warn("aquapool client '{}': pool '{}' could not be re-attached on {}: {}; retrying",
+                   options_.client_name, name, endpoint(), describe(reply));
     }
     resync_step_done();
   }
@@ -693,14 +705,31 @@ class TcpTransport::Session {
       subscribed_by_id_[snapshot->pool.pool_id] = handlers;
       run_handler("snapshot of '" + name + "'", [&] { handlers->on_snapshot(*snapshot, true); });
     } else if (!snapshot) {
-      spdlog::error("aquapool client '{}': could not resubscribe to '{}' on {}: {}", options_.client_name, name,
-                    endpoint(), describe(reply));
+      entry.attached = false;  // try the whole pool again
+      spdlog::warn("aquapool client '{}': could not resubscribe to '{}' on {}: {}; retrying", options_.client_name,
+                   name, endpoint(), describe(reply));
     }
     resync_step_done();
   }
 
   void resync_step_done() {
-    if (--resync_outstanding_ == 0 && phase_ == Phase::Resyncing) become_ready();
+    if (--resync_outstanding_ != 0) return;
+    if (phase_ == Phase::Resyncing) become_ready();
+    const bool missing = std::any_of(pools_.begin(), pools_.end(), [](const auto& p) { return !p.second.attached; });
+    if (missing) retry_missing_pools_later();
+  }
+
+  // A restarted server without journal may not have a pool until its writer
+  // allocates it again, so pools that failed are retried with backoff while the
+  // rest of the connection works.
+  void retry_missing_pools_later() {
+    pool_retry_timer_.expires_after(pool_retry_delay_);
+    pool_retry_delay_ = std::min(pool_retry_delay_ * 2, options_.backoff_max);
+    const auto generation = generation_;
+    pool_retry_timer_.async_wait([this, generation](const boost::system::error_code& ec) {
+      if (ec || generation != generation_) return;
+      reattach_missing_pools();
+    });
   }
 
   static std::string describe(const Message& message) {
