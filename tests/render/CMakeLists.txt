@@ -1,0 +1,23 @@
+# Unit tests run anywhere; GL tests need an OSMesa context (ctest -L gl).
+add_executable(render_unit_tests
+  camera_test.cpp
+  effect_registry_test.cpp
+  fan_rotation_test.cpp
+  image_test.cpp
+  scene_file_test.cpp
+)
+target_link_libraries(render_unit_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
+target_compile_definitions(render_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
+gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit")
+
+add_executable(render_gl_tests
+  golden_gl_test.cpp
+  render_gl_test.cpp
+)
+target_link_libraries(render_gl_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
+target_compile_definitions(render_gl_tests PRIVATE
+  AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}"
+  AQUAPOOL_RENDER_TOOL="$<TARGET_FILE:aquapool-render>"
+  AQUAPOOL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+add_dependencies(render_gl_tests aquapool-render)
+gtest_discover_tests(render_gl_tests PROPERTIES LABELS "gl")
