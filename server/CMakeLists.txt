@@ -1,1 +1,28 @@
-# filled in by its component
+add_library(aquapool_server
+  access_rights.cpp
+  authenticator.cpp
+  barrier.cpp
+  barrier_service.cpp
+  listener.cpp
+  metrics.cpp
+  pool_registry.cpp
+  pool_shape.cpp
+  server.cpp
+  server_config.cpp
+  session.cpp
+  session_manager.cpp
+  token_file.cpp
+)
+target_link_libraries(aquapool_server
+  PUBLIC aquapool_pools aquapool_protocol Boost::headers OpenSSL::Crypto spdlog::spdlog nlohmann_json::nlohmann_json
+         Threads::Threads
+  PRIVATE aquapool_warnings)
+
+add_executable(aquapoold main.cpp)
+target_link_libraries(aquapoold PRIVATE aquapool_server CLI11::CLI11 aquapool_warnings)
+set_target_properties(aquapoold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# GCC 12 reports a "potential null pointer dereference" inside Boost 1.74's Asio
+# scheduler (scheduler.ipp, compensating_work_started) wherever accept or signal
+# operations are instantiated; the warning is in Boost, not here.
+set_source_files_properties(listener.cpp main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -1,0 +1,37 @@
+#pragma once
+// Roles and what each may do to which pools. A pattern is an exact pool name, a prefix
+// ending in `*` ("sensors.*" matches "sensors.head"), or `*` alone (every pool).
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace aquapool::server {
+
+bool pattern_matches(std::string_view pattern, std::string_view pool_name);
+
+struct RoleRights {
+  std::vector<std::string> read;
+  std::vector<std::string> write;
+  bool allocate = false;
+
+  bool can_read(std::string_view pool_name) const;
+  bool can_write(std::string_view pool_name) const;
+};
+
+class AccessRights {
+ public:
+  // node: read everything; writer and admin: read, write and allocate everything.
+  static AccessRights defaults();
+
+  explicit AccessRights(std::map<std::string, RoleRights, std::less<>> roles);
+
+  // nullptr for a role that does not exist.
+  const RoleRights* find(std::string_view role) const;
+
+ private:
+  std::map<std::string, RoleRights, std::less<>> roles_;
+};
+
+}  // namespace aquapool::server

@@ -1,0 +1,84 @@
+#pragma once
+// The server's pools: allocation rules, commits, subscriptions and fan-out. No
+// sockets: a subscriber is anything implementing Subscriber, so the rules are unit
+// tested without a network. Rights are checked by the caller (the session), which
+// knows the role. Not thread-safe: the server runs one I/O thread.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "pools/pool.hpp"
+#include "protocol/messages.hpp"
+
+namespace aquapool::server {
+
+using SharedBytes = std::shared_ptr<const protocol::Bytes>;
+
+// The Update of one commit, encoded at most once however many subscribers send it.
+class CommitUpdate {
+ public:
+  CommitUpdate(const pools::Pool& pool, std::span<const protocol::ElementRange> ranges)
+      : pool_(pool), ranges_(ranges) {}
+
+  const pools::Pool& pool() const { return pool_; }
+  std::span<const protocol::ElementRange> ranges() const { return ranges_; }
+  // The framed Update (request id 0), encoded on first use.
+  const SharedBytes& frame();
+  bool encoded() const { return frame_ != nullptr; }
+
+ private:
+  const pools::Pool& pool_;
+  std::span<const protocol::ElementRange> ranges_;
+  SharedBytes frame_;
+};
+
+class Subscriber {
+ public:
+  virtual ~Subscriber() = default;
+  // Called once per commit of a subscribed pool. Must not (un)subscribe anyone.
+  virtual void on_commit(CommitUpdate& update) = 0;
+};
+
+template <typename T>
+using Result = std::variant<T, protocol::Error>;
+
+class PoolRegistry {
+ public:
+  explicit PoolRegistry(std::uint32_t max_message_size) : max_message_size_(max_message_size) {}
+
+  // Creates the pool, or returns the existing one if kind and shape match
+  // (pool_exists otherwise). Shapes are checked by resolve_pool_shape.
+  Result<protocol::PoolInfo> allocate(const protocol::Allocate& request);
+
+  const pools::Pool* find(std::string_view name) const;
+  const pools::Pool* find(std::uint32_t pool_id) const;
+  std::vector<protocol::PoolInfo> list() const;
+
+  // Validates and commits the batch as one version, then hands the update to every
+  // subscriber of the pool. Returns the ack or the validation error.
+  Result<protocol::WriteAck> commit(const protocol::WriteBatch& batch, std::int64_t commit_time_ns);
+
+  void subscribe(std::uint32_t pool_id, Subscriber& subscriber);
+  void unsubscribe(std::uint32_t pool_id, Subscriber& subscriber);
+  void unsubscribe_all(Subscriber& subscriber);
+  std::size_t subscriber_count(std::uint32_t pool_id) const;
+
+ private:
+  struct Entry {
+    pools::Pool pool;
+    std::vector<Subscriber*> subscribers;
+  };
+  Entry* entry(std::uint32_t pool_id);
+
+  std::uint32_t max_message_size_;
+  std::vector<std::unique_ptr<Entry>> entries_;  // pool id = index + 1
+  std::map<std::string, std::uint32_t, std::less<>> ids_;
+};
+
+}  // namespace aquapool::server

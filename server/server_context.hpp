@@ -1,0 +1,46 @@
+#pragma once
+// What every session shares: the options, the token, the rights, the pools, the
+// barriers, the other sessions and the counters. All of it lives in Server and is
+// touched from the one I/O thread only.
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "protocol/messages.hpp"
+
+namespace aquapool::server {
+
+class Authenticator;
+class AccessRights;
+class PoolRegistry;
+class BarrierService;
+class SessionManager;
+struct Metrics;
+
+struct ServerOptions {
+  std::string listen_address = "127.0.0.1";
+  std::uint16_t port = 7400;  // 0: an ephemeral port, see Server::port()
+  std::string token;          // empty: the empty HMAC key, loopback only
+  std::string server_name = "aquapoold";
+  std::uint32_t max_message_size = protocol::kDefaultMaxMessageSize;
+  std::chrono::milliseconds handshake_timeout{5000};
+  std::chrono::milliseconds write_timeout{10000};
+  std::chrono::milliseconds idle_timeout{30000};
+  std::chrono::milliseconds barrier_timeout{1000};
+  std::chrono::milliseconds barrier_present_lead{0};  // release time → present_at
+  std::size_t max_connections = 256;
+};
+
+struct ServerContext {
+  const ServerOptions& options;
+  const Authenticator& authenticator;
+  const AccessRights& rights;
+  PoolRegistry& pools;
+  BarrierService& barriers;
+  SessionManager& sessions;
+  Metrics& metrics;
+};
+
+}  // namespace aquapool::server

@@ -1,0 +1,125 @@
+#pragma once
+// One client connection, shaped like the Asio HTTP server example: do_read/on_read
+// and do_write/on_write pairs, one failure sink, a timeout on every wait.
+//
+// Output is one message in flight at a time. Replies wait in a short queue (while it
+// is full the session stops reading, so a client that never reads cannot grow it);
+// pool updates for a busy connection are not queued at all but marked in that
+// pool's DirtySet and sent as one coalesced Update when the connection drains. So a
+// session holds at most one in-flight message, a few replies and one bit per
+// subscribed element, however slow its peer is, and never delays anyone else.
+//
+// All methods run on the server's one I/O thread.
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "pools/pool.hpp"
+#include "protocol/messages.hpp"
+#include "server/pool_registry.hpp"
+#include "server/server_context.hpp"
+
+namespace aquapool::server {
+
+struct RoleRights;
+
+class Session : public std::enable_shared_from_this<Session>, public Subscriber {
+ public:
+  Session(boost::asio::ip::tcp::socket socket, ServerContext& context, std::uint64_t id);
+
+  std::uint64_t id() const { return id_; }
+
+  // Sends the Challenge and starts reading.
+  void start();
+  // Closes the connection now, without draining output. Idempotent.
+  void stop(std::string_view reason);
+
+  void send_barrier_release(const protocol::BarrierRelease& release);
+  void on_commit(CommitUpdate& update) override;
+
+ private:
+  enum class State { AwaitingHandshake, Ready, Closing, Stopped };
+
+  // A queued reply. A ClockPong is stamped (t3) when its write starts, not when it
+  // is queued, so time spent waiting behind an update does not skew the client's
+  // clock estimate.
+  struct Outgoing {
+    SharedBytes frame;
+    std::optional<protocol::Envelope> pong;
+  };
+
+  void do_read();
+  void on_read(const boost::system::error_code& ec, std::size_t bytes);
+  void process_input();
+  void handle(protocol::Envelope&& envelope);
+  void handle_handshake(std::uint32_t request_id, const protocol::Handshake& handshake);
+  void handle_request(std::uint32_t request_id, protocol::Message& message);
+
+  void on_allocate(std::uint32_t request_id, const protocol::Allocate& request);
+  void on_attach(std::uint32_t request_id, const protocol::Attach& request);
+  void on_list_pools(std::uint32_t request_id);
+  void on_subscribe(std::uint32_t request_id, const protocol::Subscribe& request);
+  void on_unsubscribe(std::uint32_t request_id, const protocol::Unsubscribe& request);
+  void on_write_batch(std::uint32_t request_id, const protocol::WriteBatch& request);
+  void on_barrier_arrive(std::uint32_t request_id, const protocol::BarrierArrive& request);
+
+  void send(std::uint32_t request_id, protocol::Message message);
+  void send_error(std::uint32_t request_id, protocol::ErrorCode code, std::string message);
+  // Sends the error, then closes once it is written.
+  void close_with_error(std::uint32_t request_id, protocol::ErrorCode code, std::string message);
+  void begin_close(std::string reason);
+  void queue(Outgoing outgoing);
+  void do_write();
+  void start_write(SharedBytes frame);
+  void on_write(const boost::system::error_code& ec, std::size_t bytes);
+  SharedBytes take_dirty_update();
+  void finish_close();
+
+  void arm(boost::asio::steady_timer& timer, std::chrono::milliseconds after, void (Session::*on_expiry)());
+  static void disarm(boost::asio::steady_timer& timer);
+  void on_handshake_timeout();
+  void on_idle_timeout();
+  void on_write_timeout();
+  void on_linger_timeout();
+
+  void fail(const boost::system::error_code& ec, std::string_view what);
+  std::string who() const;
+
+  boost::asio::ip::tcp::socket socket_;
+  ServerContext& context_;
+  const std::uint64_t id_;
+  std::string peer_;
+  State state_ = State::AwaitingHandshake;
+  std::string close_reason_;
+
+  protocol::Nonce server_nonce_{};
+  std::string client_name_;
+  std::string role_;
+  const RoleRights* rights_ = nullptr;
+
+  std::vector<std::byte> in_;
+  std::size_t in_begin_ = 0;  // first byte not yet decoded
+  std::size_t in_end_ = 0;    // end of the bytes read
+  bool reading_ = false;
+  bool input_paused_ = false;  // reply queue full: resumes when a write completes
+  std::int64_t last_read_ns_ = 0;
+
+  std::deque<Outgoing> replies_;
+  std::map<std::uint32_t, pools::DirtySet> dirty_;  // one per subscribed pool
+  std::uint32_t last_dirty_pool_ = 0;
+  bool writing_ = false;  // invariant: when false, replies_ and every dirty set are empty
+  bool lingering_ = false;
+
+  boost::asio::steady_timer handshake_timer_;
+  boost::asio::steady_timer idle_timer_;
+  boost::asio::steady_timer write_timer_;
+};
+
+}  // namespace aquapool::server

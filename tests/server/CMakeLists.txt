@@ -1,0 +1,18 @@
+add_executable(server_unit_tests
+  access_rights_test.cpp
+  auth_proof_test.cpp
+  barrier_test.cpp
+  pool_registry_test.cpp
+  server_config_test.cpp
+  token_file_test.cpp
+)
+target_link_libraries(server_unit_tests PRIVATE aquapool_server GTest::gtest_main aquapool_warnings)
+gtest_discover_tests(server_unit_tests PROPERTIES LABELS "unit")
+
+add_executable(server_integration_tests
+  raw_client.cpp
+  server_integration_test.cpp
+)
+target_link_libraries(server_integration_tests
+  PRIVATE aquapool_test_support aquapool_protocol Threads::Threads GTest::gtest_main aquapool_warnings)
+gtest_discover_tests(server_integration_tests PROPERTIES LABELS "integration")
