@@ -1,0 +1,331 @@
+// The client library against real aquapoold child processes on 127.0.0.1: fan-out
+// to many subscribers, atomic commits, late joiners, authentication and rights,
+// reconnect across a server restart, clock offset. Timeouts are hang guards only.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "client/client.hpp"
+#include "pools/elements.hpp"
+#include "tests/support/server_process.hpp"
+
+namespace aquapool::client {
+namespace {
+
+using namespace std::chrono_literals;
+using protocol::ErrorCode;
+using protocol::ProtocolError;
+using test::ServerProcess;
+
+constexpr auto kHangGuard = 30s;
+constexpr std::uint32_t kElements = 16;
+constexpr std::uint32_t kFloats = 8;
+const std::string kToken = "integration-secret";
+
+// "scene" is declared, so it exists again after a restart; "viewer" may only read.
+const std::string kConfig = R"({
+  "pools": [{"name": "scene", "kind": "data", "element_count": 16, "element_size": 32}],
+  "roles": {
+    "writer": {"read": ["*"], "write": ["*"], "allocate": true},
+    "node": {"read": ["*"]},
+    "viewer": {"read": ["*"]}
+  }
+})";
+
+ClientOptions options_for(const ServerProcess& server, const std::string& name, const std::string& role) {
+  ClientOptions options;
+  options.port = server.port();
+  options.client_name = name;
+  options.role = role;
+  options.token = kToken;
+  options.request_timeout = 5s;  // generous: ASan and a busy 2-core machine
+  options.connect_timeout = 5s;
+  return options;
+}
+
+// A commit that gives every element the same value: a state mixing two values is
+// half of one commit.
+std::vector<protocol::ElementRange> uniform_batch(float value) {
+  return {{0, kElements, pools::encode_floats(std::vector<float>(std::size_t{kElements} * kFloats, value))}};
+}
+
+// The value of a state where every float must be equal; NaN (and a test failure)
+// when it is not.
+float uniform_value(const pools::Pool& pool) {
+  const auto data = pools::decode_floats(pool.data());
+  for (const float f : data) {
+    if (f != data.front()) return std::numeric_limits<float>::quiet_NaN();
+  }
+  return data.front();
+}
+
+// What one subscriber saw, filled by its callback on the client's event thread.
+struct Observed {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<std::uint64_t> versions;
+  std::vector<std::uint32_t> commits;
+  float last_value = 0;
+  std::size_t torn = 0;
+  std::size_t backwards = 0;
+
+  UpdateCallback callback() {
+    return [this](const pools::Pool& state, const protocol::Update& update) {
+      std::lock_guard lock(mutex);
+      if (!versions.empty() && update.version <= versions.back() && update.commits != 0) ++backwards;
+      versions.push_back(update.version);
+      commits.push_back(update.commits);
+      last_value = uniform_value(state);
+      if (std::isnan(last_value)) ++torn;
+      for (const auto& range : update.ranges) {
+        for (const float f : pools::decode_floats(range.bytes)) {
+          if (f != last_value) ++torn;
+        }
+      }
+      changed.notify_all();
+    };
+  }
+
+  bool wait_for_version(std::uint64_t version) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, kHangGuard, [&] { return !versions.empty() && versions.back() >= version; });
+  }
+
+  bool wait_for_value(float value) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, kHangGuard, [&] { return !versions.empty() && last_value == value; });
+  }
+};
+
+class ClientIntegrationTest : public ::testing::Test {
+ protected:
+  // A barrier that timed out would release early; the hang guard is the limit here.
+  ServerProcess server{{.config_json = kConfig, .token = kToken, .extra_args = {"--barrier-timeout", "30000"}}};
+};
+
+TEST_F(ClientIntegrationTest, TwoWritersThirtySubscribersAllEndAtTheFinalState) {
+  constexpr int kSubscribers = 30;
+  constexpr int kCommitsPerWriter = 150;
+  constexpr int kReaderThreads = 3;
+
+  std::vector<std::unique_ptr<Client>> subscribers;
+  std::vector<std::unique_ptr<Observed>> observed;
+  for (int i = 0; i < kSubscribers; ++i) {
+    subscribers.push_back(std::make_unique<Client>(options_for(server, "node-" + std::to_string(i), "node")));
+    observed.push_back(std::make_unique<Observed>());
+    subscribers.back()->subscribe(subscribers.back()->attach("scene"), observed.back()->callback());
+  }
+
+  // A few render-thread style readers poll their replica without locks meanwhile.
+  std::atomic<bool> writing{true};
+  std::atomic<std::size_t> torn_reads{0};
+  std::atomic<std::size_t> reads{0};
+  std::vector<std::thread> readers;
+  for (int r = 0; r < kReaderThreads; ++r) {
+    readers.emplace_back([&, r] {
+      auto reader = subscribers[static_cast<std::size_t>(r)]->reader(subscribers[0]->attach("scene"));
+      std::uint64_t last = 0;
+      while (writing.load()) {
+        const auto& now = reader.acquire();
+        if (std::isnan(uniform_value(now)) || now.version() < last) ++torn_reads;
+        last = now.version();
+        ++reads;
+        std::this_thread::sleep_for(100us);
+      }
+    });
+  }
+
+  std::mutex acks_mutex;
+  std::map<std::uint64_t, float> value_of_version;
+  std::vector<std::thread> writers;
+  for (int w = 0; w < 2; ++w) {
+    writers.emplace_back([&, w] {
+      Client writer(options_for(server, "writer-" + std::to_string(w), "writer"));
+      const auto scene = writer.attach("scene");
+      for (int i = 1; i <= kCommitsPerWriter; ++i) {
+        const float value = static_cast<float>((w + 1) * 100000 + i);
+        const auto ack = writer.write(scene, uniform_batch(value));
+        std::lock_guard lock(acks_mutex);
+        value_of_version[ack.version] = value;
+      }
+    });
+  }
+  for (auto& t : writers) t.join();
+  ASSERT_EQ(value_of_version.size(), 2u * kCommitsPerWriter) << "two commits got the same version";
+  const auto [final_version, final_value] = *value_of_version.rbegin();
+
+  for (int i = 0; i < kSubscribers; ++i) {
+    auto& seen = *observed[static_cast<std::size_t>(i)];
+    ASSERT_TRUE(seen.wait_for_version(final_version)) << "subscriber " << i << " never reached version " << final_version;
+    std::lock_guard lock(seen.mutex);
+    EXPECT_EQ(seen.versions.back(), final_version) << "subscriber " << i;
+    EXPECT_EQ(seen.last_value, final_value) << "subscriber " << i;
+    EXPECT_EQ(seen.torn, 0u) << "subscriber " << i << " saw half a commit";
+    EXPECT_EQ(seen.backwards, 0u) << "subscriber " << i << " saw a version go backwards";
+  }
+  writing.store(false);
+  for (auto& t : readers) t.join();
+  EXPECT_EQ(torn_reads.load(), 0u);
+  EXPECT_GT(reads.load(), 0u);
+  for (int r = 0; r < kReaderThreads; ++r) {
+    auto reader = subscribers[static_cast<std::size_t>(r)]->reader(subscribers[0]->attach("scene"));
+    EXPECT_EQ(reader.acquire().version(), final_version);
+    EXPECT_EQ(uniform_value(reader.acquire()), final_value);
+  }
+}
+
+TEST_F(ClientIntegrationTest, LateJoinerGetsTheSnapshotThenEveryLaterVersion) {
+  Client writer(options_for(server, "writer", "writer"));
+  const auto scene = writer.attach("scene");
+  for (int i = 1; i <= 40; ++i) writer.write(scene, uniform_batch(static_cast<float>(i)));
+
+  Client late(options_for(server, "late", "node"));
+  Observed seen;
+  late.subscribe(late.attach("scene"), seen.callback());
+  {
+    auto reader = late.reader(scene);
+    EXPECT_EQ(reader.acquire().version(), 40u);  // the snapshot is in before subscribe returns
+    EXPECT_EQ(uniform_value(reader.acquire()), 40.0f);
+  }
+  std::uint64_t final_version = 0;
+  for (int i = 41; i <= 80; ++i) final_version = writer.write(scene, uniform_batch(static_cast<float>(i))).version;
+  ASSERT_TRUE(seen.wait_for_version(final_version));
+
+  std::lock_guard lock(seen.mutex);
+  ASSERT_FALSE(seen.versions.empty());
+  EXPECT_EQ(seen.commits.front(), 0u);  // the snapshot
+  EXPECT_EQ(seen.versions.front(), 40u);
+  for (std::size_t i = 1; i < seen.versions.size(); ++i) {
+    // Coalesced updates may skip versions, but only by the commits they cover.
+    EXPECT_EQ(seen.versions[i] - seen.versions[i - 1], seen.commits[i]) << "update " << i;
+  }
+  EXPECT_EQ(seen.versions.back(), final_version);
+  EXPECT_EQ(seen.last_value, 80.0f);
+  EXPECT_EQ(seen.torn, 0u);
+}
+
+TEST_F(ClientIntegrationTest, WrongTokenIsRefusedBeforeAnyPoolOperation) {
+  auto options = options_for(server, "intruder", "writer");
+  options.token = "not-the-token";
+  try {
+    Client client(options);
+    FAIL() << "connected with the wrong token";
+  } catch (const ProtocolError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::AuthFailed);
+    EXPECT_NE(std::string(e.what()).find("proof does not match"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ClientIntegrationTest, ReadOnlyRolesWriteIsRefusedAndChangesNothing) {
+  Client writer(options_for(server, "writer", "writer"));
+  const auto scene = writer.attach("scene");
+  writer.write(scene, uniform_batch(7.0f));
+
+  Client viewer(options_for(server, "viewer", "viewer"));
+  const auto viewed = viewer.attach("scene");
+  try {
+    viewer.write(viewed, uniform_batch(666.0f));
+    FAIL() << "a read-only role wrote";
+  } catch (const ProtocolError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::PermissionDenied);
+    EXPECT_NE(std::string(e.what()).find("may not write pool 'scene'"), std::string::npos) << e.what();
+  }
+  viewer.subscribe(viewed);
+  auto reader = viewer.reader(viewed);
+  EXPECT_EQ(reader.acquire().version(), 1u);
+  EXPECT_EQ(uniform_value(reader.acquire()), 7.0f);
+}
+
+TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
+  std::mutex events_mutex;
+  std::vector<ConnectionEvent> events;
+  auto node_options = options_for(server, "node", "node");
+  node_options.on_connection = [&](const ConnectionEvent& e) {
+    std::lock_guard lock(events_mutex);
+    events.push_back(e);
+  };
+  Client node(node_options);
+  Observed seen;
+  const auto scene = node.attach("scene");
+  node.subscribe(scene, seen.callback());
+
+  auto writer_options = options_for(server, "writer", "writer");
+  writer_options.request_timeout = 500ms;
+  Client writer(writer_options);
+  writer.write(writer.attach("scene"), uniform_batch(1.0f));
+  ASSERT_TRUE(seen.wait_for_value(1.0f));
+
+  server.stop();
+  // No silent queue: a write while the server is away fails once the request
+  // timeout has passed.
+  try {
+    writer.write(scene, uniform_batch(2.0f));
+    FAIL() << "a write to a stopped server succeeded";
+  } catch (const ProtocolError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Timeout);
+  }
+
+  server.restart();
+  // The writer reconnects in the background; write until it is back (hang-guarded).
+  const auto deadline = std::chrono::steady_clock::now() + kHangGuard;
+  bool written = false;
+  while (!written && std::chrono::steady_clock::now() < deadline) {
+    try {
+      writer.write(scene, uniform_batch(3.0f));
+      written = true;
+    } catch (const ProtocolError& e) {
+      ASSERT_EQ(e.code(), ErrorCode::Timeout) << e.what();
+    }
+  }
+  ASSERT_TRUE(written);
+  ASSERT_TRUE(seen.wait_for_value(3.0f)) << "the subscription did not resume after the restart";
+  EXPECT_EQ(seen.torn, 0u);
+
+  std::lock_guard lock(events_mutex);
+  const auto dropped = std::find_if(events.begin(), events.end(),
+                                    [](const ConnectionEvent& e) { return e.state == ConnectionState::Disconnected; });
+  ASSERT_NE(dropped, events.end());
+  EXPECT_TRUE(std::any_of(dropped, events.end(), [](const ConnectionEvent& e) {
+    return e.state == ConnectionState::Connected && e.reconnected;
+  }));
+}
+
+TEST_F(ClientIntegrationTest, ClockOffsetOnLoopbackIsSmall) {
+  Client client(options_for(server, "clock", "node"));
+  const auto estimate = client.clock_estimate();
+  ASSERT_GT(estimate.samples, 0u);
+  // One host, one CLOCK_MONOTONIC: the true offset is 0; the bound only excludes
+  // a wrong formula (which would be off by the whole round trip or worse).
+  EXPECT_LT(std::abs(estimate.offset_ns), 5'000'000) << "offset " << estimate.offset_ns << " ns";
+  EXPECT_GE(estimate.rtt_ns, 0);
+  const auto local = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                         std::chrono::steady_clock::now().time_since_epoch())
+                         .count();
+  EXPECT_LT(std::abs(client.server_now_ns() - local), 50'000'000);
+}
+
+TEST_F(ClientIntegrationTest, BarrierReleasesAllMembersTogether) {
+  constexpr std::uint32_t kMembers = 3;
+  std::vector<std::thread> members;
+  std::atomic<int> released{0};
+  for (std::uint32_t m = 0; m < kMembers; ++m) {
+    members.emplace_back([&, m] {
+      Client client(options_for(server, "member-" + std::to_string(m), "node"));
+      const auto release = client.barrier("wall", 1, 10 + m, kMembers, std::chrono::milliseconds(kHangGuard));
+      if (release && release->frame == 1 && release->version == 10 && release->members == kMembers) ++released;
+    });
+  }
+  for (auto& t : members) t.join();
+  EXPECT_EQ(released.load(), static_cast<int>(kMembers));
+}
+
+}  // namespace
+}  // namespace aquapool::client

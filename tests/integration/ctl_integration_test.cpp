@@ -1,0 +1,129 @@
+// aquapool-ctl as operators run it, against a real aquapoold.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+#include <thread>
+
+#include "client/client.hpp"
+#include "pools/elements.hpp"
+#include "tests/support/server_process.hpp"
+
+namespace aquapool::client {
+namespace {
+
+using namespace std::chrono_literals;
+using test::ServerProcess;
+
+const std::string kToken = "ctl-secret";
+const std::string kConfig = R"({
+  "pools": [{"name": "heads", "kind": "projector", "element_count": 2},
+            {"name": "blocks", "kind": "data", "element_count": 3, "element_size": 8}],
+  "roles": {"admin": {"read": ["*"], "write": ["*"], "allocate": true}, "node": {"read": ["*"]}}
+})";
+
+struct CtlRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+class CtlIntegrationTest : public ::testing::Test {
+ protected:
+  ServerProcess server{{.config_json = kConfig, .token = kToken, .extra_args = {}}};
+  std::string token_file = (server.directory() / "ctl-token").string();
+
+  void SetUp() override { std::ofstream(token_file) << kToken << '\n'; }
+
+  CtlRun ctl(const std::string& role, const std::string& arguments) {
+    const std::string command = std::string(AQUAPOOL_CTL_PATH) + " --server 127.0.0.1:" +
+                                std::to_string(server.port()) + " --token-file " + token_file + " --role " + role +
+                                " " + arguments + " 2>&1";
+    CtlRun run;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return run;
+    std::array<char, 4096> buffer{};
+    while (const auto n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.output.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+  }
+};
+
+TEST_F(CtlIntegrationTest, ListShowsDeclaredPools) {
+  const auto run = ctl("node", "list");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("heads"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("projector"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("blocks"), std::string::npos) << run.output;
+}
+
+TEST_F(CtlIntegrationTest, WriteMergesFieldsAndDumpShowsThem) {
+  const auto first = ctl("admin", "write heads 1 '{\"near\": 0.25}'");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_EQ(first.output, "version 1\n");
+  const auto second = ctl("admin", "write heads 1 '{\"eye\": [0, 1.5, 2]}'");
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_EQ(second.output, "version 2\n");
+  const auto dump = ctl("node", "dump heads");
+  ASSERT_EQ(dump.exit_code, 0) << dump.output;
+  const auto json = nlohmann::json::parse(dump.output);
+  EXPECT_EQ(json["version"], 2);
+  EXPECT_GT(json["commit_time_ns"].get<std::int64_t>(), 0);
+  EXPECT_EQ(json["elements"][1]["eye"], nlohmann::json::parse("[0, 1.5, 2]"));
+  // The second write named only the eye: the near plane of the first one stays.
+  EXPECT_FLOAT_EQ(json["elements"][1]["near"].get<float>(), 0.25f);
+  EXPECT_FLOAT_EQ(json["elements"][0]["near"].get<float>(), 0.0f);
+}
+
+TEST_F(CtlIntegrationTest, ErrorsNameTheServersCodeAndExitNonZero) {
+  const auto denied = ctl("node", "write blocks 0 '[1, 2]'");
+  EXPECT_NE(denied.exit_code, 0);
+  EXPECT_NE(denied.output.find("permission_denied"), std::string::npos) << denied.output;
+  const auto unknown = ctl("node", "dump nowhere");
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("unknown_pool"), std::string::npos) << unknown.output;
+}
+
+TEST_F(CtlIntegrationTest, WatchPrintsUpdatesUntilTheCount) {
+  std::atomic<bool> watching{true};
+  std::thread writer([&] {
+    ClientOptions options;
+    options.port = server.port();
+    options.role = "admin";
+    options.token = kToken;
+    Client client(options);
+    const auto blocks = client.attach("blocks");
+    // Until the watcher has seen two updates; it may subscribe after any of these.
+    for (float v = 1; watching.load() && v < 10000; ++v) {
+      client.write_element(blocks, 2, pools::encode_floats(std::vector<float>{v, v}));
+      std::this_thread::sleep_for(20ms);
+    }
+  });
+  const auto run = ctl("node", "watch blocks --count 2 --seconds 30");
+  watching.store(false);
+  writer.join();
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::size_t updates = 0;
+  std::size_t from = 0;
+  while (from < run.output.size()) {
+    const auto end = run.output.find('\n', from);
+    const auto text = run.output.substr(from, end - from);
+    from = end == std::string::npos ? run.output.size() : end + 1;
+    if (text.empty() || text.front() != '{') continue;  // a log line on stderr
+    const auto line = nlohmann::json::parse(text);
+    if (line.contains("snapshot")) continue;
+    ++updates;
+    EXPECT_GE(line["commits"].get<int>(), 1);
+    EXPECT_EQ(line["ranges"][0]["first"], 2);
+    EXPECT_TRUE(line.contains("latency_ms"));
+  }
+  EXPECT_EQ(updates, 2u) << run.output;
+}
+
+}  // namespace
+}  // namespace aquapool::client
