@@ -1,6 +1,7 @@
 #include "pools/element_json.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace aquapool::pools {
 namespace {
@@ -37,6 +38,12 @@ void read_int(const json& j, const char* field, Int& out) {
   if (!j.contains(field)) return;
   const json& v = j.at(field);
   if (!v.is_number_integer()) bad_field(field, "must be an integer, got " + v.dump());
+  // Compare in the widest types so that -1 never becomes 4294967295.
+  const bool fits = v.is_number_unsigned()
+                        ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<Int>::max())
+                        : v.get<std::int64_t>() >= static_cast<std::int64_t>(std::numeric_limits<Int>::min()) &&
+                              v.get<std::int64_t>() <= static_cast<std::int64_t>(std::numeric_limits<Int>::max());
+  if (!fits) bad_field(field, "is out of range, got " + v.dump());
   out = v.get<Int>();
 }
 

@@ -58,6 +58,11 @@ std::span<const std::byte> Pool::element(std::uint32_t index) const {
   return std::span(data_).subspan(std::size_t{index} * info_.element_size, info_.element_size);
 }
 
+std::uint64_t Pool::element_version(std::uint32_t index) const {
+  element(index);  // the range check and its error
+  return element_versions_[index];
+}
+
 std::optional<Error> Pool::validate(std::span<const ElementRange> ranges) const {
   if (ranges.empty()) return Error{ErrorCode::InvalidArgument, "write batch to '" + info_.name + "' is empty"};
   for (const auto& r : ranges) {

@@ -44,7 +44,7 @@ class Pool {
 
   std::span<const std::byte> data() const { return data_; }
   std::span<const std::byte> element(std::uint32_t index) const;
-  std::uint64_t element_version(std::uint32_t index) const { return element_versions_.at(index); }
+  std::uint64_t element_version(std::uint32_t index) const;  // throws IndexOutOfRange
 
   // Every range inside the pool and of the right byte length; nullopt when good.
   std::optional<Error> validate(std::span<const ElementRange> ranges) const;
