@@ -131,7 +131,8 @@ TEST_F(ClientIntegrationTest, TwoWritersThirtySubscribersAllEndAtTheFinalState) 
   std::vector<std::thread> readers;
   for (int r = 0; r < kReaderThreads; ++r) {
     readers.emplace_back([&, r] {
-      auto reader = subscribers[static_cast<std::size_t>(r)]->reader(subscribers[0]->attach("scene"));
+      auto& subscriber = *subscribers[static_cast<std::size_t>(r)];
+      auto reader = subscriber.reader(subscriber.attach("scene"));
       std::uint64_t last = 0;
       while (writing.load()) {
         const auto& now = reader.acquire();
@@ -176,7 +177,8 @@ TEST_F(ClientIntegrationTest, TwoWritersThirtySubscribersAllEndAtTheFinalState) 
   EXPECT_EQ(torn_reads.load(), 0u);
   EXPECT_GT(reads.load(), 0u);
   for (int r = 0; r < kReaderThreads; ++r) {
-    auto reader = subscribers[static_cast<std::size_t>(r)]->reader(subscribers[0]->attach("scene"));
+    auto& subscriber = *subscribers[static_cast<std::size_t>(r)];
+      auto reader = subscriber.reader(subscriber.attach("scene"));
     EXPECT_EQ(reader.acquire().version(), final_version);
     EXPECT_EQ(uniform_value(reader.acquire()), final_value);
   }
