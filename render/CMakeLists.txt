@@ -11,10 +11,11 @@ add_library(aquapool_render
   view.cpp
   world.cpp
 )
-# pools is used for its element types only (projector, pipe, channel, eye).
+# pools is used for its element types only (projector, pipe, channel, eye). GL stays
+# private: no public header names it, so another back end can replace OSMesa.
 target_link_libraries(aquapool_render
-  PUBLIC aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::OSMESA
-  PRIVATE aquapool_warnings)
+  PUBLIC aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::OSMESA aquapool_warnings)
 
 add_executable(aquapool-render aquapool_render_main.cpp)
 target_link_libraries(aquapool-render PRIVATE aquapool_render CLI11::CLI11 aquapool_warnings)

@@ -4,6 +4,7 @@
 // steps its own copy from the same tick and pool values and so shows the same picture.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
