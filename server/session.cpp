@@ -21,8 +21,10 @@ using protocol::ErrorCode;
 namespace {
 
 constexpr std::size_t kReadChunk = 64 * 1024;
-// Replies a client may have outstanding before the session stops reading from it.
+// Replies a client may have outstanding before the session stops reading from it
+// (by count, and by bytes: a few queued snapshots of a big pool are enough).
 constexpr std::size_t kMaxQueuedReplies = 32;
+constexpr std::size_t kMaxQueuedMessages = 2;  // of the max message size
 // How long a closing connection waits for the peer's last bytes before it closes:
 // closing with unread input makes the kernel send a reset, which can destroy the
 // Error we just sent before the peer reads it.
@@ -95,7 +97,7 @@ void Session::on_read(const boost::system::error_code& ec, std::size_t bytes) {
 void Session::process_input() {
   const protocol::DecodeLimits limits{context_.options.max_message_size};
   while (state_ == State::AwaitingHandshake || state_ == State::Ready) {
-    if (replies_.size() >= kMaxQueuedReplies) {
+    if (replies_full()) {
       input_paused_ = true;
       return;
     }
@@ -311,7 +313,13 @@ void Session::begin_close(std::string reason) {
   if (!writing_) finish_close();
 }
 
+bool Session::replies_full() const {
+  return replies_.size() >= kMaxQueuedReplies ||
+         queued_bytes_ >= kMaxQueuedMessages * std::size_t{context_.options.max_message_size};
+}
+
 void Session::queue(Outgoing outgoing) {
+  if (outgoing.frame) queued_bytes_ += outgoing.frame->size();
   replies_.push_back(std::move(outgoing));
   if (!writing_) do_write();
 }
@@ -321,6 +329,7 @@ void Session::do_write() {
   if (!replies_.empty()) {
     Outgoing next = std::move(replies_.front());
     replies_.pop_front();
+    if (next.frame) queued_bytes_ -= next.frame->size();
     if (next.pong) {
       std::get<protocol::ClockPong>(next.pong->message).t3 = now_ns();
       next.frame = std::make_shared<const protocol::Bytes>(protocol::encode(*next.pong));
@@ -357,7 +366,7 @@ void Session::on_write(const boost::system::error_code& ec, std::size_t bytes) {
   }
   context_.metrics.bytes_out += bytes;
   do_write();
-  if (input_paused_ && replies_.size() < kMaxQueuedReplies) {
+  if (input_paused_ && !replies_full()) {
     input_paused_ = false;
     process_input();
   }
@@ -466,6 +475,7 @@ void Session::stop(std::string_view reason) {
   context_.pools.unsubscribe_all(*this);
   dirty_.clear();
   replies_.clear();
+  queued_bytes_ = 0;
   --context_.metrics.connections_open;
   spdlog::info("session {} ({}) closed: {}", id_, who(), reason);
   context_.barriers.remove_member(id_);

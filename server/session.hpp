@@ -75,6 +75,7 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   // Sends the error, then closes once it is written.
   void close_with_error(std::uint32_t request_id, protocol::ErrorCode code, std::string message);
   void begin_close(std::string reason);
+  bool replies_full() const;
   void queue(Outgoing outgoing);
   void do_write();
   void start_write(SharedBytes frame);
@@ -112,6 +113,7 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   std::int64_t last_read_ns_ = 0;
 
   std::deque<Outgoing> replies_;
+  std::size_t queued_bytes_ = 0;
   std::map<std::uint32_t, pools::DirtySet> dirty_;  // one per subscribed pool
   std::uint32_t last_dirty_pool_ = 0;
   bool writing_ = false;  // invariant: when false, replies_ and every dirty set are empty

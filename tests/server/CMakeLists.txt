@@ -7,6 +7,7 @@ add_executable(server_unit_tests
   token_file_test.cpp
 )
 target_link_libraries(server_unit_tests PRIVATE aquapool_server GTest::gtest_main aquapool_warnings)
+target_compile_definitions(server_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 gtest_discover_tests(server_unit_tests PROPERTIES LABELS "unit")
 
 add_executable(server_integration_tests

@@ -1,6 +1,8 @@
 #include "server/server_config.hpp"
 
+#include <fstream>
 #include <gtest/gtest.h>
+#include <sstream>
 
 namespace aquapool::server {
 namespace {
@@ -96,6 +98,20 @@ TEST(ServerConfigTest, PoolsMustFitTheMaxMessageSize) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("more than the max message size of 65536"), std::string::npos) << e.what();
   }
+}
+
+// The example in docs/SERVER.md is a real config, so the documentation cannot go stale.
+TEST(ServerConfigTest, TheDocumentedExampleParses) {
+  std::ifstream in(std::string(AQUAPOOL_SOURCE_DIR) + "/docs/SERVER.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const auto begin = doc.find("```json\n");
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = doc.find("```", begin + 8);
+  const auto config = parse_config(json::parse(doc.substr(begin + 8, end - begin - 8)), kMaxMessage);
+  EXPECT_EQ(config.pools.size(), 4u);
+  EXPECT_EQ(config.roles->size(), 4u);
 }
 
 TEST(ServerConfigTest, LoadingNamesTheFile) {

@@ -284,6 +284,56 @@ TEST(ServerIntegrationTest, ASubscriberThatStopsReadingDelaysNobody) {
   }
 }
 
+bool log_contains(const ServerProcess& server, const std::string& text) {
+  return server.log().find(text) != std::string::npos;
+}
+
+TEST(ServerIntegrationTest, AStuckSubscriberIsDisconnectedByTheWriteTimeout) {
+  ServerProcess server({.extra_args = {"--write-timeout-ms", "200"}});
+  constexpr std::uint32_t kElementSize = 10 * 1024;
+  auto writer = connect_as(server.port(), "", "writer", "writer");
+  const auto info = allocate(*writer, "bulk", 64, kElementSize);
+  auto stuck = connect_as(server.port(), "", "node", "stuck", 4096);
+  stuck->send(1, protocol::Subscribe{info.pool_id});
+
+  // Commit until the server gives up on the stuck subscriber (a hang guard bounds it).
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  std::uint32_t commits = 0;
+  while (!log_contains(server, "slow subscriber disconnected") && std::chrono::steady_clock::now() < deadline) {
+    writer->call(batch(info.pool_id, commits % 64, kElementSize, static_cast<std::byte>(commits)));
+    ++commits;
+  }
+  ASSERT_TRUE(log_contains(server, "'stuck' as node): slow subscriber disconnected")) << server.log();
+  EXPECT_TRUE(stuck->wait_closed());
+  // The writer is unaffected.
+  EXPECT_TRUE(std::holds_alternative<protocol::WriteAck>(writer->call(batch(info.pool_id, 0, kElementSize, std::byte{1}))));
+}
+
+TEST(ServerIntegrationTest, AClientThatNeverReadsItsRepliesCannotGrowTheServer) {
+  ServerProcess server({.extra_args = {"--write-timeout-ms", "200"}});
+  auto writer = connect_as(server.port(), "", "writer", "writer");
+  const auto info = allocate(*writer, "bulk", 64, 10 * 1024);  // 640 KiB snapshots
+  auto greedy = connect_as(server.port(), "", "node", "greedy", 4096);
+  // 400 subscribes would queue 250 MiB of snapshots if the server kept reading.
+  std::thread sender([&] {
+    try {
+      for (std::uint32_t i = 0; i < 400; ++i) greedy->send(i + 10, protocol::Subscribe{info.pool_id});
+    } catch (const std::runtime_error&) {
+      // The server closed the connection: the point of the test.
+    }
+  });
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  long peak_rss = 0;
+  while (!log_contains(server, "slow subscriber disconnected") && std::chrono::steady_clock::now() < deadline) {
+    peak_rss = std::max(peak_rss, rss_mib(server.pid()));
+    std::this_thread::sleep_for(10ms);
+  }
+  sender.join();
+  EXPECT_TRUE(log_contains(server, "slow subscriber disconnected")) << server.log();
+  EXPECT_LT(peak_rss, 200);
+  EXPECT_TRUE(std::holds_alternative<protocol::PoolList>(writer->call(protocol::ListPools{})));
+}
+
 TEST(ServerIntegrationTest, BarrierReleasesEveryMemberWithTheCommonVersion) {
   ServerProcess server;
   auto a = connect_as(server.port(), "", "node", "a");
