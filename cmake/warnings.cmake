@@ -7,8 +7,8 @@ target_compile_options(aquapool_warnings INTERFACE
   -Wold-style-cast
   -Wnon-virtual-dtor
   -Woverloaded-virtual
-  -Wnull-dereference
   -Wimplicit-fallthrough
+  # Not -Wnull-dereference: GCC 12 reports false positives inside CLI11's inlined helpers.
 )
 if(AQUAPOOL_WERROR)
   target_compile_options(aquapool_warnings INTERFACE -Werror)

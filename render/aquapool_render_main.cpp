@@ -2,11 +2,7 @@
 // golden images. The data pool the scene's effects read is given on the command line:
 //   aquapool-render --scene scenes/fan.json --size 800x600 --angle 30 --out fan.png
 
-// GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string helpers.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
 #include <CLI/CLI.hpp>
-#pragma GCC diagnostic pop
 
 #include <cstdio>
 #include <exception>

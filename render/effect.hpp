@@ -36,6 +36,9 @@ class Effect {
   virtual void step(const SimulationInput& input) = 0;
   // Writes what the effect controls into the frame's state.
   virtual void apply(FrameState& state) const = 0;
+  // The data pools this effect reads from SimulationInput::data: a render node
+  // subscribes to exactly these.
+  virtual std::vector<std::string> data_pools() const { return {}; }
 };
 
 }  // namespace aquapool::render

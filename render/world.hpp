@@ -4,6 +4,7 @@
 // Thread safety: none; one World per render thread.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "render/effect.hpp"
@@ -22,6 +23,8 @@ class World {
   void step(const SimulationInput& input);
 
   const Scene& scene() const { return scene_; }
+  // The data pools the scene's effects read, each once, in the order first named.
+  std::vector<std::string> data_pools() const;
   const FrameState& state() const { return state_; }
   std::size_t effect_count() const { return effects_.size(); }
 

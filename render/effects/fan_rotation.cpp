@@ -30,6 +30,7 @@ class FanRotation final : public Effect {
   }
 
   void apply(FrameState& state) const override { state.fan_angle_deg = angles_; }
+  std::vector<std::string> data_pools() const override { return {pool_}; }
 
  private:
   std::string pool_;
