@@ -84,6 +84,11 @@ void Session::on_read(const boost::system::error_code& ec, std::size_t bytes) {
     }
     return;
   }
+  if (ec == asio::error::eof && state_ == State::Ready) {
+    // The client is done sending; it still gets what is queued for it.
+    begin_close("the client closed its side");
+    return;
+  }
   if (ec) {
     fail(ec, "read");
     return;

@@ -55,6 +55,8 @@ void RawClient::send_raw(std::span<const std::byte> bytes) {
   }
 }
 
+void RawClient::shutdown_send() { ::shutdown(fd_, SHUT_WR); }
+
 // Reads what is available into buffer_; false when the peer closed or the deadline passed.
 bool RawClient::fill(std::chrono::steady_clock::time_point deadline) {
   const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());

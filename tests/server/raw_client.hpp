@@ -30,6 +30,8 @@ class RawClient {
 
   void send(std::uint32_t request_id, protocol::Message message);
   void send_raw(std::span<const std::byte> bytes);
+  // Half-closes: the server sees end of input, the client can still read.
+  void shutdown_send();
 
   // The next message; throws std::runtime_error on timeout, close or a bad frame.
   protocol::Envelope receive(std::chrono::milliseconds timeout = 10s);

@@ -191,6 +191,26 @@ TEST(ServerIntegrationTest, SemanticErrorsAreRepliedAndTheConnectionStays) {
   EXPECT_EQ(std::get<protocol::WriteAck>(writer->call(batch(info.pool_id, 0, 16, std::byte{1}))).version, 1u);
 }
 
+TEST(ServerIntegrationTest, AClientThatHalfClosesStillGetsItsReplies) {
+  ServerProcess server;
+  auto writer = connect_as(server.port(), "", "writer");
+  writer->send(5, protocol::Allocate{"scene", protocol::PoolKind::Data, 2, 0});
+  writer->send(6, protocol::ListPools{});
+  writer->shutdown_send();
+  EXPECT_EQ(writer->receive().request_id, 5u);
+  EXPECT_EQ(std::get<protocol::PoolList>(writer->receive().message).pools.size(), 1u);
+  EXPECT_TRUE(writer->wait_closed());
+}
+
+TEST(ServerIntegrationTest, ByeClosesAfterWhatIsQueued) {
+  ServerProcess server;
+  auto client = connect_as(server.port(), "", "node");
+  client->send(1, protocol::ClockPing{1});
+  client->send(2, protocol::Bye{});
+  EXPECT_EQ(client->receive().request_id, 1u);
+  EXPECT_TRUE(client->wait_closed());
+}
+
 TEST(ServerIntegrationTest, SubscribeGivesASnapshotThenUpdatesWithIncreasingVersions) {
   ServerProcess server;
   auto writer = connect_as(server.port(), "", "writer");
