@@ -3,12 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-// GCC's -Wnull-dereference fires inside Asio's scheduler once it is inlined here
-// (thread_call_stack::contains may return null in general, never on the I/O thread).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
 #include <boost/asio.hpp>
-#pragma GCC diagnostic pop
 #include <condition_variable>
 #include <deque>
 #include <future>
