@@ -1,1 +1,27 @@
-# filled in by its component
+add_library(aquapool_bench
+  child_process.cpp
+  coherence_bench.cpp
+  coherence_run.cpp
+  fanout_bench.cpp
+  netns.cpp
+  pingpong.cpp
+  pixel_classifier.cpp
+  plot.cpp
+  server_under_test.cpp
+  stats.cpp
+  table.cpp
+)
+target_link_libraries(aquapool_bench PUBLIC aquapool_client aquapool_node aquapool_render Threads::Threads
+                      PRIVATE aquapool_warnings)
+target_compile_definitions(aquapool_bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
+
+add_executable(aquapool-bench main.cpp)
+target_link_libraries(aquapool-bench PRIVATE aquapool_bench CLI11::CLI11 aquapool_warnings)
+target_compile_definitions(aquapool-bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
+
+add_executable(aquapool-animator animator_main.cpp)
+target_link_libraries(aquapool-animator PRIVATE aquapool_client CLI11::CLI11 spdlog::spdlog aquapool_warnings)
+
+set_target_properties(aquapool-bench aquapool-animator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The bench starts these from its own directory.
+add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node)

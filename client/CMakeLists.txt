@@ -2,6 +2,7 @@ add_library(aquapool_client
   client.cpp
   clock_sync.cpp
   replica.cpp
+  server_address.cpp
   tcp_transport.cpp
 )
 target_link_libraries(aquapool_client

@@ -6,36 +6,15 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "client/ctl/commands.hpp"
+#include "client/server_address.hpp"
 
 namespace {
 
 using aquapool::protocol::ErrorCode;
 using aquapool::protocol::ProtocolError;
-
-std::string read_token(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ProtocolError(ErrorCode::InvalidArgument, "cannot read token file '" + path + "'");
-  std::stringstream text;
-  text << file.rdbuf();
-  auto token = text.str();
-  // Editors add a final newline; the token is the file's text without it.
-  while (!token.empty() && (token.back() == '\n' || token.back() == '\r')) token.pop_back();
-  return token;
-}
-
-void parse_server(const std::string& server, aquapool::client::ClientOptions& options) {
-  const auto colon = server.rfind(':');
-  if (colon == std::string::npos) throw ProtocolError(ErrorCode::InvalidArgument, "--server wants HOST:PORT, got '" + server + "'");
-  options.host = server.substr(0, colon);
-  const auto port = std::stoul(server.substr(colon + 1));
-  if (port == 0 || port > 65535) throw ProtocolError(ErrorCode::InvalidArgument, "port " + std::to_string(port) + " is not in 1..65535");
-  options.port = static_cast<std::uint16_t>(port);
-}
 
 }  // namespace
 
@@ -73,8 +52,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    parse_server(server, options);
-    if (!token_file.empty()) options.token = read_token(token_file);
+    const auto address = aquapool::client::options_for_server(server, token_file);
+    options.host = address.host;
+    options.port = address.port;
+    options.token = address.token;
     // One-shot commands fail rather than wait for a server that went away.
     options.reconnect = watch->parsed();
     aquapool::client::Client client(options);

@@ -1,0 +1,89 @@
+// aquapool-animator: the AQUA paper's server-side animation. Turns N fans at a constant
+// angular velocity and commits their angles to a data pool at a fixed update rate;
+// each commit is stamped (present_at) with the server-clock time its angles belong
+// to, which `locked` render nodes use to agree on what to draw.
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "client/client.hpp"
+#include "client/server_address.hpp"
+#include "pools/elements.hpp"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+extern "C" void request_stop(int) { stop_requested = true; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace aquapool;
+  CLI::App app{"aquapool-animator: turns fans and commits their angles at a fixed rate"};
+  std::string server = "127.0.0.1:7400";
+  std::string token_file;
+  std::string pool_name = "fan";
+  std::uint32_t objects = 1;
+  std::uint32_t element_floats = 16;
+  double rate_hz = 30;
+  double speed_deg_per_s = 360;
+  double seconds = 0;
+  app.add_option("--server", server, "HOST:PORT of aquapoold")->capture_default_str();
+  app.add_option("--token-file", token_file, "file holding the shared secret");
+  app.add_option("--pool", pool_name, "data pool the angles go to")->capture_default_str();
+  app.add_option("--objects", objects, "number of fans (one data element each)")
+      ->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  app.add_option("--element-floats", element_floats, "floats per data element (16: one 4x4 transform)")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str();
+  app.add_option("--rate", rate_hz, "commits per second")->check(CLI::Range(0.1, 1000.0))->capture_default_str();
+  app.add_option("--speed", speed_deg_per_s, "angular velocity, degrees per second")->capture_default_str();
+  app.add_option("--seconds", seconds, "stop after this long (0: run until SIGTERM)")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    auto options = client::options_for_server(server, token_file);
+    options.client_name = "aquapool-animator";
+    options.role = "writer";
+    client::Client client(options);
+    const auto pool = client.allocate(pool_name, protocol::PoolKind::Data, objects, element_floats * 4);
+
+    // Commits fall on multiples of the period in the server's clock, so every run at
+    // one rate samples the animation at the same phases.
+    const auto period_ns = static_cast<std::int64_t>(1e9 / rate_hz);
+    std::int64_t tick = client.server_now_ns() / period_ns + 1;
+    const std::int64_t end_ns = seconds > 0 ? client.server_now_ns() + static_cast<std::int64_t>(seconds * 1e9) : 0;
+    std::vector<float> values(std::size_t{objects} * element_floats, 0.0f);
+    std::uint64_t commits = 0;
+    while (!stop_requested) {
+      const std::int64_t sample_ns = tick * period_ns;
+      if (end_ns != 0 && sample_ns > end_ns) break;
+      const std::int64_t wait_ns = sample_ns - client.server_now_ns();
+      if (wait_ns > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait_ns));
+      const double angle = std::fmod(speed_deg_per_s * static_cast<double>(sample_ns) / 1e9, 360.0);
+      for (std::uint32_t i = 0; i < objects; ++i) values[std::size_t{i} * element_floats] = static_cast<float>(angle);
+      protocol::ElementRange range{0, objects, pools::encode_floats(values)};
+      client.write(pool, {std::move(range)}, sample_ns);
+      ++commits;
+      ++tick;
+      // A late writer skips samples instead of bunching them up.
+      const std::int64_t behind = client.server_now_ns() / period_ns + 1;
+      if (behind > tick) tick = behind;
+    }
+    spdlog::info("animator: {} commits to '{}' ({} fans at {} Hz)", commits, pool_name, objects, rate_hz);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "aquapool-animator: " << e.what() << "\n";
+    return 1;
+  }
+}

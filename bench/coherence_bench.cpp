@@ -1,0 +1,166 @@
+#include "bench/coherence_bench.hpp"
+
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include "bench/coherence_run.hpp"
+#include "bench/netns.hpp"
+#include "bench/plot.hpp"
+#include "bench/table.hpp"
+
+namespace aquapool::bench {
+namespace {
+
+// What the paper reports (SIGRAD 2002, AQUA paper §3), for the side-by-side column.
+std::string paper_figure(const std::string& test, double rate, std::uint32_t objects) {
+  if (test == "A") {
+    if (rate == 10) return "1";
+    if (rate == 20) return "7";
+    if (rate == 30) return "6";
+    return "<=11";
+  }
+  if (test == "B") return rate == 10 ? "3" : "<A";
+  if (objects <= 100) return "1-4";
+  if (objects == 180) return "7";
+  if (objects >= 200) return "~10";
+  return "4-7";
+}
+
+struct Row {
+  std::string test, mode;
+  double rate = 0;
+  std::uint32_t objects = 1;
+  RunResult result;
+};
+
+std::string share(std::uint32_t part, std::uint32_t whole) {
+  return whole == 0 ? "-" : fixed(100.0 * part / whole, 0);
+}
+
+void add_row(Table& table, const Row& r) {
+  const auto& s = r.result;
+  std::uint32_t two_plus = 0;
+  for (std::size_t k = 2; k < s.steps_by_pixels.size(); ++k) two_plus += s.steps_by_pixels[k];
+  table.add_row({r.test, r.mode, fixed(r.rate, 0), std::to_string(r.objects), std::to_string(s.grabs),
+                 std::to_string(s.out_of_sync), paper_figure(r.test, r.rate, r.objects),
+                 std::to_string(s.steps_by_pixels.size() > 1 ? s.steps_by_pixels[1] : 0), std::to_string(two_plus),
+                 share(s.classifier_agrees, s.grabs), fixed(s.commit_to_present_ms.p50, 1),
+                 fixed(s.commit_to_present_ms.p99, 1), fixed(s.min_node_fps, 1), std::to_string(s.missing)});
+}
+
+void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out) {
+  for (const std::string test : {"A", "B"}) {
+    std::map<std::string, Series> by_mode;
+    for (const auto& r : rows) {
+      if (r.test != test) continue;
+      auto& s = by_mode[r.mode];
+      s.title = r.mode;
+      s.x.push_back(r.rate);
+      s.y.push_back(r.result.out_of_sync);
+    }
+    if (by_mode.empty()) continue;
+    std::vector<Series> series;
+    for (auto& [mode, s] : by_mode) series.push_back(s);
+    if (test == "A") series.push_back({"paper (Test A)", {10, 20, 30}, {1, 7, 6}});
+    if (test == "B") series.push_back({"paper (Test B)", {10}, {3}});
+    plot_lines({"Test " + test + ": out-of-sync grabs per 200 against update rate", "update rate (Hz)",
+                "out-of-sync grabs of 200", (out / ("test-" + test + "-out-of-sync.png")).string()},
+               series);
+  }
+  std::map<std::string, Series> by_mode;
+  for (const auto& r : rows) {
+    if (r.test != "C") continue;
+    auto& s = by_mode[r.mode];
+    s.title = r.mode;
+    s.x.push_back(r.objects);
+    s.y.push_back(r.result.out_of_sync);
+  }
+  if (!by_mode.empty()) {
+    std::vector<Series> series;
+    for (auto& [mode, s] : by_mode) series.push_back(s);
+    series.push_back({"paper (Test C)", {100, 180, 200}, {4, 7, 10}});
+    plot_lines({"Test C: out-of-sync grabs per 200 against shared objects (10 Hz)", "shared objects",
+                "out-of-sync grabs of 200", (out / "test-C-out-of-sync.png").string()},
+               series);
+  }
+  // The paper's Tables 1 and 2: differing pixels per grab, sorted, first 20, free mode.
+  for (const std::string test : {"A", "B"}) {
+    std::vector<Series> series;
+    for (const auto& r : rows) {
+      if (r.test != test || r.mode != "free") continue;
+      Series s{fixed(r.rate, 0) + " Hz", {}, {}};
+      for (std::size_t i = 0; i < 20 && i < r.result.pixel_differences.size(); ++i) {
+        s.x.push_back(static_cast<double>(i + 1));
+        s.y.push_back(static_cast<double>(r.result.pixel_differences[i]));
+      }
+      series.push_back(s);
+    }
+    if (series.empty()) continue;
+    plot_lines({"Test " + test + " (free): differing pixels per grab, sorted descending", "rank",
+                "differing pixels", (out / ("test-" + test + "-sorted-differences.png")).string()},
+               series);
+  }
+}
+
+}  // namespace
+
+int run_coherence_bench(const CoherenceOptions& o) {
+  std::filesystem::create_directories(o.out_dir);
+  std::string no_netns_reason;
+  const bool netns = RemoteHost::available(no_netns_reason);
+
+  std::vector<RunSpec> specs;
+  std::vector<Row> rows;
+  for (const auto& test : o.tests) {
+    if (test != "A" && test != "B" && test != "C") throw std::invalid_argument("unknown test '" + test + "' (A, B or C)");
+    if ((test == "A" || test == "C") && !netns) {
+      std::cout << "Test " << test << " needs a remote host namespace and is skipped: " << no_netns_reason << "\n";
+      continue;
+    }
+    for (const auto& mode_name : o.modes) {
+      const auto mode = node::sync_mode_from_name(mode_name);
+      if (!mode) throw std::invalid_argument("unknown sync mode '" + mode_name + "'");
+      const std::vector<double> rates = test == "C" ? std::vector<double>{10} : o.rates;
+      const std::vector<std::uint32_t> objects = test == "C" ? o.objects : std::vector<std::uint32_t>{1};
+      for (double rate : rates) {
+        for (std::uint32_t n : objects) {
+          RunSpec spec;
+          spec.mode = *mode;
+          spec.update_hz = rate;
+          spec.objects = n;
+          spec.remote_server = test != "B";
+          spec.nodes = o.nodes;
+          spec.grabs = o.grabs;
+          spec.fps = o.fps;
+          spec.latency_budget_ms = o.latency_budget_ms;
+          spec.scene = test == "C" ? o.scene.parent_path() / "fans-200.json" : o.scene;
+          if (test == "C") spec.grid_count = n;
+          spec.work_dir = o.out_dir / "runs" / (test + "-" + mode_name + "-" + fixed(rate, 0) + "hz-" + std::to_string(n));
+          specs.push_back(spec);
+          rows.push_back({test, mode_name, rate, n, {}});
+        }
+      }
+    }
+  }
+
+  Table table({"test", "mode", "rate_hz", "objects", "grabs", "out_of_sync", "paper", "1_step", "2+_steps",
+               "version_agree_%", "latency_p50_ms", "latency_p99_ms", "min_node_fps", "missing"});
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    std::cerr << "[" << i + 1 << "/" << specs.size() << "] Test " << rows[i].test << ", " << rows[i].mode << ", "
+              << rows[i].rate << " Hz, " << rows[i].objects << " objects ... " << std::flush;
+    rows[i].result = run_coherence(specs[i]);
+    std::cerr << rows[i].result.out_of_sync << " of " << rows[i].result.grabs << " out of sync\n";
+    add_row(table, rows[i]);
+  }
+  std::cout << "\nFrame coherence: " << o.nodes << " nodes at 800x600, " << o.fps << " fps, grabbed at 20 Hz; "
+            << "latency = commit to present of the grabbed frames; locked budget D = " << o.latency_budget_ms
+            << " ms\n";
+  table.print(std::cout);
+  table.write_csv((o.out_dir / "coherence.csv").string());
+  write_plots(rows, o.out_dir);
+  std::cout << "\nwrote " << (o.out_dir / "coherence.csv").string() << " and plots in " << o.out_dir.string() << "\n";
+  return 0;
+}
+
+}  // namespace aquapool::bench

@@ -1,0 +1,27 @@
+#pragma once
+// The AQUA paper's Tests A, B and C in every sync mode, side by side with the paper's
+// figures: a table on the terminal, coherence.csv, and PNG plots under --out.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace aquapool::bench {
+
+struct CoherenceOptions {
+  std::vector<std::string> tests{"A", "B", "C"};
+  std::vector<std::string> modes{"free", "locked", "barrier"};
+  std::vector<double> rates{10, 20, 30, 40, 50};
+  std::vector<std::uint32_t> objects{1, 20, 50, 100, 150, 180, 200};
+  std::uint32_t nodes = 2;
+  std::uint32_t grabs = 200;
+  double fps = 60;
+  int latency_budget_ms = 50;
+  std::filesystem::path scene;      // default: scenes/fan.json of the source tree
+  std::filesystem::path out_dir = "out/coherence";
+};
+
+int run_coherence_bench(const CoherenceOptions& options);
+
+}  // namespace aquapool::bench

@@ -1,0 +1,24 @@
+#pragma once
+// Fan-out latency: one writer commits at a fixed rate, S subscribers record the time
+// from the server's commit stamp to their update callback. Server and subscribers
+// share this host's CLOCK_MONOTONIC, so the difference needs no clock model.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace aquapool::bench {
+
+struct FanoutOptions {
+  std::vector<std::uint32_t> subscribers{1, 10, 30};
+  std::vector<std::uint32_t> floats{100, 10000, 100000};
+  double rate_hz = 60;
+  double seconds = 4;       // per configuration, after warm-up
+  std::uint32_t warmup_commits = 20;
+  std::string out_dir = "out/bench";
+};
+
+// Runs every configuration, prints the table and writes fanout.csv; returns 0.
+int run_fanout_bench(const FanoutOptions& options);
+
+}  // namespace aquapool::bench

@@ -1,0 +1,63 @@
+// aquapool-bench: the measurements behind aquapool's claims. Each subcommand starts
+// what it needs (aquapoold, writers, nodes) on loopback, runs for a bounded time,
+// prints a table and writes CSV (and plots) under --out.
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/child_process.hpp"
+#include "bench/coherence_bench.hpp"
+#include "bench/fanout_bench.hpp"
+
+int main(int argc, char** argv) {
+  using namespace aquapool::bench;
+  reap_children_on_signal();
+  CLI::App app{"aquapool-bench: fan-out latency and frame-coherence benchmarks"};
+  app.require_subcommand(1);
+
+  FanoutOptions fanout;
+  auto* fanout_cmd = app.add_subcommand("fanout", "commit-to-callback latency for 1..30 subscribers");
+  fanout_cmd->add_option("--subscribers", fanout.subscribers, "subscriber counts")->capture_default_str();
+  fanout_cmd->add_option("--floats", fanout.floats, "floats per commit")->capture_default_str();
+  fanout_cmd->add_option("--rate", fanout.rate_hz, "commits per second")->capture_default_str();
+  fanout_cmd->add_option("--seconds", fanout.seconds, "measured seconds per configuration")->capture_default_str();
+  fanout_cmd->add_option("--out", fanout.out_dir, "where the CSV goes")->capture_default_str();
+
+  CoherenceOptions coherence;
+  coherence.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
+  bool quick = false;
+  auto* coherence_cmd = app.add_subcommand("coherence", "the AQUA paper's Tests A, B, C in every sync mode");
+  coherence_cmd->add_option("--tests", coherence.tests, "A (remote server), B (same host), C (object count)")
+      ->capture_default_str();
+  coherence_cmd->add_option("--modes", coherence.modes, "free, locked, barrier")->capture_default_str();
+  coherence_cmd->add_option("--rates", coherence.rates, "update rates of Tests A and B, Hz")->capture_default_str();
+  coherence_cmd->add_option("--objects", coherence.objects, "shared object counts of Test C")->capture_default_str();
+  coherence_cmd->add_option("--nodes", coherence.nodes, "render nodes")->check(CLI::Range(2u, 64u))
+      ->capture_default_str();
+  coherence_cmd->add_option("--grabs", coherence.grabs, "grabs per run (20 Hz)")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  coherence_cmd->add_option("--fps", coherence.fps, "node refresh rate")->capture_default_str();
+  coherence_cmd->add_option("--latency-budget-ms", coherence.latency_budget_ms, "locked mode's D")
+      ->capture_default_str();
+  coherence_cmd->add_option("--scene", coherence.scene, "scene of Tests A and B (Test C: fans-200.json beside it)")
+      ->check(CLI::ExistingFile)->capture_default_str();
+  coherence_cmd->add_option("--out", coherence.out_dir, "where tables, CSV and plots go")->capture_default_str();
+  coherence_cmd->add_flag("--quick", quick, "Test B at 30 Hz only, every mode: the README's main job");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*fanout_cmd) return run_fanout_bench(fanout);
+    if (*coherence_cmd) {
+      if (quick) {
+        coherence.tests = {"B"};
+        coherence.rates = {30};
+      }
+      return run_coherence_bench(coherence);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "aquapool-bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

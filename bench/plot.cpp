@@ -1,0 +1,47 @@
+#include "bench/plot.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+namespace aquapool::bench {
+
+bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
+  const std::string stem = spec.path.substr(0, spec.path.rfind('.'));
+  const std::string data = stem + ".dat", script = stem + ".gp";
+  {
+    std::ofstream out(data);
+    for (const auto& s : series) {
+      out << "# " << s.title << "\n";
+      for (std::size_t i = 0; i < s.x.size(); ++i) out << s.x[i] << " " << s.y[i] << "\n";
+      out << "\n\n";  // gnuplot: a new data block per series
+    }
+  }
+  {
+    std::ofstream out(script);
+    out << "set terminal pngcairo size 900,560 noenhanced font 'Sans,11'\n"
+        << "set output '" << spec.path << "'\n"
+        << "set title '" << spec.title << "'\n"
+        << "set xlabel '" << spec.x_label << "'\nset ylabel '" << spec.y_label << "'\n"
+        << "set grid\nset key outside right top\n";
+    if (spec.log_x) out << "set logscale x\n";
+    if (spec.log_y) out << "set logscale y\n";
+    out << "plot ";
+    for (std::size_t i = 0; i < series.size(); ++i) {
+      out << (i ? ", " : "") << "'" << data << "' index " << i << " with linespoints lw 2 pt 7 title '"
+          << series[i].title << "'";
+    }
+    out << "\n";
+  }
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    std::cerr << "plot: gnuplot is not installed; wrote " << script << " and " << data << "\n";
+    return false;
+  }
+  if (std::system(("gnuplot '" + script + "'").c_str()) != 0) {
+    std::cerr << "plot: gnuplot failed on " << script << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace aquapool::bench

@@ -1,0 +1,6 @@
+add_library(aquapool_node frame_tap.cpp state_history.cpp sync_mode.cpp render_node.cpp)
+target_link_libraries(aquapool_node PUBLIC aquapool_client aquapool_render PRIVATE spdlog::spdlog rt aquapool_warnings)
+
+add_executable(aquapool-node main.cpp)
+target_link_libraries(aquapool-node PRIVATE aquapool_node CLI11::CLI11 spdlog::spdlog aquapool_warnings)
+set_target_properties(aquapool-node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,89 @@
+// aquapool-node: one render node per display. Subscribes to the pools, draws the
+// scene off-screen with OSMesa and presents every frame to a frame tap.
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "client/server_address.hpp"
+#include "node/render_node.hpp"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+extern "C" void request_stop(int) { stop_requested = true; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace aquapool;
+  CLI::App app{"aquapool-node: renders one display of the shared world"};
+  node::NodeOptions o;
+  std::string server = "127.0.0.1:7400";
+  std::string token_file;
+  std::string sync = "free";
+  std::string size = "800x600";
+  std::string name;
+  std::uint32_t grid_count = 0;
+  int budget_ms = 50;
+  int barrier_timeout_ms = 1000;
+  std::string log_level = "info";
+  app.add_option("--server", server, "HOST:PORT of aquapoold")->capture_default_str();
+  app.add_option("--token-file", token_file, "file holding the shared secret");
+  app.add_option("--name", name, "client name (default: node-<display>)");
+  app.add_option("--display", o.display, "element of the pipe pool this node shows")->capture_default_str();
+  app.add_option("--pipe-pool", o.pipe_pool, "pipe pool")->capture_default_str();
+  app.add_option("--projector-pool", o.projector_pool, "projector pool")->capture_default_str();
+  app.add_option("--scene", o.scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  app.add_option("--grid-count", grid_count, "override the scene's fan_grid count");
+  app.add_option("--sync", sync, "free | locked | barrier")->check(CLI::IsMember({"free", "locked", "barrier"}))
+      ->capture_default_str();
+  app.add_option("--size", size, "WIDTHxHEIGHT when the server has no pipe pool")->capture_default_str();
+  app.add_option("--fps", o.fps, "refresh rate the node paces itself to")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  app.add_option("--latency-budget-ms", budget_ms, "locked mode: D, how old the drawn state may be")
+      ->check(CLI::Range(0, 10000))->capture_default_str();
+  app.add_option("--barrier-group", o.barrier_group, "barrier mode: the group's name")->capture_default_str();
+  app.add_option("--barrier-members", o.barrier_members, "barrier mode: nodes in the group")
+      ->check(CLI::Range(1u, 1000u))->capture_default_str();
+  app.add_option("--barrier-timeout-ms", barrier_timeout_ms, "barrier mode: how long to wait for a release")
+      ->check(CLI::Range(1, 60000))->capture_default_str();
+  app.add_option("--tap", o.tap, "frame tap (POSIX shared memory) name");
+  app.add_option("--out", o.out_dir, "directory for PNG frames");
+  app.add_option("--out-every", o.out_every, "write every n-th frame as PNG")->check(CLI::Range(1u, 1000000u))
+      ->capture_default_str();
+  app.add_option("--frames", o.frames, "stop after this many frames (0: run until SIGTERM)")->capture_default_str();
+  app.add_option("--seconds", o.seconds, "stop after this long (0: run until SIGTERM)")->capture_default_str();
+  app.add_option("--log-level", log_level, "trace | debug | info | warn | error")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    unsigned w = 0, h = 0;
+    char x = 0;
+    std::istringstream size_stream(size);
+    if (!(size_stream >> w >> x >> h) || x != 'x' || w == 0 || h == 0 || w > 8192 || h > 8192) {
+      throw std::invalid_argument("--size wants WIDTHxHEIGHT within 1..8192, got '" + size + "'");
+    }
+    o.width = w;
+    o.height = h;
+    o.sync = *node::sync_mode_from_name(sync);
+    if (grid_count > 0) o.grid_count = grid_count;
+    o.latency_budget = std::chrono::milliseconds(budget_ms);
+    o.barrier_timeout = std::chrono::milliseconds(barrier_timeout_ms);
+    o.client = client::options_for_server(server, token_file);
+    o.client.client_name = name.empty() ? "node-" + std::to_string(o.display) : name;
+    o.client.role = "node";
+    const auto frames = node::run_render_node(o, stop_requested);
+    spdlog::info("node: {} frames presented", frames);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "aquapool-node: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,208 @@
+#include "node/render_node.hpp"
+
+#include <atomic>
+#include <map>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "node/frame_tap.hpp"
+#include "node/state_history.hpp"
+#include "pools/elements.hpp"
+#include "render/gl_context.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_file.hpp"
+#include "render/view.hpp"
+#include "render/world.hpp"
+
+namespace aquapool::node {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using protocol::ErrorCode;
+using protocol::ProtocolError;
+
+std::int64_t local_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+}
+
+void sleep_until_local(std::int64_t local_ns) {
+  const std::int64_t wait = local_ns - local_now_ns();
+  if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
+}
+
+// Server-clock time to this host's clock, with the client's current offset estimate.
+std::int64_t to_local(const client::Client& client, std::int64_t server_ns) {
+  return server_ns - (client.server_now_ns() - local_now_ns());
+}
+
+// A data pool the animator may not have allocated yet: wait for it, boundedly.
+client::PoolHandle attach_when_present(client::Client& client, const std::string& name, const std::atomic<bool>& stop) {
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  for (;;) {
+    try {
+      return client.attach(name);
+    } catch (const ProtocolError& e) {
+      if (e.code() != ErrorCode::UnknownPool || Clock::now() > deadline || stop) throw;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+PoolVersionPtr version_of(const pools::Pool& state) {
+  auto v = std::make_shared<PoolVersion>();
+  v->version = state.version();
+  v->commit_time_ns = state.commit_time_ns();
+  v->present_at_ns = state.present_at_ns();
+  v->elements.reserve(state.element_count());
+  for (std::uint32_t i = 0; i < state.element_count(); ++i) v->elements.push_back(pools::decode_floats(state.element(i)));
+  return v;
+}
+
+// The display this node shows: from the pipe and projector pools when the server has
+// them, else the scene's default view at the requested size.
+class DisplaySource {
+ public:
+  DisplaySource(client::Client& client, const NodeOptions& o, const render::Scene& scene) : options_(o) {
+    try {
+      const auto pipes = client.attach(o.pipe_pool);
+      const auto projectors = client.attach(o.projector_pool);
+      client.subscribe(pipes);
+      client.subscribe(projectors);
+      pipes_.emplace(client.reader(pipes));
+      projectors_.emplace(client.reader(projectors));
+      spdlog::info("node: display {} of pool '{}'", o.display, o.pipe_pool);
+    } catch (const ProtocolError& e) {
+      if (e.code() != ErrorCode::UnknownPool) throw;
+      default_pipe_ = render::single_channel_pipe(o.width, o.height);
+      default_projectors_.push_back(render::projector_for_view(scene.view, o.width, o.height));
+      spdlog::info("node: no '{}' pool on the server; using the scene's view at {}x{}", o.pipe_pool, o.width, o.height);
+    }
+  }
+
+  pools::PipeElement pipe() {
+    if (!pipes_) return default_pipe_;
+    return pools::decode_pipe(pipes_->acquire().element(options_.display));
+  }
+
+  std::vector<pools::ProjectorElement> projectors() {
+    if (!projectors_) return default_projectors_;
+    const pools::Pool& pool = projectors_->acquire();
+    std::vector<pools::ProjectorElement> out;
+    for (std::uint32_t i = 0; i < pool.element_count(); ++i) out.push_back(pools::decode_projector(pool.element(i)));
+    return out;
+  }
+
+ private:
+  const NodeOptions& options_;
+  std::optional<client::ReplicaReader> pipes_, projectors_;
+  pools::PipeElement default_pipe_;
+  std::vector<pools::ProjectorElement> default_projectors_;
+};
+
+// What a frame draws and when it is shown.
+struct FramePlan {
+  PoolVersionPtr primary;           // the scene's first data pool at the chosen version
+  std::int64_t present_local_ns = 0;  // 0: as soon as drawn
+};
+
+}  // namespace
+
+std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& stop) {
+  render::SceneOptions scene_options;
+  scene_options.grid_count = o.grid_count;
+  render::World world(render::load_scene(o.scene, scene_options));
+  client::Client client(o.client);
+  DisplaySource display(client, o, world.scene());
+
+  const std::vector<std::string> pool_names = world.data_pools();
+  std::map<std::string, std::unique_ptr<StateHistory>> histories;
+  for (const auto& name : pool_names) {
+    auto& history = histories[name];
+    history = std::make_unique<StateHistory>();
+    const auto handle = attach_when_present(client, name, stop);
+    client.subscribe(handle, [h = history.get()](const pools::Pool& state, const protocol::Update&) {
+      h->push(version_of(state));
+    });
+  }
+  StateHistory* primary = pool_names.empty() ? nullptr : histories.at(pool_names.front()).get();
+
+  auto first_pipe = display.pipe();
+  auto context = render::create_offscreen_context(first_pipe.width, first_pipe.height);
+  std::unique_ptr<FrameTapWriter> tap;
+  std::uint32_t tap_width = first_pipe.width, tap_height = first_pipe.height;
+  if (!o.tap.empty()) tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height);
+  if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+
+  const auto period_ns = static_cast<std::int64_t>(1e9 / o.fps);
+  const auto budget_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(o.latency_budget).count();
+  const std::int64_t start_local = local_now_ns();
+  const std::int64_t end_local = o.seconds > 0 ? start_local + static_cast<std::int64_t>(o.seconds * 1e9) : 0;
+  std::int64_t next_local = start_local;
+
+  std::uint64_t frame = 0;
+  for (; !stop && (o.frames == 0 || frame < o.frames) && (end_local == 0 || local_now_ns() < end_local); ++frame) {
+    FramePlan plan;
+    switch (o.sync) {
+      case SyncMode::Free:
+        sleep_until_local(next_local);
+        next_local += period_ns;
+        if (primary) plan.primary = primary->newest();
+        break;
+      case SyncMode::Locked: {
+        // Frames sit on a grid of the server clock; draw half a period ahead of T.
+        const std::int64_t present_server = (client.server_now_ns() / period_ns + 1) * period_ns;
+        sleep_until_local(to_local(client, present_server - period_ns / 2));
+        if (primary) plan.primary = primary->newest_stamped_before(present_server - budget_ns);
+        plan.present_local_ns = to_local(client, present_server);
+        break;
+      }
+      case SyncMode::Barrier: {
+        sleep_until_local(next_local);
+        next_local += period_ns;
+        const auto held = primary ? primary->newest() : nullptr;
+        const auto release = client.barrier(o.barrier_group, frame, held ? held->version : 0, o.barrier_members,
+                                            o.barrier_timeout);
+        if (!release) {
+          spdlog::warn("node: barrier '{}' frame {} not released in time", o.barrier_group, frame);
+          if (primary) plan.primary = held;
+        } else {
+          if (primary) plan.primary = primary->at_version(release->version);
+          if (release->present_at_ns != 0) plan.present_local_ns = to_local(client, release->present_at_ns);
+        }
+        break;
+      }
+    }
+
+    render::SimulationInput input;
+    if (plan.primary) input.tick = plan.primary->version;
+    for (const auto& [name, history] : histories) {
+      const auto version = history.get() == primary ? plan.primary : history->newest();
+      if (version) input.data[name] = version->elements;
+    }
+    world.step(input);
+    const auto pipe = display.pipe();
+    const auto projectors = display.projectors();
+    const render::Image image = render::render_frame(*context, world.scene(), world.state(), pipe, projectors);
+
+    if (plan.present_local_ns != 0) sleep_until_local(plan.present_local_ns);
+    FrameInfo info;
+    info.frame = frame;
+    info.present_time_ns = local_now_ns();
+    info.version = plan.primary ? plan.primary->version : 0;
+    info.tick = input.tick;
+    info.commit_time_ns = plan.primary ? plan.primary->commit_time_ns : 0;
+    if (tap && (image.width() != tap_width || image.height() != tap_height)) {
+      tap_width = image.width();  // the pipe element changed the display's size
+      tap_height = image.height();
+      tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height);
+    }
+    if (tap) tap->present(info, image.bytes().data());
+    if (!o.out_dir.empty() && frame % o.out_every == 0) {
+      render::write_png(image, o.out_dir / ("frame-" + std::to_string(frame) + ".png"));
+    }
+  }
+  return frame;
+}
+
+}  // namespace aquapool::node

@@ -1,0 +1,42 @@
+#pragma once
+// One render node: follows one display's pipe element and its projectors, keeps the
+// scene's data pools, and draws frames paced to its refresh rate in the chosen sync
+// mode, presenting each to the frame tap (and, every so often, to a PNG).
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "client/client.hpp"
+#include "node/sync_mode.hpp"
+
+namespace aquapool::node {
+
+struct NodeOptions {
+  client::ClientOptions client;
+  std::filesystem::path scene;
+  std::optional<std::uint32_t> grid_count;  // overrides the scene's fan_grid count
+  std::uint32_t display = 0;                // element of the pipe pool this node shows
+  std::string pipe_pool = "pipes";          // absent on the server: the scene's default view
+  std::string projector_pool = "projectors";
+  std::uint32_t width = 800, height = 600;  // used when there is no pipe pool
+  SyncMode sync = SyncMode::Free;
+  double fps = 60;
+  std::chrono::milliseconds latency_budget{50};  // D of locked mode
+  std::string barrier_group = "frame";
+  std::uint32_t barrier_members = 2;
+  std::chrono::milliseconds barrier_timeout{1000};
+  std::string tap;                          // frame tap name; empty: none
+  std::filesystem::path out_dir;            // PNGs; empty: none
+  std::uint32_t out_every = 60;             // write every n-th frame as PNG
+  std::uint64_t frames = 0;                 // stop after this many (0: until stopped)
+  double seconds = 0;                       // stop after this long (0: until stopped)
+};
+
+// Runs until the frame or time limit, or until `stop` becomes true. Returns the
+// number of frames presented. Throws on a bad scene, a server error or a GL error.
+std::uint64_t run_render_node(const NodeOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace aquapool::node
