@@ -1,5 +1,7 @@
 add_library(aquapool_bench
   child_process.cpp
+  clock_bench.cpp
+  cluster_run.cpp
   coherence_bench.cpp
   coherence_run.cpp
   fanout_bench.cpp

@@ -14,6 +14,7 @@ namespace {
 
 // What the paper reports (SIGRAD 2002, AQUA paper §3), for the side-by-side column.
 std::string paper_figure(const std::string& test, double rate, std::uint32_t objects) {
+  if (test == "S") return "-";
   if (test == "A") {
     if (rate == 10) return "1";
     if (rate == 20) return "7";
@@ -26,6 +27,8 @@ std::string paper_figure(const std::string& test, double rate, std::uint32_t obj
   if (objects >= 200) return "~10";
   return "4-7";
 }
+
+constexpr std::uint32_t kScaleNodes = 30;
 
 struct Row {
   std::string test, mode;
@@ -49,7 +52,9 @@ void add_row(Table& table, const Row& r) {
                  fixed(s.commit_to_present_ms.p99, 1), fixed(s.min_node_fps, 1), std::to_string(s.missing)});
 }
 
-void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out) {
+void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out, std::uint32_t grabs) {
+  const std::string per = " per " + std::to_string(grabs);
+  const std::string of = "out-of-sync grabs of " + std::to_string(grabs);
   for (const std::string test : {"A", "B"}) {
     std::map<std::string, Series> by_mode;
     for (const auto& r : rows) {
@@ -64,8 +69,7 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out)
     for (auto& [mode, s] : by_mode) series.push_back(s);
     if (test == "A") series.push_back({"paper (Test A)", {10, 20, 30}, {1, 7, 6}});
     if (test == "B") series.push_back({"paper (Test B)", {10}, {3}});
-    plot_lines({"Test " + test + ": out-of-sync grabs per 200 against update rate", "update rate (Hz)",
-                "out-of-sync grabs of 200", (out / ("test-" + test + "-out-of-sync.png")).string()},
+    plot_lines({"Test " + test + ": out-of-sync grabs" + per + " against update rate", "update rate (Hz)", of, (out / ("test-" + test + "-out-of-sync.png")).string()},
                series);
   }
   std::map<std::string, Series> by_mode;
@@ -80,8 +84,7 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out)
     std::vector<Series> series;
     for (auto& [mode, s] : by_mode) series.push_back(s);
     series.push_back({"paper (Test C)", {100, 180, 200}, {4, 7, 10}});
-    plot_lines({"Test C: out-of-sync grabs per 200 against shared objects (10 Hz)", "shared objects",
-                "out-of-sync grabs of 200", (out / "test-C-out-of-sync.png").string()},
+    plot_lines({"Test C: out-of-sync grabs" + per + " against shared objects (10 Hz)", "shared objects", of, (out / "test-C-out-of-sync.png").string()},
                series);
   }
   // The paper's Tables 1 and 2: differing pixels per grab, sorted, first 20, free mode.
@@ -113,7 +116,9 @@ int run_coherence_bench(const CoherenceOptions& o) {
   std::vector<RunSpec> specs;
   std::vector<Row> rows;
   for (const auto& test : o.tests) {
-    if (test != "A" && test != "B" && test != "C") throw std::invalid_argument("unknown test '" + test + "' (A, B or C)");
+    if (test != "A" && test != "B" && test != "C" && test != "S") {
+      throw std::invalid_argument("unknown test '" + test + "' (A, B, C or S)");
+    }
     if ((test == "A" || test == "C") && !netns) {
       std::cout << "Test " << test << " needs a remote host namespace and is skipped: " << no_netns_reason << "\n";
       continue;
@@ -121,16 +126,22 @@ int run_coherence_bench(const CoherenceOptions& o) {
     for (const auto& mode_name : o.modes) {
       const auto mode = node::sync_mode_from_name(mode_name);
       if (!mode) throw std::invalid_argument("unknown sync mode '" + mode_name + "'");
-      const std::vector<double> rates = test == "C" ? std::vector<double>{10} : o.rates;
-      const std::vector<std::uint32_t> objects = test == "C" ? o.objects : std::vector<std::uint32_t>{1};
+      const std::vector<double> rates = test == "C" ? std::vector<double>{10} : test == "S" ? std::vector<double>{30} : o.rates;
+      // Test S: 625 data elements of 16 floats = 10,000 shared floats per commit.
+      const std::vector<std::uint32_t> objects =
+          test == "C" ? o.objects : test == "S" ? std::vector<std::uint32_t>{625} : std::vector<std::uint32_t>{1};
       for (double rate : rates) {
         for (std::uint32_t n : objects) {
           RunSpec spec;
           spec.mode = *mode;
           spec.update_hz = rate;
           spec.objects = n;
-          spec.remote_server = test != "B";
-          spec.nodes = o.nodes;
+          spec.remote_server = test == "A" || test == "C";
+          spec.nodes = test == "S" ? kScaleNodes : o.nodes;
+          if (test == "S") {
+            spec.width = 160;  // 30 small viewports: the cost is the fan-out, not the pixels
+            spec.height = 120;
+          }
           spec.grabs = o.grabs;
           spec.fps = o.fps;
           spec.latency_budget_ms = o.latency_budget_ms;
@@ -158,7 +169,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
             << " ms\n";
   table.print(std::cout);
   table.write_csv((o.out_dir / "coherence.csv").string());
-  write_plots(rows, o.out_dir);
+  write_plots(rows, o.out_dir, o.grabs);
   std::cout << "\nwrote " << (o.out_dir / "coherence.csv").string() << " and plots in " << o.out_dir.string() << "\n";
   return 0;
 }

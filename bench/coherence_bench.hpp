@@ -1,6 +1,7 @@
 #pragma once
 // The AQUA paper's Tests A, B and C in every sync mode, side by side with the paper's
-// figures: a table on the terminal, coherence.csv, and PNG plots under --out.
+// figures, and a scale test S (30 nodes with small viewports, 10,000 shared floats per
+// commit at 30 Hz): a table on the terminal, coherence.csv, and PNG plots under --out.
 
 #include <cstdint>
 #include <filesystem>

@@ -129,15 +129,18 @@ RunResult run_coherence(const RunSpec& spec) {
 
   std::optional<RemoteHost> remote;
   ServerSpec server_spec;
+  // Barrier mode: released frames are presented together this long after the
+  // release, time enough for every node to draw one fan frame.
+  server_spec.extra_args = {"--barrier-present-lead-ms", "12"};
   server_spec.log_file = (spec.work_dir / "aquapoold.log").string();
   std::string token_file;
   if (spec.remote_server) {
-    remote.emplace("aqp-" + std::to_string(getpid()));
+    remote.emplace("aqp-coherence");
     server_spec.netns = remote->netns();
     server_spec.listen = remote->remote_address();
     token_file = (spec.work_dir / "token").string();
     std::ofstream(token_file) << random_token() << "\n";
-    server_spec.extra_args = {"--token-file", token_file};
+    server_spec.extra_args.insert(server_spec.extra_args.end(), {"--token-file", token_file});
   }
   ServerUnderTest server(server_spec);
   const std::string address = server_spec.listen + ":" + std::to_string(server.port());

@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/child_process.hpp"
+#include "bench/clock_bench.hpp"
+#include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
 #include "bench/fanout_bench.hpp"
 
@@ -45,9 +47,24 @@ int main(int argc, char** argv) {
   coherence_cmd->add_option("--out", coherence.out_dir, "where tables, CSV and plots go")->capture_default_str();
   coherence_cmd->add_flag("--quick", quick, "Test B at 30 Hz only, every mode: the README's main job");
 
+  ClusterOptions cluster;
+  cluster.config = std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/aqua-room.json";
+  auto* cluster_cmd = app.add_subcommand("cluster", "start aquapoold, the animator and one node per display of a cluster config");
+  cluster_cmd->add_option("--config", cluster.config, "cluster config")->check(CLI::ExistingFile)->capture_default_str();
+  cluster_cmd->add_option("--seconds", cluster.seconds, "how long the nodes run")->capture_default_str();
+  cluster_cmd->add_option("--fps", cluster.fps, "node refresh rate")->capture_default_str();
+  cluster_cmd->add_option("--out", cluster.out_dir, "frames, logs and one PNG per display")->capture_default_str();
+
+  ClockBenchOptions clock;
+  auto* clock_cmd = app.add_subcommand("clock", "error of the client's server-clock estimate");
+  clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
+  clock_cmd->add_option("--out", clock.out_dir, "where clock.csv goes")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*fanout_cmd) return run_fanout_bench(fanout);
+    if (*cluster_cmd) return run_cluster(cluster);
+    if (*clock_cmd) return run_clock_bench(clock);
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};

@@ -29,7 +29,9 @@ bool RemoteHost::available(std::string& reason) {
 
 RemoteHost::RemoteHost(const std::string& name) : name_(name), local_veth_(name.substr(0, 10) + "-h") {
   const std::string remote_veth = name.substr(0, 10) + "-r";
-  std::system(("ip netns del " + name_ + " 2>/dev/null").c_str());  // a leftover of a killed run
+  // Leftovers of a killed run.
+  std::system(("ip link del " + local_veth_ + " 2>/dev/null").c_str());
+  std::system(("ip netns del " + name_ + " 2>/dev/null").c_str());
   ip("netns add " + name_);
   try {
     ip("link add " + local_veth_ + " type veth peer name " + remote_veth);

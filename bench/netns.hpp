@@ -1,7 +1,9 @@
 #pragma once
 // A "remote host" on this machine, for the paper's Test A: a network namespace joined
 // to this one by a veth pair, each end with an address of a /30 that exists only
-// between the two. Needs root (CAP_NET_ADMIN); torn down when this goes away.
+// between the two. Needs root (CAP_NET_ADMIN); torn down when this goes away. Names
+// are fixed per use, so a run killed before its clean-up leaves nothing that the next
+// run does not remove first (two benches of the same kind cannot run at once).
 
 #include <string>
 
@@ -9,7 +11,8 @@ namespace aquapool::bench {
 
 class RemoteHost {
  public:
-  // Throws std::runtime_error naming the failed `ip` command.
+  // `name` is at most 10 characters (it also names the veth ends). Throws
+  // std::runtime_error naming the failed `ip` command.
   explicit RemoteHost(const std::string& name);
   ~RemoteHost();
   RemoteHost(const RemoteHost&) = delete;

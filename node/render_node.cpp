@@ -1,5 +1,6 @@
 #include "node/render_node.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <thread>
@@ -131,7 +132,10 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   auto context = render::create_offscreen_context(first_pipe.width, first_pipe.height);
   std::unique_ptr<FrameTapWriter> tap;
   std::uint32_t tap_width = first_pipe.width, tap_height = first_pipe.height;
-  if (!o.tap.empty()) tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height);
+  // The ring holds 100 ms of frames, so a grabber reading a few frames late still
+  // finds the one a display showed at its instant.
+  const auto tap_slots = static_cast<std::uint32_t>(std::clamp(o.fps / 10.0, 4.0, 64.0));
+  if (!o.tap.empty()) tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height, tap_slots);
   if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
 
   const auto period_ns = static_cast<std::int64_t>(1e9 / o.fps);
@@ -195,7 +199,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     if (tap && (image.width() != tap_width || image.height() != tap_height)) {
       tap_width = image.width();  // the pipe element changed the display's size
       tap_height = image.height();
-      tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height);
+      tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height, tap_slots);
     }
     if (tap) tap->present(info, image.bytes().data());
     if (!o.out_dir.empty() && frame % o.out_every == 0) {

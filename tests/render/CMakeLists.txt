@@ -20,7 +20,7 @@ target_compile_definitions(render_gl_tests PRIVATE
   AQUAPOOL_RENDER_TOOL="$<TARGET_FILE:aquapool-render>"
   AQUAPOOL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 add_dependencies(render_gl_tests aquapool-render)
-# LSAN_OPTIONS only matters under AQUAPOOL_SANITIZER=address; see lsan.supp.
+# LSAN_OPTIONS only matters under AQUAPOOL_SANITIZER=address; see tests/lsan.supp.
 gtest_discover_tests(render_gl_tests PROPERTIES
   LABELS "gl"
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
