@@ -138,6 +138,8 @@ int run_coherence_bench(const CoherenceOptions& o) {
           spec.objects = n;
           spec.remote_server = test == "A" || test == "C";
           spec.nodes = test == "S" ? kScaleNodes : o.nodes;
+          spec.width = o.width;
+          spec.height = o.height;
           if (test == "S") {
             spec.width = 160;  // 30 small viewports: the cost is the fan-out, not the pixels
             spec.height = 120;
@@ -164,7 +166,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
     std::cerr << rows[i].result.out_of_sync << " of " << rows[i].result.grabs << " out of sync\n";
     add_row(table, rows[i]);
   }
-  std::cout << "\nFrame coherence: " << o.nodes << " nodes at 800x600, " << o.fps << " fps, grabbed at 20 Hz; "
+  std::cout << "\nFrame coherence: " << o.nodes << " nodes at " << o.width << "x" << o.height << ", " << o.fps << " fps, grabbed at 20 Hz; "
             << "latency = commit to present of the grabbed frames; locked budget D = " << o.latency_budget_ms
             << " ms\n";
   table.print(std::cout);

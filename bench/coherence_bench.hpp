@@ -17,6 +17,7 @@ struct CoherenceOptions {
   std::vector<std::uint32_t> objects{1, 20, 50, 100, 150, 180, 200};
   std::uint32_t nodes = 2;
   std::uint32_t grabs = 200;
+  std::uint32_t width = 800, height = 600;  // the paper's; Test S uses 160x120
   double fps = 60;
   int latency_budget_ms = 50;
   std::filesystem::path scene;      // default: scenes/fan.json of the source tree

@@ -130,8 +130,8 @@ RunResult run_coherence(const RunSpec& spec) {
   std::optional<RemoteHost> remote;
   ServerSpec server_spec;
   // Barrier mode: released frames are presented together this long after the
-  // release, time enough for every node to draw one fan frame.
-  server_spec.extra_args = {"--barrier-present-lead-ms", "12"};
+  // release, time enough for every node to draw a frame of up to 200 fans here.
+  server_spec.extra_args = {"--barrier-present-lead-ms", "20"};
   server_spec.log_file = (spec.work_dir / "aquapoold.log").string();
   std::string token_file;
   if (spec.remote_server) {

@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
   coherence_cmd->add_option("--grabs", coherence.grabs, "grabs per run (20 Hz)")->check(CLI::Range(1u, 100000u))
       ->capture_default_str();
   coherence_cmd->add_option("--fps", coherence.fps, "node refresh rate")->capture_default_str();
+  coherence_cmd->add_option("--width", coherence.width, "node frame width")->check(CLI::Range(16u, 4096u))
+      ->capture_default_str();
+  coherence_cmd->add_option("--height", coherence.height, "node frame height")->check(CLI::Range(16u, 4096u))
+      ->capture_default_str();
   coherence_cmd->add_option("--latency-budget-ms", coherence.latency_budget_ms, "locked mode's D")
       ->capture_default_str();
   coherence_cmd->add_option("--scene", coherence.scene, "scene of Tests A and B (Test C: fans-200.json beside it)")

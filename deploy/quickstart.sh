@@ -12,7 +12,8 @@ if [ "$(id -u)" -eq 0 ]; then
 else
   deploy/install-deps.sh || { echo "quickstart: run as root (or install the packages above) first" >&2; exit 1; }
 fi
-build=$(deploy/build.sh | tail -n 1)
+deploy/build.sh
+build="$root/build"
 bin="$build/bin"
 out="$root/out"
 mkdir -p "$out"

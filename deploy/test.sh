@@ -8,7 +8,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 if [ "$(id -u)" -eq 0 ]; then
   "$root/deploy/install-deps.sh"
 fi
-build_dir=$("$root/deploy/build.sh" "$@" | tail -n 1)
+"$root/deploy/build.sh" "$@"
+build_dir="$root/build"
+[ "${1:-}" = "--sanitize" ] && build_dir="$root/build-asan"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

@@ -142,14 +142,28 @@ std::optional<TappedFrame> FrameTapReader::latest() const {
 
 std::optional<TappedFrame> FrameTapReader::shown_at(std::int64_t time_ns) const {
   const TapHeader* h = header(base_);
-  std::optional<TappedFrame> best;
-  for (std::uint32_t i = 0; i < h->slots; ++i) {
-    auto frame = read_slot(i, [&](const FrameInfo& info) {
-      return info.present_time_ns <= time_ns && (!best || info.present_time_ns > best->info.present_time_ns);
-    });
-    if (frame) best = std::move(frame);
+  // Pick the slot by its header first and copy only its pixels: a grabber reading many
+  // nodes at 20 Hz must not fall behind the rings it reads.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::optional<std::uint32_t> best;
+    std::int64_t best_time = 0;
+    for (std::uint32_t i = 0; i < h->slots; ++i) {
+      SlotHeader* s = slot(base_, i);
+      const std::uint64_t before = s->sequence.load(std::memory_order_acquire);
+      if (before == 0 || before % 2 != 0) continue;
+      const std::int64_t presented = s->info.present_time_ns;
+      std::atomic_thread_fence(std::memory_order_acquire);
+      if (s->sequence.load(std::memory_order_relaxed) != before) continue;
+      if (presented <= time_ns && (!best || presented > best_time)) {
+        best = i;
+        best_time = presented;
+      }
+    }
+    if (!best) return std::nullopt;
+    auto frame = read_slot(*best, [&](const FrameInfo& info) { return info.present_time_ns == best_time; });
+    if (frame) return frame;  // else the writer reused that slot meanwhile: look again
   }
-  return best;
+  return std::nullopt;
 }
 
 }  // namespace aquapool::node

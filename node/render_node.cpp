@@ -1,6 +1,7 @@
 #include "node/render_node.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <map>
 #include <thread>
@@ -132,9 +133,9 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   auto context = render::create_offscreen_context(first_pipe.width, first_pipe.height);
   std::unique_ptr<FrameTapWriter> tap;
   std::uint32_t tap_width = first_pipe.width, tap_height = first_pipe.height;
-  // The ring holds 100 ms of frames, so a grabber reading a few frames late still
-  // finds the one a display showed at its instant.
-  const auto tap_slots = static_cast<std::uint32_t>(std::clamp(o.fps / 10.0, 4.0, 64.0));
+  // The ring holds 250 ms of frames, so a grabber reading late still finds the one a
+  // display showed at its instant.
+  const auto tap_slots = static_cast<std::uint32_t>(std::clamp(o.fps / 4.0, 4.0, 64.0));
   if (!o.tap.empty()) tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height, tap_slots);
   if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
 
@@ -144,6 +145,8 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   const std::int64_t end_local = o.seconds > 0 ? start_local + static_cast<std::int64_t>(o.seconds * 1e9) : 0;
   std::int64_t next_local = start_local;
 
+  std::array<std::int64_t, 16> frame_times{};  // the last frames' draw times, for locked mode's lead
+  std::int64_t slowest_recent_frame_ns = 0;
   std::uint64_t frame = 0;
   for (; !stop && (o.frames == 0 || frame < o.frames) && (end_local == 0 || local_now_ns() < end_local); ++frame) {
     FramePlan plan;
@@ -154,9 +157,12 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
         if (primary) plan.primary = primary->newest();
         break;
       case SyncMode::Locked: {
-        // Frames sit on a grid of the server clock; draw half a period ahead of T.
-        const std::int64_t present_server = (client.server_now_ns() / period_ns + 1) * period_ns;
-        sleep_until_local(to_local(client, present_server - period_ns / 2));
+        // Frames sit on a grid of the server clock. The state for T is known D before
+        // T, so the node may draw well ahead: twice its slowest recent frame, at least
+        // half a period, at most D/2 (the rest of D is the updates' time to arrive).
+        const std::int64_t lead = std::clamp(2 * slowest_recent_frame_ns, period_ns / 2, std::max(budget_ns / 2, period_ns / 2));
+        const std::int64_t present_server = ((client.server_now_ns() + lead) / period_ns + 1) * period_ns;
+        sleep_until_local(to_local(client, present_server - lead));
         if (primary) plan.primary = primary->newest_stamped_before(present_server - budget_ns);
         plan.present_local_ns = to_local(client, present_server);
         break;
@@ -184,10 +190,13 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
       const auto version = history.get() == primary ? plan.primary : history->newest();
       if (version) input.data[name] = version->elements;
     }
+    const std::int64_t draw_start = local_now_ns();
     world.step(input);
     const auto pipe = display.pipe();
     const auto projectors = display.projectors();
     const render::Image image = render::render_frame(*context, world.scene(), world.state(), pipe, projectors);
+    frame_times[frame % frame_times.size()] = local_now_ns() - draw_start;
+    slowest_recent_frame_ns = *std::max_element(frame_times.begin(), frame_times.end());
 
     if (plan.present_local_ns != 0) sleep_until_local(plan.present_local_ns);
     FrameInfo info;

@@ -291,13 +291,21 @@ TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
   ASSERT_TRUE(seen.wait_for_value(3.0f)) << "the subscription did not resume after the restart";
   EXPECT_EQ(seen.torn, 0u);
 
-  std::lock_guard lock(events_mutex);
-  const auto dropped = std::find_if(events.begin(), events.end(),
-                                    [](const ConnectionEvent& e) { return e.state == ConnectionState::Disconnected; });
-  ASSERT_NE(dropped, events.end());
-  EXPECT_TRUE(std::any_of(dropped, events.end(), [](const ConnectionEvent& e) {
-    return e.state == ConnectionState::Connected && e.reconnected;
-  }));
+  // The connection event may be delivered just after the resubscribed data: wait
+  // for it (hang-guarded) rather than race it.
+  auto reconnected_after_drop = [&] {
+    std::lock_guard lock(events_mutex);
+    const auto dropped = std::find_if(events.begin(), events.end(),
+                                      [](const ConnectionEvent& e) { return e.state == ConnectionState::Disconnected; });
+    return dropped != events.end() && std::any_of(dropped, events.end(), [](const ConnectionEvent& e) {
+             return e.state == ConnectionState::Connected && e.reconnected;
+           });
+  };
+  const auto event_deadline = std::chrono::steady_clock::now() + kHangGuard;
+  while (!reconnected_after_drop() && std::chrono::steady_clock::now() < event_deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_TRUE(reconnected_after_drop()) << "no Disconnected then Connected(reconnected) event";
 }
 
 TEST_F(ClientIntegrationTest, ClockOffsetOnLoopbackIsSmall) {

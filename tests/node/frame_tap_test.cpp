@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <thread>
 
 namespace aquapool::node {
@@ -55,15 +57,18 @@ TEST(FrameTapTest, ShownAtPicksTheNewestFramePresentedByThatInstant) {
 TEST(FrameTapTest, AReaderUnderAFastWriterNeverSeesATornFrame) {
   FrameTapWriter writer(unique_tap("torn"), 64, 64, 2);
   FrameTapReader reader(unique_tap("torn"));
-  std::atomic<bool> done{false};
+  constexpr std::size_t kChecks = 200;
+  std::atomic<std::size_t> checked{0};
+  // The writer keeps overwriting both slots until the reader has checked enough
+  // frames (hang-guarded), so the two really race however the threads are scheduled.
   std::thread producer([&] {
-    for (std::uint64_t f = 0; f < 3000; ++f) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    for (std::uint64_t f = 0; checked < kChecks && std::chrono::steady_clock::now() < deadline; ++f) {
       writer.present({f, static_cast<std::int64_t>(f), f, f, 0}, solid(64, 64, static_cast<std::uint8_t>(f % 251)).data());
     }
-    done = true;
   });
-  std::size_t checked = 0;
-  while (!done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (checked < kChecks && std::chrono::steady_clock::now() < deadline) {
     if (auto frame = reader.latest()) {
       const auto expected = static_cast<std::uint8_t>(frame->info.frame % 251);
       for (auto byte : frame->rgba) ASSERT_EQ(byte, expected) << "frame " << frame->info.frame;
@@ -71,7 +76,7 @@ TEST(FrameTapTest, AReaderUnderAFastWriterNeverSeesATornFrame) {
     }
   }
   producer.join();
-  EXPECT_GT(checked, 0u);
+  EXPECT_EQ(checked, kChecks);
 }
 
 TEST(FrameTapTest, OpeningAMissingTapNamesIt) {
