@@ -1,6 +1,7 @@
 #include "bench/fanout_bench.hpp"
 
 #include <atomic>
+#include <limits>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -56,13 +57,13 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
 
   std::vector<std::unique_ptr<SubscriberLog>> logs;
   std::vector<std::unique_ptr<client::Client>> subscribers;
-  std::atomic<std::uint64_t> measure_from{0};
+  std::atomic<std::uint64_t> measure_from{std::numeric_limits<std::uint64_t>::max()};  // set after warm-up
   for (std::uint32_t i = 0; i < subscriber_count; ++i) {
     logs.push_back(std::make_unique<SubscriberLog>());
     auto& log = *logs.back();
     subscribers.push_back(
         std::make_unique<client::Client>(client_options(server.port(), "fanout-sub-" + std::to_string(i), "node")));
-    subscribers.back()->subscribe(pool, [&log, &measure_from](const pools::Pool&, const protocol::Update& update) {
+    subscribers.back()->subscribe(subscribers.back()->attach("fanout"), [&log, &measure_from](const pools::Pool&, const protocol::Update& update) {
       const double latency = static_cast<double>(now_ns() - update.commit_time_ns) / 1000.0;
       std::lock_guard lock(log.mutex);
       log.last_version = update.version;
@@ -125,14 +126,20 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
 int run_fanout_bench(const FanoutOptions& options) {
   std::filesystem::create_directories(options.out_dir);
 
-  const auto rtt = summarize(raw_tcp_pingpong(5000, 64));
-  std::cout << "raw loopback TCP ping-pong, 64 B, 5000 rounds: RTT p50 " << fixed(rtt.p50, 1) << " us, p99 "
-            << fixed(rtt.p99, 1) << " us; one-way floor (RTT/2) p50 " << fixed(rtt.p50 / 2, 1) << " us\n\n";
+  // Two floors: back to back (the CPUs stay awake) and paced like the commits (every
+  // hop may wake an idle CPU, as aquapool's hops do at 60 Hz).
+  const auto rtt = summarize(raw_tcp_pingpong(5000, 64, 0));
+  const auto paced = summarize(raw_tcp_pingpong(240, 64, options.rate_hz));
+  std::cout << "raw loopback TCP ping-pong, 64 B: back to back RTT p50 " << fixed(rtt.p50, 1) << " us, p99 "
+            << fixed(rtt.p99, 1) << " us; at " << options.rate_hz << " Hz RTT p50 " << fixed(paced.p50, 1)
+            << " us, p99 " << fixed(paced.p99, 1) << " us (one-way floor = RTT/2)\n\n";
 
   Table table({"subscribers", "floats", "commits", "samples", "p50_us", "p99_us", "max_us", "server_cpu_%",
                "coalesced", "all_final"});
   table.add_row({"raw-pingpong/2", "16", "5000", std::to_string(rtt.count), fixed(rtt.p50 / 2, 1),
                  fixed(rtt.p99 / 2, 1), fixed(rtt.max / 2, 1), "-", "-", "-"});
+  table.add_row({"raw-paced/2", "16", std::to_string(paced.count), std::to_string(paced.count), fixed(paced.p50 / 2, 1),
+                 fixed(paced.p99 / 2, 1), fixed(paced.max / 2, 1), "-", "-", "-"});
   for (auto floats : options.floats) {
     for (auto subscribers : options.subscribers) {
       std::cerr << "fanout: " << subscribers << " subscribers x " << floats << " floats at " << options.rate_hz

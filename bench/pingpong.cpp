@@ -44,7 +44,7 @@ bool transfer_all(int fd, char* data, std::size_t size, bool sending) {
 
 }  // namespace
 
-std::vector<double> raw_tcp_pingpong(std::size_t rounds, std::size_t message_size) {
+std::vector<double> raw_tcp_pingpong(std::size_t rounds, std::size_t message_size, double rate_hz) {
   Socket listener(socket(AF_INET, SOCK_STREAM, 0));
   sockaddr_in address{};
   address.sin_family = AF_INET;
@@ -76,7 +76,13 @@ std::vector<double> raw_tcp_pingpong(std::size_t rounds, std::size_t message_siz
     no_delay(client.fd());
     std::string buffer(message_size, 'x');
     rtt_us.reserve(rounds);
+    auto next = std::chrono::steady_clock::now();
+    const auto period = rate_hz > 0 ? std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                          std::chrono::duration<double>(1.0 / rate_hz))
+                                    : std::chrono::steady_clock::duration::zero();
     for (std::size_t i = 0; i < rounds; ++i) {
+      std::this_thread::sleep_until(next);
+      next += period;
       const auto start = std::chrono::steady_clock::now();
       if (!transfer_all(client.fd(), buffer.data(), buffer.size(), true) ||
           !transfer_all(client.fd(), buffer.data(), buffer.size(), false)) {

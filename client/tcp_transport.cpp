@@ -167,7 +167,7 @@ class TcpTransport::Session {
 
   ClockSample clock_ping() {
     auto t4 = std::make_shared<std::int64_t>(0);
-    const auto pong = call<protocol::ClockPong>(protocol::ClockPing{steady_now_ns()}, std::nullopt,
+    const auto pong = call<protocol::ClockPong>(protocol::ClockPing{}, std::nullopt,
                                                 [t4](const Message&) { *t4 = steady_now_ns(); });
     return {pong.t1, pong.t2, pong.t3, *t4};
   }
@@ -303,6 +303,10 @@ class TcpTransport::Session {
         barrier_waiters_[id] = {arrive.group, arrive.frame, waiter};
       }
       pending_[id] = {std::move(on_reply), waiter};
+      // t1 is taken here, on the thread that sends, as t4 is on the thread that
+      // receives: a stamp on the caller's thread would add the hand-over to the I/O
+      // thread to one leg only and skew the offset by half of it.
+      if (auto* ping = std::get_if<protocol::ClockPing>(&request)) ping->t1 = steady_now_ns();
       send({id, std::move(request)});
     });
     if (future.wait_until(deadline) != std::future_status::ready) {
