@@ -198,10 +198,12 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     frame_times[frame % frame_times.size()] = local_now_ns() - draw_start;
     slowest_recent_frame_ns = *std::max_element(frame_times.begin(), frame_times.end());
 
-    if (plan.present_local_ns != 0) sleep_until_local(plan.present_local_ns);
     FrameInfo info;
     info.frame = frame;
-    info.present_time_ns = local_now_ns();
+    // A frame ready before its scheduled present is shown exactly then, as a display
+    // swaps on its vertical blank whenever this process wakes up; a late one is shown
+    // when it is ready (a missed swap). Free mode has no schedule: shown when drawn.
+    info.present_time_ns = std::max(plan.present_local_ns, local_now_ns());
     info.version = plan.primary ? plan.primary->version : 0;
     info.tick = input.tick;
     info.commit_time_ns = plan.primary ? plan.primary->commit_time_ns : 0;
@@ -214,6 +216,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     if (!o.out_dir.empty() && frame % o.out_every == 0) {
       render::write_png(image, o.out_dir / ("frame-" + std::to_string(frame) + ".png"));
     }
+    if (plan.present_local_ns != 0) sleep_until_local(plan.present_local_ns);  // the next frame starts after this swap
   }
   return frame;
 }
