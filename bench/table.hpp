@@ -14,7 +14,6 @@ class Table {
   void add_row(std::vector<std::string> cells);
   void print(std::ostream& out) const;
   void write_csv(const std::string& path) const;
-  const std::vector<std::vector<std::string>>& rows() const { return rows_; }
 
  private:
   std::vector<std::string> columns_;

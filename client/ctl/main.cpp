@@ -13,7 +13,6 @@
 
 namespace {
 
-using aquapool::protocol::ErrorCode;
 using aquapool::protocol::ProtocolError;
 
 }  // namespace
