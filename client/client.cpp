@@ -9,20 +9,6 @@ using protocol::ProtocolError;
 
 namespace {
 
-TransportOptions transport_options(const ClientOptions& o) {
-  return {.host = o.host,
-          .port = o.port,
-          .client_name = o.client_name,
-          .role = o.role,
-          .token = o.token,
-          .request_timeout = o.request_timeout,
-          .connect_timeout = o.connect_timeout,
-          .reconnect = o.reconnect,
-          .backoff_initial = o.backoff_initial,
-          .backoff_max = o.backoff_max,
-          .max_message_size = protocol::kDefaultMaxMessageSize};
-}
-
 std::int64_t local_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
@@ -36,7 +22,7 @@ protocol::Update snapshot_as_update(const pools::Pool& pool) {
 }  // namespace
 
 Client::Client(ClientOptions options)
-    : Client(options, make_transport(options.transport, transport_options(options))) {}
+    : Client(options, make_transport(options.transport, options)) {}
 
 Client::Client(ClientOptions options, std::unique_ptr<Transport> transport)
     : options_(std::move(options)), transport_(std::move(transport)), clock_(options_.clock_window) {

@@ -38,17 +38,9 @@
 
 namespace aquapool::client {
 
-struct ClientOptions {
-  std::string host = "127.0.0.1";
-  std::uint16_t port = 7400;
-  std::string client_name = "aquapool-client";
-  std::string role = "node";
-  std::string token;
-  std::chrono::milliseconds request_timeout{2000};
-  std::chrono::milliseconds connect_timeout{2000};
-  bool reconnect = true;
-  std::chrono::milliseconds backoff_initial{100};
-  std::chrono::milliseconds backoff_max{2000};
+// Where and as whom to connect (the transport's options), plus what the Client adds
+// on top: which transport, clock sync and a connection handler.
+struct ClientOptions : TransportOptions {
   std::string transport = "tcp";
   // Clock sync: a burst of pings when (re)connected, then one per interval; the
   // offset comes from the fastest of the last `clock_window` exchanges.
