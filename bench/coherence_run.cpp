@@ -50,14 +50,21 @@ class CalibrationRenderer {
  public:
   explicit CalibrationRenderer(const RunSpec& spec)
       : context_(render::create_offscreen_context(spec.width, spec.height)),
-        scene_(render::load_scene(spec.scene, scene_options(spec))),
+        world_(render::load_scene(spec.scene, scene_options(spec))),
         pipe_(render::single_channel_pipe(spec.width, spec.height)),
-        projector_(render::projector_for_view(scene_.view, spec.width, spec.height)) {}
+        projector_(render::projector_for_view(world_.scene().view, spec.width, spec.height)) {}
 
   render::Image at(double angle) {
-    render::FrameState state;
-    state.fan_angle_deg.assign(scene_.fans.size(), angle);
-    return render::render_frame(*context_, scene_, state, pipe_, std::span(&projector_, 1));
+    render::SimulationInput input;
+    for (const auto& pool : world_.data_pools()) {
+      render::DataElements& elements = input.data[pool];
+      for (const auto& fan : world_.scene().fans) {
+        if (elements.size() <= fan.data_element) elements.resize(fan.data_element + 1);
+        elements[fan.data_element] = {static_cast<float>(angle)};
+      }
+    }
+    world_.step(input);
+    return render::render_frame(*context_, world_, pipe_, std::span(&projector_, 1));
   }
 
  private:
@@ -67,7 +74,7 @@ class CalibrationRenderer {
     return o;
   }
   std::unique_ptr<render::OffscreenContext> context_;
-  render::Scene scene_;
+  render::World world_;
   pools::PipeElement pipe_;
   pools::ProjectorElement projector_;
 };

@@ -15,6 +15,12 @@ fi
 
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
+# ccache makes a rebuild from a fresh checkout (CI, a second worktree) reuse the
+# objects of an earlier one; paths are hashed relative to the checkout.
+if command -v ccache >/dev/null; then
+  extra+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true
+fi
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build_dir" "${generator[@]}" -DAQUAPOOL_WERROR=ON "${extra[@]}"
 fi

@@ -10,7 +10,8 @@ packages=(
   libeigen3-dev libosmesa6-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
-  gnuplot-nox iproute2 procps
+  libassimp-dev assimp-testmodels libopenexr-dev blender-data
+  gnuplot-nox iproute2 procps ccache
 )
 
 missing=()

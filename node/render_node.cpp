@@ -194,7 +194,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     world.step(input);
     const auto pipe = display.pipe();
     const auto projectors = display.projectors();
-    const render::Image image = render::render_frame(*context, world.scene(), world.state(), pipe, projectors);
+    const render::Image image = render::render_frame(*context, world, pipe, projectors);
     frame_times[frame % frame_times.size()] = local_now_ns() - draw_start;
     slowest_recent_frame_ns = *std::max_element(frame_times.begin(), frame_times.end());
 

@@ -4,6 +4,7 @@ add_library(aquapool_render
   effects/fan_rotation.cpp
   image.cpp
   json_reader.cpp
+  object_registry.cpp
   objects/fan.cpp
   osmesa_context.cpp
   renderer.cpp

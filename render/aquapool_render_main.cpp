@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     const std::uint32_t channel_width = pipe.channels[0].width;
     const pools::ProjectorElement projector = render::projector_for_view(world.scene().view, channel_width, size.height);
     auto context = render::create_offscreen_context(size.width, size.height);
-    const render::Image image = render::render_frame(*context, world.scene(), world.state(), pipe, {&projector, 1});
+    const render::Image image = render::render_frame(*context, world, pipe, {&projector, 1});
     render::write_png(image, out_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "aquapool-render: %s\n", e.what());

@@ -6,8 +6,12 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
+
+#include "render/scene_object.hpp"
 
 namespace aquapool::render {
 
@@ -25,6 +29,36 @@ struct FrameState {
   std::vector<double> fan_angle_deg;
 };
 
+class Effect;
+
+// The parts of a World, for Effect::connect: an effect finds the objects it animates
+// (snow falls on a street's covers) and the effects it works with (trails follow the
+// droplets) by their type.
+struct WorldParts {
+  std::span<const std::unique_ptr<SceneObject>> objects;
+  std::span<const std::unique_ptr<Effect>> effects;
+
+  // Every object or effect of type T, in scene order.
+  template <class T>
+  std::vector<T*> objects_of_type() const {
+    return of_type<T>(objects);
+  }
+  template <class T>
+  std::vector<T*> effects_of_type() const {
+    return of_type<T>(effects);
+  }
+
+ private:
+  template <class T, class Base>
+  static std::vector<T*> of_type(std::span<const std::unique_ptr<Base>> parts) {
+    std::vector<T*> found;
+    for (const auto& part : parts) {
+      if (auto* p = dynamic_cast<T*>(part.get())) found.push_back(p);
+    }
+    return found;
+  }
+};
+
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -39,6 +73,12 @@ class Effect {
   // The data pools this effect reads from SimulationInput::data: a render node
   // subscribes to exactly these.
   virtual std::vector<std::string> data_pools() const { return {}; }
+  // Called once, after the World has built every object and effect of the scene.
+  // Throws SceneError if the scene lacks what the effect needs.
+  virtual void connect(const WorldParts& parts) { (void)parts; }
+  // Draws what the effect shows itself (particles, a cover), after the scene's objects,
+  // under the contract of DrawContext.
+  virtual void draw(const DrawContext& context) const { (void)context; }
 };
 
 }  // namespace aquapool::render

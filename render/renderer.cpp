@@ -53,8 +53,10 @@ void set_fixed_function_state() {
 
 }  // namespace
 
-Image render_frame(OffscreenContext& context, const Scene& scene, const FrameState& state,
-                   const pools::PipeElement& pipe, std::span<const pools::ProjectorElement> projectors) {
+Image render_frame(OffscreenContext& context, const World& world, const pools::PipeElement& pipe,
+                   std::span<const pools::ProjectorElement> projectors) {
+  const Scene& scene = world.scene();
+  const FrameState& state = world.state();
   validate(scene, state, pipe, projectors);
   if (context.width() != pipe.width || context.height() != pipe.height) {
     context.resize(pipe.width, pipe.height);
@@ -83,6 +85,7 @@ Image render_frame(OffscreenContext& context, const Scene& scene, const FrameSta
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixd(camera.view.data());
     for (std::size_t f = 0; f < scene.fans.size(); ++f) draw_fan(scene.fans[f], state.fan_angle_deg[f], bg);
+    world.draw({.camera = camera, .viewport_width = c.width, .viewport_height = c.height, .tick = world.tick()});
   }
 
   if (const GLenum error = glGetError(); error != GL_NO_ERROR) {

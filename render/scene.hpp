@@ -28,12 +28,15 @@ struct Fan {
   std::uint32_t data_element = 0;  // element of the effect's data pool holding this fan's angle
 };
 
-// One entry of "effects": its type and the whole JSON object, for the effect's factory.
-struct EffectSpec {
+// One entry of "effects", or one object of "objects" that is not a fan: its type and
+// the whole JSON object, for the type's factory (render/type_registry.hpp).
+struct TypedSpec {
   std::string type;
   nlohmann::json params;
   std::string path;  // "effects[0]", to prefix the factory's errors
 };
+using EffectSpec = TypedSpec;
+using ObjectSpec = TypedSpec;
 
 struct Scene {
   std::string name;
@@ -41,6 +44,7 @@ struct Scene {
   Color background{0.03f, 0.03f, 0.06f};
   View view;
   std::vector<Fan> fans;
+  std::vector<ObjectSpec> objects;  // built by World, drawn after the fans
   std::vector<EffectSpec> effects;
 };
 

@@ -15,9 +15,14 @@ namespace {
 
 constexpr std::uint32_t kMinBlades = 2;
 constexpr std::uint32_t kMaxBlades = 64;
-constexpr std::string_view kObjectTypes = "fan, fan_grid";
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+std::string join(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const auto& name : names) joined += (joined.empty() ? "" : ", ") + name;
+  return joined;
+}
 
 // The look shared by a fan and a fan_grid.
 void read_appearance(JsonReader& r, Fan& fan) {
@@ -30,7 +35,8 @@ void read_appearance(JsonReader& r, Fan& fan) {
 
 class SceneParser {
  public:
-  SceneParser(const SceneOptions& options, const EffectRegistry& registry) : options_(options), registry_(registry) {}
+  SceneParser(const SceneOptions& options, const EffectRegistry& registry, const ObjectRegistry& objects)
+      : options_(options), registry_(registry), objects_(objects) {}
 
   Scene parse(const nlohmann::json& json) {
     JsonReader top(json, "");
@@ -75,8 +81,17 @@ class SceneParser {
         parse_fan(r, i);
       } else if (type == "fan_grid") {
         parse_grid(r, i);
+      } else if (objects_.contains(type)) {
+        // Its factory reads and checks the rest when World builds it; "id" is always set.
+        const std::string id = r.string("id", type + std::to_string(i));
+        claim_id(r, id);
+        ObjectSpec spec{.type = type, .params = objects[i], .path = indexed("objects", i)};
+        spec.params["id"] = id;
+        scene_.objects.push_back(std::move(spec));
+        continue;
       } else {
-        r.fail("type", "unknown object type \"" + type + "\" (known: " + std::string(kObjectTypes) + ")");
+        r.fail("type", "unknown object type \"" + type + "\" (known: fan, fan_grid" +
+                           (objects_.types().empty() ? "" : ", ") + join(objects_.types()) + ")");
       }
       r.finish();
     }
@@ -143,11 +158,7 @@ class SceneParser {
       const std::string path = indexed("effects", i);
       JsonReader r(effects[i], path);
       EffectSpec spec{.type = r.string("type"), .params = effects[i], .path = path};
-      if (!registry_.contains(spec.type)) {
-        std::string known;
-        for (const auto& name : registry_.types()) known += (known.empty() ? "" : ", ") + name;
-        r.fail("type", "unknown effect type \"" + spec.type + "\" (known: " + known + ")");
-      }
+      if (!registry_.contains(spec.type)) r.fail("type", registry_.unknown_type_message(spec.type));
       const auto [it, inserted] = declared.emplace(spec.type, path);
       if (!inserted) r.fail("type", spec.type + " is already declared at " + it->second);
       scene_.effects.push_back(std::move(spec));
@@ -156,6 +167,7 @@ class SceneParser {
 
   const SceneOptions& options_;
   const EffectRegistry& registry_;
+  const ObjectRegistry& objects_;
   Scene scene_;
   std::map<std::string, std::string, std::less<>> ids_;
   bool has_grid_ = false;
@@ -163,11 +175,13 @@ class SceneParser {
 
 }  // namespace
 
-Scene parse_scene(const nlohmann::json& json, const SceneOptions& options, const EffectRegistry& registry) {
-  return SceneParser(options, registry).parse(json);
+Scene parse_scene(const nlohmann::json& json, const SceneOptions& options, const EffectRegistry& registry,
+                  const ObjectRegistry& objects) {
+  return SceneParser(options, registry, objects).parse(json);
 }
 
-Scene load_scene(const std::filesystem::path& path, const SceneOptions& options, const EffectRegistry& registry) {
+Scene load_scene(const std::filesystem::path& path, const SceneOptions& options, const EffectRegistry& registry,
+                 const ObjectRegistry& objects) {
   std::ifstream in(path);
   if (!in) throw SceneError(path.string() + ": cannot open the scene file");
   std::ostringstream text;
@@ -179,7 +193,7 @@ Scene load_scene(const std::filesystem::path& path, const SceneOptions& options,
     throw SceneError(path.string() + ": not valid JSON: " + e.what());
   }
   try {
-    return parse_scene(json, options, registry);
+    return parse_scene(json, options, registry, objects);
   } catch (const SceneError& e) {
     throw SceneError(path.string() + ": " + e.what());
   }

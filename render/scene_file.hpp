@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/effect_registry.hpp"
+#include "render/object_registry.hpp"
 #include "render/scene.hpp"
 
 namespace aquapool::render {
@@ -22,14 +23,16 @@ struct SceneOptions {
   std::optional<std::uint32_t> grid_count;
 };
 
-// `registry` decides which effect types are known; parameters are checked when World
-// constructs the effects.
+// `registry` and `objects` decide which effect and object types are known; their
+// parameters are checked when World constructs them.
 Scene parse_scene(const nlohmann::json& json, const SceneOptions& options = {},
-                  const EffectRegistry& registry = builtin_effects());
+                  const EffectRegistry& registry = builtin_effects(),
+                  const ObjectRegistry& objects = builtin_objects());
 
 // Throws SceneError "<file>: ..." if the file cannot be read or is not JSON, and the
 // errors of parse_scene prefixed with the file name.
 Scene load_scene(const std::filesystem::path& path, const SceneOptions& options = {},
-                 const EffectRegistry& registry = builtin_effects());
+                 const EffectRegistry& registry = builtin_effects(),
+                 const ObjectRegistry& objects = builtin_objects());
 
 }  // namespace aquapool::render

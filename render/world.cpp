@@ -1,5 +1,7 @@
 #include "render/world.hpp"
 
+#include <GL/gl.h>
+
 #include <algorithm>
 
 namespace aquapool::render {
@@ -12,11 +14,33 @@ FrameState initial_state(const Scene& scene) {
   return state;
 }
 
+// Runs `draw` with the GL state and matrices it may change saved and restored, so that
+// no object or effect leaks state into the next.
+template <class Draw>
+void isolated(Draw&& draw) {
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  draw();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPopMatrix();
+  glPopAttrib();
+}
+
 }  // namespace
 
-World::World(Scene scene, const EffectRegistry& registry) : scene_(std::move(scene)), state_(initial_state(scene_)) {
+World::World(Scene scene, const EffectRegistry& registry, const ObjectRegistry& objects)
+    : scene_(std::move(scene)), state_(initial_state(scene_)) {
+  objects_.reserve(scene_.objects.size());
+  for (const ObjectSpec& spec : scene_.objects) objects_.push_back(objects.create(spec, scene_));
   effects_.reserve(scene_.effects.size());
   for (const EffectSpec& spec : scene_.effects) effects_.push_back(registry.create(spec, scene_));
+  const WorldParts parts{.objects = objects_, .effects = effects_};
+  for (const auto& effect : effects_) effect->connect(parts);
 }
 
 std::vector<std::string> World::data_pools() const {
@@ -30,9 +54,15 @@ std::vector<std::string> World::data_pools() const {
 }
 
 void World::step(const SimulationInput& input) {
+  tick_ = input.tick;
   for (const auto& effect : effects_) effect->step(input);
   state_ = initial_state(scene_);
   for (const auto& effect : effects_) effect->apply(state_);
+}
+
+void World::draw(const DrawContext& context) const {
+  for (const auto& object : objects_) isolated([&] { object->draw(context); });
+  for (const auto& effect : effects_) isolated([&] { effect->draw(context); });
 }
 
 }  // namespace aquapool::render

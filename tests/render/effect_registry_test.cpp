@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "render/effects/fan_rotation.hpp"
+#include "render/object_registry.hpp"
 #include "render/error.hpp"
 #include "render/scene_file.hpp"
 #include "render/world.hpp"
@@ -33,7 +34,7 @@ class CountingEffect final : public Effect {
 };
 
 EffectRegistry registry_with_counter(Counters& counters) {
-  EffectRegistry registry;
+  EffectRegistry registry("effect");
   registry.add("fan_rotation", make_fan_rotation);
   registry.add("counting", [&counters](const EffectSpec&, const Scene&) {
     return std::make_unique<CountingEffect>(counters);
@@ -93,7 +94,7 @@ TEST(EffectRegistryTest, type_registered_twice_is_refused) {
     registry.add("counting", [](const EffectSpec&, const Scene&) { return std::unique_ptr<Effect>(); });
     ADD_FAILURE() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "EffectRegistry::add: effect type counting is already registered");
+    EXPECT_STREQ(e.what(), "TypeRegistry::add: effect type counting is already registered");
   }
 }
 
@@ -106,6 +107,92 @@ TEST(EffectRegistryTest, unknown_type_names_the_known_ones) {
     ADD_FAILURE() << "accepted";
   } catch (const SceneError& e) {
     EXPECT_STREQ(e.what(), "effects[2].type: unknown effect type \"snowfall\" (known: counting, fan_rotation)");
+  }
+}
+
+// An object that only counts its draws, and an effect that finds it through connect().
+class CountingObject final : public SceneObject {
+ public:
+  CountingObject(std::string id, Counters& counters) : SceneObject(std::move(id)), counters_(counters) {
+    ++counters_.constructed;
+  }
+  void draw(const DrawContext&) const override { ++counters_.applied; }
+
+ private:
+  Counters& counters_;
+};
+
+class ObjectFinder final : public Effect {
+ public:
+  void step(const SimulationInput&) override {}
+  void apply(FrameState&) const override {}
+  void connect(const WorldParts& parts) override {
+    const auto found = parts.objects_of_type<CountingObject>();
+    if (found.empty()) throw SceneError("object_finder: the scene has no counting object");
+    found_ids.clear();
+    for (const CountingObject* object : found) found_ids.push_back(object->id());
+  }
+  std::vector<std::string> found_ids;
+};
+
+struct ObjectFixture {
+  Counters counters;
+  EffectRegistry effects{"effect"};
+  ObjectRegistry objects{"object"};
+  ObjectFinder* finder = nullptr;
+
+  ObjectFixture() {
+    effects.add("object_finder", [this](const EffectSpec&, const Scene&) {
+      auto effect = std::make_unique<ObjectFinder>();
+      finder = effect.get();
+      return effect;
+    });
+    objects.add("counting", [this](const ObjectSpec& spec, const Scene&) {
+      return std::make_unique<CountingObject>(spec.params.at("id").get<std::string>(), counters);
+    });
+  }
+
+  Scene scene(const json& objects_json, const json& effects_json) const {
+    return parse_scene({{"name", "t"}, {"objects", objects_json}, {"effects", effects_json}}, {}, effects, objects);
+  }
+};
+
+TEST(ObjectRegistryTest, declared_objects_are_built_in_order_and_found_by_effects) {
+  ObjectFixture f;
+  const World world(f.scene(json::parse(R"([{"type": "counting", "id": "street"}, {"type": "counting"}])"),
+                            json::parse(R"([{"type": "object_finder"}])")),
+                    f.effects, f.objects);
+  EXPECT_EQ(world.object_count(), 2u);
+  EXPECT_EQ(f.counters.constructed, 2);
+  ASSERT_NE(f.finder, nullptr);
+  EXPECT_EQ(f.finder->found_ids, (std::vector<std::string>{"street", "counting1"}));
+}
+
+TEST(ObjectRegistryTest, undeclared_object_is_never_built) {
+  ObjectFixture f;
+  const World world(f.scene(json::parse(R"([{"type": "fan"}])"), json::array()), f.effects, f.objects);
+  EXPECT_EQ(world.object_count(), 0u);
+  EXPECT_EQ(f.counters.constructed, 0);
+}
+
+TEST(ObjectRegistryTest, effect_missing_its_object_fails_at_connect) {
+  ObjectFixture f;
+  try {
+    const World world(f.scene(json::parse(R"([{"type": "fan"}])"), json::parse(R"([{"type": "object_finder"}])")),
+                      f.effects, f.objects);
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "object_finder: the scene has no counting object");
+  }
+}
+
+TEST(ObjectRegistryTest, object_ids_are_unique_across_fans_and_objects) {
+  ObjectFixture f;
+  try {
+    f.scene(json::parse(R"([{"type": "fan", "id": "a"}, {"type": "counting", "id": "a"}])"), json::array());
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "objects[1].id: \"a\" is already used by objects[0]");
   }
 }
 

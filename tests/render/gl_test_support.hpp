@@ -31,7 +31,7 @@ inline Image render_at(OffscreenContext& context, const Scene& scene, float angl
                        const pools::ProjectorElement& projector) {
   World world(scene);
   world.step(all_fans_at(scene, angle_deg));
-  return render_frame(context, world.scene(), world.state(), pipe, {&projector, 1});
+  return render_frame(context, world, pipe, {&projector, 1});
 }
 
 // The scene's default view, one mono channel, width × height.

@@ -91,7 +91,7 @@ TEST(RenderGLTest, frames_are_bit_identical_across_processes) {
   world.step(input);
   auto context = create_offscreen_context(400, 300);
   const pools::ProjectorElement projector = projector_for_view(scene.view, 400, 300);
-  const Image here = render_frame(*context, world.scene(), world.state(), single_channel_pipe(400, 300), {&projector, 1});
+  const Image here = render_frame(*context, world, single_channel_pipe(400, 300), {&projector, 1});
   EXPECT_EQ(pixel_difference(here, read_png(a)), 0u);
   std::filesystem::remove(a);
   std::filesystem::remove(b);
@@ -156,7 +156,7 @@ TEST(RenderGLTest, pipes_that_do_not_fit_are_refused) {
   const World world(fan_scene());
   const auto error = [&](const pools::PipeElement& pipe) -> std::string {
     try {
-      render_frame(*context, world.scene(), world.state(), pipe, {&projector, 1});
+      render_frame(*context, world, pipe, {&projector, 1});
     } catch (const RenderError& e) {
       return e.what();
     }
@@ -174,7 +174,7 @@ TEST(RenderGLTest, pipes_that_do_not_fit_are_refused) {
   pools::ProjectorElement flat = projector;
   flat.eye = flat.lower_left;
   try {
-    render_frame(*context, world.scene(), world.state(), single_channel_pipe(100, 100), {&flat, 1});
+    render_frame(*context, world, single_channel_pipe(100, 100), {&flat, 1});
     ADD_FAILURE() << "accepted";
   } catch (const CameraError& e) {
     EXPECT_NE(std::string(e.what()).find("render_frame: channel 0 (projector 0): make_camera: eye"), std::string::npos)
