@@ -24,6 +24,7 @@ add_subdirectory(pools)
 add_subdirectory(server)
 add_subdirectory(client)
 add_subdirectory(render)
+add_subdirectory(tracking)
 add_subdirectory(node)
 add_subdirectory(bench)
 

@@ -9,11 +9,13 @@ add_library(aquapool_bench
   pingpong.cpp
   pixel_classifier.cpp
   plot.cpp
+  room.cpp
   server_under_test.cpp
   stats.cpp
   table.cpp
+  tracking_bench.cpp
 )
-target_link_libraries(aquapool_bench PUBLIC aquapool_client aquapool_node aquapool_render Threads::Threads
+target_link_libraries(aquapool_bench PUBLIC aquapool_client aquapool_node aquapool_render aquapool_tracking Threads::Threads
                       PRIVATE aquapool_warnings)
 target_compile_definitions(aquapool_bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 
@@ -26,4 +28,4 @@ target_link_libraries(aquapool-animator PRIVATE aquapool_client CLI11::CLI11 spd
 
 set_target_properties(aquapool-bench aquapool-animator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The bench starts these from its own directory.
-add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node)
+add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node aquapool-tracker)

@@ -11,6 +11,7 @@
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
 #include "bench/fanout_bench.hpp"
+#include "bench/tracking_bench.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
@@ -64,8 +65,26 @@ int main(int argc, char** argv) {
   clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
   clock_cmd->add_option("--out", clock.out_dir, "where clock.csv goes")->capture_default_str();
 
+  TrackingBenchOptions tracking;
+  tracking.config = std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/aqua-room.json";
+  auto* tracking_cmd = app.add_subcommand("tracking", "head tracking: motion-to-photon per sync mode, prediction error and cost");
+  tracking_cmd->add_option("--config", tracking.config, "cluster config with a 'tracking' section")
+      ->check(CLI::ExistingFile)->capture_default_str();
+  tracking_cmd->add_option("--modes", tracking.modes, "free, locked, barrier")->capture_default_str();
+  tracking_cmd->add_option("--seconds", tracking.seconds, "measured seconds per mode")->check(CLI::Range(2.0, 600.0))
+      ->capture_default_str();
+  tracking_cmd->add_option("--fps", tracking.fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  tracking_cmd->add_option("--node-prediction", tracking.node_prediction, "the nodes' --prediction")
+      ->check(CLI::IsMember({"none", "velocity", "acceleration"}))->capture_default_str();
+  tracking_cmd->add_option("--predictions", tracking.predictions, "predictors scored")->capture_default_str();
+  tracking_cmd->add_option("--horizons-ms", tracking.horizons_ms, "prediction horizons swept")->capture_default_str();
+  tracking_cmd->add_option("--noise-mm", tracking.noise_mm, "sensor noise of the scored walk")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  tracking_cmd->add_option("--out", tracking.out_dir, "where tables, CSV and plots go")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (*tracking_cmd) return run_tracking_bench(tracking);
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
     if (*clock_cmd) return run_clock_bench(clock);

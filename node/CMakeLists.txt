@@ -1,5 +1,5 @@
-add_library(aquapool_node frame_tap.cpp state_history.cpp sync_mode.cpp render_node.cpp)
-target_link_libraries(aquapool_node PUBLIC aquapool_client aquapool_render PRIVATE spdlog::spdlog rt aquapool_warnings)
+add_library(aquapool_node frame_tap.cpp head_tracking.cpp state_history.cpp sync_mode.cpp render_node.cpp)
+target_link_libraries(aquapool_node PUBLIC aquapool_client aquapool_render aquapool_tracking PRIVATE spdlog::spdlog rt aquapool_warnings)
 
 add_executable(aquapool-node main.cpp)
 target_link_libraries(aquapool-node PRIVATE aquapool_node CLI11::CLI11 spdlog::spdlog aquapool_warnings)

@@ -1,6 +1,7 @@
 #include "node/frame_tap.hpp"
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -12,7 +13,7 @@ namespace aquapool::node {
 namespace {
 
 constexpr std::uint32_t kTapMagic = 0x50415451;  // "QTAP"
-constexpr std::uint32_t kTapVersion = 1;
+constexpr std::uint32_t kTapVersion = 2;
 
 struct TapHeader {
   std::uint32_t magic;
@@ -164,6 +165,21 @@ std::optional<TappedFrame> FrameTapReader::shown_at(std::int64_t time_ns) const 
     if (frame) return frame;  // else the writer reused that slot meanwhile: look again
   }
   return std::nullopt;
+}
+
+std::vector<FrameInfo> FrameTapReader::recent_infos() const {
+  const TapHeader* h = header(base_);
+  std::vector<FrameInfo> infos;
+  for (std::uint32_t i = 0; i < h->slots; ++i) {
+    const SlotHeader* s = slot(base_, i);
+    const std::uint64_t before = s->sequence.load(std::memory_order_acquire);
+    if (before == 0 || before % 2 != 0) continue;
+    const FrameInfo info = s->info;
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (s->sequence.load(std::memory_order_relaxed) == before) infos.push_back(info);
+  }
+  std::sort(infos.begin(), infos.end(), [](const FrameInfo& a, const FrameInfo& b) { return a.frame < b.frame; });
+  return infos;
 }
 
 }  // namespace aquapool::node

@@ -7,6 +7,7 @@
 // seqlock: the writer makes its sequence odd, writes, makes it even; a reader that
 // sees the sequence change under it retries. Readers never block the writer.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <optional>
@@ -21,6 +22,9 @@ struct FrameInfo {
   std::uint64_t version = 0;          // data-pool version drawn
   std::uint64_t tick = 0;             // simulation tick drawn
   std::int64_t commit_time_ns = 0;    // server-clock commit stamp of the version drawn
+  std::int64_t sensor_time_ns = 0;    // server-clock stamp of the newest head sample drawn; 0: untracked
+  std::uint64_t sensor_version = 0;   // sensor-pool version drawn
+  std::array<float, 3> eye{};         // the first channel's eye (its midpoint when head-tracked)
 };
 
 struct TappedFrame {
@@ -60,6 +64,9 @@ class FrameTapReader {
   // `time_ns` so that every node had its chance to present up to it, like a camera
   // capturing genlocked displays at one instant.
   std::optional<TappedFrame> shown_at(std::int64_t time_ns) const;
+  // The frame records of every complete slot, without pixels, oldest first: what a
+  // reader polling faster than the ring turns over needs to see every frame.
+  std::vector<FrameInfo> recent_infos() const;
 
  private:
   // Copies slot `index` if it is complete and passes `accept`; nullopt otherwise.

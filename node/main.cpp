@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   int budget_ms = 50;
   int barrier_timeout_ms = 1000;
   std::string log_level = "info";
+  std::string prediction = "none";
+  int stale_ms = 500;
   app.add_option("--server", server, "HOST:PORT of aquapoold")->capture_default_str();
   app.add_option("--token-file", token_file, "file holding the shared secret");
   app.add_option("--name", name, "client name (default: node-<display>)");
@@ -51,6 +53,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 1000u))->capture_default_str();
   app.add_option("--barrier-timeout-ms", barrier_timeout_ms, "barrier mode: how long to wait for a release")
       ->check(CLI::Range(1, 60000))->capture_default_str();
+  app.add_option("--sensor-pool", o.tracking.sensor_pool, "head tracking: the sensor pool bound projectors name")
+      ->capture_default_str();
+  app.add_option("--prediction", prediction, "head tracking: none | velocity | acceleration")
+      ->check(CLI::IsMember({"none", "velocity", "acceleration"}))->capture_default_str();
+  app.add_option("--sensor-stale-ms", stale_ms, "head tracking: report a sensor silent this long as stale")
+      ->check(CLI::Range(1, 600000))->capture_default_str();
   app.add_option("--tap", o.tap, "frame tap (POSIX shared memory) name");
   app.add_option("--out", o.out_dir, "directory for PNG frames");
   app.add_option("--out-every", o.out_every, "write every n-th frame as PNG")->check(CLI::Range(1u, 1000000u))
@@ -76,6 +84,8 @@ int main(int argc, char** argv) {
     if (grid_count > 0) o.grid_count = grid_count;
     o.latency_budget = std::chrono::milliseconds(budget_ms);
     o.barrier_timeout = std::chrono::milliseconds(barrier_timeout_ms);
+    o.tracking.prediction = *tracking::prediction_from_name(prediction);
+    o.tracking.stale_after = std::chrono::milliseconds(stale_ms);
     o.client = client::options_for_server(server, token_file);
     o.client.client_name = name.empty() ? "node-" + std::to_string(o.display) : name;
     o.client.role = "node";

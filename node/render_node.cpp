@@ -105,6 +105,7 @@ class DisplaySource {
 // What a frame draws and when it is shown.
 struct FramePlan {
   PoolVersionPtr primary;           // the scene's first data pool at the chosen version
+  tracking::SensorVersionPtr sensors;  // the sensor pool at the chosen version (head tracking)
   std::int64_t present_local_ns = 0;  // 0: as soon as drawn
 };
 
@@ -116,6 +117,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   render::World world(render::load_scene(o.scene, scene_options));
   client::Client client(o.client);
   DisplaySource display(client, o, world.scene());
+  HeadTracking heads(client, o.tracking, display.projectors());
 
   const std::vector<std::string> pool_names = world.data_pools();
   std::map<std::string, std::unique_ptr<StateHistory>> histories;
@@ -147,6 +149,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
 
   std::array<std::int64_t, 16> frame_times{};  // the last frames' draw times, for locked mode's lead
   std::int64_t slowest_recent_frame_ns = 0;
+  std::int64_t last_draw_ns = 0;
   std::uint64_t frame = 0;
   for (; !stop && (o.frames == 0 || frame < o.frames) && (end_local == 0 || local_now_ns() < end_local); ++frame) {
     FramePlan plan;
@@ -155,6 +158,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
         sleep_until_local(next_local);
         next_local += period_ns;
         if (primary) plan.primary = primary->newest();
+        plan.sensors = heads.newest();
         break;
       case SyncMode::Locked: {
         // Frames sit on a grid of the server clock. The state for T is known D before
@@ -164,6 +168,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
         const std::int64_t present_server = ((client.server_now_ns() + lead) / period_ns + 1) * period_ns;
         sleep_until_local(to_local(client, present_server - lead));
         if (primary) plan.primary = primary->newest_stamped_before(present_server - budget_ns);
+        plan.sensors = heads.stamped_before(present_server - budget_ns);
         plan.present_local_ns = to_local(client, present_server);
         break;
       }
@@ -180,6 +185,11 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
           if (primary) plan.primary = primary->at_version(release->version);
           if (release->present_at_ns != 0) plan.present_local_ns = to_local(client, release->present_at_ns);
         }
+        // The heads meet at a barrier of their own: the sensor pool changes at another
+        // rate than the data, and the members must draw the same sample.
+        if (heads.active()) {
+          plan.sensors = heads.agreed(o.barrier_group + "-sensors", frame, o.barrier_members, o.barrier_timeout);
+        }
         break;
       }
     }
@@ -192,10 +202,15 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     }
     const std::int64_t draw_start = local_now_ns();
     world.step(input);
+    // Heads are predicted to when this frame is shown; free mode shows it one draw time from now.
+    const std::int64_t present_server = plan.present_local_ns != 0
+                                            ? client.server_now_ns() + (plan.present_local_ns - local_now_ns())
+                                            : client.server_now_ns() + last_draw_ns;
     const auto pipe = display.pipe();
-    const auto projectors = display.projectors();
-    const render::Image image = render::render_frame(*context, world, pipe, projectors);
-    frame_times[frame % frame_times.size()] = local_now_ns() - draw_start;
+    const auto tracked = heads.apply(plan.sensors, pipe, display.projectors(), present_server);
+    const render::Image image = render::render_frame(*context, world, tracked.view.pipe, tracked.view.projectors);
+    last_draw_ns = local_now_ns() - draw_start;
+    frame_times[frame % frame_times.size()] = last_draw_ns;
     slowest_recent_frame_ns = *std::max_element(frame_times.begin(), frame_times.end());
 
     FrameInfo info;
@@ -207,6 +222,9 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     info.version = plan.primary ? plan.primary->version : 0;
     info.tick = input.tick;
     info.commit_time_ns = plan.primary ? plan.primary->commit_time_ns : 0;
+    info.sensor_time_ns = tracked.sensor_time_ns;
+    info.sensor_version = plan.sensors ? plan.sensors->version : 0;
+    if (pipe.channel_count > 0) info.eye = tracked.view.projectors.at(pipe.channels[0].projector).eye;
     if (tap && (image.width() != tap_width || image.height() != tap_height)) {
       tap_width = image.width();  // the pipe element changed the display's size
       tap_height = image.height();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "client/client.hpp"
+#include "node/head_tracking.hpp"
 #include "node/sync_mode.hpp"
 
 namespace aquapool::node {
@@ -28,6 +29,7 @@ struct NodeOptions {
   std::string barrier_group = "frame";
   std::uint32_t barrier_members = 2;
   std::chrono::milliseconds barrier_timeout{1000};
+  HeadTrackingOptions tracking;             // used when the display's projectors name sensors
   std::string tap;                          // frame tap name; empty: none
   std::filesystem::path out_dir;            // PNGs; empty: none
   std::uint32_t out_every = 60;             // write every n-th frame as PNG

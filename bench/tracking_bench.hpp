@@ -1,0 +1,35 @@
+#pragma once
+// aquapool-bench tracking: what head tracking costs and how well it does.
+//  1. Motion-to-photon on the AQUA config, per sync mode: the room with its tracker
+//     walking the users' heads, one node per display with a frame tap; for each head
+//     sample, the time from its stamp to the present time of the first frame that
+//     used it. And the coherence of each user's displays while the head moves: at
+//     20 Hz grab instants, do all of a user's displays show the same eye?
+//  2. Prediction (none / constant velocity / constant acceleration) as an accuracy
+//     knob: the eye-position error against the synthetic walk's true path at each
+//     horizon (a sweep and the latencies part 1 measured), and the time one
+//     prediction takes.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace aquapool::bench {
+
+struct TrackingBenchOptions {
+  std::filesystem::path config;
+  std::vector<std::string> modes{"free", "locked", "barrier"};
+  std::vector<std::string> predictions{"none", "velocity", "acceleration"};
+  std::string node_prediction = "none";  // what the nodes of part 1 run with
+  double seconds = 4;                    // per mode
+  double fps = 30;
+  int latency_budget_ms = 50;
+  std::vector<double> horizons_ms{0, 10, 20, 35, 50, 75, 100, 150};
+  double noise_mm = 0.5;                 // the walk's sensor noise in part 2
+  double walk_seconds = 120;             // walk time scored per horizon in part 2
+  std::filesystem::path out_dir = "out/tracking";
+};
+
+int run_tracking_bench(const TrackingBenchOptions& options);
+
+}  // namespace aquapool::bench
