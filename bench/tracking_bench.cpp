@@ -29,12 +29,13 @@ using Clock = std::chrono::steady_clock;
 constexpr double kGrabHz = 20;             // the paper's grabber
 constexpr double kEyesAgreeM = 1e-4;       // 0.1 mm: the same eye, up to float rounding
 constexpr std::int64_t kWarmupNs = 1'000'000'000;  // the tracker and nodes settle in
+constexpr int kCostPasses = 9;
 
 struct ModeResult {
   std::string mode;
   Summary m2p_ms;
   std::vector<double> m2p_samples;
-  std::uint32_t grabs = 0, agree = 0, missing = 0;
+  std::uint32_t grabs = 0, agree = 0, same_sample = 0, missing = 0;
   Summary spread_mm;
   double min_node_fps = 0;
 };
@@ -134,13 +135,16 @@ ModeResult measure_mode(const TrackingBenchOptions& o, const std::string& mode, 
         continue;
       }
       double spread = 0;
+      bool one_sample = true;
       for (const auto* a : frames) {
+        one_sample = one_sample && a->sensor_version == frames.front()->sensor_version;
         for (const auto* b : frames) {
           spread = std::max(spread, (Eigen::Vector3f(a->eye.data()) - Eigen::Vector3f(b->eye.data())).cast<double>().norm());
         }
       }
       ++r.grabs;
       if (spread < kEyesAgreeM) ++r.agree;
+      if (one_sample) ++r.same_sample;
       spreads.push_back(spread * 1000);
     }
   }
@@ -174,13 +178,18 @@ PredictionRow score_prediction(const tracking::TrackingConfig& config, const poo
   const auto horizon_ns = static_cast<std::int64_t>(horizon_ms * 1e6);
   std::vector<double> errors;
   std::vector<Eigen::Vector3d> predicted(count);
-  // The timed loop does only what a node does per head and frame: predict, place the eyes.
-  const auto start = Clock::now();
-  for (std::size_t k = 2; k < count; ++k) {
-    const auto pose = tracking::predict(std::span(samples).subspan(k - 2, 3), samples[k].time_ns + horizon_ns, method);
-    predicted[k] = tracking::eyes_of(pose, projector.head_to_eye, projector.eye_separation).centre;
+  // The timed loop does only what a node does per head and frame: predict, place the
+  // eyes. The median of several passes: this machine is shared.
+  std::vector<double> pass_ns;
+  for (int pass = 0; pass < kCostPasses; ++pass) {
+    const auto start = Clock::now();
+    for (std::size_t k = 2; k < count; ++k) {
+      const auto pose = tracking::predict(std::span(samples).subspan(k - 2, 3), samples[k].time_ns + horizon_ns, method);
+      predicted[k] = tracking::eyes_of(pose, projector.head_to_eye, projector.eye_separation).centre;
+    }
+    pass_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - start).count());
   }
-  const double elapsed_ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+  const double elapsed_ns = summarize(pass_ns).p50;
   for (std::size_t k = 2; k < count; ++k) {
     const double t = static_cast<double>(samples[k].time_ns + horizon_ns) * 1e-9;
     const auto truth = tracking::eyes_of(walk.at(t), projector.head_to_eye, projector.eye_separation).centre;
@@ -216,7 +225,7 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
   const std::string run_id = std::to_string(getpid());
 
   std::vector<ModeResult> modes;
-  Table latency({"mode", "sample_hz", "fps", "m2p_samples", "m2p_p50_ms", "m2p_p99_ms", "user_grabs", "eyes_agree_%",
+  Table latency({"mode", "sample_hz", "fps", "m2p_samples", "m2p_p50_ms", "m2p_p99_ms", "user_grabs", "eyes_agree_%", "same_sample_%",
                  "eye_spread_p99_mm", "eye_spread_max_mm", "min_node_fps", "missing"});
   std::vector<Series> cdf;
   for (const auto& mode : o.modes) {
@@ -224,7 +233,8 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
     auto r = measure_mode(o, mode, run_id);
     latency.add_row({mode, fixed(config.rate_hz, 0), fixed(o.fps, 0), std::to_string(r.m2p_ms.count),
                      fixed(r.m2p_ms.p50, 1), fixed(r.m2p_ms.p99, 1), std::to_string(r.grabs),
-                     r.grabs == 0 ? "-" : fixed(100.0 * r.agree / r.grabs, 0), fixed(r.spread_mm.p99, 2),
+                     r.grabs == 0 ? "-" : fixed(100.0 * r.agree / r.grabs, 0),
+                     r.grabs == 0 ? "-" : fixed(100.0 * r.same_sample / r.grabs, 0), fixed(r.spread_mm.p99, 2),
                      fixed(r.spread_mm.max, 2), fixed(r.min_node_fps, 1), std::to_string(r.missing)});
     Series s{mode, {}, {}};
     std::sort(r.m2p_samples.begin(), r.m2p_samples.end());

@@ -36,7 +36,7 @@ trap - EXIT
 rm -f "$port_file"
 
 echo
-echo "== 2. the AQUA room: one node per display of deploy/aqua-room.json =="
+echo "== 2. the AQUA room: one node per display of deploy/aqua-room.json, users head-tracked by a synthetic walk =="
 "$bin/aquapool-bench" cluster --config deploy/aqua-room.json --seconds 3 --out "$out/cluster"
 
 echo
@@ -44,5 +44,10 @@ echo "== 3. frame coherence, Test B at 30 Hz, free / locked / barrier =="
 "$bin/aquapool-bench" coherence --quick --grabs 100 --out "$out/coherence-quick"
 
 echo
+echo "== 4. head tracking: motion-to-photon per sync mode, the eyes of each user's displays =="
+"$bin/aquapool-bench" tracking --seconds 3 --out "$out/tracking"
+
+echo
 echo "Frames of each display: $out/cluster/*.png"
 echo "Coherence table, CSV and plots: $out/coherence-quick/"
+echo "Head-tracking tables, CSV and plots: $out/tracking/"

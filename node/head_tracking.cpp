@@ -34,8 +34,8 @@ HeadTracking::HeadTracking(client::Client& client, const HeadTrackingOptions& op
     if (pool.kind() != protocol::PoolKind::Sensor) {
       throw ProtocolError(ErrorCode::InvalidArgument, "pool '" + options.sensor_pool + "' is not a sensor pool");
     }
-    history_ = std::make_unique<tracking::SensorHistory>();
-    client.subscribe(pool, [h = history_.get()](const pools::Pool& state, const protocol::Update&) {
+    history_ = std::make_shared<tracking::SensorHistory>();
+    client.subscribe(pool, [h = history_](const pools::Pool& state, const protocol::Update&) {
       h->push(version_of(state));
     });
     spdlog::info("node: head tracking from sensor pool '{}', prediction {}", options.sensor_pool,

@@ -54,7 +54,8 @@ class HeadTracking {
  private:
   client::Client& client_;
   HeadTrackingOptions options_;
-  std::unique_ptr<tracking::SensorHistory> history_;
+  // Shared with the update callback, which the Client may run until it is destroyed.
+  std::shared_ptr<tracking::SensorHistory> history_;
   tracking::StaleWatch stale_;
 };
 

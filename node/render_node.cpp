@@ -120,12 +120,14 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   HeadTracking heads(client, o.tracking, display.projectors());
 
   const std::vector<std::string> pool_names = world.data_pools();
-  std::map<std::string, std::unique_ptr<StateHistory>> histories;
+  // Shared with the update callbacks, which the Client may run until it is destroyed
+  // (after these locals, as it was made before them).
+  std::map<std::string, std::shared_ptr<StateHistory>> histories;
   for (const auto& name : pool_names) {
     auto& history = histories[name];
-    history = std::make_unique<StateHistory>();
+    history = std::make_shared<StateHistory>();
     const auto handle = attach_when_present(client, name, stop);
-    client.subscribe(handle, [h = history.get()](const pools::Pool& state, const protocol::Update&) {
+    client.subscribe(handle, [h = history](const pools::Pool& state, const protocol::Update&) {
       h->push(version_of(state));
     });
   }
