@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
     walk_config.users.emplace_back();
     if (!config_file.empty()) walk_config = tracking::load_tracking_config(config_file);
     if (rate_hz > 0) walk_config.rate_hz = rate_hz;
-    if (walk->count_all() > 0 && app.get_subcommand("walk")->get_option("--seed")->count() > 0) {
+    if (walk->get_option("--seed")->count() > 0) {
       for (std::size_t i = 0; i < walk_config.users.size(); ++i) walk_config.users[i].seed = seed + i;
       walk_config.seed = seed;
     }

@@ -17,6 +17,7 @@
 
 #include "client/client.hpp"
 #include "node/frame_tap.hpp"
+#include "node/head_tracking.hpp"
 #include "pools/element_json.hpp"
 #include "tests/support/server_process.hpp"
 
@@ -43,6 +44,7 @@ class TrackerIntegrationTest : public ::testing::Test {
     o.port = port;
     o.client_name = "tracker-test";
     o.role = role;
+    o.connect_timeout = o.request_timeout = 10s;  // hang guards: the machine may be loaded
     return client::Client(o);
   }
   static std::vector<pools::SensorElement> sensors(client::Client& c) {
@@ -149,11 +151,11 @@ TEST_F(TrackerIntegrationTest, ANodeWhoseSensorFallsSilentHoldsTheLastPoseAndSay
   int code = -1;
   std::thread node([&] {
     code = run(std::string(AQUAPOOL_NODE) + " --server 127.0.0.1:" + std::to_string(server.port()) +
-                   " --scene " + AQUAPOOL_SOURCE_DIR "/scenes/fan.json --fps 20 --seconds 3 --sensor-stale-ms 300 --tap " +
+                   " --scene " + AQUAPOOL_SOURCE_DIR "/scenes/fan.json --fps 20 --seconds 4 --sensor-stale-ms 300 --tap " +
                    tap, log);
   });
   std::optional<node::FrameInfo> seen;
-  for (int i = 0; i < 400 && !seen; ++i) {
+  for (int i = 0; i < 1000 && !seen; ++i) {  // hang guard only: the loop ends at the first frame past 10
     std::this_thread::sleep_for(10ms);
     try {
       node::FrameTapReader reader(tap);
@@ -171,6 +173,24 @@ TEST_F(TrackerIntegrationTest, ANodeWhoseSensorFallsSilentHoldsTheLastPoseAndSay
   EXPECT_NEAR(seen->eye[2], 1.5f, 1e-6f);
   EXPECT_EQ(seen->sensor_time_ns, head.timestamp_ns);
   EXPECT_NE(read_file(log).find("sensor 0 is stale"), std::string::npos) << read_file(log);
+}
+
+TEST_F(TrackerIntegrationTest, AnUntrackedRoomDoesNotSubscribeToTheSensorPool) {
+  test::ServerProcess server({.config_json = R"({"pools": [{"name": "sensors", "kind": "sensor", "element_count": 1}]})"});
+  auto c = connect(server.port(), "node");
+  pools::ProjectorElement projector;
+  const std::vector<pools::ProjectorElement> unbound{projector};
+  node::HeadTracking untracked(c, {}, unbound);
+  EXPECT_FALSE(untracked.active());
+  EXPECT_EQ(untracked.newest(), nullptr);
+
+  projector.sensor = 0;
+  const std::vector<pools::ProjectorElement> bound{projector};
+  node::HeadTracking tracked(c, {}, bound);
+  EXPECT_TRUE(tracked.active());
+  for (int i = 0; i < 500 && !tracked.newest(); ++i) std::this_thread::sleep_for(10ms);  // hang guard
+  ASSERT_NE(tracked.newest(), nullptr);  // the subscription's snapshot
+  EXPECT_EQ(tracked.newest()->sensors.size(), 1u);
 }
 
 }  // namespace
