@@ -1,8 +1,8 @@
 #pragma once
 // Starts a whole cluster from a cluster config (deploy/aqua-room.json): aquapoold with
 // the config's pools and roles, the display geometry written to the pipe and
-// projector pools, the animator, and one render node per display, each writing its
-// frames. This is what an operator runs to bring a room up on one host.
+// projector pools, the animator, the head tracker when the config has a "tracking"
+// section (bench/room.hpp), and one render node per display, each writing its frames. This is what an operator runs to bring a room up on one host.
 
 #include <filesystem>
 
