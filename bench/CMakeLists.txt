@@ -5,6 +5,7 @@ add_library(aquapool_bench
   coherence_bench.cpp
   coherence_run.cpp
   fanout_bench.cpp
+  journal_bench.cpp
   netns.cpp
   pingpong.cpp
   pixel_classifier.cpp

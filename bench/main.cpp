@@ -11,6 +11,7 @@
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
 #include "bench/fanout_bench.hpp"
+#include "bench/journal_bench.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
@@ -64,11 +65,27 @@ int main(int argc, char** argv) {
   clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
   clock_cmd->add_option("--out", clock.out_dir, "where clock.csv goes")->capture_default_str();
 
+  JournalBenchOptions journal;
+  auto* journal_cmd = app.add_subcommand("journal", "commit latency per --fsync policy, restore time per journal size");
+  journal_cmd->add_option("--policies", journal.policies, "none, never, everysec, always")
+      ->check(CLI::IsMember({"none", "never", "everysec", "always"}))
+      ->capture_default_str();
+  journal_cmd->add_option("--commits", journal.commits, "measured commits per policy")->check(CLI::Range(1u, 10000000u))
+      ->capture_default_str();
+  journal_cmd->add_option("--floats", journal.floats, "floats per commit")->check(CLI::Range(1u, 65536u))
+      ->capture_default_str();
+  journal_cmd->add_option("--restore-commits", journal.restore_commits, "journal sizes to restore, in commits")
+      ->capture_default_str();
+  journal_cmd->add_option("--work-dir", journal.work_dir, "where the journals go (a real disk, not tmpfs)")
+      ->capture_default_str();
+  journal_cmd->add_option("--out", journal.out_dir, "where tables, CSV and plots go")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
     if (*clock_cmd) return run_clock_bench(clock);
+    if (*journal_cmd) return run_journal_bench(journal);
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};

@@ -56,6 +56,8 @@ PoolHandle Client::attach(const std::string& name) { return PoolHandle(transport
 
 std::vector<protocol::PoolInfo> Client::list_pools() { return transport_->list_pools(); }
 
+std::vector<protocol::StatsEntry> Client::stats() { return transport_->stats(); }
+
 void Client::subscribe(const PoolHandle& pool, UpdateCallback callback) {
   const auto name = pool.name();
   {

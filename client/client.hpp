@@ -91,6 +91,8 @@ class Client {
                       std::uint32_t element_size = 0);
   PoolHandle attach(const std::string& name);
   std::vector<protocol::PoolInfo> list_pools();
+  // The server's counters and gauges by name (aquapool-ctl stats).
+  std::vector<protocol::StatsEntry> stats();
 
   // Applies the snapshot to the local replica before returning; then every update
   // is applied and passed to `callback`.

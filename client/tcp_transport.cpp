@@ -767,6 +767,10 @@ std::vector<protocol::PoolInfo> TcpTransport::list_pools() {
   return session_->call<protocol::PoolList>(protocol::ListPools{}).pools;
 }
 
+std::vector<protocol::StatsEntry> TcpTransport::stats() {
+  return session_->call<protocol::Stats>(protocol::StatsRequest{}).entries;
+}
+
 void TcpTransport::subscribe(const std::string& pool, SubscriptionHandlers handlers) {
   session_->subscribe(pool, std::move(handlers));
 }

@@ -26,6 +26,7 @@ class TcpTransport final : public Transport {
   protocol::PoolInfo allocate(const protocol::Allocate& request) override;
   protocol::PoolInfo attach(const std::string& pool) override;
   std::vector<protocol::PoolInfo> list_pools() override;
+  std::vector<protocol::StatsEntry> stats() override;
   void subscribe(const std::string& pool, SubscriptionHandlers handlers) override;
   void unsubscribe(const std::string& pool) override;
   protocol::WriteAck write(const std::string& pool, std::int64_t present_at_ns,

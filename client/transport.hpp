@@ -73,6 +73,8 @@ class Transport {
   virtual protocol::PoolInfo allocate(const protocol::Allocate& request) = 0;
   virtual protocol::PoolInfo attach(const std::string& pool) = 0;
   virtual std::vector<protocol::PoolInfo> list_pools() = 0;
+  // The server's counters and gauges (docs/SERVER.md, "Metrics").
+  virtual std::vector<protocol::StatsEntry> stats() = 0;
 
   // Returns once handlers.on_snapshot has run for the initial snapshot.
   virtual void subscribe(const std::string& pool, SubscriptionHandlers handlers) = 0;

@@ -50,6 +50,30 @@ Pool::Pool(PoolInfo info)
       data_(std::size_t{info_.element_size} * info_.element_count, std::byte{0}),
       element_versions_(info_.element_count, 0) {}
 
+Pool::Pool(PoolInfo info, std::int64_t commit_time_ns, std::int64_t present_at_ns, protocol::Bytes data,
+           std::vector<std::uint64_t> element_versions)
+    : info_(std::move(info)),
+      commit_time_ns_(commit_time_ns),
+      present_at_ns_(present_at_ns),
+      data_(std::move(data)),
+      element_versions_(std::move(element_versions)) {
+  const std::uint64_t expected = std::uint64_t{info_.element_size} * info_.element_count;
+  if (data_.size() != expected || element_versions_.size() != info_.element_count) {
+    throw ProtocolError(ErrorCode::MalformedPayload,
+                        "pool '" + info_.name + "': " + std::to_string(data_.size()) + " bytes and " +
+                            std::to_string(element_versions_.size()) + " element versions for " +
+                            std::to_string(info_.element_count) + " elements of " +
+                            std::to_string(info_.element_size) + " bytes");
+  }
+  for (const auto v : element_versions_) {
+    if (v > info_.version) {
+      throw ProtocolError(ErrorCode::MalformedPayload, "pool '" + info_.name + "': an element has version " +
+                                                           std::to_string(v) + ", newer than the pool's " +
+                                                           std::to_string(info_.version));
+    }
+  }
+}
+
 std::span<const std::byte> Pool::element(std::uint32_t index) const {
   if (index >= info_.element_count) {
     throw ProtocolError(ErrorCode::IndexOutOfRange, "element " + std::to_string(index) + " of pool '" + info_.name +

@@ -34,6 +34,10 @@ std::uint32_t resolve_element_size(protocol::PoolKind kind, std::uint32_t elemen
 class Pool {
  public:
   explicit Pool(PoolInfo info);  // info.element_size must already be resolved
+  // A pool as a snapshot recorded it, version and all. Throws ProtocolError
+  // (malformed_payload) when the data or the element versions do not fit the shape.
+  Pool(PoolInfo info, std::int64_t commit_time_ns, std::int64_t present_at_ns, protocol::Bytes data,
+       std::vector<std::uint64_t> element_versions);
 
   const PoolInfo& info() const { return info_; }
   std::uint64_t version() const { return info_.version; }
@@ -45,6 +49,7 @@ class Pool {
   std::span<const std::byte> data() const { return data_; }
   std::span<const std::byte> element(std::uint32_t index) const;
   std::uint64_t element_version(std::uint32_t index) const;  // throws IndexOutOfRange
+  std::span<const std::uint64_t> element_versions() const { return element_versions_; }
 
   // Every range inside the pool and of the right byte length; nullopt when good.
   std::optional<Error> validate(std::span<const ElementRange> ranges) const;

@@ -103,6 +103,14 @@ void put(ByteWriter& w, const ErrorMessage& m) {
 }
 void put(ByteWriter&, const Ack&) {}
 void put(ByteWriter&, const Bye&) {}
+void put(ByteWriter&, const StatsRequest&) {}
+void put(ByteWriter& w, const Stats& m) {
+  w.integer(static_cast<std::uint32_t>(m.entries.size()));
+  for (const auto& e : m.entries) {
+    w.string(e.name);
+    w.integer(e.value);
+  }
+}
 
 // --- payload decoders -------------------------------------------------------------
 
@@ -209,6 +217,15 @@ void get(ByteReader& r, ErrorMessage& m) {
 }
 void get(ByteReader&, Ack&) {}
 void get(ByteReader&, Bye&) {}
+void get(ByteReader&, StatsRequest&) {}
+void get(ByteReader& r, Stats& m) {
+  const auto n = r.count("stats count", 10);  // u16 name length, u64 value
+  m.entries.resize(n);
+  for (auto& e : m.entries) {
+    e.name = r.string("stats name", kMaxNameLength);
+    e.value = r.integer<std::uint64_t>("stats value");
+  }
+}
 
 template <std::size_t I = 0>
 bool make_message(std::uint16_t type, Message& out) {
@@ -278,6 +295,8 @@ std::string_view message_type_name(MessageType type) {
     case MessageType::Error: return "Error";
     case MessageType::Ack: return "Ack";
     case MessageType::Bye: return "Bye";
+    case MessageType::StatsRequest: return "StatsRequest";
+    case MessageType::Stats: return "Stats";
   }
   return "Unknown";
 }

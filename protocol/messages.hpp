@@ -216,6 +216,24 @@ struct Bye {
   bool operator==(const Bye&) const = default;
 };
 
+// Client → server: the server's counters (aquapool-ctl stats). Any authenticated role.
+struct StatsRequest {
+  bool operator==(const StatsRequest&) const = default;
+};
+
+struct StatsEntry {
+  std::string name;  // Prometheus style, e.g. aquapool_errors_total{code="timeout"}
+  std::uint64_t value = 0;
+
+  bool operator==(const StatsEntry&) const = default;
+};
+
+struct Stats {
+  std::vector<StatsEntry> entries;
+
+  bool operator==(const Stats&) const = default;
+};
+
 enum class MessageType : std::uint16_t {
   Challenge = 1,
   Handshake = 2,
@@ -238,13 +256,15 @@ enum class MessageType : std::uint16_t {
   Error = 19,
   Ack = 20,
   Bye = 21,
+  StatsRequest = 22,
+  Stats = 23,
 };
 
 // The alternatives are in MessageType order, so index() + 1 is the wire type.
 using Message = std::variant<Challenge, Handshake, Welcome, Allocate, Attach, PoolInfo, ListPools,
                              PoolList, Subscribe, Unsubscribe, WriteBatch, WriteAck, Update, Snapshot,
                              ClockPing, ClockPong, BarrierArrive, BarrierRelease, ErrorMessage, Ack,
-                             Bye>;
+                             Bye, StatsRequest, Stats>;
 
 MessageType type_of(const Message& message);
 std::string_view message_type_name(MessageType type);

@@ -3,8 +3,11 @@ add_library(aquapool_server
   authenticator.cpp
   barrier.cpp
   barrier_service.cpp
+  journal.cpp
+  journal_file.cpp
   listener.cpp
   metrics.cpp
+  metrics_http.cpp
   pool_registry.cpp
   pool_shape.cpp
   server.cpp
@@ -25,4 +28,4 @@ set_target_properties(aquapoold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 # GCC 12 reports a "potential null pointer dereference" inside Boost 1.74's Asio
 # scheduler (scheduler.ipp, compensating_work_started) wherever accept or signal
 # operations are instantiated; the warning is in Boost, not here.
-set_source_files_properties(listener.cpp main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(listener.cpp main.cpp metrics_http.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -57,8 +57,9 @@ void Listener::on_accept(const boost::system::error_code& ec, tcp::socket socket
 void Listener::refuse(tcp::socket socket) {
   ++context_.metrics.connections_refused;
   context_.metrics.count_error(protocol::ErrorCode::LimitExceeded);
-  const std::string message =
-      "the server already has " + std::to_string(context_.options.max_connections) + " connections";
+  context_.metrics.count_breach("max_connections");
+  const std::string message = "the server already has " + std::to_string(context_.options.max_connections) +
+                              " connections, the limit of --max-connections";
   spdlog::warn("refused a connection: {}", message);
   auto shared_socket = std::make_shared<tcp::socket>(std::move(socket));
   auto frame = std::make_shared<const protocol::Bytes>(

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <spdlog/spdlog.h>
 
 #include "server/server.hpp"
@@ -31,8 +32,10 @@ void write_port_file(const std::filesystem::path& path, std::uint16_t port) {
 int run(int argc, char** argv) {
   CLI::App app{"aquapoold: the aquapool virtual-shared-memory pool server"};
   ServerOptions options;
-  std::string config_file, token_file, port_file, log_level = "info";
+  std::string config_file, token_file, port_file, metrics_port_file, log_level = "info", fsync = "everysec";
   std::uint32_t handshake_ms = 5000, write_ms = 10000, idle_ms = 30000, barrier_ms = 1000, present_lead_ms = 0;
+  std::uint32_t fsync_interval_ms = 1000;
+  std::optional<std::uint16_t> metrics_port;
   app.add_option("--listen", options.listen_address, "address to listen on")->capture_default_str();
   app.add_option("--port", options.port, "TCP port; 0 picks an ephemeral one")->capture_default_str();
   app.add_option("--config", config_file, "JSON config: pools declared up front, roles and rights")
@@ -59,6 +62,23 @@ int run(int argc, char** argv) {
   app.add_option("--max-connections", options.max_connections, "connections served at once")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--max-pools-per-client", options.max_pools_per_client, "pools one client name may allocate")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--journal-dir", options.journal_dir,
+                 "keep pools across restarts: journal and snapshot in this directory (docs/JOURNAL.md)");
+  app.add_option("--fsync", fsync, "when the journal is fsynced: always (before each ack), everysec, never")
+      ->check(CLI::IsMember({"always", "everysec", "never"}))
+      ->capture_default_str();
+  app.add_option("--fsync-interval-ms", fsync_interval_ms, "the period of --fsync everysec")
+      ->check(CLI::Range(1u, 60000u))
+      ->capture_default_str();
+  app.add_option("--journal-compact-bytes", options.journal_compact_bytes,
+                 "compact the journal into a snapshot when it grows beyond this")
+      ->check(CLI::Range(std::uint64_t{4096}, std::uint64_t{1} << 40))
+      ->capture_default_str();
+  app.add_option("--metrics-port", metrics_port, "serve Prometheus metrics on 127.0.0.1:PORT (0: ephemeral)");
+  app.add_option("--metrics-port-file", metrics_port_file, "write the metrics port number to this file");
   app.add_option("--port-file", port_file, "write the bound port number to this file");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
@@ -71,12 +91,17 @@ int run(int argc, char** argv) {
   options.idle_timeout = std::chrono::milliseconds(idle_ms);
   options.barrier_timeout = std::chrono::milliseconds(barrier_ms);
   options.barrier_present_lead = std::chrono::milliseconds(present_lead_ms);
+  options.fsync = fsync == "always" ? FsyncPolicy::Always : fsync == "never" ? FsyncPolicy::Never : FsyncPolicy::EverySecond;
+  options.fsync_interval = std::chrono::milliseconds(fsync_interval_ms);
+  options.metrics_port = metrics_port;
+  if (!metrics_port_file.empty() && !metrics_port) throw std::runtime_error("--metrics-port-file needs --metrics-port");
   if (!token_file.empty()) options.token = read_token_file(token_file);
   const ServerConfig config = config_file.empty() ? ServerConfig{} : load_config(config_file, options.max_message_size);
   options.server_name = config.server_name;
 
   boost::asio::io_context io;  // run by this one thread only, see server/server.hpp
   Server server(io, options, config);
+  if (!metrics_port_file.empty()) write_port_file(metrics_port_file, server.metrics_port());
   if (!port_file.empty()) write_port_file(port_file, server.port());
 
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);

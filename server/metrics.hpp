@@ -1,10 +1,13 @@
 #pragma once
-// Simple counters of what the server did. Touched only from the I/O thread, so plain
-// integers suffice; a later issue exposes them.
+// Counters and gauges of what the server did. Touched only from the I/O thread, so
+// plain integers suffice. samples() is the one list that the shutdown line, the Stats
+// reply (aquapool-ctl stats) and the Prometheus endpoint all print.
 
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "protocol/error.hpp"
 
@@ -25,8 +28,32 @@ struct Metrics {
   std::uint64_t barrier_releases = 0;
   std::uint64_t barrier_timeouts = 0;
   std::map<protocol::ErrorCode, std::uint64_t> errors_sent;
+  // By the flag that set the limit: "max_connections", "handshake_timeout_ms",
+  // "max_pools_per_client", "reply_queue" (a client that does not read its replies),
+  // "write_timeout_ms" (a slow subscriber).
+  std::map<std::string, std::uint64_t, std::less<>> limit_breaches;
+
+  std::uint64_t journal_records = 0;
+  std::uint64_t journal_bytes = 0;            // appended since start
+  std::uint64_t journal_fsyncs = 0;
+  std::uint64_t journal_unsynced_bytes = 0;   // appended but not yet fsynced: the journal's lag
+  std::uint64_t journal_size_bytes = 0;       // the journal file now
+  std::uint64_t journal_compactions = 0;
+  std::uint64_t journal_torn_bytes_dropped = 0;
+  std::uint64_t restored_pools = 0;
+  std::uint64_t restored_commits = 0;  // journal commits replayed on top of the snapshot
+  std::uint64_t restore_us = 0;
 
   void count_error(protocol::ErrorCode code) { ++errors_sent[code]; }
+  void count_breach(std::string_view limit) { ++limit_breaches[std::string(limit)]; }
+
+  struct Sample {
+    std::string name;    // Prometheus style: aquapool_commits_total, aquapool_errors_total{code="..."}
+    std::uint64_t value = 0;
+    bool counter = true;  // false: a gauge
+    std::string help;
+  };
+  std::vector<Sample> samples() const;
 
   // One line for the log, e.g. at shutdown.
   std::string summary() const;

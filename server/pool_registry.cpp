@@ -1,6 +1,7 @@
 #include "server/pool_registry.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "pools/elements.hpp"
 #include "protocol/codec.hpp"
@@ -23,7 +24,7 @@ const SharedBytes& CommitUpdate::frame() {
   return frame_;
 }
 
-Result<protocol::PoolInfo> PoolRegistry::allocate(const protocol::Allocate& request) {
+Result<protocol::PoolInfo> PoolRegistry::allocate(const protocol::Allocate& request, std::string_view owner) {
   if (request.name.empty()) return protocol::Error{ErrorCode::InvalidArgument, "pool name is empty"};
   std::optional<protocol::Error> error;
   const std::uint32_t size =
@@ -50,9 +51,76 @@ Result<protocol::PoolInfo> PoolRegistry::allocate(const protocol::Allocate& requ
   info.kind = request.kind;
   info.element_size = size;
   info.element_count = request.element_count;
-  entries_.push_back(std::make_unique<Entry>(Entry{pools::Pool(info), {}}));
-  ids_.emplace(info.name, info.pool_id);
+  if (log_ != nullptr) {
+    if (auto log_error = log_->pool_created(info, owner)) return *log_error;
+  }
+  add(pools::Pool(info), std::string(owner));
   return info;
+}
+
+void PoolRegistry::add(pools::Pool pool, std::string owner) {
+  const auto id = pool.info().pool_id;
+  ids_.emplace(pool.info().name, id);
+  entries_.push_back(std::make_unique<Entry>(Entry{std::move(pool), std::move(owner), {}}));
+}
+
+std::size_t PoolRegistry::owned_by(std::string_view owner) const {
+  return static_cast<std::size_t>(
+      std::count_if(entries_.begin(), entries_.end(), [&](const auto& e) { return e->owner == owner; }));
+}
+
+const std::string& PoolRegistry::owner(std::uint32_t pool_id) const { return entries_.at(pool_id - 1)->owner; }
+
+void PoolRegistry::check_restorable(const protocol::PoolInfo& info) const {
+  const std::string what = "pool '" + info.name + "' (id " + std::to_string(info.pool_id) + ")";
+  if (info.pool_id != entries_.size() + 1) {
+    throw std::runtime_error(what + " is out of order: the next pool id is " + std::to_string(entries_.size() + 1));
+  }
+  if (info.name.empty() || ids_.contains(info.name)) throw std::runtime_error(what + ": the name is empty or taken");
+  std::optional<protocol::Error> error;
+  const auto size = resolve_pool_shape(info.kind, info.element_size, info.element_count, max_message_size_, error);
+  if (error) throw std::runtime_error(what + ": " + error->message);
+  if (size != info.element_size) {
+    throw std::runtime_error(what + ": element size " + std::to_string(info.element_size) + " resolves to " +
+                             std::to_string(size));
+  }
+}
+
+void PoolRegistry::restore(pools::PoolState state) {
+  check_restorable(state.info);
+  try {
+    add(pools::Pool(state.info, state.commit_time_ns, state.present_at_ns, std::move(state.data),
+                    std::move(state.element_versions)),
+        std::move(state.owner));
+  } catch (const protocol::ProtocolError& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
+void PoolRegistry::replay(const pools::PoolCreated& created) {
+  if (const pools::Pool* existing = find(created.info.pool_id); existing != nullptr) {
+    // Already in the snapshot the journal was compacted into.
+    if (existing->info().name == created.info.name) return;
+    throw std::runtime_error("pool id " + std::to_string(created.info.pool_id) + " is '" + existing->info().name +
+                             "' in the snapshot but '" + created.info.name + "' in the journal");
+  }
+  protocol::PoolInfo info = created.info;
+  info.version = 0;
+  check_restorable(info);
+  add(pools::Pool(info), created.owner);
+}
+
+void PoolRegistry::replay(const pools::CommitRecord& commit) {
+  Entry* e = entry(commit.pool_id);
+  if (e == nullptr) throw std::runtime_error("a commit to pool id " + std::to_string(commit.pool_id) + ", which does not exist");
+  const auto current = e->pool.version();
+  if (commit.version <= current) return;
+  const std::string what = "pool '" + e->pool.info().name + "': commit of version " + std::to_string(commit.version);
+  if (commit.version != current + 1) {
+    throw std::runtime_error(what + " follows version " + std::to_string(current) + ": versions are missing");
+  }
+  if (auto error = e->pool.validate(commit.ranges)) throw std::runtime_error(what + ": " + error->message);
+  e->pool.commit(commit.ranges, commit.commit_time_ns, commit.present_at_ns);
 }
 
 const pools::Pool* PoolRegistry::find(std::string_view name) const {
@@ -83,6 +151,9 @@ Result<protocol::WriteAck> PoolRegistry::commit(const protocol::WriteBatch& batc
     return protocol::Error{ErrorCode::UnknownPool, "pool id " + std::to_string(batch.pool_id) + " does not exist"};
   }
   if (auto error = e->pool.validate(batch.ranges)) return *error;
+  if (log_ != nullptr) {
+    if (auto log_error = log_->committed(batch, e->pool.version() + 1, commit_time_ns)) return *log_error;
+  }
   const std::uint64_t version = e->pool.commit(batch.ranges, commit_time_ns, batch.present_at_ns);
 
   CommitUpdate update(e->pool, batch.ranges);

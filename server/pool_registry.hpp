@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "pools/journal_format.hpp"
 #include "pools/pool.hpp"
 #include "protocol/messages.hpp"
 
@@ -45,6 +46,17 @@ class Subscriber {
   virtual void on_commit(CommitUpdate& update) = 0;
 };
 
+// What the registry must not forget (server/journal.hpp implements it). Each call
+// comes before the change it records takes effect, and an error returned stops the
+// change: nothing is acknowledged that is not recorded.
+class CommitLog {
+ public:
+  virtual ~CommitLog() = default;
+  virtual std::optional<protocol::Error> pool_created(const protocol::PoolInfo& info, std::string_view owner) = 0;
+  virtual std::optional<protocol::Error> committed(const protocol::WriteBatch& batch, std::uint64_t version,
+                                                   std::int64_t commit_time_ns) = 0;
+};
+
 template <typename T>
 using Result = std::variant<T, protocol::Error>;
 
@@ -52,9 +64,24 @@ class PoolRegistry {
  public:
   explicit PoolRegistry(std::uint32_t max_message_size) : max_message_size_(max_message_size) {}
 
+  // Every later allocation and commit is recorded there first; null records nothing.
+  void set_log(CommitLog* log) { log_ = log; }
+
   // Creates the pool, or returns the existing one if kind and shape match
-  // (pool_exists otherwise). Shapes are checked by resolve_pool_shape.
-  Result<protocol::PoolInfo> allocate(const protocol::Allocate& request);
+  // (pool_exists otherwise). Shapes are checked by resolve_pool_shape. owner names
+  // the allocating client ("" for the config's pools).
+  Result<protocol::PoolInfo> allocate(const protocol::Allocate& request, std::string_view owner = {});
+  // How many pools `owner` allocated (the per-client quota counts these).
+  std::size_t owned_by(std::string_view owner) const;
+  const std::string& owner(std::uint32_t pool_id) const;  // pool_id must exist
+
+  // Restoring at start, before anyone connects, recording nothing. Each throws
+  // std::runtime_error naming what does not fit: a pool id out of order, a shape
+  // resolve_pool_shape refuses, a commit to an unknown pool or one that skips versions.
+  void restore(pools::PoolState state);
+  void replay(const pools::PoolCreated& created);
+  // A commit at or below the pool's version is already in the state and is skipped.
+  void replay(const pools::CommitRecord& commit);
 
   const pools::Pool* find(std::string_view name) const;
   const pools::Pool* find(std::uint32_t pool_id) const;
@@ -72,11 +99,15 @@ class PoolRegistry {
  private:
   struct Entry {
     pools::Pool pool;
+    std::string owner;
     std::vector<Subscriber*> subscribers;
   };
   Entry* entry(std::uint32_t pool_id);
+  void add(pools::Pool pool, std::string owner);
+  void check_restorable(const protocol::PoolInfo& info) const;
 
   std::uint32_t max_message_size_;
+  CommitLog* log_ = nullptr;
   std::vector<std::unique_ptr<Entry>> entries_;  // pool id = index + 1
   std::map<std::string, std::uint32_t, std::less<>> ids_;
 };

@@ -40,12 +40,19 @@ Server::Server(asio::io_context& io, ServerOptions options, const ServerConfig& 
                 }),
       context_{options_, authenticator_, rights_, pools_, barriers_, sessions_, metrics_},
       listener_(io, listen_endpoint(options_, authenticator_.has_token()), context_) {
+  if (!options_.journal_dir.empty()) {
+    journal_ = std::make_unique<Journal>(io, options_, metrics_);
+    journal_->restore(pools_);
+    pools_.set_log(journal_.get());
+  }
+  // A restored pool the config also declares is kept if its shape matches.
   for (const auto& declared : config.pools) {
     auto result = pools_.allocate({declared.name, declared.kind, declared.element_count, declared.element_size});
     if (const auto* error = std::get_if<protocol::Error>(&result)) {
       throw std::runtime_error("pool '" + declared.name + "': " + error->message);
     }
   }
+  if (options_.metrics_port) metrics_http_ = std::make_unique<MetricsHttp>(io, *options_.metrics_port, metrics_);
   listener_.start();
   spdlog::info("aquapoold listening on {}:{} ({} pools declared, {})", options_.listen_address, port(),
                config.pools.size(), authenticator_.has_token() ? "token required" : "no token, loopback only");
@@ -56,6 +63,8 @@ void Server::stop() {
   listener_.stop();
   barriers_.stop();
   sessions_.stop_all();
+  if (metrics_http_) metrics_http_->stop();
+  if (journal_) journal_->close();
 }
 
 }  // namespace aquapool::server

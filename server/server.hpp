@@ -6,12 +6,15 @@
 
 #include <boost/asio/io_context.hpp>
 #include <cstdint>
+#include <memory>
 
 #include "server/access_rights.hpp"
 #include "server/authenticator.hpp"
 #include "server/barrier_service.hpp"
+#include "server/journal.hpp"
 #include "server/listener.hpp"
 #include "server/metrics.hpp"
+#include "server/metrics_http.hpp"
 #include "server/pool_registry.hpp"
 #include "server/server_config.hpp"
 #include "server/server_context.hpp"
@@ -21,12 +24,15 @@ namespace aquapool::server {
 
 class Server {
  public:
-  // Declares the config's pools and binds. Throws std::runtime_error when asked to
-  // listen beyond loopback without a token, boost::system::system_error when the
+  // Restores the journal (with --journal-dir), declares the config's pools and binds.
+  // Throws std::runtime_error when asked to listen beyond loopback without a token or
+  // when the journal or snapshot is corrupt, boost::system::system_error when the
   // address cannot be bound.
   Server(boost::asio::io_context& io, ServerOptions options, const ServerConfig& config);
 
   std::uint16_t port() const { return listener_.port(); }
+  // The Prometheus endpoint's port; 0 without --metrics-port.
+  std::uint16_t metrics_port() const { return metrics_http_ ? metrics_http_->port() : 0; }
   const Metrics& metrics() const { return metrics_; }
 
   // Stops accepting and closes every session; io_context::run() then returns.
@@ -42,6 +48,8 @@ class Server {
   BarrierService barriers_;
   ServerContext context_;
   Listener listener_;
+  std::unique_ptr<Journal> journal_;
+  std::unique_ptr<MetricsHttp> metrics_http_;
 };
 
 }  // namespace aquapool::server

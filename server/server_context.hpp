@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "protocol/messages.hpp"
@@ -19,6 +20,11 @@ class BarrierService;
 class SessionManager;
 struct Metrics;
 
+// When the journal is fsynced, as Redis's appendfsync: every commit before its ack,
+// every fsync_interval on a timer, or never (the kernel writes back when it likes).
+// Every policy survives a crash of aquapoold; only `always` survives a power loss.
+enum class FsyncPolicy { Always, EverySecond, Never };
+
 struct ServerOptions {
   std::string listen_address = "127.0.0.1";
   std::uint16_t port = 7400;  // 0: an ephemeral port, see Server::port()
@@ -31,6 +37,12 @@ struct ServerOptions {
   std::chrono::milliseconds barrier_timeout{1000};
   std::chrono::milliseconds barrier_present_lead{0};  // release time → present_at
   std::size_t max_connections = 256;
+  std::size_t max_pools_per_client = 64;  // pools one client name may allocate
+  std::string journal_dir;                // empty: no persistence
+  FsyncPolicy fsync = FsyncPolicy::EverySecond;
+  std::chrono::milliseconds fsync_interval{1000};
+  std::uint64_t journal_compact_bytes = 64u << 20;  // compact into a snapshot beyond this
+  std::optional<std::uint16_t> metrics_port;        // Prometheus text on 127.0.0.1; 0: ephemeral
 };
 
 struct ServerContext {

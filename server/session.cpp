@@ -103,6 +103,7 @@ void Session::process_input() {
   const protocol::DecodeLimits limits{context_.options.max_message_size};
   while (state_ == State::AwaitingHandshake || state_ == State::Ready) {
     if (replies_full()) {
+      if (!input_paused_) context_.metrics.count_breach("reply_queue");
       input_paused_ = true;
       return;
     }
@@ -184,6 +185,7 @@ void Session::handle_request(std::uint32_t request_id, protocol::Message& messag
     queue({nullptr, Envelope{request_id, ClockPong{m->t1, last_read_ns_, 0}}});
     return;
   }
+  if (std::holds_alternative<StatsRequest>(message)) return on_stats(request_id);
   if (std::holds_alternative<Bye>(message)) return begin_close("client said bye");
   if (std::holds_alternative<Handshake>(message)) {
     return send_error(request_id, ErrorCode::UnexpectedMessage, "the session is already authenticated");
@@ -198,7 +200,15 @@ void Session::on_allocate(std::uint32_t request_id, const protocol::Allocate& re
     return send_error(request_id, ErrorCode::PermissionDenied, "role '" + role_ + "' may not allocate pools");
   }
   const bool existed = context_.pools.find(request.name) != nullptr;
-  auto result = context_.pools.allocate(request);
+  if (!existed && context_.pools.owned_by(client_name_) >= context_.options.max_pools_per_client) {
+    context_.metrics.count_breach("max_pools_per_client");
+    const std::string message = "client '" + client_name_ + "' already allocated " +
+                                std::to_string(context_.options.max_pools_per_client) +
+                                " pools, the limit of --max-pools-per-client";
+    spdlog::warn("session {} ({}): allocation of '{}' refused: {}", id_, who(), request.name, message);
+    return send_error(request_id, ErrorCode::LimitExceeded, message);
+  }
+  auto result = context_.pools.allocate(request, client_name_);
   if (auto* error = std::get_if<protocol::Error>(&result)) {
     return send_error(request_id, error->code, std::move(error->message));
   }
@@ -269,6 +279,12 @@ void Session::on_write_batch(std::uint32_t request_id, const protocol::WriteBatc
   }
   ++context_.metrics.commits;
   send(request_id, std::get<protocol::WriteAck>(result));
+}
+
+void Session::on_stats(std::uint32_t request_id) {
+  protocol::Stats stats;
+  for (auto& sample : context_.metrics.samples()) stats.entries.push_back({std::move(sample.name), sample.value});
+  send(request_id, std::move(stats));
 }
 
 void Session::on_barrier_arrive(std::uint32_t request_id, const protocol::BarrierArrive& request) {
@@ -440,9 +456,11 @@ void Session::arm(asio::steady_timer& timer, std::chrono::milliseconds after, vo
 void Session::disarm(asio::steady_timer& timer) { timer.expires_at(asio::steady_timer::time_point::max()); }
 
 void Session::on_handshake_timeout() {
+  context_.metrics.count_breach("handshake_timeout_ms");
   spdlog::warn("session {} ({}): no handshake within {} ms", id_, who(), context_.options.handshake_timeout.count());
   close_with_error(0, ErrorCode::Timeout,
-                   "no handshake within " + std::to_string(context_.options.handshake_timeout.count()) + " ms");
+                   "no handshake within " + std::to_string(context_.options.handshake_timeout.count()) +
+                       " ms (--handshake-timeout-ms)");
 }
 
 void Session::on_idle_timeout() {
@@ -453,6 +471,7 @@ void Session::on_idle_timeout() {
 
 void Session::on_write_timeout() {
   ++context_.metrics.slow_disconnects;
+  context_.metrics.count_breach("write_timeout_ms");
   spdlog::warn("session {} ({}): slow subscriber disconnected: a write did not complete within {} ms", id_, who(),
                context_.options.write_timeout.count());
   stop("write timeout");

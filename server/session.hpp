@@ -69,6 +69,7 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   void on_unsubscribe(std::uint32_t request_id, const protocol::Unsubscribe& request);
   void on_write_batch(std::uint32_t request_id, const protocol::WriteBatch& request);
   void on_barrier_arrive(std::uint32_t request_id, const protocol::BarrierArrive& request);
+  void on_stats(std::uint32_t request_id);
 
   void send(std::uint32_t request_id, protocol::Message message);
   void send_error(std::uint32_t request_id, protocol::ErrorCode code, std::string message);

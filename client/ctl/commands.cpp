@@ -34,6 +34,10 @@ void list_pools(Client& client, std::ostream& out) {
   }
 }
 
+void print_stats(Client& client, std::ostream& out) {
+  for (const auto& entry : client.stats()) out << entry.name << ' ' << entry.value << '\n';
+}
+
 void dump_pool(Client& client, const std::string& pool, std::ostream& out) {
   const auto handle = client.attach(pool);
   client.subscribe(handle);

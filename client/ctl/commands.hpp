@@ -12,6 +12,8 @@
 namespace aquapool::client::ctl {
 
 void list_pools(Client& client, std::ostream& out);
+// One "NAME VALUE" line per counter and gauge, in the server's order.
+void print_stats(Client& client, std::ostream& out);
 void dump_pool(Client& client, const std::string& pool, std::ostream& out);
 void write_element(Client& client, const std::string& pool, std::uint32_t index, const std::string& json,
                    std::ostream& out);

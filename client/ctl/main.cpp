@@ -1,6 +1,6 @@
 // aquapool-ctl: inspect and poke a running aquapoold.
 //   aquapool-ctl --server 127.0.0.1:7400 --token-file token --role admin list
-//   aquapool-ctl ... dump POOL | write POOL INDEX JSON | watch POOL [--count N] [--seconds S]
+//   aquapool-ctl ... dump POOL | write POOL INDEX JSON | watch POOL [--count N] [--seconds S] | stats
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   write->add_option("POOL", pool)->required();
   write->add_option("INDEX", index)->required();
   write->add_option("JSON", fields, "fields to replace, e.g. '{\"eye\":[0,1.7,0]}'")->required();
+  auto* stats = app.add_subcommand("stats", "the server's counters: connections, commits, bytes, errors, journal");
   auto* watch = app.add_subcommand("watch", "print each update: version, commits, changed values, latency");
   watch->add_option("POOL", pool)->required();
   aquapool::client::ctl::WatchLimits limits;
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
       aquapool::client::ctl::dump_pool(client, pool, std::cout);
     } else if (write->parsed()) {
       aquapool::client::ctl::write_element(client, pool, index, fields, std::cout);
+    } else if (stats->parsed()) {
+      aquapool::client::ctl::print_stats(client, std::cout);
     } else if (watch->parsed()) {
       aquapool::client::ctl::watch_pool(client, pool, limits, std::cout);
     } else {

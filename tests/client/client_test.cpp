@@ -46,6 +46,7 @@ class FakeTransport final : public Transport {
     return pools.at(name);
   }
   std::vector<protocol::PoolInfo> list_pools() override { return {}; }
+  std::vector<protocol::StatsEntry> stats() override { return {}; }
   void subscribe(const std::string& pool, SubscriptionHandlers handlers) override {
     handlers.on_snapshot(snapshots.at(pool), false);
     subscriptions[pool] = std::move(handlers);

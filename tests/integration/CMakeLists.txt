@@ -8,3 +8,14 @@ target_link_libraries(client_integration_test
 target_compile_definitions(client_integration_test PRIVATE AQUAPOOL_CTL_PATH="$<TARGET_FILE:aquapool-ctl>")
 add_dependencies(client_integration_test aquapool-ctl)
 gtest_discover_tests(client_integration_test PROPERTIES LABELS "integration" TIMEOUT 120)
+
+# The journal, the limits and the metrics (docs/JOURNAL.md, docs/SERVER.md).
+add_executable(durability_integration_test
+  durability_integration_test.cpp
+  limits_metrics_integration_test.cpp
+)
+target_link_libraries(durability_integration_test
+  PRIVATE aquapool_client aquapool_test_support GTest::gtest_main aquapool_warnings)
+target_compile_definitions(durability_integration_test PRIVATE AQUAPOOL_CTL_PATH="$<TARGET_FILE:aquapool-ctl>")
+add_dependencies(durability_integration_test aquapool-ctl aquapoold)
+gtest_discover_tests(durability_integration_test PROPERTIES LABELS "integration" TIMEOUT 300)

@@ -50,6 +50,8 @@ std::vector<Envelope> all_messages() {
       {18, ErrorMessage{ErrorCode::IndexOutOfRange, "elements 10..13 are outside pool 'scene' of 12 elements"}},
       {19, Ack{}},
       {0xffffffff, Bye{}},
+      {20, StatsRequest{}},
+      {21, Stats{{{"aquapool_commits_total", 12}, {"aquapool_errors_total{code=\"timeout\"}", 3}}}},
   };
 }
 

@@ -3,6 +3,7 @@ add_executable(server_unit_tests
   auth_proof_test.cpp
   barrier_test.cpp
   pool_registry_test.cpp
+  pool_registry_restore_test.cpp
   server_config_test.cpp
   token_file_test.cpp
 )

@@ -1,0 +1,27 @@
+#pragma once
+// What durability costs: commit latency and throughput of one writer against a real
+// aquapoold per --fsync policy (and without a journal, the baseline), and how long a
+// restart takes to restore journals of growing size. Journals go under work_dir,
+// which must be on the disk being measured (a tmpfs makes every fsync free).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace aquapool::bench {
+
+struct JournalBenchOptions {
+  std::vector<std::string> policies{"none", "never", "everysec", "always"};
+  std::uint32_t commits = 2000;  // measured per policy, after warm-up
+  std::uint32_t warmup_commits = 100;
+  std::uint32_t floats = 256;    // per commit: 1 KiB
+  std::vector<std::uint32_t> restore_commits{10000, 40000, 100000};
+  std::string work_dir = "out/bench/journal-work";
+  std::string out_dir = "out/bench";
+};
+
+// Runs both measurements, prints the tables, writes journal.csv, journal_restore.csv
+// and their plots; returns 0.
+int run_journal_bench(const JournalBenchOptions& options);
+
+}  // namespace aquapool::bench
