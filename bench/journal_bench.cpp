@@ -35,10 +35,14 @@ std::uint64_t stat(client::Client& client, const std::string& name) {
   return 0;
 }
 
-std::vector<std::string> server_args(const std::string& policy, const std::string& dir) {
-  if (policy == "none") return {};
+ServerSpec journaled_server(const std::string& policy, const std::string& dir) {
+  ServerSpec spec;
   // No compaction during the measurement: its cost is a separate question.
-  return {"--journal-dir", dir, "--fsync", policy, "--journal-compact-bytes", std::to_string(std::uint64_t{1} << 40)};
+  if (policy != "none") {
+    spec.extra_args = {"--journal-dir", dir, "--fsync", policy, "--journal-compact-bytes",
+                       std::to_string(std::uint64_t{1} << 40)};
+  }
+  return spec;
 }
 
 struct PolicyResult {
@@ -51,7 +55,7 @@ struct PolicyResult {
 PolicyResult measure_policy(const std::string& policy, const JournalBenchOptions& options) {
   const std::string dir = options.work_dir + "/" + policy;
   std::filesystem::remove_all(dir);
-  ServerUnderTest server(ServerSpec{.extra_args = server_args(policy, dir)});
+  ServerUnderTest server(journaled_server(policy, dir));
   client::Client writer(writer_options(server.port()));
   const auto pool = writer.allocate("journal-bench", protocol::PoolKind::Data, 1, options.floats * 4);
   std::vector<float> values(options.floats);
@@ -84,7 +88,7 @@ RestoreResult measure_restore(std::uint32_t commits, const JournalBenchOptions& 
   const std::string dir = options.work_dir + "/restore";
   std::filesystem::remove_all(dir);
   {
-    ServerUnderTest server(ServerSpec{.extra_args = server_args("never", dir)});
+    ServerUnderTest server(journaled_server("never", dir));
     client::Client writer(writer_options(server.port()));
     const auto pool = writer.allocate("journal-bench", protocol::PoolKind::Data, 16, options.floats * 4);
     std::vector<float> values(options.floats);
@@ -97,7 +101,7 @@ RestoreResult measure_restore(std::uint32_t commits, const JournalBenchOptions& 
   result.journal_mib =
       static_cast<double>(std::filesystem::file_size(dir + "/journal.aqpj")) / (1024.0 * 1024.0);
   const auto start = Clock::now();
-  ServerUnderTest server(ServerSpec{.extra_args = server_args("never", dir)});
+  ServerUnderTest server(journaled_server("never", dir));
   result.time_to_port_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   client::Client reader(writer_options(server.port()));
   result.restore_ms = static_cast<double>(stat(reader, "aquapool_restore_microseconds")) / 1000.0;
@@ -144,7 +148,7 @@ int run_journal_bench(const JournalBenchOptions& options) {
              cdf);
 
   Table restore({"commits", "journal_mib", "restore_ms", "time_to_listen_ms", "ms_per_10k_commits"});
-  Series restore_series{"restore (server's own measure)", {}, {}};
+  Series restore_series{"restore, as the server timed it", {}, {}};
   for (const auto commits : options.restore_commits) {
     std::cerr << "journal: restore of " << commits << " commits ...\n";
     const auto r = measure_restore(commits, options);
