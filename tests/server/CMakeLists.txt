@@ -14,6 +14,7 @@ gtest_discover_tests(server_unit_tests PROPERTIES LABELS "unit")
 add_executable(server_integration_tests
   raw_client.cpp
   server_integration_test.cpp
+  reply_queue_integration_test.cpp
 )
 target_link_libraries(server_integration_tests
   PRIVATE aquapool_test_support aquapool_protocol Threads::Threads GTest::gtest_main aquapool_warnings)
