@@ -4,6 +4,7 @@ add_library(aquapool_bench
   cluster_run.cpp
   coherence_bench.cpp
   coherence_run.cpp
+  droplet_bench.cpp
   fanout_bench.cpp
   netns.cpp
   pingpong.cpp

@@ -10,6 +10,7 @@
 #include "bench/clock_bench.hpp"
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
+#include "bench/droplet_bench.hpp"
 #include "bench/fanout_bench.hpp"
 
 int main(int argc, char** argv) {
@@ -64,11 +65,26 @@ int main(int argc, char** argv) {
   clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
   clock_cmd->add_option("--out", clock.out_dir, "where clock.csv goes")->capture_default_str();
 
+  DropletBenchOptions droplet;
+  droplet.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/droplet.json";
+  auto* droplet_cmd = app.add_subcommand("droplet", "droplet scene: accuracy knobs against step time, frame rate");
+  droplet_cmd->add_option("--scene", droplet.scene, "droplet scene")->check(CLI::ExistingFile)->capture_default_str();
+  droplet_cmd->add_option("--paths", droplet.paths, "droplets per path comparison")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  droplet_cmd->add_option("--path-ticks", droplet.path_ticks, "ticks per compared path")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  droplet_cmd->add_option("--repeats", droplet.repeats, "timed runs per cell")->check(CLI::Range(1u, 1000u))
+      ->capture_default_str();
+  droplet_cmd->add_option("--frames", droplet.frames, "frames per frame-rate row")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  droplet_cmd->add_option("--out", droplet.out_dir, "where tables, CSV and plots go")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
     if (*clock_cmd) return run_clock_bench(clock);
+    if (*droplet_cmd) return run_droplet_bench(droplet);
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};

@@ -1,10 +1,18 @@
 add_library(aquapool_render
   camera.cpp
+  droplet/bump_map.cpp
+  droplet/droplet_physics.cpp
+  droplet/droplet_simulation.cpp
+  droplet/wet_map.cpp
   effect_registry.cpp
+  effects/droplet_flow.cpp
+  effects/droplet_trails.cpp
   effects/fan_rotation.cpp
+  glsl_program.cpp
   image.cpp
   json_reader.cpp
   object_registry.cpp
+  objects/bump_surface.cpp
   objects/fan.cpp
   osmesa_context.cpp
   renderer.cpp

@@ -12,6 +12,7 @@
 #include <stb/stb_image_write.h>
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
 #include <stb/stb_image.h>
 
 namespace aquapool::render {
@@ -70,17 +71,24 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   }
 }
 
-Image read_png(const std::filesystem::path& path) {
+namespace {
+
+Image load_rgba(const std::filesystem::path& path, const char* caller) {
   int w = 0, h = 0, channels_in_file = 0;
   const std::unique_ptr<stbi_uc, decltype(&stbi_image_free)> data(
       stbi_load(path.c_str(), &w, &h, &channels_in_file, static_cast<int>(kChannels)), &stbi_image_free);
   if (!data) {
-    throw ImageError("read_png: cannot read " + path.string() + ": " + stbi_failure_reason());
+    throw ImageError(std::string(caller) + ": cannot read " + path.string() + ": " + stbi_failure_reason());
   }
   Image image(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h));
   std::copy_n(data.get(), image.bytes().size(), image.bytes().begin());
   return image;
 }
+
+}  // namespace
+
+Image read_png(const std::filesystem::path& path) { return load_rgba(path, "read_png"); }
+Image read_image(const std::filesystem::path& path) { return load_rgba(path, "read_image"); }
 
 std::size_t pixel_difference(const Image& a, const Image& b) {
   if (a.width() != b.width() || a.height() != b.height()) {

@@ -43,6 +43,8 @@ class Image {
 // Throw ImageError naming the file when it cannot be written or read.
 void write_png(const Image& image, const std::filesystem::path& path);
 Image read_png(const std::filesystem::path& path);
+// A PNG or a JPEG (textures from Debian packages), to RGBA8.
+Image read_image(const std::filesystem::path& path);
 
 // Pixels where any channel differs. Throws ImageError if the sizes differ.
 std::size_t pixel_difference(const Image& a, const Image& b);

@@ -1,10 +1,13 @@
 #include "render/object_registry.hpp"
 
+#include "render/objects/bump_surface.hpp"
+
 namespace aquapool::render {
 
 const ObjectRegistry& builtin_objects() {
   static const ObjectRegistry registry = [] {
     ObjectRegistry r("object");
+    r.add(std::string(kBumpSurfaceType), make_bump_surface);
     return r;
   }();
   return registry;

@@ -1,5 +1,9 @@
 # Unit tests run anywhere; GL tests need an OSMesa context (ctest -L gl).
 add_executable(render_unit_tests
+  bump_map_test.cpp
+  droplet_effects_test.cpp
+  droplet_physics_test.cpp
+  droplet_simulation_test.cpp
   camera_test.cpp
   effect_registry_test.cpp
   fan_rotation_test.cpp
@@ -11,6 +15,7 @@ target_compile_definitions(render_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUA
 gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit")
 
 add_executable(render_gl_tests
+  droplet_gl_test.cpp
   golden_gl_test.cpp
   render_gl_test.cpp
 )

@@ -1,0 +1,26 @@
+#pragma once
+// aquapool-bench droplet: what the droplet scene's accuracy knobs cost in time. For
+// integration sub-steps, the footprint-averaged normal and the bump-map resolution:
+// the time of one simulation step for 100, 1,000 and 10,000 droplets, the deviation of
+// the droplets' paths from a fine-step reference, and how far they meander; then the
+// frame rate of the scene at 800×600.
+
+#include <cstdint>
+#include <string>
+
+namespace aquapool::bench {
+
+struct DropletBenchOptions {
+  std::string scene;                  // scenes/droplet.json
+  std::string out_dir = "out/droplet";
+  std::uint32_t path_ticks = 300;     // length of the compared paths
+  std::uint32_t paths = 200;          // droplets per path comparison
+  std::uint32_t timing_ticks = 10;    // ticks per timed run
+  std::uint32_t repeats = 5;          // timed runs per cell; the median is reported
+  std::uint32_t frames = 120;         // frames per frame-rate row
+  std::uint32_t width = 800, height = 600;
+};
+
+int run_droplet_bench(const DropletBenchOptions& options);
+
+}  // namespace aquapool::bench
