@@ -1,14 +1,16 @@
 #include "render/effects/droplet_flow.hpp"
 
+#define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
 #include "render/error.hpp"
+#include "render/glsl_program.hpp"
 #include "render/json_reader.hpp"
 #include "render/objects/bump_surface.hpp"
 
@@ -16,58 +18,34 @@ namespace aquapool::render {
 
 namespace {
 
-// A droplet is a sphere squashed along the plane's normal (a drop sits low), with few
-// facets: at 800×600 it covers a dozen pixels, and llvmpipe pays per vertex.
-constexpr int kSlices = 10, kStacks = 6;
-constexpr double kFlattening = 0.6;
-
-struct SphereMesh {
-  std::vector<float> points;  // unit sphere, xyz per vertex; the normals are the same
-  std::vector<GLuint> indices;
-};
-
-const SphereMesh& unit_sphere() {
-  static const SphereMesh mesh = [] {
-    SphereMesh m;
-    for (int i = 0; i <= kStacks; ++i) {
-      const double theta = std::numbers::pi * i / kStacks;
-      for (int j = 0; j <= kSlices; ++j) {
-        const double phi = 2 * std::numbers::pi * j / kSlices;
-        m.points.push_back(static_cast<float>(std::sin(theta) * std::cos(phi)));
-        m.points.push_back(static_cast<float>(std::sin(theta) * std::sin(phi)));
-        m.points.push_back(static_cast<float>(std::cos(theta)));
-      }
-    }
-    for (int i = 0; i < kStacks; ++i) {
-      for (int j = 0; j < kSlices; ++j) {
-        const auto a = static_cast<GLuint>(i * (kSlices + 1) + j), b = a + kSlices + 1;
-        m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
-      }
-    }
-    return m;
-  }();
-  return mesh;
+// Droplets are sphere impostors: one point sprite each, shaded per fragment as a lit,
+// shiny sphere. At 800×600 a droplet covers a dozen pixels, and llvmpipe pays per
+// triangle: a thousand meshed spheres cost it more than a frame.
+constexpr const char* kVertexShader = R"(#version 120
+uniform float radius_px;  // the sprite's radius in pixels at eye distance 1
+void main() {
+  vec4 eye = gl_ModelViewMatrix * gl_Vertex;
+  gl_Position = gl_ProjectionMatrix * eye;
+  gl_PointSize = 2.0 * radius_px / -eye.z;
 }
+)";
 
-void set_light(const Eigen::Vector3d& towards_light) {
-  // Set while the modelview holds the camera's view: the direction is in world space.
-  const std::array<GLfloat, 4> direction{static_cast<GLfloat>(towards_light.x()), static_cast<GLfloat>(towards_light.y()),
-                                         static_cast<GLfloat>(towards_light.z()), 0.0f};
-  const std::array<GLfloat, 4> ambient{0.15f, 0.15f, 0.18f, 1}, diffuse{0.7f, 0.75f, 0.8f, 1}, specular{1, 1, 1, 1};
-  glLightfv(GL_LIGHT0, GL_POSITION, direction.data());
-  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient.data());
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse.data());
-  glLightfv(GL_LIGHT0, GL_SPECULAR, specular.data());
-  glEnable(GL_LIGHT0);
-  glEnable(GL_LIGHTING);
+constexpr const char* kFragmentShader = R"(#version 120
+uniform vec3 light_eye;
+uniform vec3 color;
+void main() {
+  vec2 xy = gl_PointCoord * 2.0 - 1.0;
+  xy.y = -xy.y;
+  float rr = dot(xy, xy);
+  if (rr > 1.0) discard;
+  vec3 n = vec3(xy, sqrt(1.0 - rr));
+  vec3 l = normalize(light_eye);
+  vec3 h = normalize(l + vec3(0.0, 0.0, 1.0));
+  float diffuse = max(dot(n, l), 0.0);
+  float specular = pow(max(dot(n, h), 0.0), 90.0);
+  gl_FragColor = vec4(color * (0.25 + 0.75 * diffuse) + vec3(specular), 1.0);
 }
-
-void set_material(const Color& color) {
-  const std::array<GLfloat, 4> diffuse{color[0], color[1], color[2], 1}, specular{1, 1, 1, 1};
-  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, diffuse.data());
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular.data());
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 90.0f);
-}
+)";
 
 }  // namespace
 
@@ -110,38 +88,34 @@ void DropletFlow::step(const SimulationInput& input) {
   if (simulation_) simulation_->advance_to(input.tick);
 }
 
-void DropletFlow::draw(const DrawContext&) const {
-  if (!simulation_) return;
-  const SphereMesh& sphere = unit_sphere();
-  const droplet::PlaneFrame& plane = simulation_->plane();
-  set_light(surface_->look().light_direction.normalized());
-  set_material(color_);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_NORMALIZE);  // the squash scales the normals
-  glShadeModel(GL_SMOOTH);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, sphere.points.data());
-  glNormalPointer(GL_FLOAT, 0, sphere.points.data());
-  const double r = physics_.radius_m;
-  // Columns: the plane's right, up and (squashed) normal, so the drop lies on the plane.
-  const std::array<double, 16> basis_base{plane.right.x() * r, plane.right.y() * r, plane.right.z() * r, 0,
-                                          plane.up.x() * r, plane.up.y() * r, plane.up.z() * r, 0,
-                                          plane.normal.x() * r * kFlattening, plane.normal.y() * r * kFlattening,
-                                          plane.normal.z() * r * kFlattening, 0, 0, 0, 0, 1};
-  for (const droplet::Droplet& d : simulation_->droplets()) {
-    std::array<double, 16> m = basis_base;
-    const Eigen::Vector3d centre = d.position + plane.normal * (r * kFlattening * 0.5);
-    m[12] = centre.x();
-    m[13] = centre.y();
-    m[14] = centre.z();
-    glPushMatrix();
-    glMultMatrixd(m.data());
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphere.indices.size()), GL_UNSIGNED_INT, sphere.indices.data());
-    glPopMatrix();
+void DropletFlow::draw(const DrawContext& context) const {
+  if (!simulation_ || simulation_->droplets().empty()) return;
+  if (program_ == 0 || glIsProgram(program_) != GL_TRUE) {
+    program_ = build_glsl_program("droplet_flow", kVertexShader, kFragmentShader);
   }
-  glDisableClientState(GL_NORMAL_ARRAY);
+  const droplet::PlaneFrame& plane = simulation_->plane();
+  const double r = physics_.radius_m;
+  std::vector<float>& points = draw_points_;
+  points.clear();
+  for (const droplet::Droplet& d : simulation_->droplets()) {
+    const Eigen::Vector3f centre = (d.position + plane.normal * r).cast<float>();  // resting on the plane
+    points.insert(points.end(), {centre.x(), centre.y(), centre.z()});
+  }
+  const Eigen::Vector3d light = context.camera.view.topLeftCorner<3, 3>() * surface_->look().light_direction;
+  glUseProgram(program_);
+  glUniform1f(glGetUniformLocation(program_, "radius_px"),
+              static_cast<float>(r * context.viewport_height * context.camera.projection(1, 1) / 2));
+  glUniform3f(glGetUniformLocation(program_, "light_eye"), static_cast<float>(light.x()), static_cast<float>(light.y()),
+              static_cast<float>(light.z()));
+  glUniform3f(glGetUniformLocation(program_, "color"), color_[0], color_[1], color_[2]);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_POINT_SPRITE);
+  glEnable(GL_VERTEX_PROGRAM_POINT_SIZE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, points.data());
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size() / 3));
   glDisableClientState(GL_VERTEX_ARRAY);
+  glUseProgram(0);
 }
 
 std::unique_ptr<Effect> make_droplet_flow(const EffectSpec& spec, const Scene&) {

@@ -1,11 +1,12 @@
 #pragma once
 // droplet_flow: water droplets meandering down a bump_surface (droplet paper, §3),
-// drawn as lit, shiny spheres. The simulation (render/droplet/droplet_simulation.hpp)
+// drawn as lit, shiny spheres (point-sprite impostors shaded in GLSL 1.20). The simulation (render/droplet/droplet_simulation.hpp)
 // is a function of (scene, seed, tick); the tick is the version of data pool "pool"
 // (default "droplet"), which aquapool-animator advances at a fixed rate.
 
 #include <memory>
 #include <string_view>
+#include <vector>
 
 #include "render/droplet/droplet_simulation.hpp"
 #include "render/effect.hpp"
@@ -44,6 +45,10 @@ class DropletFlow final : public Effect {
   BumpSurface* surface_ = nullptr;
   std::unique_ptr<droplet::DropletSimulation> simulation_;
   std::uint32_t trail_dry_ticks_ = 0;  // 0: no trails
+  // GL state of draw(): the sprite program (made in the context of the first draw, and
+  // again in another context) and the droplet centres, kept to avoid reallocating.
+  mutable unsigned program_ = 0;
+  mutable std::vector<float> draw_points_;
 };
 
 std::unique_ptr<Effect> make_droplet_flow(const EffectSpec& spec, const Scene& scene);
