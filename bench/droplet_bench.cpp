@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <vector>
 
 #include "bench/plot.hpp"
@@ -216,7 +217,16 @@ int run_droplet_bench(const DropletBenchOptions& o) {
       s.x.push_back(cells[i].us_per_step[1]);
       s.y.push_back(cells[i].deviation_p50_mm);
     }
-    series.push_back(std::move(s));
+    // Left to right, so each knob's line reads as "more time buys ...".
+    std::vector<std::size_t> order(s.x.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
+    Series sorted{.title = s.title, .x = {}, .y = {}};
+    for (std::size_t i : order) {
+      sorted.x.push_back(s.x[i]);
+      sorted.y.push_back(s.y[i]);
+    }
+    series.push_back(std::move(sorted));
   }
   plot_lines({.title = "droplet: path deviation vs step time (1,000 droplets)", .x_label = "us per step, 1,000 droplets",
               .y_label = "median max path deviation, mm", .path = o.out_dir + "/droplet_accuracy.png", .log_x = true,

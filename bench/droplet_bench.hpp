@@ -16,7 +16,7 @@ struct DropletBenchOptions {
   std::uint32_t path_ticks = 300;     // length of the compared paths
   std::uint32_t paths = 200;          // droplets per path comparison
   std::uint32_t timing_ticks = 10;    // ticks per timed run
-  std::uint32_t repeats = 5;          // timed runs per cell; the median is reported
+  std::uint32_t repeats = 15;         // timed runs per cell; the median is reported
   std::uint32_t frames = 120;         // frames per frame-rate row
   std::uint32_t width = 800, height = 600;
 };
