@@ -168,7 +168,7 @@ int run_droplet_bench(const DropletBenchOptions& o) {
   std::cout << "droplet bench: " << o.scene << ", bump map " << full << "x" << full_bumps->height()
             << " texels, load " << load_average() << "\n";
 
-  std::vector<Knobs> rows{{"paper", "1 step, 1 normal, scene res", 1, 1, full}};
+  std::vector<Knobs> rows{{"paper", "1 step/1 normal/scene map", 1, 1, full}};
   for (std::uint32_t s : {2u, 4u, 8u, 16u}) rows.push_back({"sub_steps", std::to_string(s), s, 1, full});
   for (std::uint32_t k : {3u, 5u, 7u}) rows.push_back({"footprint", std::to_string(k) + "x" + std::to_string(k), 1, k, full});
   for (std::uint32_t r : {50u, 100u, 400u}) rows.push_back({"resolution", std::to_string(r), 1, 1, r});
