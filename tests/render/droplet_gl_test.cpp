@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "render/error.hpp"
 #include "tests/render/gl_test_support.hpp"
@@ -42,6 +46,22 @@ TEST(DropletGLTest, two_nodes_at_the_same_tick_draw_identical_frames_however_the
   auto other_context = create_offscreen_context(kWidth, kHeight);  // another process's node
   World third(parse_scene(droplet_scene_json()));
   EXPECT_EQ(pixel_difference(a, render_tick(*other_context, third, 240)), 0u);
+}
+
+TEST(DropletGLTest, two_render_processes_at_one_tick_write_identical_frames_and_the_next_tick_differs) {
+  std::filesystem::create_directories(test::kOutputDir);
+  const auto stem = (test::kOutputDir / ("droplet_processes_" + std::to_string(::getpid()))).string();
+  const std::string command = std::string(AQUAPOOL_RENDER_TOOL) + " --scene " +
+                              (test::kSourceDir / "scenes" / "droplet.json").string() + " --size 320x240";
+  const auto render = [&](int tick, const std::string& out) {
+    return std::system((command + " --tick " + std::to_string(tick) + " --out " + out).c_str());
+  };
+  ASSERT_EQ(render(500, stem + "_a.png"), 0);
+  ASSERT_EQ(render(500, stem + "_b.png"), 0);
+  ASSERT_EQ(render(501, stem + "_c.png"), 0);
+  const Image a = read_png(stem + "_a.png");
+  EXPECT_EQ(pixel_difference(a, read_png(stem + "_b.png")), 0u);
+  EXPECT_GT(pixel_difference(a, read_png(stem + "_c.png")), 0u);  // the droplets moved
 }
 
 TEST(DropletGLTest, droplets_trails_and_bumps_each_show_in_the_frame) {
