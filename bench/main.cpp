@@ -12,8 +12,8 @@
 #include "bench/coherence_bench.hpp"
 #include "bench/droplet_bench.hpp"
 #include "bench/fanout_bench.hpp"
-#include "bench/tracking_bench.hpp"
 #include "bench/journal_bench.hpp"
+#include "bench/tracking_bench.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
