@@ -10,6 +10,7 @@ add_library(aquapool_bench
   pixel_classifier.cpp
   plot.cpp
   server_under_test.cpp
+  snow_bench.cpp
   stats.cpp
   table.cpp
 )

@@ -11,6 +11,7 @@
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
 #include "bench/fanout_bench.hpp"
+#include "bench/snow_bench.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
@@ -64,11 +65,26 @@ int main(int argc, char** argv) {
   clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
   clock_cmd->add_option("--out", clock.out_dir, "where clock.csv goes")->capture_default_str();
 
+  SnowBenchOptions snow;
+  snow.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/snow.json";
+  auto* snow_cmd = app.add_subcommand("snow", "snow scene: normal error against time, flakes against frame time, frame rate");
+  snow_cmd->add_option("--cells", snow.cells, "cell sizes, m")->capture_default_str();
+  snow_cmd->add_option("--flakes", snow.flakes, "flake counts")->capture_default_str();
+  snow_cmd->add_option("--frames", snow.frames, "timed frames per setting")->check(CLI::Range(1u, 10000u))
+      ->capture_default_str();
+  snow_cmd->add_option("--warm-tick", snow.warm_tick, "tick the snow has reached when timing starts")
+      ->capture_default_str();
+  snow_cmd->add_option("--width", snow.width, "frame width")->check(CLI::Range(16u, 4096u))->capture_default_str();
+  snow_cmd->add_option("--height", snow.height, "frame height")->check(CLI::Range(16u, 4096u))->capture_default_str();
+  snow_cmd->add_option("--scene", snow.scene, "snow scene")->check(CLI::ExistingFile)->capture_default_str();
+  snow_cmd->add_option("--out", snow.out_dir, "where tables, CSV and plots go")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
     if (*clock_cmd) return run_clock_bench(clock);
+    if (*snow_cmd) return run_snow_bench(snow);
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};

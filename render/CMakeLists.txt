@@ -2,13 +2,23 @@ add_library(aquapool_render
   camera.cpp
   effect_registry.cpp
   effects/fan_rotation.cpp
+  effects/snow_accumulation.cpp
+  effects/snowfall.cpp
   image.cpp
   json_reader.cpp
   object_registry.cpp
+  objects/daylight.cpp
   objects/fan.cpp
+  objects/street.cpp
   osmesa_context.cpp
   renderer.cpp
   scene_file.cpp
+  snow/cover.cpp
+  snow/flakes.cpp
+  snow/normals.cpp
+  snow/snow_field.cpp
+  snow/snow_mesh.cpp
+  snow/triangulation.cpp
   view.cpp
   world.cpp
 )

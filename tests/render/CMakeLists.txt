@@ -5,6 +5,9 @@ add_executable(render_unit_tests
   fan_rotation_test.cpp
   image_test.cpp
   scene_file_test.cpp
+  snow_cover_test.cpp
+  snow_grid_test.cpp
+  snow_scene_test.cpp
 )
 target_link_libraries(render_unit_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
 target_compile_definitions(render_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
@@ -13,6 +16,7 @@ gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit")
 add_executable(render_gl_tests
   golden_gl_test.cpp
   render_gl_test.cpp
+  snow_gl_test.cpp
 )
 target_link_libraries(render_gl_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
 target_compile_definitions(render_gl_tests PRIVATE

@@ -1,0 +1,27 @@
+#pragma once
+// What the snow scene's accuracy costs in time (issue 4): for each normal method and
+// cell size, the time to compute the street's normals, to step the simulation one tick
+// and to draw an 800×600 frame, against the angular error of the normals on surfaces
+// with known normals (a ridge roof, a sine bump); frame time against flake count; the
+// default scene's frame rate and where its time goes; and what float depths do to a
+// cell hit a million times. No server: the simulation and OSMesa frames only.
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace aquapool::bench {
+
+struct SnowBenchOptions {
+  std::vector<double> cells{0.5, 0.25, 0.1, 0.05};
+  std::vector<std::uint32_t> flakes{0, 1000, 2000, 8000, 32000};
+  std::uint32_t frames = 30;         // timed frames per setting
+  std::uint64_t warm_tick = 15000;   // the snow's age when timing starts (25 simulated minutes)
+  std::uint32_t width = 800, height = 600;
+  std::filesystem::path scene;       // scenes/snow.json
+  std::filesystem::path out_dir = "out/snow";
+};
+
+int run_snow_bench(const SnowBenchOptions& options);
+
+}  // namespace aquapool::bench

@@ -1,0 +1,80 @@
+// Real OSMesa frames of the snow scene: two nodes at the same tick draw identical
+// frames, the street fills with snow as ticks pass, and a preset cover draws snow
+// without any snowfall.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "render/gl_context.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_file.hpp"
+#include "render/view.hpp"
+#include "render/world.hpp"
+
+namespace aquapool::render {
+namespace {
+
+const std::string kSource = AQUAPOOL_SOURCE_DIR;
+constexpr std::uint32_t kWidth = 320, kHeight = 240;
+
+// scenes/snow.json with fewer flakes and ten times the intensity: the same street,
+// filled in a tenth of the ticks (tests run under sanitizers too).
+nlohmann::json quick_snow() {
+  std::ifstream in(kSource + "/scenes/snow.json");
+  nlohmann::json scene = nlohmann::json::parse(in);
+  for (auto& effect : scene["effects"]) {
+    if (effect["type"] == "snowfall") {
+      effect["flakes"] = 1000;
+      effect["intensity"] = 3.0;
+    }
+  }
+  return scene;
+}
+
+Image frame_at(OffscreenContext& context, const nlohmann::json& scene, std::uint64_t tick) {
+  World world(parse_scene(scene));
+  world.step({.tick = tick, .data = {}});
+  const pools::ProjectorElement projector = projector_for_view(world.scene().view, kWidth, kHeight);
+  return render_frame(context, world, single_channel_pipe(kWidth, kHeight), {&projector, 1});
+}
+
+// Pixels brighter than anything of the bare street: snow.
+std::size_t white_pixels(const Image& image) {
+  std::size_t count = 0;
+  const auto& b = image.bytes();
+  for (std::size_t i = 0; i + 3 < b.size(); i += 4) {
+    if (b[i] > 200 && b[i + 1] > 200 && b[i + 2] > 200) ++count;
+  }
+  return count;
+}
+
+TEST(SnowGLTest, two_nodes_at_the_same_tick_draw_identical_frames) {
+  auto one = create_offscreen_context(kWidth, kHeight);
+  const Image a = frame_at(*one, quick_snow(), 400);
+  auto two = create_offscreen_context(kWidth, kHeight);
+  const Image b = frame_at(*two, quick_snow(), 400);
+  EXPECT_EQ(pixel_difference(a, b), 0u);
+}
+
+TEST(SnowGLTest, the_street_fills_with_snow_as_ticks_pass) {
+  auto context = create_offscreen_context(kWidth, kHeight);
+  const std::size_t bare = white_pixels(frame_at(*context, quick_snow(), 0));
+  const std::size_t early = white_pixels(frame_at(*context, quick_snow(), 300));
+  const std::size_t late = white_pixels(frame_at(*context, quick_snow(), 3000));
+  EXPECT_LT(bare, kWidth * kHeight / 50);
+  EXPECT_GT(early, bare);
+  EXPECT_GT(late, early);
+  EXPECT_GT(late, kWidth * kHeight / 5);
+}
+
+TEST(SnowGLTest, a_preset_cover_draws_snow_without_snowfall) {
+  auto context = create_offscreen_context(kWidth, kHeight);
+  std::ifstream in(kSource + "/scenes/snow-preset.json");
+  EXPECT_GT(white_pixels(frame_at(*context, nlohmann::json::parse(in), 0)), kWidth * kHeight / 4);
+}
+
+}  // namespace
+}  // namespace aquapool::render
