@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -35,6 +36,14 @@ constexpr snow::NormalMethod kMethods[] = {snow::NormalMethod::Single, snow::Nor
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (llvmpipe's render thread included): on a shared
+// machine the wall-clock time also counts the waits for a core.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
 }
 
 // A known surface over a 6 m square: its height and its exact unit normal.
@@ -119,7 +128,7 @@ class FrameTimer {
       : options_(o), context_(context), pipe_(render::single_channel_pipe(o.width, o.height)) {}
 
   struct Timing {
-    double step_ms = 0, frame_ms = 0;
+    double step_ms = 0, frame_ms = 0, frame_cpu_ms = 0;
   };
 
   Timing run(const json& scene_json) {
@@ -128,16 +137,18 @@ class FrameTimer {
         render::projector_for_view(world.scene().view, options_.width, options_.height);
     world.step({.tick = options_.warm_tick, .data = {}});
     render::render_frame(context_, world, pipe_, {&projector, 1});
-    std::vector<double> steps, frames;
+    std::vector<double> steps, frames, cpu;
     for (std::uint32_t f = 1; f <= options_.frames; ++f) {
       auto start = Clock::now();
       world.step({.tick = options_.warm_tick + f, .data = {}});
       steps.push_back(ms_since(start));
       start = Clock::now();
+      const double cpu_start = process_cpu_ms();
       render::render_frame(context_, world, pipe_, {&projector, 1});
       frames.push_back(ms_since(start));
+      cpu.push_back(process_cpu_ms() - cpu_start);
     }
-    return {summarize(steps).p50, summarize(frames).p50};
+    return {summarize(steps).p50, summarize(frames).p50, summarize(cpu).p50};
   }
 
  private:
@@ -153,8 +164,10 @@ double street_normals_ms(double cell, snow::NormalMethod method, std::size_t& po
   const auto street = render::builtin_objects().create(scene.objects.front(), scene);
   std::vector<snow::HeightGrid> grids;
   points = 0;
+  snow::CoverSettings settings;
+  settings.cell_size = cell;
   for (const auto& spec : dynamic_cast<const render::Street&>(*street).covers()) {
-    grids.push_back(snow::SnowCover(spec, {.cell_size = cell}).surface());
+    grids.push_back(snow::SnowCover(spec, settings).surface());
     points += grids.back().size();
   }
   std::vector<double> samples;
@@ -170,7 +183,7 @@ double street_normals_ms(double cell, snow::NormalMethod method, std::size_t& po
 }
 
 void accuracy_against_time(const SnowBenchOptions& o, const json& base, FrameTimer& timer) {
-  Table table({"normals", "cell_m", "points", "normals_ms", "step_ms", "frame_ms", "ridge_mean_deg", "ridge_max_deg",
+  Table table({"normals", "cell_m", "points", "normals_ms", "step_ms", "frame_ms", "frame_cpu_ms", "ridge_mean_deg", "ridge_max_deg",
                "bump_mean_deg", "bump_max_deg"});
   std::vector<Series> error_vs_time, error_vs_frame;
   for (snow::NormalMethod method : kMethods) {
@@ -185,12 +198,13 @@ void accuracy_against_time(const SnowBenchOptions& o, const json& base, FrameTim
       const FrameTimer::Timing t = timer.run(scene);
       const AngularError ridge = normal_error(kRidge, cell, method), bump = normal_error(kSineBump, cell, method);
       table.add_row({std::string(snow::normal_method_name(method)), fixed(cell, 2), std::to_string(points),
-                     fixed(normals_ms, 3), fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(ridge.mean_deg, 3),
+                     fixed(normals_ms, 3), fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(t.frame_cpu_ms, 2),
+                     fixed(ridge.mean_deg, 3),
                      fixed(ridge.max_deg, 2), fixed(bump.mean_deg, 3), fixed(bump.max_deg, 2)});
       const double mean = (ridge.mean_deg + bump.mean_deg) / 2;
       by_normals.x.push_back(normals_ms);
       by_normals.y.push_back(mean);
-      by_frame.x.push_back(t.frame_ms);
+      by_frame.x.push_back(t.frame_cpu_ms);
       by_frame.y.push_back(mean);
     }
     error_vs_time.push_back(std::move(by_normals));
@@ -205,21 +219,25 @@ void accuracy_against_time(const SnowBenchOptions& o, const json& base, FrameTim
               .path = (o.out_dir / "snow-accuracy.png").string(), .log_x = true, .log_y = true},
              error_vs_time);
   plot_lines({.title = "snow: error against 800x600 frame time (one point per cell size)",
-              .x_label = "frame, ms (median)", .y_label = "mean angular error, deg (ridge and sine bump)",
+              .x_label = "frame, CPU ms (median)", .y_label = "mean angular error, deg (ridge and sine bump)",
               .path = (o.out_dir / "snow-accuracy-frame.png").string(), .log_x = true, .log_y = true},
              error_vs_frame);
 }
 
 void flakes_against_frame_time(const SnowBenchOptions& o, const json& base, FrameTimer& timer) {
-  Table table({"flakes", "step_ms", "frame_ms", "fps"});
-  Series frame{"frame (draw incl. cover rebuild)", {}, {}}, step{"simulation step", {}, {}};
+  Table table({"flakes", "step_ms", "frame_ms", "fps", "frame_cpu_ms"});
+  Series frame{"frame, wall clock (draw incl. cover rebuild)", {}, {}}, frame_cpu{"frame, CPU", {}, {}},
+      step{"simulation step", {}, {}};
   for (std::uint32_t flakes : o.flakes) {
     json scene = base;
     effect_of(scene, "snowfall")["flakes"] = flakes;
     const FrameTimer::Timing t = timer.run(scene);
-    table.add_row({std::to_string(flakes), fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(1000 / t.frame_ms, 1)});
+    table.add_row({std::to_string(flakes), fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(1000 / t.frame_ms, 1),
+                   fixed(t.frame_cpu_ms, 2)});
     frame.x.push_back(flakes);
     frame.y.push_back(t.frame_ms);
+    frame_cpu.x.push_back(flakes);
+    frame_cpu.y.push_back(t.frame_cpu_ms);
     step.x.push_back(flakes);
     step.y.push_back(t.step_ms);
   }
@@ -228,12 +246,12 @@ void flakes_against_frame_time(const SnowBenchOptions& o, const json& base, Fram
   table.write_csv((o.out_dir / "snow-flakes.csv").string());
   plot_lines({.title = "snow: flakes against time per frame", .x_label = "flakes in the air", .y_label = "ms (median)",
               .path = (o.out_dir / "snow-flakes.png").string(), .log_x = false, .log_y = false},
-             {frame, step});
+             {frame, frame_cpu, step});
 }
 
 // The default scene, and what each of its parts adds to a frame.
 void frame_rate(const SnowBenchOptions& o, const json& base, FrameTimer& timer) {
-  Table table({"drawn", "step_ms", "frame_ms", "fps"});
+  Table table({"drawn", "step_ms", "frame_ms", "fps", "frame_cpu_ms", "fps_by_cpu"});
   json street_only = base;
   street_only["effects"] = json::array();
   json cover_only = base;
@@ -243,7 +261,8 @@ void frame_rate(const SnowBenchOptions& o, const json& base, FrameTimer& timer) 
       {"street", &street_only}, {"street + still cover (preset 0.12 m)", &cover_only}, {"default scene", &base}};
   for (const auto& [name, scene] : parts) {
     const FrameTimer::Timing t = timer.run(*scene);
-    table.add_row({name, fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(1000 / t.frame_ms, 1)});
+    table.add_row({name, fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(1000 / t.frame_ms, 1),
+                   fixed(t.frame_cpu_ms, 2), fixed(1000 / t.frame_cpu_ms, 1)});
   }
   std::cout << "== snow: frame rate of the default scene and where its time goes ==\n";
   table.print(std::cout);
@@ -254,7 +273,12 @@ void frame_rate(const SnowBenchOptions& o, const json& base, FrameTimer& timer) 
 void float_cell(const SnowBenchOptions& o) {
   Table table({"flake_depth_m", "hits", "exact_m", "float_m", "relative_error"});
   for (float flake : {1e-7f, 5e-6f, 1e-4f, 3.5e-3f}) {
-    snow::SnowCover cover({.name = "cell", .size_x = 2, .size_z = 2}, {.cell_size = 1, .max_depth = 1e30f});
+    snow::CoverSpec cell;
+    cell.size_x = cell.size_z = 2;
+    snow::CoverSettings settings;
+    settings.cell_size = 1;
+    settings.max_depth = 1e30f;
+    snow::SnowCover cover(cell, settings);
     constexpr int kHits = 1'000'000;
     for (int i = 0; i < kHits; ++i) cover.deposit(cover.index(1, 1), flake);
     const double exact = static_cast<double>(flake) * kHits;
