@@ -45,7 +45,8 @@ render::Image to_image(const node::TappedFrame& frame) {
 }
 
 // Renders the scene as the nodes do (the scene's own view, one mono channel) with
-// every fan at `angle`: the frames a node would show at two versions.
+// every fan at `angle` and the simulation at `tick` (a snow scene is driven by the
+// tick, a fan scene by the angles): the frames a node would show at two versions.
 class CalibrationRenderer {
  public:
   explicit CalibrationRenderer(const RunSpec& spec)
@@ -54,8 +55,9 @@ class CalibrationRenderer {
         pipe_(render::single_channel_pipe(spec.width, spec.height)),
         projector_(render::projector_for_view(world_.scene().view, spec.width, spec.height)) {}
 
-  render::Image at(double angle) {
+  render::Image at(double angle, std::uint64_t tick) {
     render::SimulationInput input;
+    input.tick = tick;
     for (const auto& pool : world_.data_pools()) {
       render::DataElements& elements = input.data[pool];
       for (const auto& fan : world_.scene().fans) {
@@ -65,6 +67,11 @@ class CalibrationRenderer {
     }
     world_.step(input);
     return render::render_frame(*context_, world_, pipe_, std::span(&projector_, 1));
+  }
+  // The pool whose version the scene's simulation tick is, which the animator feeds.
+  std::string primary_pool() const {
+    const auto pools = world_.data_pools();
+    return pools.empty() ? std::string("fan") : pools.front();
   }
 
  private:
@@ -79,16 +86,17 @@ class CalibrationRenderer {
   pools::ProjectorElement projector_;
 };
 
-PixelClassifier calibrate(const RunSpec& spec) {
-  CalibrationRenderer renderer(spec);
+PixelClassifier calibrate(const RunSpec& spec, CalibrationRenderer& renderer) {
   const double step = kSpeedDegPerS / spec.update_hz;
   std::vector<double> counts(kCalibratedSteps, 0);
   constexpr int kBases = 8;
   for (int b = 0; b < kBases; ++b) {
     const double base = 360.0 * b / kBases + 3.0;
-    const render::Image first = renderer.at(base);
+    const std::uint64_t base_tick = 100 + 50 * static_cast<std::uint64_t>(b);
+    const render::Image first = renderer.at(base, base_tick);
     for (std::size_t k = 1; k <= kCalibratedSteps; ++k) {
-      counts[k - 1] += static_cast<double>(render::pixel_difference(first, renderer.at(base + step * static_cast<double>(k)))) / kBases;
+      const render::Image later = renderer.at(base + step * static_cast<double>(k), base_tick + k);
+      counts[k - 1] += static_cast<double>(render::pixel_difference(first, later)) / kBases;
     }
   }
   return PixelClassifier(counts);
@@ -131,7 +139,8 @@ std::vector<std::unique_ptr<node::FrameTapReader>> open_taps(const std::vector<s
 
 RunResult run_coherence(const RunSpec& spec) {
   std::filesystem::create_directories(spec.work_dir);
-  const PixelClassifier classifier = calibrate(spec);
+  CalibrationRenderer calibration(spec);
+  const PixelClassifier classifier = calibrate(spec, calibration);
   const std::string id = run_id();
 
   std::optional<RemoteHost> remote;
@@ -155,7 +164,8 @@ RunResult run_coherence(const RunSpec& spec) {
   ChildSpec animator;
   animator.program = executable_dir() + "/aquapool-animator";
   animator.args = {"--server", address, "--rate", std::to_string(spec.update_hz), "--objects",
-                   std::to_string(spec.objects), "--speed", std::to_string(kSpeedDegPerS)};
+                   std::to_string(spec.objects), "--speed", std::to_string(kSpeedDegPerS), "--pool",
+                   calibration.primary_pool()};
   if (!token_file.empty()) animator.args.insert(animator.args.end(), {"--token-file", token_file});
   animator.netns = server_spec.netns;
   animator.log_file = (spec.work_dir / "animator.log").string();
