@@ -13,10 +13,13 @@ void require(bool ok, const std::string& what) {
 }
 
 std::uint32_t intervals(double size, double cell, bool even) {
-  auto n = static_cast<std::uint64_t>(std::max(1.0, std::round(size / cell)));
+  const double across = std::max(1.0, std::round(size / cell));
+  // Checked before the conversion, which would overflow for a huge ratio.
+  require(across < static_cast<double>(kMaxCoverPoints),
+          "needs " + std::to_string(across) + " cells across; the cell size is too small");
+  auto n = static_cast<std::uint32_t>(across);
   if (even && n % 2 == 1) ++n;
-  require(n < kMaxCoverPoints, "needs " + std::to_string(n) + " cells across; the cell size is too small");
-  return static_cast<std::uint32_t>(n);
+  return n;
 }
 
 // Distance from (x, z) to a wall segment's line, if the point lies along the segment.
