@@ -89,6 +89,13 @@ SnowCover::SnowCover(CoverSpec spec, const CoverSettings& settings) : spec_(std:
 
 SnowCover::~SnowCover() { --live_; }
 
+double SnowCover::cell_area(std::size_t point) const {
+  const auto column = static_cast<std::uint32_t>(point % columns_), row = static_cast<std::uint32_t>(point / columns_);
+  const double wx = (column == 0 || column + 1 == columns_) ? step_x_ / 2 : step_x_;
+  const double wz = (row == 0 || row + 1 == rows_) ? step_z_ / 2 : step_z_;
+  return wx * wz;
+}
+
 std::optional<std::size_t> SnowCover::nearest(double x, double z) const {
   if (!(x >= spec_.min_x && z >= spec_.min_z && x <= spec_.min_x + spec_.size_x && z <= spec_.min_z + spec_.size_z)) {
     return std::nullopt;

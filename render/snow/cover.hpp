@@ -78,6 +78,10 @@ class SnowCover {
   double x_of(std::uint32_t column) const { return spec_.min_x + step_x_ * column; }
   double z_of(std::uint32_t row) const { return spec_.min_z + step_z_ * row; }
 
+  // The area whose flakes land on `point`, m²: a cell, half of one on an edge, a
+  // quarter in a corner. A flake's snow is spread over it, so edges are not starved.
+  double cell_area(std::size_t point) const;
+
   // The point nearest (x, z), or nothing if (x, z) lies outside the rectangle.
   std::optional<std::size_t> nearest(double x, double z) const;
 

@@ -85,7 +85,7 @@ void FlakeSystem::advance(SnowField* field) {
     if (field) {
       if (const auto at = field->landing(f.x, f.y, f.z)) {
         const SnowCover& cover = field->cover(at->cover);
-        field->deposit(*at, deposit_per_flake(cover.step_x() * cover.step_z()));
+        field->deposit(*at, deposit_per_flake(cover.cell_area(at->point)));
         ++landed_;
         continue;
       }

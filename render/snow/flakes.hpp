@@ -29,7 +29,9 @@ struct FlakeSettings {
   double flutter = 0.15;              // sideways sway amplitude, m per simulated second
   double sky_min_x = -12, sky_min_z = -6, sky_size_x = 24, sky_size_z = 20;
   double sky_height = 10;  // flakes are born this high
-  double floor_y = -1;     // a flake below this that landed nowhere dies
+  // A flake below this that landed nowhere dies: the ground, so that a flake that
+  // missed a cover cannot drift under its edge and land there from below.
+  double floor_y = 0;
 };
 
 // Upper bound of flakes alive at once (the renderer and the bench size for it).
@@ -55,7 +57,7 @@ class FlakeSystem {
   std::uint64_t tick() const { return tick_; }
   const std::vector<Flake>& flakes() const { return flakes_; }
 
-  // Depth one flake adds on open ground where a cover's cells are `cell_area` m².
+  // Depth one flake adds to a point whose cell is `cell_area` m² (SnowCover::cell_area).
   float deposit_per_flake(double cell_area) const;
   std::uint64_t landed() const { return landed_; }
   std::uint64_t missed() const { return missed_; }

@@ -155,6 +155,32 @@ TEST(SnowSceneTest, flakes_that_miss_every_cover_leave_no_snow) {
   EXPECT_EQ(totals(field).depth, 0);
 }
 
+// A flake lands on the nearest point, and an edge point is nearest to half a cell:
+// its deposits must count double, or every edge starves (and the road never reaches
+// the kerb).
+TEST(SnowSceneTest, edge_points_get_as_much_snow_as_interior_ones) {
+  std::vector<std::unique_ptr<snow::SnowCover>> covers;
+  snow::CoverSpec open_ground{.name = "open", .min_x = -4, .min_z = -4, .size_x = 8, .size_z = 8, .base_y = 0,
+                              .ridge = snow::Ridge::None, .ridge_rise = 0, .opaque_depth = 0.05f, .walls = {}};
+  covers.push_back(std::make_unique<snow::SnowCover>(
+      open_ground, snow::CoverSettings{.cell_size = 0.5, .max_depth = 5, .edge_max_depth = 5, .wall_factor = 1}));
+  snow::SnowField field(std::move(covers), {});
+  snow::FlakeSettings settings;
+  settings.sky_min_x = settings.sky_min_z = -6;
+  settings.sky_size_x = settings.sky_size_z = 12;
+  settings.flakes = 20000;
+  snow::FlakeSystem flakes(settings);
+  for (int t = 0; t < 2000; ++t) flakes.step(field);
+  const snow::SnowCover& c = field.cover(0);
+  double edge = 0, interior = 0;
+  for (std::uint32_t k = 1; k + 1 < c.columns(); ++k) {
+    edge += c.depth(c.index(k, 0));
+    interior += c.depth(c.index(k, c.rows() / 2));
+  }
+  EXPECT_GT(interior, 0);
+  EXPECT_NEAR(edge / interior, 1.0, 0.15);
+}
+
 TEST(SnowSceneTest, a_preset_cover_builds_no_particle_system_and_holds_its_depth) {
   const int flake_systems = snow::FlakeSystem::live_count();
   World world(load_scene(kSource + "/scenes/snow-preset.json"));
