@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -57,6 +61,28 @@ TEST(SnowGLTest, two_nodes_at_the_same_tick_draw_identical_frames) {
   auto two = create_offscreen_context(kWidth, kHeight);
   const Image b = frame_at(*two, quick_snow(), 400);
   EXPECT_EQ(pixel_difference(a, b), 0u);
+}
+
+// Two aquapool-render processes at one tick, as two render nodes would be, and this
+// process: the same snow, the same pixels.
+TEST(SnowGLTest, separate_processes_at_one_tick_draw_the_same_snow) {
+  const std::filesystem::path dir = AQUAPOOL_TEST_OUTPUT_DIR;
+  std::filesystem::create_directories(dir);
+  const std::string stem = (dir / ("snow_" + std::to_string(::getpid()))).string();
+  const std::string command = std::string(AQUAPOOL_RENDER_TOOL) + " --scene " + kSource +
+                              "/scenes/snow.json --tick 900 --size 160x120 --out ";
+  ASSERT_EQ(std::system((command + stem + "_a.png").c_str()), 0);
+  ASSERT_EQ(std::system((command + stem + "_b.png").c_str()), 0);
+  const Image a = read_png(stem + "_a.png");
+  EXPECT_EQ(pixel_difference(a, read_png(stem + "_b.png")), 0u);
+
+  World world(load_scene(kSource + "/scenes/snow.json"));
+  world.step({.tick = 900, .data = {}});
+  auto context = create_offscreen_context(160, 120);
+  const pools::ProjectorElement projector = projector_for_view(world.scene().view, 160, 120);
+  EXPECT_EQ(pixel_difference(a, render_frame(*context, world, single_channel_pipe(160, 120), {&projector, 1})), 0u);
+  std::filesystem::remove(stem + "_a.png");
+  std::filesystem::remove(stem + "_b.png");
 }
 
 TEST(SnowGLTest, the_street_fills_with_snow_as_ticks_pass) {
