@@ -13,6 +13,7 @@ add_library(aquapool_bench
   plot.cpp
   room.cpp
   server_under_test.cpp
+  snow_bench.cpp
   stats.cpp
   table.cpp
   tracking_bench.cpp

@@ -8,15 +8,25 @@ add_library(aquapool_render
   effects/droplet_flow.cpp
   effects/droplet_trails.cpp
   effects/fan_rotation.cpp
+  effects/snow_accumulation.cpp
+  effects/snowfall.cpp
   glsl_program.cpp
   image.cpp
   json_reader.cpp
   object_registry.cpp
   objects/bump_surface.cpp
+  objects/daylight.cpp
   objects/fan.cpp
+  objects/street.cpp
   osmesa_context.cpp
   renderer.cpp
   scene_file.cpp
+  snow/cover.cpp
+  snow/flakes.cpp
+  snow/normals.cpp
+  snow/snow_field.cpp
+  snow/snow_mesh.cpp
+  snow/triangulation.cpp
   view.cpp
   world.cpp
 )

@@ -3,6 +3,8 @@
 #include "render/effects/droplet_flow.hpp"
 #include "render/effects/droplet_trails.hpp"
 #include "render/effects/fan_rotation.hpp"
+#include "render/effects/snow_accumulation.hpp"
+#include "render/effects/snowfall.hpp"
 
 namespace aquapool::render {
 
@@ -12,6 +14,8 @@ const EffectRegistry& builtin_effects() {
     r.add(std::string(kFanRotationType), make_fan_rotation);
     r.add(std::string(kDropletFlowType), make_droplet_flow);
     r.add(std::string(kDropletTrailsType), make_droplet_trails);
+    r.add(std::string(kSnowAccumulationType), make_snow_accumulation);
+    r.add(std::string(kSnowfallType), make_snowfall);
     return r;
   }();
   return registry;
