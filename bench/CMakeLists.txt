@@ -5,6 +5,8 @@ add_library(aquapool_bench
   coherence_bench.cpp
   coherence_run.cpp
   fanout_bench.cpp
+  ibl_bench.cpp
+  lit_frame_bench.cpp
   netns.cpp
   pingpong.cpp
   pixel_classifier.cpp

@@ -11,6 +11,7 @@
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
 #include "bench/fanout_bench.hpp"
+#include "bench/ibl_bench.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
@@ -64,11 +65,37 @@ int main(int argc, char** argv) {
   clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
   clock_cmd->add_option("--out", clock.out_dir, "where clock.csv goes")->capture_default_str();
 
+  IrradianceCommandOptions irradiance;
+  auto* irradiance_cmd = app.add_subcommand("irradiance", "compute one irradiance map of a panorama, write it as .hdr");
+  irradiance_cmd->add_option("--panorama", irradiance.panorama, "lat-long .exr or .hdr")->required()
+      ->check(CLI::ExistingFile);
+  irradiance_cmd->add_option("--method", irradiance.method, "brute, downsampled, sh9, monte_carlo")->capture_default_str();
+  irradiance_cmd->add_option("--width", irradiance.width, "map width (height = width / 2)")->capture_default_str();
+  irradiance_cmd->add_option("--downsample", irradiance.downsample, "downsampled: box factor")->capture_default_str();
+  irradiance_cmd->add_option("--samples", irradiance.samples, "monte_carlo: samples per normal")->capture_default_str();
+  irradiance_cmd->add_option("--seed", irradiance.seed, "monte_carlo: seed")->capture_default_str();
+  irradiance_cmd->add_option("--out", irradiance.out, "the .hdr to write")->required();
+
+  IblBenchOptions ibl;
+  ibl.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/lit-object.json";
+  auto* ibl_cmd = app.add_subcommand("ibl", "irradiance methods against brute force; lit-object frame times; subdivision");
+  ibl_cmd->add_option("--panoramas", ibl.panoramas, "panoramas (default: Blender's studio-light worlds)");
+  ibl_cmd->add_option("--widths", ibl.widths, "irradiance map widths")->capture_default_str();
+  ibl_cmd->add_option("--frames", ibl.frames, "measured frames per frame-time row")->check(CLI::Range(1u, 10000u))
+      ->capture_default_str();
+  ibl_cmd->add_option("--scene", ibl.scene, "lit-object scene (lit-torus.json beside it)")->check(CLI::ExistingFile)
+      ->capture_default_str();
+  ibl_cmd->add_option("--out", ibl.out_dir, "where tables, CSV and plots go")->capture_default_str();
+  ibl_cmd->add_flag("--skip-accuracy", ibl.skip_accuracy, "frame times and subdivision only");
+  ibl_cmd->add_flag("--skip-frames", ibl.skip_frames, "irradiance accuracy only");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
     if (*clock_cmd) return run_clock_bench(clock);
+    if (*irradiance_cmd) return run_irradiance_command(irradiance);
+    if (*ibl_cmd) return run_ibl_bench(ibl);
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};

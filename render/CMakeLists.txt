@@ -12,6 +12,23 @@ add_library(aquapool_render
   view.cpp
   world.cpp
 )
+# Image-based lighting (render/ibl/), meshes (render/mesh/) and the lit-object scene.
+target_sources(aquapool_render PRIVATE
+  effects/curvilinear_smoothing.cpp
+  effects/ibl_gl.cpp
+  effects/image_based_lighting.cpp
+  effects/turntable.cpp
+  ibl/irradiance.cpp
+  ibl/irradiance_cache.cpp
+  ibl/latlong.cpp
+  ibl/panorama.cpp
+  ibl/sh9.cpp
+  mesh/curvilinear.cpp
+  mesh/mesh_file.cpp
+  mesh/torus.cpp
+  objects/mesh_object.cpp
+)
+target_link_libraries(aquapool_render PRIVATE PkgConfig::OPENEXR PkgConfig::ASSIMP)
 # pools is used for its element types only (projector, pipe, channel, eye). GL stays
 # private: no public header names it, so another back end can replace OSMesa.
 target_link_libraries(aquapool_render

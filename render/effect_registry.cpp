@@ -1,6 +1,9 @@
 #include "render/effect_registry.hpp"
 
+#include "render/effects/curvilinear_smoothing.hpp"
 #include "render/effects/fan_rotation.hpp"
+#include "render/effects/image_based_lighting.hpp"
+#include "render/effects/turntable.hpp"
 
 namespace aquapool::render {
 
@@ -8,6 +11,9 @@ const EffectRegistry& builtin_effects() {
   static const EffectRegistry registry = [] {
     EffectRegistry r("effect");
     r.add(std::string(kFanRotationType), make_fan_rotation);
+    r.add(std::string(kImageBasedLightingType), make_image_based_lighting);
+    r.add(std::string(kCurvilinearSmoothingType), make_curvilinear_smoothing);
+    r.add(std::string(kTurntableType), make_turntable);
     return r;
   }();
   return registry;

@@ -12,6 +12,7 @@
 #include <stb/stb_image_write.h>
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
+#define STBI_ONLY_HDR  // render/ibl/panorama.cpp reads Radiance .hdr panoramas
 #include <stb/stb_image.h>
 
 namespace aquapool::render {

@@ -6,6 +6,8 @@ add_executable(render_unit_tests
   image_test.cpp
   scene_file_test.cpp
 )
+# The lit-object scene: irradiance, curvilinear triangles, meshes, the scene wiring.
+target_sources(render_unit_tests PRIVATE curvilinear_test.cpp ibl_test.cpp lit_scene_test.cpp mesh_file_test.cpp)
 target_link_libraries(render_unit_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
 target_compile_definitions(render_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit")
@@ -14,6 +16,7 @@ add_executable(render_gl_tests
   golden_gl_test.cpp
   render_gl_test.cpp
 )
+target_sources(render_gl_tests PRIVATE lit_gl_test.cpp)
 target_link_libraries(render_gl_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
   AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}"
