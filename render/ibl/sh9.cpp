@@ -1,6 +1,8 @@
 #include "render/ibl/sh9.hpp"
 
+#include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "render/ibl/latlong.hpp"
 
@@ -26,16 +28,29 @@ constexpr std::array<double, 9> kBandFactor{kPi,
 
 }  // namespace
 
+// Directions from per-row and per-column sines and cosines (the same values as
+// texel_direction), so the projection costs multiply-adds, not four trig calls a texel.
 Sh9 project_sh9(const Panorama& radiance) {
+  const std::uint32_t w = radiance.width, h = radiance.height;
+  std::vector<double> sin_phi(w), cos_phi(w);
+  for (std::uint32_t x = 0; x < w; ++x) {
+    const double phi = 2 * kPi * (x + 0.5) / w - kPi;
+    sin_phi[x] = std::sin(phi);
+    cos_phi[x] = std::cos(phi);
+  }
   Sh9 sum;
   sum.fill(Eigen::Vector3d::Zero());
-  for (std::uint32_t y = 0; y < radiance.height; ++y) {
-    const double weight = texel_solid_angle(y, radiance.width, radiance.height);
-    for (std::uint32_t x = 0; x < radiance.width; ++x) {
+  for (std::uint32_t y = 0; y < h; ++y) {
+    const double theta = kPi * (y + 0.5) / h, sin_theta = std::sin(theta), cos_theta = std::cos(theta);
+    const double weight = texel_solid_angle(y, w, h);
+    std::array<Eigen::Vector3d, 9> row;
+    row.fill(Eigen::Vector3d::Zero());
+    for (std::uint32_t x = 0; x < w; ++x) {
       const Eigen::Vector3d l(radiance.at(x, y, 0), radiance.at(x, y, 1), radiance.at(x, y, 2));
-      const auto yl = basis(texel_direction(x, y, radiance.width, radiance.height));
-      for (std::size_t k = 0; k < 9; ++k) sum[k] += (weight * yl[k]) * l;
+      const auto yl = basis({sin_theta * sin_phi[x], cos_theta, -sin_theta * cos_phi[x]});
+      for (std::size_t k = 0; k < 9; ++k) row[k] += yl[k] * l;
     }
+    for (std::size_t k = 0; k < 9; ++k) sum[k] += weight * row[k];
   }
   return sum;
 }
