@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 
@@ -82,7 +83,10 @@ TEST(EffectRegistryTest, scene_without_effects_builds_none) {
 }
 
 TEST(EffectRegistryTest, builtin_registry_knows_fan_rotation) {
-  EXPECT_EQ(builtin_effects().types(), std::vector<std::string>{"fan_rotation"});
+  // Other scenes register their effects too; the list is sorted for error messages.
+  const std::vector<std::string> types = builtin_effects().types();
+  EXPECT_TRUE(std::is_sorted(types.begin(), types.end()));
+  EXPECT_NE(std::find(types.begin(), types.end(), "fan_rotation"), types.end());
   EXPECT_TRUE(builtin_effects().contains("fan_rotation"));
   EXPECT_FALSE(builtin_effects().contains("counting"));
 }
