@@ -6,7 +6,9 @@ add_library(aquapool_bench
   coherence_run.cpp
   droplet_bench.cpp
   fanout_bench.cpp
+  ibl_bench.cpp
   journal_bench.cpp
+  lit_frame_bench.cpp
   netns.cpp
   pingpong.cpp
   pixel_classifier.cpp

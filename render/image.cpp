@@ -13,6 +13,7 @@
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
 #define STBI_ONLY_JPEG
+#define STBI_ONLY_HDR  // render/ibl/panorama.cpp reads Radiance .hdr panoramas
 #include <stb/stb_image.h>
 
 namespace aquapool::render {

@@ -1,6 +1,7 @@
 #include "render/object_registry.hpp"
 
 #include "render/objects/bump_surface.hpp"
+#include "render/objects/mesh_object.hpp"
 #include "render/objects/street.hpp"
 
 namespace aquapool::render {
@@ -10,6 +11,7 @@ const ObjectRegistry& builtin_objects() {
     ObjectRegistry r("object");
     r.add(std::string(kBumpSurfaceType), make_bump_surface);
     r.add(std::string(kStreetType), make_street);
+    r.add(std::string(kMeshType), make_mesh_object);
     return r;
   }();
   return registry;

@@ -83,7 +83,7 @@ const struct {
      "objects[0].color: must be an [r, g, b] array"},
     {"misspelt_key", R"({"objects": [{"type": "fan", "bladez": 3}]})", "objects[0].bladez: unknown key"},
     {"object_type", R"({"objects": [{"type": "cube"}]})",
-     "objects[0].type: unknown object type \"cube\" (known: fan, fan_grid"},
+     "objects[0].type: unknown object type \"cube\" (known: fan, fan_grid, "},
     {"object_not_object", R"({"objects": [3]})", "objects[0]: must be an object, got 3"},
     {"duplicate_id", R"({"objects": [{"type": "fan", "id": "a"}, {"type": "fan", "id": "a"}]})",
      "objects[1].id: \"a\" is already used by objects[0]"},
