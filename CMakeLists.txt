@@ -25,6 +25,7 @@ add_subdirectory(server)
 add_subdirectory(client)
 add_subdirectory(render)
 add_subdirectory(node)
+add_subdirectory(relay)
 add_subdirectory(bench)
 
 include(CTest)

@@ -1,19 +1,25 @@
 add_library(aquapool_bench
+  bad_client_bench.cpp
+  bad_clients.cpp
   child_process.cpp
   clock_bench.cpp
   cluster_run.cpp
   coherence_bench.cpp
   coherence_run.cpp
+  fault_bench.cpp
+  fault_run.cpp
   fanout_bench.cpp
   netns.cpp
   pingpong.cpp
   pixel_classifier.cpp
+  rejoin_bench.cpp
   plot.cpp
   server_under_test.cpp
+  soak_bench.cpp
   stats.cpp
   table.cpp
 )
-target_link_libraries(aquapool_bench PUBLIC aquapool_client aquapool_node aquapool_render Threads::Threads
+target_link_libraries(aquapool_bench PUBLIC aquapool_client aquapool_node aquapool_render aquapool_relay Threads::Threads
                       PRIVATE aquapool_warnings)
 target_compile_definitions(aquapool_bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 
@@ -26,4 +32,4 @@ target_link_libraries(aquapool-animator PRIVATE aquapool_client CLI11::CLI11 spd
 
 set_target_properties(aquapool-bench aquapool-animator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The bench starts these from its own directory.
-add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node)
+add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node aquapool-relay)

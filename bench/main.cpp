@@ -6,11 +6,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/bad_client_bench.hpp"
 #include "bench/child_process.hpp"
 #include "bench/clock_bench.hpp"
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
+#include "bench/fault_bench.hpp"
 #include "bench/fanout_bench.hpp"
+#include "bench/rejoin_bench.hpp"
+#include "bench/soak_bench.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
@@ -64,11 +68,60 @@ int main(int argc, char** argv) {
   clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
   clock_cmd->add_option("--out", clock.out_dir, "where clock.csv goes")->capture_default_str();
 
+  FaultBenchOptions faults;
+  auto* faults_cmd = app.add_subcommand("faults", "recovery after network faults through aquapool-relay");
+  faults_cmd->add_option("--repeats", faults.repeats, "runs per scenario")->check(CLI::Range(1u, 1000u))
+      ->capture_default_str();
+  faults_cmd->add_option("--subscribers", faults.subscribers, "subscribers behind the relay")
+      ->check(CLI::Range(1u, 100u))->capture_default_str();
+  faults_cmd->add_option("--rate", faults.write_hz, "writer commits per second")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  faults_cmd->add_option("--out", faults.out_dir, "where tables, CSV and the plot go")->capture_default_str();
+
+  SoakOptions soak;
+  auto* soak_cmd = app.add_subcommand("soak", "many subscribers behind a looping fault mix: memory flat, state converges");
+  soak_cmd->add_option("--seconds", soak.seconds, "how long the faults run")->check(CLI::Range(1.0, 86400.0))
+      ->capture_default_str();
+  soak_cmd->add_option("--subscribers", soak.subscribers, "subscribers behind the relay")
+      ->check(CLI::Range(1u, 200u))->capture_default_str();
+  soak_cmd->add_option("--floats", soak.floats, "floats per commit")->check(CLI::Range(4u, 100000u))
+      ->capture_default_str();
+  soak_cmd->add_option("--rate", soak.rate_hz, "commits per second")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  soak_cmd->add_option("--script", soak.script, "fault script instead of the built-in mix")
+      ->check(CLI::ExistingFile);
+  soak_cmd->add_option("--out", soak.out_dir, "where the table, CSV and plot go")->capture_default_str();
+
+  BadClientBenchOptions bad_clients;
+  auto* bad_clients_cmd =
+      app.add_subcommand("badclients", "a good client's latency while bad clients hammer the server");
+  bad_clients_cmd->add_option("--seconds", bad_clients.seconds, "measured seconds per condition")
+      ->check(CLI::Range(0.5, 3600.0))->capture_default_str();
+  bad_clients_cmd->add_option("--rate", bad_clients.rate_hz, "good writer's commits per second")
+      ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  bad_clients_cmd->add_option("--out", bad_clients.out_dir, "where the CSV goes")->capture_default_str();
+
+  RejoinOptions rejoin;
+  rejoin.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
+  auto* rejoin_cmd = app.add_subcommand("rejoin", "barrier-mode frames lost when a node dies or hangs and returns");
+  rejoin_cmd->add_option("--repeats", rejoin.repeats, "runs per kind of loss")->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  rejoin_cmd->add_option("--fps", rejoin.fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  rejoin_cmd->add_option("--barrier-timeout-ms", rejoin.barrier_timeout_ms, "aquapoold --barrier-timeout")
+      ->check(CLI::Range(10u, 10000u))->capture_default_str();
+  rejoin_cmd->add_option("--away", rejoin.away_seconds, "seconds between loss and return")
+      ->check(CLI::Range(0.1, 60.0))->capture_default_str();
+  rejoin_cmd->add_option("--out", rejoin.out_dir, "where the CSV and plot go")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
     if (*clock_cmd) return run_clock_bench(clock);
+    if (*faults_cmd) return run_fault_bench(faults);
+    if (*soak_cmd) return run_soak_bench(soak);
+    if (*rejoin_cmd) return run_rejoin_bench(rejoin);
+    if (*bad_clients_cmd) return run_bad_client_bench(bad_clients);
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};

@@ -43,6 +43,19 @@ protocol::Nonce random_nonce() {
 
 std::string type_name(const Message& message) { return std::string(protocol::message_type_name(protocol::type_of(message))); }
 
+// A resumed subscription's full snapshot in the form the handlers take.
+protocol::Snapshot as_snapshot(protocol::PoolInfo info, const protocol::Update& update) {
+  info.version = update.version;
+  protocol::Snapshot snapshot{info, update.commit_time_ns, update.present_at_ns,
+                              protocol::Bytes(std::size_t{info.element_count} * info.element_size)};
+  for (const auto& range : update.ranges) {
+    const auto offset = std::size_t{range.first} * info.element_size;
+    if (offset + range.bytes.size() > snapshot.data.size()) continue;  // not this pool's shape
+    std::copy(range.bytes.begin(), range.bytes.end(), snapshot.data.begin() + static_cast<std::ptrdiff_t>(offset));
+  }
+  return snapshot;
+}
+
 // One reply slot: set once, on the I/O thread, by the reply, a connection loss or
 // the close; the caller waits on the future with its own timeout.
 struct Waiter {
@@ -144,15 +157,21 @@ class TcpTransport::Session {
   }
 
   void subscribe(const std::string& pool, SubscriptionHandlers handlers) {
-    auto shared = std::make_shared<SubscriptionHandlers>(std::move(handlers));
-    call<protocol::Snapshot>(protocol::Subscribe{}, pool, [this, pool, shared](const Message& reply) {
-      const auto* snapshot = std::get_if<protocol::Snapshot>(&reply);
-      if (snapshot == nullptr) return;
+    auto shared = std::make_shared<Subscription>(Subscription{std::move(handlers), 0, 0});
+    // A Resume with no history: the server answers with a full snapshot and its
+    // history id, which the next Resume (after a reconnect) sends back.
+    call<protocol::Resumed>(protocol::Resume{}, pool, [this, pool, shared](const Message& reply) {
+      const auto* resumed = std::get_if<protocol::Resumed>(&reply);
+      if (resumed == nullptr) return;
+      auto& entry = pools_[pool];
+      const auto snapshot = as_snapshot(entry.info, resumed->update);
+      shared->history_id = resumed->history_id;
+      shared->held_version = snapshot.pool.version;
       // Registered on the I/O thread before the next message is read, so no update
       // of this subscription can slip past the snapshot.
-      pools_[pool].subscription = shared;
-      subscribed_by_id_[snapshot->pool.pool_id] = shared;
-      run_handler("snapshot of '" + pool + "'", [&] { shared->on_snapshot(*snapshot, false); });
+      entry.subscription = shared;
+      subscribed_by_id_[entry.info.pool_id] = shared;
+      run_handler("snapshot of '" + pool + "'", [&] { shared->handlers.on_snapshot(snapshot, false); });
     });
   }
 
@@ -187,11 +206,18 @@ class TcpTransport::Session {
  private:
   enum class Phase { Idle, Connecting, AwaitChallenge, AwaitWelcome, Resyncing, Ready, Closed };
 
+  // A subscription and where it can resume from after a reconnect.
+  struct Subscription {
+    SubscriptionHandlers handlers;
+    std::uint64_t history_id = 0;  // the server run its versions belong to
+    std::uint64_t held_version = 0;
+  };
+
   struct PoolEntry {
     protocol::PoolInfo info;
     bool attached = false;
     std::optional<protocol::Allocate> allocated;
-    std::shared_ptr<SubscriptionHandlers> subscription;
+    std::shared_ptr<Subscription> subscription;
   };
 
   struct Pending {
@@ -241,7 +267,7 @@ class TcpTransport::Session {
   std::unordered_map<std::uint32_t, Pending> pending_;
   std::unordered_map<std::uint32_t, BarrierWaiter> barrier_waiters_;
   std::map<std::string, PoolEntry> pools_;
-  std::unordered_map<std::uint32_t, std::shared_ptr<SubscriptionHandlers>> subscribed_by_id_;
+  std::unordered_map<std::uint32_t, std::shared_ptr<Subscription>> subscribed_by_id_;
   std::size_t resync_outstanding_ = 0;
   std::chrono::milliseconds pool_retry_delay_{0};
 
@@ -612,8 +638,9 @@ class TcpTransport::Session {
     if (const auto* update = std::get_if<protocol::Update>(&envelope.message)) {
       const auto it = subscribed_by_id_.find(update->pool_id);
       if (it == subscribed_by_id_.end()) return;  // an update in flight when we unsubscribed
-      const auto handlers = it->second;
-      return run_handler("update handler", [&] { handlers->on_update(*update); });
+      const auto subscription = it->second;
+      subscription->held_version = std::max(subscription->held_version, update->version);
+      return run_handler("update handler", [&] { subscription->handlers.on_update(*update); });
     }
     if (const auto* release = std::get_if<protocol::BarrierRelease>(&envelope.message)) release_barrier(*release);
     if (envelope.request_id == 0) {
@@ -640,7 +667,9 @@ class TcpTransport::Session {
 
   void release_barrier(const protocol::BarrierRelease& release) {
     for (auto it = barrier_waiters_.begin(); it != barrier_waiters_.end();) {
-      if (it->second.group == release.group && it->second.frame == release.frame) {
+      // A release of a later frame (the group was ahead of this member) ends the
+      // wait as well: the member continues from the frame it names.
+      if (it->second.group == release.group && it->second.frame <= release.frame) {
         it->second.waiter->finish(release);
         pending_.erase(it->first);
         it = barrier_waiters_.erase(it);
@@ -685,9 +714,9 @@ class TcpTransport::Session {
     if (const auto* info = std::get_if<protocol::PoolInfo>(&reply)) {
       entry.info = *info;
       entry.attached = true;
-      if (entry.subscription) {
-        send_internal(protocol::Subscribe{info->pool_id},
-                      [this, name](const Message& snapshot) { on_resync_snapshot(name, snapshot); });
+      if (const auto& sub = entry.subscription) {
+        send_internal(protocol::Resume{info->pool_id, sub->history_id, sub->held_version},
+                      [this, name](const Message& resumed) { on_resync_resumed(name, resumed); });
         return;
       }
     } else {
@@ -697,13 +726,28 @@ class TcpTransport::Session {
     resync_step_done();
   }
 
-  void on_resync_snapshot(const std::string& name, const Message& reply) {
+  void on_resync_resumed(const std::string& name, const Message& reply) {
     auto& entry = pools_[name];
-    if (const auto* snapshot = std::get_if<protocol::Snapshot>(&reply); snapshot && entry.subscription) {
-      const auto handlers = entry.subscription;
-      subscribed_by_id_[snapshot->pool.pool_id] = handlers;
-      run_handler("snapshot of '" + name + "'", [&] { handlers->on_snapshot(*snapshot, true); });
-    } else if (!snapshot) {
+    const auto* resumed = std::get_if<protocol::Resumed>(&reply);
+    if (resumed && entry.subscription) {
+      const auto sub = entry.subscription;
+      subscribed_by_id_[entry.info.pool_id] = sub;
+      sub->history_id = resumed->history_id;
+      if (resumed->mode == protocol::ResumeMode::Changes) {
+        spdlog::info("aquapool client '{}': resumed '{}' at version {} from {}: {} commits, {} changed ranges",
+                     options_.client_name, name, resumed->update.version, resumed->held_version,
+                     resumed->update.commits, resumed->update.ranges.size());
+        sub->held_version = std::max(sub->held_version, resumed->update.version);
+        run_handler("update handler", [&] { sub->handlers.on_update(resumed->update); });
+      } else {
+        spdlog::info("aquapool client '{}': '{}' resumed with a full snapshot at version {} (the server has no "
+                     "history back to version {})",
+                     options_.client_name, name, resumed->update.version, resumed->held_version);
+        const auto snapshot = as_snapshot(entry.info, resumed->update);
+        sub->held_version = snapshot.pool.version;
+        run_handler("snapshot of '" + name + "'", [&] { sub->handlers.on_snapshot(snapshot, true); });
+      }
+    } else if (!resumed) {
       entry.attached = false;  // try the whole pool again
       spdlog::warn("aquapool client '{}': could not resubscribe to '{}' on {}: {}; retrying", options_.client_name,
                    name, endpoint(), describe(reply));

@@ -179,6 +179,9 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
         } else {
           if (primary) plan.primary = primary->at_version(release->version);
           if (release->present_at_ns != 0) plan.present_local_ns = to_local(client, release->present_at_ns);
+          // A node that (re)joins a running group is told the group's frame and
+          // takes up its numbering, so that its next arrival meets the others.
+          frame = std::max(frame, release->frame);
         }
         break;
       }

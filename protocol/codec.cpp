@@ -103,6 +103,17 @@ void put(ByteWriter& w, const ErrorMessage& m) {
 }
 void put(ByteWriter&, const Ack&) {}
 void put(ByteWriter&, const Bye&) {}
+void put(ByteWriter& w, const Resume& m) {
+  w.integer(m.pool_id);
+  w.integer(m.history_id);
+  w.integer(m.held_version);
+}
+void put(ByteWriter& w, const Resumed& m) {
+  w.integer(static_cast<std::uint8_t>(m.mode));
+  w.integer(m.history_id);
+  w.integer(m.held_version);
+  put(w, m.update);
+}
 
 // --- payload decoders -------------------------------------------------------------
 
@@ -209,6 +220,19 @@ void get(ByteReader& r, ErrorMessage& m) {
 }
 void get(ByteReader&, Ack&) {}
 void get(ByteReader&, Bye&) {}
+void get(ByteReader& r, Resume& m) {
+  m.pool_id = r.integer<std::uint32_t>("pool id");
+  m.history_id = r.integer<std::uint64_t>("history id");
+  m.held_version = r.integer<std::uint64_t>("held version");
+}
+void get(ByteReader& r, Resumed& m) {
+  const auto mode = r.integer<std::uint8_t>("resume mode");
+  if (r.ok() && mode != 1 && mode != 2) r.fail("resume mode " + std::to_string(mode) + " is not 1 or 2");
+  m.mode = static_cast<ResumeMode>(mode);
+  m.history_id = r.integer<std::uint64_t>("history id");
+  m.held_version = r.integer<std::uint64_t>("held version");
+  get(r, m.update);
+}
 
 template <std::size_t I = 0>
 bool make_message(std::uint16_t type, Message& out) {
@@ -278,6 +302,8 @@ std::string_view message_type_name(MessageType type) {
     case MessageType::Error: return "Error";
     case MessageType::Ack: return "Ack";
     case MessageType::Bye: return "Bye";
+    case MessageType::Resume: return "Resume";
+    case MessageType::Resumed: return "Resumed";
   }
   return "Unknown";
 }

@@ -202,6 +202,34 @@ struct BarrierRelease {
   bool operator==(const BarrierRelease&) const = default;
 };
 
+// Client → server, instead of Subscribe when the client already holds a replica
+// (after a reconnect): the server's history id and the version it holds. The reply
+// is Resumed. history_id 0 (none known) always resumes with a full snapshot.
+struct Resume {
+  std::uint32_t pool_id = 0;
+  std::uint64_t history_id = 0;
+  std::uint64_t held_version = 0;
+
+  bool operator==(const Resume&) const = default;
+};
+
+// Says explicitly what a resumed subscription starts with. Changes: `update` holds
+// exactly the elements changed since held_version, with their values as of
+// update.version (update.commits = how many commits that covers; no ranges when
+// nothing changed). FullSnapshot: the server no longer has that history (or is
+// another server run, or the held version is newer than its own), so `update`
+// holds every element and commits is 0. Either way, pushed Updates follow.
+enum class ResumeMode : std::uint8_t { Changes = 1, FullSnapshot = 2 };
+
+struct Resumed {
+  ResumeMode mode = ResumeMode::FullSnapshot;
+  std::uint64_t history_id = 0;  // this server run's: send it back on the next Resume
+  std::uint64_t held_version = 0;
+  Update update;
+
+  bool operator==(const Resumed&) const = default;
+};
+
 struct ErrorMessage {
   ErrorCode code = ErrorCode::Internal;
   std::string message;
@@ -238,13 +266,15 @@ enum class MessageType : std::uint16_t {
   Error = 19,
   Ack = 20,
   Bye = 21,
+  Resume = 22,
+  Resumed = 23,
 };
 
 // The alternatives are in MessageType order, so index() + 1 is the wire type.
 using Message = std::variant<Challenge, Handshake, Welcome, Allocate, Attach, PoolInfo, ListPools,
                              PoolList, Subscribe, Unsubscribe, WriteBatch, WriteAck, Update, Snapshot,
                              ClockPing, ClockPong, BarrierArrive, BarrierRelease, ErrorMessage, Ack,
-                             Bye>;
+                             Bye, Resume, Resumed>;
 
 MessageType type_of(const Message& message);
 std::string_view message_type_name(MessageType type);

@@ -3,6 +3,7 @@ add_library(aquapool_server
   authenticator.cpp
   barrier.cpp
   barrier_service.cpp
+  change_history.cpp
   listener.cpp
   metrics.cpp
   pool_registry.cpp

@@ -15,7 +15,10 @@ std::vector<BarrierReleaseEvent> BarrierBoard::arrive(MemberId member, std::stri
 
   std::vector<BarrierReleaseEvent> out;
   if (group.last_released && frame <= *group.last_released) {
-    out.push_back({it->first, frame, {member}, version, expected, false});
+    // Behind the group (a node that restarted counts from 0 again): released at once
+    // as the group's newest frame, so it continues from there and meets the others
+    // at the next one.
+    out.push_back({it->first, *group.last_released, {member}, version, expected, false});
     return out;
   }
   auto [pending_it, created] = group.pending.try_emplace(frame);
@@ -57,7 +60,12 @@ std::vector<BarrierReleaseEvent> BarrierBoard::expire(BarrierClock::time_point n
     for (const auto& [frame, pending] : group.pending) {
       if (pending.deadline <= now) overdue.push_back(frame);
     }
-    for (const auto frame : overdue) out.push_back(release(name, group, frame, true));
+    for (const auto frame : overdue) {
+      lapse_absent(group, group.pending.at(frame));
+      out.push_back(release(name, group, frame, true));
+    }
+    // Later frames need not wait for the lapsed members either.
+    release_ready(name, group, out);
   }
   return out;
 }
@@ -76,6 +84,17 @@ std::size_t BarrierBoard::pending_count() const {
   std::size_t n = 0;
   for (const auto& [name, group] : groups_) n += group.pending.size();
   return n;
+}
+
+void BarrierBoard::lapse_absent(Group& group, const Pending& pending) {
+  // Whoever did not arrive in time — a hung node, or one of `expected` that never
+  // joined — stops being waited for; arriving again re-admits it (see arrive()).
+  for (auto it = group.members.begin(); it != group.members.end();) {
+    const bool arrived = std::find(pending.arrived.begin(), pending.arrived.end(), *it) != pending.arrived.end();
+    it = arrived ? std::next(it) : group.members.erase(it);
+  }
+  const auto accounted = pending.arrived.size() + group.lost;
+  if (pending.expected > accounted) group.lost += static_cast<std::uint32_t>(pending.expected - accounted);
 }
 
 void BarrierBoard::release_ready(const std::string& name, Group& group, std::vector<BarrierReleaseEvent>& out) {

@@ -7,9 +7,13 @@
 // the one they all hold. A member that leaves is subtracted from what
 // the group's barriers wait for, until a new member joins in its place, so a crashed
 // node delays nobody and a restarted one is waited for again. A barrier still
-// waiting `timeout` after its first arrival is released with whoever arrived.
+// waiting `timeout` after its first arrival is released with whoever arrived, and
+// the members that did not arrive are lapsed: no later frame waits for them (a hung
+// node costs one timeout, not one per frame) until they arrive again, which
+// re-admits them.
 // Frames must increase within a group: an arrival for a frame that was already
-// released is released at once.
+// released is released at once, as the group's newest released frame, which tells
+// a member that fell behind (or restarted) where the group is.
 
 #include <chrono>
 #include <cstdint>
@@ -62,6 +66,7 @@ class BarrierBoard {
     std::map<std::uint64_t, Pending> pending;
   };
 
+  static void lapse_absent(Group& group, const Pending& pending);
   void release_ready(const std::string& name, Group& group, std::vector<BarrierReleaseEvent>& out);
   static BarrierReleaseEvent release(const std::string& name, Group& group, std::uint64_t frame, bool timed_out);
 

@@ -11,6 +11,8 @@ std::string Metrics::summary() const {
                      " updates_coalesced=" + std::to_string(updates_coalesced) +
                      " commits_coalesced=" + std::to_string(commits_coalesced) +
                      " slow_disconnects=" + std::to_string(slow_disconnects) +
+                     " resumes_changes=" + std::to_string(resumes_changes) +
+                     " resumes_snapshot=" + std::to_string(resumes_snapshot) +
                      " barrier_releases=" + std::to_string(barrier_releases) +
                      " barrier_timeouts=" + std::to_string(barrier_timeouts) + " errors={";
   bool first = true;

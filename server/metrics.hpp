@@ -22,6 +22,8 @@ struct Metrics {
   std::uint64_t updates_coalesced = 0;  // updates built from a dirty set (a busy subscriber)
   std::uint64_t commits_coalesced = 0;  // commits those updates covered
   std::uint64_t slow_disconnects = 0;   // closed by --write-timeout-ms
+  std::uint64_t resumes_changes = 0;   // Resume answered with the changes since the held version
+  std::uint64_t resumes_snapshot = 0;  // Resume answered with a full snapshot (history gone)
   std::uint64_t barrier_releases = 0;
   std::uint64_t barrier_timeouts = 0;
   std::map<protocol::ErrorCode, std::uint64_t> errors_sent;

@@ -1,6 +1,7 @@
 #include "server/pool_registry.hpp"
 
 #include <algorithm>
+#include <random>
 
 #include "pools/elements.hpp"
 #include "protocol/codec.hpp"
@@ -22,6 +23,20 @@ const SharedBytes& CommitUpdate::frame() {
   }
   return frame_;
 }
+
+namespace {
+
+std::uint64_t fresh_history_id() {
+  std::random_device device;
+  std::uint64_t id = 0;
+  while (id == 0) id = (std::uint64_t{device()} << 32) | device();
+  return id;
+}
+
+}  // namespace
+
+PoolRegistry::PoolRegistry(std::uint32_t max_message_size)
+    : max_message_size_(max_message_size), history_id_(fresh_history_id()) {}
 
 Result<protocol::PoolInfo> PoolRegistry::allocate(const protocol::Allocate& request) {
   if (request.name.empty()) return protocol::Error{ErrorCode::InvalidArgument, "pool name is empty"};
@@ -50,7 +65,7 @@ Result<protocol::PoolInfo> PoolRegistry::allocate(const protocol::Allocate& requ
   info.kind = request.kind;
   info.element_size = size;
   info.element_count = request.element_count;
-  entries_.push_back(std::make_unique<Entry>(Entry{pools::Pool(info), {}}));
+  entries_.push_back(std::make_unique<Entry>(Entry{pools::Pool(info), {}, ChangeHistory(info.element_count)}));
   ids_.emplace(info.name, info.pool_id);
   return info;
 }
@@ -84,10 +99,31 @@ Result<protocol::WriteAck> PoolRegistry::commit(const protocol::WriteBatch& batc
   }
   if (auto error = e->pool.validate(batch.ranges)) return *error;
   const std::uint64_t version = e->pool.commit(batch.ranges, commit_time_ns, batch.present_at_ns);
+  e->history.record(version, batch.ranges);
 
   CommitUpdate update(e->pool, batch.ranges);
   for (Subscriber* s : e->subscribers) s->on_commit(update);
   return protocol::WriteAck{batch.pool_id, version, commit_time_ns};
+}
+
+std::optional<protocol::Resumed> PoolRegistry::resume(const protocol::Resume& request) const {
+  if (request.pool_id == 0 || request.pool_id > entries_.size()) return std::nullopt;
+  const Entry& e = *entries_[request.pool_id - 1];
+  protocol::Resumed resumed;
+  resumed.history_id = history_id_;
+  resumed.held_version = request.held_version;
+  pools::DirtySet changed(e.pool.element_count());
+  if (request.history_id == history_id_ &&
+      e.history.changes_since(request.held_version, e.pool.version(), changed)) {
+    resumed.mode = protocol::ResumeMode::Changes;
+    resumed.update = changed.take_update(e.pool);
+  } else {
+    resumed.mode = protocol::ResumeMode::FullSnapshot;
+    changed.mark_all(e.pool.element_count());
+    resumed.update = changed.take_update(e.pool);
+    resumed.update.commits = 0;
+  }
+  return resumed;
 }
 
 void PoolRegistry::subscribe(std::uint32_t pool_id, Subscriber& subscriber) {

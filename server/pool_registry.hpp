@@ -15,6 +15,7 @@
 
 #include "pools/pool.hpp"
 #include "protocol/messages.hpp"
+#include "server/change_history.hpp"
 
 namespace aquapool::server {
 
@@ -50,7 +51,7 @@ using Result = std::variant<T, protocol::Error>;
 
 class PoolRegistry {
  public:
-  explicit PoolRegistry(std::uint32_t max_message_size) : max_message_size_(max_message_size) {}
+  explicit PoolRegistry(std::uint32_t max_message_size);
 
   // Creates the pool, or returns the existing one if kind and shape match
   // (pool_exists otherwise). Shapes are checked by resolve_pool_shape.
@@ -64,6 +65,15 @@ class PoolRegistry {
   // subscriber of the pool. Returns the ack or the validation error.
   Result<protocol::WriteAck> commit(const protocol::WriteBatch& batch, std::int64_t commit_time_ns);
 
+  // What a subscriber resuming from `request.held_version` starts with: the changes
+  // since then, or a full snapshot when this registry's history does not reach back
+  // (or request.history_id is not this registry's). nullopt for an unknown pool.
+  // The caller checks rights and subscribes.
+  std::optional<protocol::Resumed> resume(const protocol::Resume& request) const;
+  // Random, fixed for this registry's life, never 0: which server run a version
+  // number belongs to.
+  std::uint64_t history_id() const { return history_id_; }
+
   void subscribe(std::uint32_t pool_id, Subscriber& subscriber);
   void unsubscribe(std::uint32_t pool_id, Subscriber& subscriber);
   void unsubscribe_all(Subscriber& subscriber);
@@ -73,10 +83,12 @@ class PoolRegistry {
   struct Entry {
     pools::Pool pool;
     std::vector<Subscriber*> subscribers;
+    ChangeHistory history;
   };
   Entry* entry(std::uint32_t pool_id);
 
   std::uint32_t max_message_size_;
+  std::uint64_t history_id_;
   std::vector<std::unique_ptr<Entry>> entries_;  // pool id = index + 1
   std::map<std::string, std::uint32_t, std::less<>> ids_;
 };

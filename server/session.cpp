@@ -176,6 +176,7 @@ void Session::handle_request(std::uint32_t request_id, protocol::Message& messag
   if (auto* m = std::get_if<Attach>(&message)) return on_attach(request_id, *m);
   if (std::holds_alternative<ListPools>(message)) return on_list_pools(request_id);
   if (auto* m = std::get_if<Subscribe>(&message)) return on_subscribe(request_id, *m);
+  if (auto* m = std::get_if<Resume>(&message)) return on_resume(request_id, *m);
   if (auto* m = std::get_if<Unsubscribe>(&message)) return on_unsubscribe(request_id, *m);
   if (auto* m = std::get_if<WriteBatch>(&message)) return on_write_batch(request_id, *m);
   if (auto* m = std::get_if<BarrierArrive>(&message)) return on_barrier_arrive(request_id, *m);
@@ -243,6 +244,26 @@ void Session::on_subscribe(std::uint32_t request_id, const protocol::Subscribe& 
   // A fresh dirty set: the snapshot covers everything committed so far.
   dirty_.insert_or_assign(request.pool_id, pools::DirtySet(pool->element_count()));
   send(request_id, pool->snapshot());
+}
+
+void Session::on_resume(std::uint32_t request_id, const protocol::Resume& request) {
+  const pools::Pool* pool = context_.pools.find(request.pool_id);
+  if (pool == nullptr) {
+    return send_error(request_id, ErrorCode::UnknownPool, "pool id " + std::to_string(request.pool_id) + " does not exist");
+  }
+  if (!rights_->can_read(pool->info().name)) {
+    return send_error(request_id, ErrorCode::PermissionDenied,
+                      "role '" + role_ + "' may not read pool '" + pool->info().name + "'");
+  }
+  auto resumed = *context_.pools.resume(request);
+  const bool changes = resumed.mode == protocol::ResumeMode::Changes;
+  ++(changes ? context_.metrics.resumes_changes : context_.metrics.resumes_snapshot);
+  spdlog::debug("session {} ({}) resumed '{}' from version {} at {}: {}", id_, who(), pool->info().name,
+                request.held_version, pool->version(), changes ? "changes only" : "full snapshot");
+  context_.pools.subscribe(request.pool_id, *this);
+  // As on subscribe: the reply covers everything committed so far.
+  dirty_.insert_or_assign(request.pool_id, pools::DirtySet(pool->element_count()));
+  send(request_id, std::move(resumed));
 }
 
 void Session::on_unsubscribe(std::uint32_t request_id, const protocol::Unsubscribe& request) {

@@ -66,6 +66,7 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   void on_attach(std::uint32_t request_id, const protocol::Attach& request);
   void on_list_pools(std::uint32_t request_id);
   void on_subscribe(std::uint32_t request_id, const protocol::Subscribe& request);
+  void on_resume(std::uint32_t request_id, const protocol::Resume& request);
   void on_unsubscribe(std::uint32_t request_id, const protocol::Unsubscribe& request);
   void on_write_batch(std::uint32_t request_id, const protocol::WriteBatch& request);
   void on_barrier_arrive(std::uint32_t request_id, const protocol::BarrierArrive& request);

@@ -130,6 +130,12 @@ std::vector<Case> stream_cases() {
          w.integer(std::uint64_t{0});
        }),
        ErrorCode::MalformedPayload, "PoolInfo: pool kind 0 is not one of 1..4"},
+      {"resume mode 3", raw_frame(MessageType::Resumed, [](ByteWriter& w) {
+         w.integer(std::uint8_t{3});
+         w.integer(std::uint64_t{1});
+         w.integer(std::uint64_t{1});
+       }),
+       ErrorCode::MalformedPayload, "Resumed: resume mode 3 is not 1 or 2"},
       {"fixed-size field cut short", raw_frame(MessageType::Welcome, [](ByteWriter& w) {
          w.integer(std::uint64_t{1});
          w.raw(Bytes(8));

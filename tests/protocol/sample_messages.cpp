@@ -50,6 +50,9 @@ std::vector<Envelope> all_messages() {
       {18, ErrorMessage{ErrorCode::IndexOutOfRange, "elements 10..13 are outside pool 'scene' of 12 elements"}},
       {19, Ack{}},
       {0xffffffff, Bye{}},
+      {20, Resume{6, 0x1234567890abcdef, 77}},
+      {21, Resumed{ResumeMode::Changes, 0x1234567890abcdef, 77,
+                   Update{6, 80, 1'700'000'000'000'000'002, 0, 3, {{4, 3, some_bytes(12, 5)}}}}},
   };
 }
 

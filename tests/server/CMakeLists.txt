@@ -2,6 +2,7 @@ add_executable(server_unit_tests
   access_rights_test.cpp
   auth_proof_test.cpp
   barrier_test.cpp
+  change_history_test.cpp
   pool_registry_test.cpp
   server_config_test.cpp
   token_file_test.cpp

@@ -95,6 +95,45 @@ TEST_F(BarrierTest, ALateArrivalForAReleasedFrameIsReleasedAtOnce) {
   EXPECT_EQ(board.pending_count(), 0u);
 }
 
+TEST_F(BarrierTest, AHungMemberCostsOneTimeoutAndIsReadmittedWhenItArrivesAgain) {
+  board.arrive(1, "g", 1, 0, 3, t0);
+  board.arrive(2, "g", 1, 0, 3, t0);
+  board.arrive(3, "g", 1, 0, 3, t0);  // all three once
+  board.arrive(1, "g", 2, 0, 3, t0 + 10ms);
+  board.arrive(2, "g", 2, 0, 3, t0 + 10ms);  // 3 hangs
+  const auto timed_out = board.expire(t0 + 1010ms);
+  ASSERT_EQ(timed_out.size(), 1u);
+  EXPECT_TRUE(timed_out[0].timed_out);
+
+  board.arrive(1, "g", 3, 0, 3, t0 + 1020ms);
+  const auto without_it = board.arrive(2, "g", 3, 0, 3, t0 + 1020ms);
+  ASSERT_EQ(without_it.size(), 1u) << "frame 3 must not wait for the lapsed member";
+  EXPECT_FALSE(without_it[0].timed_out);
+  EXPECT_EQ(without_it[0].members, (std::vector<MemberId>{1, 2}));
+
+  EXPECT_EQ(board.arrive(3, "g", 4, 0, 3, t0 + 1030ms).size(), 0u);
+  EXPECT_EQ(board.arrive(1, "g", 4, 0, 3, t0 + 1030ms).size(), 0u) << "re-admitted: frame 4 waits for all three";
+  const auto all_three = board.arrive(2, "g", 4, 0, 3, t0 + 1030ms);
+  ASSERT_EQ(all_three.size(), 1u);
+  EXPECT_EQ(all_three[0].members, (std::vector<MemberId>{3, 1, 2}));
+}
+
+TEST_F(BarrierTest, AnExpectedMemberThatNeverJoinedIsWaitedForOnlyOnce) {
+  board.arrive(1, "g", 1, 0, 2, t0);
+  ASSERT_EQ(board.expire(t0 + 1s).size(), 1u);
+  EXPECT_EQ(board.arrive(1, "g", 2, 0, 2, t0 + 1s).size(), 1u);
+}
+
+TEST_F(BarrierTest, AMemberThatRestartsFromFrameZeroIsToldTheGroupsFrame) {
+  board.arrive(1, "g", 7, 0, 1, t0);
+  const auto events = board.arrive(2, "g", 0, 3, 2, t0 + 1ms);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].frame, 7u);
+  EXPECT_EQ(events[0].members, (std::vector<MemberId>{2}));
+  board.arrive(1, "g", 8, 0, 2, t0 + 2ms);
+  EXPECT_EQ(board.arrive(2, "g", 8, 0, 2, t0 + 2ms).size(), 1u) << "both meet at the next frame";
+}
+
 TEST_F(BarrierTest, ExpectingOneReleasesImmediately) {
   EXPECT_EQ(board.arrive(1, "solo", 1, 0, 1, t0).size(), 1u);
 }
