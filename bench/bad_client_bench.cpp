@@ -73,7 +73,9 @@ class GoodClients {
 int run_bad_client_bench(const BadClientBenchOptions& options) {
   std::filesystem::create_directories(options.out_dir);
   // Limits low enough that the flood and the silent handshakes reach them in seconds.
-  ServerUnderTest server(ServerSpec{.extra_args = {"--max-connections", "64", "--handshake-timeout-ms", "1000"}});
+  ServerSpec spec;
+  spec.extra_args = {"--max-connections", "64", "--handshake-timeout-ms", "1000"};
+  ServerUnderTest server(spec);
   const std::vector<BadClientKind> every{BadClientKind::OversizedLength, BadClientKind::Garbage,
                                          BadClientKind::SilentHandshake, BadClientKind::ConnectionFlood};
   struct Condition {

@@ -1,6 +1,7 @@
 #include "bench/bad_clients.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <random>
 
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include "protocol/byte_io.hpp"
+#include "protocol/codec.hpp"
 #include "protocol/messages.hpp"
 
 namespace aquapool::bench {
@@ -111,31 +113,8 @@ void BadClients::run(BadClientKind kind) {
       ++counts.unanswered;
     }
   };
-  std::vector<int> held;
+  if (kind == BadClientKind::ConnectionFlood) return flood(counts);
   while (!stopping_) {
-    if (kind == BadClientKind::ConnectionFlood) {
-      // Hold up to the flood size; every one beyond the server's limit is closed at once.
-      if (held.size() < flood_connections_) {
-        const int fd = connect_to(port_);
-        ++counts.attempts;
-        if (fd >= 0) {
-          pollfd p{fd, POLLIN, 0};
-          // The Challenge arrives at once; a refusal is an Error and a close.
-          char buffer[512];
-          if (::poll(&p, 1, 200) > 0 && ::recv(fd, buffer, sizeof buffer, 0) > 0 && ::poll(&p, 1, 50) > 0 &&
-              ::recv(fd, buffer, sizeof buffer, 0) <= 0) {
-            ++counts.refused;
-            ::close(fd);
-          } else {
-            held.push_back(fd);
-          }
-        }
-      } else {
-        ::close(held.front());
-        held.erase(held.begin());
-      }
-      continue;
-    }
     const int fd = connect_to(port_);
     ++counts.attempts;
     if (fd < 0) {
@@ -156,7 +135,50 @@ void BadClients::run(BadClientKind kind) {
     note_close(fd, kind == BadClientKind::SilentHandshake ? kAnswerLimit * 3 : kAnswerLimit);
     ::close(fd);
   }
-  for (const int fd : held) ::close(fd);
+}
+
+void BadClients::flood(BadClientCounts& counts) {
+  // Holds up to flood_connections_ open, topping up as the server closes them (at
+  // the limit at once, the rest at their handshake timeout); the server's Error
+  // says which.
+  struct Held {
+    int fd;
+    protocol::Bytes received;
+  };
+  std::vector<Held> held;
+  while (!stopping_) {
+    while (held.size() < flood_connections_ && !stopping_) {
+      const int fd = connect_to(port_);
+      ++counts.attempts;
+      if (fd < 0) break;
+      held.push_back({fd, {}});
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::erase_if(held, [&](Held& h) {
+      std::byte buffer[1024];
+      for (;;) {
+        const auto n = ::recv(h.fd, buffer, sizeof buffer, MSG_DONTWAIT);
+        if (n > 0) {
+          h.received.insert(h.received.end(), buffer, buffer + n);
+          continue;
+        }
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return false;  // still open
+        break;  // closed (or reset) by the server
+      }
+      bool at_limit = false;
+      std::span<const std::byte> rest(h.received);
+      for (auto r = protocol::decode(rest); r.status == protocol::DecodeStatus::Good; r = protocol::decode(rest)) {
+        if (const auto* e = std::get_if<protocol::ErrorMessage>(&r.envelope.message)) {
+          at_limit = at_limit || e->code == protocol::ErrorCode::LimitExceeded;
+        }
+        rest = rest.subspan(r.consumed);
+      }
+      ++(at_limit ? counts.refused : counts.closed_by_server);
+      ::close(h.fd);
+      return true;
+    });
+  }
+  for (const auto& h : held) ::close(h.fd);
 }
 
 }  // namespace aquapool::bench

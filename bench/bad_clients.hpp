@@ -26,7 +26,7 @@ struct BadClientCounts {
   std::atomic<std::uint64_t> attempts{0};
   std::atomic<std::uint64_t> closed_by_server{0};   // the server closed (after its Error)
   std::atomic<std::uint64_t> close_ms_max{0};       // slowest close seen, from the last byte sent
-  std::atomic<std::uint64_t> refused{0};            // flood connections the server closed at once
+  std::atomic<std::uint64_t> refused{0};            // flood connections refused at the limit (Error limit_exceeded)
   std::atomic<std::uint64_t> unanswered{0};         // the server neither answered nor closed in time
 };
 
@@ -43,6 +43,7 @@ class BadClients {
 
  private:
   void run(BadClientKind kind);
+  void flood(BadClientCounts& counts);
 
   std::uint16_t port_;
   std::size_t flood_connections_;

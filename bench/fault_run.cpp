@@ -89,8 +89,8 @@ bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds limit
 std::vector<FaultScenario> standard_fault_scenarios() {
   return {
       {"blackhole 1 s", "0 blackhole on\n1000 blackhole off\n"},
-      {"delay 75±50 ms, 2 s", "0 delay 75 50\n2000 clear\n"},
-      {"drop 50 %, 1 s", "0 drop 0.5\n1000 clear\n"},
+      {"delay 75±50 ms for 2 s", "0 delay 75 50\n2000 clear\n"},
+      {"drop 50 % for 1 s", "0 drop 0.5\n1000 clear\n"},
       {"cut", "0 cut\n"},
   };
 }

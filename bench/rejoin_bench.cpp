@@ -96,8 +96,9 @@ ChildSpec node_spec(const RejoinOptions& options, const std::string& address, co
 }
 
 RejoinResult run_once(const RejoinOptions& options, Loss loss, int run) {
-  ServerUnderTest server(ServerSpec{
-      .extra_args = {"--barrier-timeout", std::to_string(options.barrier_timeout_ms), "--barrier-present-lead-ms", "20"}});
+  ServerSpec spec;
+  spec.extra_args = {"--barrier-timeout", std::to_string(options.barrier_timeout_ms), "--barrier-present-lead-ms", "20"};
+  ServerUnderTest server(spec);
   const std::string address = "127.0.0.1:" + std::to_string(server.port());
   ChildSpec animator;
   animator.program = executable_dir() + "/aquapool-animator";
@@ -179,7 +180,7 @@ int run_rejoin_bench(const RejoinOptions& options) {
   bool all_in_step = true;
   std::vector<Series> plot;
   for (const Loss loss : {Loss::Kill, Loss::Hang}) {
-    const std::string name = loss == Loss::Kill ? "killed, restarted" : "hung, resumed";
+    const std::string name = loss == Loss::Kill ? "killed and restarted" : "hung and resumed";
     std::vector<double> at_loss, at_return, first, in_step;
     std::uint32_t never = 0;
     for (std::uint32_t run = 0; run < options.repeats; ++run) {
@@ -198,9 +199,10 @@ int run_rejoin_bench(const RejoinOptions& options) {
         const auto t0 = r.survivor.empty() ? 0 : r.survivor.front().present_time_ns;
         for (const auto* frames : {&r.survivor, &r.returning}) {
           Series s{name + (frames == &r.survivor ? ": survivor" : ": returning node"), {}, {}};
-          for (const auto& f : *frames) {
-            s.x.push_back(static_cast<double>(f.present_time_ns - t0) / 1e9);
-            s.y.push_back(static_cast<double>(f.frame));
+          // The time since the node's previous present: a loss shows as a spike.
+          for (std::size_t i = 1; i < frames->size(); ++i) {
+            s.x.push_back(static_cast<double>((*frames)[i].present_time_ns - t0) / 1e9);
+            s.y.push_back(static_cast<double>((*frames)[i].present_time_ns - (*frames)[i - 1].present_time_ns) / 1e6);
           }
           plot.push_back(std::move(s));
         }
@@ -214,7 +216,8 @@ int run_rejoin_bench(const RejoinOptions& options) {
             << " s (medians over runs; 'missed' = frame slots the survivor did not present)\n";
   table.print(std::cout);
   table.write_csv(options.out_dir + "/rejoin.csv");
-  plot_lines({"Frame numbers presented around a node's loss and return (first run)", "time (s)", "frame number",
+  plot_lines({"Time between presented frames around the loss and return of a node (first run)", "time (s)",
+              "interval since the previous frame (ms)",
               options.out_dir + "/rejoin-frames.png"},
              plot);
   std::cout << "\nwrote " << options.out_dir << "/rejoin.csv, rejoin-frames.png\n";

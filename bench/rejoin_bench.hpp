@@ -23,8 +23,8 @@ struct RejoinOptions {
   std::string out_dir = "out/rejoin";
 };
 
-// Prints the table, writes rejoin.csv and rejoin-frames.png (the first run's frame
-// numbers over time); returns 0, or 1 when a returning node never got in step.
+// Prints the table, writes rejoin.csv and rejoin-frames.png (the first run's present
+// intervals over time); returns 0, or 1 when a returning node never got in step.
 int run_rejoin_bench(const RejoinOptions& options);
 
 }  // namespace aquapool::bench

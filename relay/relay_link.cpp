@@ -49,8 +49,11 @@ RelayLink::Clock::time_point RelayLink::due_time(std::size_t bytes) {
   }
   due = std::max(due, last_due_);  // a stream is delivered in order
   if (faults.bandwidth_bytes_per_s > 0) {
-    due = std::max(due, link_free_);
-    link_free_ = due + std::chrono::nanoseconds(static_cast<std::int64_t>(bytes * 1'000'000'000ull / faults.bandwidth_bytes_per_s));
+    // A chunk has arrived once its last byte crossed the link, which is busy with
+    // the chunks before it.
+    link_free_ = std::max(due, link_free_) +
+                 std::chrono::nanoseconds(static_cast<std::int64_t>(bytes * 1'000'000'000ull / faults.bandwidth_bytes_per_s));
+    due = link_free_;
   }
   last_due_ = due;
   return due;

@@ -52,7 +52,7 @@ std::vector<Case> stream_cases() {
        ErrorCode::MessageTooLarge, "message of 4294967311 bytes exceeds the limit of 1048576"},
       {"type 0, header only", header_bytes({.type = 0, .payload_length = 4}), ErrorCode::UnknownType,
        "message type 0 is unknown"},
-      {"type 22, header only", header_bytes({.type = 22}), ErrorCode::UnknownType, "message type 22 is unknown"},
+      {"type 24, header only", header_bytes({.type = 24}), ErrorCode::UnknownType, "message type 24 is unknown"},
       {"type 65535, header only", header_bytes({.type = 0xffff}), ErrorCode::UnknownType,
        "message type 65535 is unknown"},
       {"string length past the end", raw_frame(MessageType::Attach, [](ByteWriter& w) {
