@@ -1,9 +1,12 @@
 #include "bench/fault_bench.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "bench/fault_run.hpp"
+#include "bench/netns.hpp"
 #include "bench/plot.hpp"
 #include "bench/server_under_test.hpp"
 #include "bench/stats.hpp"
@@ -13,7 +16,19 @@ namespace aquapool::bench {
 
 int run_fault_bench(const FaultBenchOptions& options) {
   std::filesystem::create_directories(options.out_dir);
-  ServerUnderTest server(ServerSpec{});
+  std::optional<RemoteHost> remote;
+  ServerSpec spec;
+  std::string token;
+  if (options.netns) {
+    remote.emplace("aqp-faults-s", "10.204.0.1", "10.204.0.2");
+    spec.netns = remote->netns();
+    spec.listen = remote->remote_address();
+    token = "aqp-faults-bench-token";  // a server off loopback needs one; this one never leaves the veth
+    const auto token_file = options.out_dir + "/token";
+    std::ofstream(token_file) << token << "\n";
+    spec.extra_args = {"--token-file", token_file};
+  }
+  ServerUnderTest server(spec);
   Table summary({"scenario", "runs", "subscribers", "recovery_p50_ms", "recovery_max_ms", "within_1s_%", "acked",
                  "failed", "lost_acked", "went_back", "converged_runs", "reconnects", "relay_lost_chunks"});
   Table runs({"scenario", "run", "subscriber", "recovery_ms", "version_at_fault_end", "final_version"});
@@ -28,7 +43,9 @@ int run_fault_bench(const FaultBenchOptions& options) {
     for (std::uint32_t run = 0; run < options.repeats; ++run) {
       std::cerr << "faults: " << scenario.name << ", run " << run + 1 << " of " << options.repeats << " ...\n";
       FaultRunOptions o;
+      o.server_host = spec.listen;
       o.server_port = server.port();
+      o.token = token;
       o.pool = "faults-" + std::to_string(pool_number++);
       o.subscribers = options.subscribers;
       o.write_hz = options.write_hz;
@@ -60,6 +77,7 @@ int run_fault_bench(const FaultBenchOptions& options) {
                      std::to_string(converged), std::to_string(reconnects), std::to_string(lost_chunks)});
     series.push_back(std::move(line));
   }
+  if (options.netns) std::cout << "server in network namespace " << spec.netns << " at " << spec.listen << "\n";
   std::cout << "network faults through aquapool-relay: writer at " << options.write_hz << " Hz and "
             << options.subscribers << " subscribers behind the relay; recovery = fault end → every subscriber "
             << "holds the server's version of that moment\n";

@@ -13,6 +13,9 @@ struct FaultBenchOptions {
   std::uint32_t repeats = 5;
   std::uint32_t subscribers = 3;
   double write_hz = 100;
+  // Server in network namespace aqp-faults-s (10.204.0.1, a veth away), so the
+  // relay's leg to it crosses namespaces; needs root.
+  bool netns = false;
   std::string out_dir = "out/faults";
 };
 

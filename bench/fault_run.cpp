@@ -18,9 +18,11 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t kFloatsPerElement = 4;
 constexpr std::uint32_t kElementBytes = kFloatsPerElement * 4;
 
-client::ClientOptions options_for(std::uint16_t port, const std::string& name, const std::string& role) {
+client::ClientOptions options_for(const FaultRunOptions& run, std::uint16_t port, const std::string& name,
+                                  const std::string& role) {
   client::ClientOptions o;
   o.port = port;
+  o.token = run.token;
   o.client_name = name;
   o.role = role;
   o.request_timeout = std::chrono::milliseconds(1000);
@@ -107,14 +109,16 @@ double FaultRunResult::max_recovery_ms() const {
 FaultRunResult run_fault_scenario(const FaultRunOptions& options, const FaultScenario& scenario) {
   const auto script = relay::parse_fault_script(scenario.script, scenario.name);
   const auto fault_length = script.steps.back().at;
-  relay::Relay relay({.target_port = options.server_port, .seed = options.seed});
+  relay::Relay relay({.target_host = options.server_host, .target_port = options.server_port, .seed = options.seed});
 
   std::atomic<std::uint64_t> reconnects{0};
   const auto count_reconnects = [&reconnects](const client::ConnectionEvent& event) {
     if (event.state == client::ConnectionState::Connected && event.reconnected) ++reconnects;
   };
 
-  client::Client observer(options_for(options.server_port, "fault-observer", "writer"));
+  auto observer_options = options_for(options, options.server_port, "fault-observer", "writer");
+  observer_options.host = options.server_host;
+  client::Client observer(observer_options);
   const auto pool = observer.allocate(options.pool, protocol::PoolKind::Data, options.elements, kElementBytes);
   observer.subscribe(pool);
   auto observer_view = observer.reader(pool);
@@ -123,7 +127,7 @@ FaultRunResult run_fault_scenario(const FaultRunOptions& options, const FaultSce
   std::vector<std::unique_ptr<VersionLog>> logs;
   std::vector<std::unique_ptr<client::Client>> subscribers;
   for (std::size_t i = 0; i < options.subscribers; ++i) {
-    auto o = options_for(relay.port(), "fault-subscriber-" + std::to_string(i), "node");
+    auto o = options_for(options, relay.port(), "fault-subscriber-" + std::to_string(i), "node");
     o.on_connection = count_reconnects;
     subscribers.push_back(std::make_unique<client::Client>(o));
     auto& log = *logs.emplace_back(std::make_unique<VersionLog>());
@@ -133,7 +137,7 @@ FaultRunResult run_fault_scenario(const FaultRunOptions& options, const FaultSce
     });
   }
 
-  auto writer_options = options_for(relay.port(), "fault-writer", "writer");
+  auto writer_options = options_for(options, relay.port(), "fault-writer", "writer");
   writer_options.on_connection = count_reconnects;
   client::Client writer(writer_options);
   const auto writer_pool = writer.attach(options.pool);

@@ -28,7 +28,9 @@ struct FaultScenario {
 std::vector<FaultScenario> standard_fault_scenarios();
 
 struct FaultRunOptions {
-  std::uint16_t server_port = 0;  // aquapoold on 127.0.0.1 with the default roles
+  std::string server_host = "127.0.0.1";  // aquapoold with the default roles
+  std::uint16_t server_port = 0;
+  std::string token;  // the server's, if it has one
   std::string pool = "faults";    // allocated by the run; one fresh name per run
   std::size_t subscribers = 3;
   std::uint32_t elements = 256;  // of 4 floats each

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   faults_cmd->add_option("--rate", faults.write_hz, "writer commits per second")->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   faults_cmd->add_option("--out", faults.out_dir, "where tables, CSV and the plot go")->capture_default_str();
+  faults_cmd->add_flag("--netns", faults.netns, "server in network namespace aqp-faults-s (10.204.0.1; needs root)");
 
   SoakOptions soak;
   auto* soak_cmd = app.add_subcommand("soak", "many subscribers behind a looping fault mix: memory flat, state converges");

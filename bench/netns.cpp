@@ -27,7 +27,13 @@ bool RemoteHost::available(std::string& reason) {
   return true;
 }
 
-RemoteHost::RemoteHost(const std::string& name) : name_(name), local_veth_(name.substr(0, 10) + "-h") {
+RemoteHost::RemoteHost(const std::string& name) : RemoteHost(name, "10.203.0.1", "10.203.0.2") {}
+
+RemoteHost::RemoteHost(const std::string& name, std::string remote_address, std::string local_address)
+    : name_(name),
+      local_veth_(name.substr(0, 10) + "-h"),
+      remote_address_(std::move(remote_address)),
+      local_address_(std::move(local_address)) {
   const std::string remote_veth = name.substr(0, 10) + "-r";
   // Leftovers of a killed run.
   std::system(("ip link del " + local_veth_ + " 2>/dev/null").c_str());

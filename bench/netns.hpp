@@ -14,6 +14,8 @@ class RemoteHost {
   // `name` is at most 10 characters (it also names the veth ends). Throws
   // std::runtime_error naming the failed `ip` command.
   explicit RemoteHost(const std::string& name);
+  // The same on another /30: `remote_address` inside, `local_address` on this side.
+  RemoteHost(const std::string& name, std::string remote_address, std::string local_address);
   ~RemoteHost();
   RemoteHost(const RemoteHost&) = delete;
   RemoteHost& operator=(const RemoteHost&) = delete;
@@ -28,8 +30,8 @@ class RemoteHost {
  private:
   std::string name_;
   std::string local_veth_;
-  std::string remote_address_ = "10.203.0.1";
-  std::string local_address_ = "10.203.0.2";
+  std::string remote_address_;
+  std::string local_address_;
 };
 
 }  // namespace aquapool::bench

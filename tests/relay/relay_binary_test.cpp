@@ -1,0 +1,67 @@
+// aquapool-relay as a process: bad input is refused with exit status 1 and a
+// message naming what was wrong; a good run stops by itself after --seconds.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string output;
+};
+
+Outcome run_relay(const std::string& args) {
+  const std::string command = std::string(AQUAPOOL_RELAY_PATH) + " " + args + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  std::array<char, 512> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
+  const int raw = ::pclose(pipe);
+  outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return outcome;
+}
+
+std::string write_script(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "-" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(RelayBinaryTest, BadInputExitsOneNamingWhatWasWrong) {
+  const auto bad_script = write_script("bad.txt", "0 delay 10\n1000 dorp 0.5\n");
+  const struct {
+    std::string args;
+    std::string message;
+  } cases[] = {
+      {"--target 127.0.0.1:9 --script " + bad_script, bad_script + ":2: 'dorp' is not a command"},
+      {"--target 127.0.0.1", "--target '127.0.0.1' is not HOST:PORT with a port in 1..65535"},
+      {"--target 127.0.0.1:70000", "--target '127.0.0.1:70000' is not HOST:PORT"},
+      {"--target 127.0.0.1:9 --listen 192.0.2.1", "relay cannot listen on 192.0.2.1:0"},
+  };
+  for (const auto& c : cases) {
+    const auto outcome = run_relay(c.args);
+    EXPECT_EQ(outcome.status, 1) << c.args << "\n" << outcome.output;
+    EXPECT_NE(outcome.output.find(c.message), std::string::npos) << c.args << "\n" << outcome.output;
+  }
+  std::filesystem::remove(bad_script);
+}
+
+TEST(RelayBinaryTest, RunsItsScriptAndStopsAfterSeconds) {
+  const auto script = write_script("good.txt", "0 delay 5 5\n100 cut\n200 clear\n");
+  const auto outcome = run_relay("--target 127.0.0.1:9 --script " + script + " --seconds 0.5");
+  EXPECT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_NE(outcome.output.find("script at 200 ms: clear"), std::string::npos) << outcome.output;
+  EXPECT_NE(outcome.output.find("relay stopped:"), std::string::npos) << outcome.output;
+  std::filesystem::remove(script);
+}
+
+}  // namespace
