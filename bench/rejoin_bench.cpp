@@ -216,7 +216,7 @@ int run_rejoin_bench(const RejoinOptions& options) {
             << " s (medians over runs; 'missed' = frame slots the survivor did not present)\n";
   table.print(std::cout);
   table.write_csv(options.out_dir + "/rejoin.csv");
-  plot_lines({"Time between presented frames around the loss and return of a node (first run)", "time (s)",
+  plot_lines({"Present intervals, one node lost and back (first run)", "time (s)",
               "interval since the previous frame (ms)",
               options.out_dir + "/rejoin-frames.png"},
              plot);
