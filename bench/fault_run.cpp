@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "bench/stop_on_exit.hpp"
 #include "client/client.hpp"
 #include "relay/fault_script.hpp"
 
@@ -66,16 +67,6 @@ float first_float(const pools::Pool& pool, std::uint32_t index) {
   std::memcpy(&value, pool.element(index).data(), sizeof value);
   return value;
 }
-
-// Stops and joins a writer thread however the scope ends.
-struct StopWriter {
-  std::atomic<bool>& writing;
-  std::thread& thread;
-  ~StopWriter() {
-    writing = false;
-    if (thread.joinable()) thread.join();
-  }
-};
 
 bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds limit) {
   const auto deadline = Clock::now() + limit;
@@ -161,7 +152,7 @@ FaultRunResult run_fault_scenario(const FaultRunOptions& options, const FaultSce
       std::this_thread::sleep_until(std::max(next, Clock::now() - period));
     }
   });
-  StopWriter stop_writer{writing, writer_thread};
+  StopOnExit stop_writer{writing, writer_thread};
 
   std::this_thread::sleep_for(options.settle);
   relay.run_script(script);

@@ -16,6 +16,7 @@
 #include "bench/plot.hpp"
 #include "bench/server_under_test.hpp"
 #include "bench/stats.hpp"
+#include "bench/stop_on_exit.hpp"
 #include "bench/table.hpp"
 #include "node/frame_tap.hpp"
 
@@ -118,14 +119,7 @@ RejoinResult run_once(const RejoinOptions& options, Loss loss, int run) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   });
-  struct StopRecorder {
-    std::atomic<bool>& flag;
-    std::thread& thread;
-    ~StopRecorder() {
-      flag = false;
-      thread.join();
-    }
-  } stop_recorder{recording, recorder};
+  StopOnExit stop_recorder{recording, recorder};
 
   ChildProcess node0(node_spec(options, address, tap0, 0));
   auto node1 = std::make_optional<ChildProcess>(node_spec(options, address, tap1, 1));

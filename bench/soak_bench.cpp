@@ -12,6 +12,7 @@
 #include "bench/plot.hpp"
 #include "bench/server_under_test.hpp"
 #include "bench/stats.hpp"
+#include "bench/stop_on_exit.hpp"
 #include "bench/table.hpp"
 #include "client/client.hpp"
 #include "relay/relay.hpp"
@@ -50,16 +51,6 @@ client::ClientOptions options_for(std::uint16_t port, const std::string& name, c
   o.request_timeout = std::chrono::seconds(2);
   return o;
 }
-
-// Stops and joins the writer thread however the scope ends.
-struct StopWriter {
-  std::atomic<bool>& writing;
-  std::thread& thread;
-  ~StopWriter() {
-    writing = false;
-    if (thread.joinable()) thread.join();
-  }
-};
 
 }  // namespace
 
@@ -103,7 +94,7 @@ int run_soak_bench(const SoakOptions& options) {
       std::this_thread::sleep_until(std::max(next, Clock::now() - period));
     }
   });
-  StopWriter stop_writer{writing, writer_thread};
+  StopOnExit stop_writer{writing, writer_thread};
 
   relay.run_script(script);
   Series memory{"aquapoold resident memory", {}, {}};
