@@ -26,6 +26,7 @@ add_subdirectory(client)
 add_subdirectory(render)
 add_subdirectory(tracking)
 add_subdirectory(node)
+add_subdirectory(relay)
 add_subdirectory(bench)
 
 include(CTest)

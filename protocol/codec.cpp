@@ -111,6 +111,17 @@ void put(ByteWriter& w, const Stats& m) {
     w.integer(e.value);
   }
 }
+void put(ByteWriter& w, const Resume& m) {
+  w.integer(m.pool_id);
+  w.integer(m.history_id);
+  w.integer(m.held_version);
+}
+void put(ByteWriter& w, const Resumed& m) {
+  w.integer(static_cast<std::uint8_t>(m.mode));
+  w.integer(m.history_id);
+  w.integer(m.held_version);
+  put(w, m.update);
+}
 
 // --- payload decoders -------------------------------------------------------------
 
@@ -226,6 +237,19 @@ void get(ByteReader& r, Stats& m) {
     e.value = r.integer<std::uint64_t>("stats value");
   }
 }
+void get(ByteReader& r, Resume& m) {
+  m.pool_id = r.integer<std::uint32_t>("pool id");
+  m.history_id = r.integer<std::uint64_t>("history id");
+  m.held_version = r.integer<std::uint64_t>("held version");
+}
+void get(ByteReader& r, Resumed& m) {
+  const auto mode = r.integer<std::uint8_t>("resume mode");
+  if (r.ok() && mode != 1 && mode != 2) r.fail("resume mode " + std::to_string(mode) + " is not 1 or 2");
+  m.mode = static_cast<ResumeMode>(mode);
+  m.history_id = r.integer<std::uint64_t>("history id");
+  m.held_version = r.integer<std::uint64_t>("held version");
+  get(r, m.update);
+}
 
 template <std::size_t I = 0>
 bool make_message(std::uint16_t type, Message& out) {
@@ -297,6 +321,8 @@ std::string_view message_type_name(MessageType type) {
     case MessageType::Bye: return "Bye";
     case MessageType::StatsRequest: return "StatsRequest";
     case MessageType::Stats: return "Stats";
+    case MessageType::Resume: return "Resume";
+    case MessageType::Resumed: return "Resumed";
   }
   return "Unknown";
 }

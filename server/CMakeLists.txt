@@ -3,6 +3,7 @@ add_library(aquapool_server
   authenticator.cpp
   barrier.cpp
   barrier_service.cpp
+  change_history.cpp
   journal.cpp
   journal_file.cpp
   listener.cpp

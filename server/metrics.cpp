@@ -15,6 +15,8 @@ std::vector<Metrics::Sample> Metrics::samples() const {
       {"aquapool_updates_coalesced_total", updates_coalesced, true, "updates that covered several commits"},
       {"aquapool_commits_coalesced_total", commits_coalesced, true, "commits those coalesced updates covered"},
       {"aquapool_slow_disconnects_total", slow_disconnects, true, "subscribers closed by --write-timeout-ms"},
+      {"aquapool_resumes_changes_total", resumes_changes, true, "resumes answered with the changes since the held version"},
+      {"aquapool_resumes_snapshot_total", resumes_snapshot, true, "resumes answered with a full snapshot"},
       {"aquapool_barrier_releases_total", barrier_releases, true, "swap barrier releases"},
       {"aquapool_barrier_timeouts_total", barrier_timeouts, true, "swap barriers released by timeout"},
       {"aquapool_journal_records_total", journal_records, true, "journal records appended"},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <random>
 
 #include "pools/elements.hpp"
 #include "protocol/codec.hpp"
@@ -23,6 +24,20 @@ const SharedBytes& CommitUpdate::frame() {
   }
   return frame_;
 }
+
+namespace {
+
+std::uint64_t fresh_history_id() {
+  std::random_device device;
+  std::uint64_t id = 0;
+  while (id == 0) id = (std::uint64_t{device()} << 32) | device();
+  return id;
+}
+
+}  // namespace
+
+PoolRegistry::PoolRegistry(std::uint32_t max_message_size)
+    : max_message_size_(max_message_size), history_id_(fresh_history_id()) {}
 
 Result<protocol::PoolInfo> PoolRegistry::allocate(const protocol::Allocate& request, std::string_view owner) {
   if (request.name.empty()) return protocol::Error{ErrorCode::InvalidArgument, "pool name is empty"};
@@ -61,7 +76,8 @@ Result<protocol::PoolInfo> PoolRegistry::allocate(const protocol::Allocate& requ
 void PoolRegistry::add(pools::Pool pool, std::string owner) {
   const auto id = pool.info().pool_id;
   ids_.emplace(pool.info().name, id);
-  entries_.push_back(std::make_unique<Entry>(Entry{std::move(pool), std::move(owner), {}}));
+  const std::uint32_t element_count = pool.info().element_count;
+  entries_.push_back(std::make_unique<Entry>(Entry{std::move(pool), std::move(owner), {}, ChangeHistory(element_count)}));
 }
 
 std::size_t PoolRegistry::owned_by(std::string_view owner) const {
@@ -155,10 +171,31 @@ Result<protocol::WriteAck> PoolRegistry::commit(const protocol::WriteBatch& batc
     if (auto log_error = log_->committed(batch, e->pool.version() + 1, commit_time_ns)) return *log_error;
   }
   const std::uint64_t version = e->pool.commit(batch.ranges, commit_time_ns, batch.present_at_ns);
+  e->history.record(version, batch.ranges);
 
   CommitUpdate update(e->pool, batch.ranges);
   for (Subscriber* s : e->subscribers) s->on_commit(update);
   return protocol::WriteAck{batch.pool_id, version, commit_time_ns};
+}
+
+std::optional<protocol::Resumed> PoolRegistry::resume(const protocol::Resume& request) const {
+  if (request.pool_id == 0 || request.pool_id > entries_.size()) return std::nullopt;
+  const Entry& e = *entries_[request.pool_id - 1];
+  protocol::Resumed resumed;
+  resumed.history_id = history_id_;
+  resumed.held_version = request.held_version;
+  pools::DirtySet changed(e.pool.element_count());
+  if (request.history_id == history_id_ &&
+      e.history.changes_since(request.held_version, e.pool.version(), changed)) {
+    resumed.mode = protocol::ResumeMode::Changes;
+    resumed.update = changed.take_update(e.pool);
+  } else {
+    resumed.mode = protocol::ResumeMode::FullSnapshot;
+    changed.mark_all(e.pool.element_count());
+    resumed.update = changed.take_update(e.pool);
+    resumed.update.commits = 0;
+  }
+  return resumed;
 }
 
 void PoolRegistry::subscribe(std::uint32_t pool_id, Subscriber& subscriber) {

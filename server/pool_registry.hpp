@@ -16,6 +16,7 @@
 #include "pools/journal_format.hpp"
 #include "pools/pool.hpp"
 #include "protocol/messages.hpp"
+#include "server/change_history.hpp"
 
 namespace aquapool::server {
 
@@ -62,7 +63,7 @@ using Result = std::variant<T, protocol::Error>;
 
 class PoolRegistry {
  public:
-  explicit PoolRegistry(std::uint32_t max_message_size) : max_message_size_(max_message_size) {}
+  explicit PoolRegistry(std::uint32_t max_message_size);
 
   // Every later allocation and commit is recorded there first; null records nothing.
   void set_log(CommitLog* log) { log_ = log; }
@@ -91,6 +92,15 @@ class PoolRegistry {
   // subscriber of the pool. Returns the ack or the validation error.
   Result<protocol::WriteAck> commit(const protocol::WriteBatch& batch, std::int64_t commit_time_ns);
 
+  // What a subscriber resuming from `request.held_version` starts with: the changes
+  // since then, or a full snapshot when this registry's history does not reach back
+  // (or request.history_id is not this registry's). nullopt for an unknown pool.
+  // The caller checks rights and subscribes.
+  std::optional<protocol::Resumed> resume(const protocol::Resume& request) const;
+  // Random, fixed for this registry's life, never 0: which server run a version
+  // number belongs to.
+  std::uint64_t history_id() const { return history_id_; }
+
   void subscribe(std::uint32_t pool_id, Subscriber& subscriber);
   void unsubscribe(std::uint32_t pool_id, Subscriber& subscriber);
   void unsubscribe_all(Subscriber& subscriber);
@@ -101,6 +111,7 @@ class PoolRegistry {
     pools::Pool pool;
     std::string owner;
     std::vector<Subscriber*> subscribers;
+    ChangeHistory history;
   };
   Entry* entry(std::uint32_t pool_id);
   void add(pools::Pool pool, std::string owner);
@@ -108,6 +119,7 @@ class PoolRegistry {
 
   std::uint32_t max_message_size_;
   CommitLog* log_ = nullptr;
+  std::uint64_t history_id_;
   std::vector<std::unique_ptr<Entry>> entries_;  // pool id = index + 1
   std::map<std::string, std::uint32_t, std::less<>> ids_;
 };

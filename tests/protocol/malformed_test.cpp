@@ -52,7 +52,7 @@ std::vector<Case> stream_cases() {
        ErrorCode::MessageTooLarge, "message of 4294967311 bytes exceeds the limit of 1048576"},
       {"type 0, header only", header_bytes({.type = 0, .payload_length = 4}), ErrorCode::UnknownType,
        "message type 0 is unknown"},
-      {"type 24, header only", header_bytes({.type = 24}), ErrorCode::UnknownType, "message type 24 is unknown"},
+      {"type 26, header only", header_bytes({.type = 26}), ErrorCode::UnknownType, "message type 26 is unknown"},
       {"type 65535, header only", header_bytes({.type = 0xffff}), ErrorCode::UnknownType,
        "message type 65535 is unknown"},
       {"string length past the end", raw_frame(MessageType::Attach, [](ByteWriter& w) {
@@ -130,6 +130,12 @@ std::vector<Case> stream_cases() {
          w.integer(std::uint64_t{0});
        }),
        ErrorCode::MalformedPayload, "PoolInfo: pool kind 0 is not one of 1..4"},
+      {"resume mode 3", raw_frame(MessageType::Resumed, [](ByteWriter& w) {
+         w.integer(std::uint8_t{3});
+         w.integer(std::uint64_t{1});
+         w.integer(std::uint64_t{1});
+       }),
+       ErrorCode::MalformedPayload, "Resumed: resume mode 3 is not 1 or 2"},
       {"fixed-size field cut short", raw_frame(MessageType::Welcome, [](ByteWriter& w) {
          w.integer(std::uint64_t{1});
          w.raw(Bytes(8));

@@ -52,6 +52,9 @@ std::vector<Envelope> all_messages() {
       {0xffffffff, Bye{}},
       {20, StatsRequest{}},
       {21, Stats{{{"aquapool_commits_total", 12}, {"aquapool_errors_total{code=\"timeout\"}", 3}}}},
+      {22, Resume{6, 0x1234567890abcdef, 77}},
+      {23, Resumed{ResumeMode::Changes, 0x1234567890abcdef, 77,
+                   Update{6, 80, 1'700'000'000'000'000'002, 0, 3, {{4, 3, some_bytes(12, 5)}}}}},
   };
 }
 
