@@ -38,9 +38,14 @@ std::int64_t to_local(const client::Client& client, std::int64_t server_ns) {
   return server_ns - (client.server_now_ns() - local_now_ns());
 }
 
-// A data pool the animator may not have allocated yet: wait for it, boundedly.
-client::PoolHandle attach_when_present(client::Client& client, const std::string& name, const std::atomic<bool>& stop) {
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
+// A data pool the animator may not have allocated yet: wait for it, boundedly — 30 s,
+// or the node's whole run if that is shorter.
+client::PoolHandle attach_when_present(client::Client& client, const std::string& name, double run_seconds,
+                                       const std::atomic<bool>& stop) {
+  constexpr double kMaxWaitSeconds = 30;
+  const double wait_seconds = run_seconds > 0 ? std::min(run_seconds, kMaxWaitSeconds) : kMaxWaitSeconds;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(wait_seconds));
   for (;;) {
     try {
       return client.attach(name);
@@ -126,7 +131,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   for (const auto& name : pool_names) {
     auto& history = histories[name];
     history = std::make_shared<StateHistory>();
-    const auto handle = attach_when_present(client, name, stop);
+    const auto handle = attach_when_present(client, name, o.seconds, stop);
     client.subscribe(handle, [h = history](const pools::Pool& state, const protocol::Update&) {
       h->push(version_of(state));
     });
