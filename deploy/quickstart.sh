@@ -48,6 +48,14 @@ echo "== 4. head tracking: motion-to-photon per sync mode, the eyes of each user
 "$bin/aquapool-bench" tracking --seconds 3 --out "$out/tracking"
 
 echo
+echo "== 5. the simulation scenes, one frame each, no server: snow after 25 minutes, droplets, the lit figure =="
+mkdir -p "$out/scenes"
+"$bin/aquapool-render" --scene scenes/snow.json --tick 15000 --out "$out/scenes/snow.png"
+"$bin/aquapool-render" --scene scenes/droplet.json --tick 1200 --out "$out/scenes/droplet.png"
+"$bin/aquapool-render" --scene scenes/lit-object.json --tick 0 --out "$out/scenes/lit-object.png"
+
+echo
 echo "Frames of each display: $out/cluster/*.png"
 echo "Coherence table, CSV and plots: $out/coherence-quick/"
 echo "Head-tracking tables, CSV and plots: $out/tracking/"
+echo "Scene frames: $out/scenes/"

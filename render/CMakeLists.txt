@@ -5,18 +5,31 @@ add_library(aquapool_render
   droplet/droplet_simulation.cpp
   droplet/wet_map.cpp
   effect_registry.cpp
+  effects/curvilinear_smoothing.cpp
   effects/droplet_flow.cpp
   effects/droplet_trails.cpp
   effects/fan_rotation.cpp
+  effects/ibl_gl.cpp
+  effects/image_based_lighting.cpp
   effects/snow_accumulation.cpp
   effects/snowfall.cpp
+  effects/turntable.cpp
   glsl_program.cpp
+  ibl/irradiance.cpp
+  ibl/irradiance_cache.cpp
+  ibl/latlong.cpp
+  ibl/panorama.cpp
+  ibl/sh9.cpp
   image.cpp
   json_reader.cpp
+  mesh/curvilinear.cpp
+  mesh/mesh_file.cpp
+  mesh/torus.cpp
   object_registry.cpp
   objects/bump_surface.cpp
   objects/daylight.cpp
   objects/fan.cpp
+  objects/mesh_object.cpp
   objects/street.cpp
   osmesa_context.cpp
   renderer.cpp
@@ -30,28 +43,12 @@ add_library(aquapool_render
   view.cpp
   world.cpp
 )
-# Image-based lighting (render/ibl/), meshes (render/mesh/) and the lit-object scene.
-target_sources(aquapool_render PRIVATE
-  effects/curvilinear_smoothing.cpp
-  effects/ibl_gl.cpp
-  effects/image_based_lighting.cpp
-  effects/turntable.cpp
-  ibl/irradiance.cpp
-  ibl/irradiance_cache.cpp
-  ibl/latlong.cpp
-  ibl/panorama.cpp
-  ibl/sh9.cpp
-  mesh/curvilinear.cpp
-  mesh/mesh_file.cpp
-  mesh/torus.cpp
-  objects/mesh_object.cpp
-)
-target_link_libraries(aquapool_render PRIVATE PkgConfig::OPENEXR PkgConfig::ASSIMP)
 # pools is used for its element types only (projector, pipe, channel, eye). GL stays
-# private: no public header names it, so another back end can replace OSMesa.
+# private: no public header names it, so another back end can replace OSMesa. OpenEXR
+# reads the lit-object scene's panoramas, assimp its meshes.
 target_link_libraries(aquapool_render
   PUBLIC aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OSMESA aquapool_warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::OPENEXR PkgConfig::ASSIMP aquapool_warnings)
 
 add_executable(aquapool-render aquapool_render_main.cpp)
 target_link_libraries(aquapool-render PRIVATE aquapool_render CLI11::CLI11 aquapool_warnings)
