@@ -15,9 +15,14 @@ if [ "${1:-}" = "--quick" ]; then
 fi
 
 build_dir="$root/build-fuzz"
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true
+fi
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAQUAPOOL_WERROR=ON
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAQUAPOOL_WERROR=ON "${launcher[@]}"
 fi
 cmake --build "$build_dir" --parallel 2 --target decoder_fuzz journal_fuzz
 
