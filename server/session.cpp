@@ -241,15 +241,23 @@ void Session::on_list_pools(std::uint32_t request_id) {
   send(request_id, std::move(list));
 }
 
-void Session::on_subscribe(std::uint32_t request_id, const protocol::Subscribe& request) {
-  const pools::Pool* pool = context_.pools.find(request.pool_id);
+const pools::Pool* Session::readable_pool(std::uint32_t request_id, std::uint32_t pool_id) {
+  const pools::Pool* pool = context_.pools.find(pool_id);
   if (pool == nullptr) {
-    return send_error(request_id, ErrorCode::UnknownPool, "pool id " + std::to_string(request.pool_id) + " does not exist");
+    send_error(request_id, ErrorCode::UnknownPool, "pool id " + std::to_string(pool_id) + " does not exist");
+    return nullptr;
   }
   if (!rights_->can_read(pool->info().name)) {
-    return send_error(request_id, ErrorCode::PermissionDenied,
-                      "role '" + role_ + "' may not read pool '" + pool->info().name + "'");
+    send_error(request_id, ErrorCode::PermissionDenied,
+               "role '" + role_ + "' may not read pool '" + pool->info().name + "'");
+    return nullptr;
   }
+  return pool;
+}
+
+void Session::on_subscribe(std::uint32_t request_id, const protocol::Subscribe& request) {
+  const pools::Pool* pool = readable_pool(request_id, request.pool_id);
+  if (pool == nullptr) return;
   context_.pools.subscribe(request.pool_id, *this);
   // A fresh dirty set: the snapshot covers everything committed so far.
   dirty_.insert_or_assign(request.pool_id, pools::DirtySet(pool->element_count()));
@@ -257,14 +265,8 @@ void Session::on_subscribe(std::uint32_t request_id, const protocol::Subscribe& 
 }
 
 void Session::on_resume(std::uint32_t request_id, const protocol::Resume& request) {
-  const pools::Pool* pool = context_.pools.find(request.pool_id);
-  if (pool == nullptr) {
-    return send_error(request_id, ErrorCode::UnknownPool, "pool id " + std::to_string(request.pool_id) + " does not exist");
-  }
-  if (!rights_->can_read(pool->info().name)) {
-    return send_error(request_id, ErrorCode::PermissionDenied,
-                      "role '" + role_ + "' may not read pool '" + pool->info().name + "'");
-  }
+  const pools::Pool* pool = readable_pool(request_id, request.pool_id);
+  if (pool == nullptr) return;
   auto resumed = *context_.pools.resume(request);
   const bool changes = resumed.mode == protocol::ResumeMode::Changes;
   ++(changes ? context_.metrics.resumes_changes : context_.metrics.resumes_snapshot);

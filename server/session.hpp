@@ -65,6 +65,8 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   void on_allocate(std::uint32_t request_id, const protocol::Allocate& request);
   void on_attach(std::uint32_t request_id, const protocol::Attach& request);
   void on_list_pools(std::uint32_t request_id);
+  // The pool, or null after sending the error: unknown pool, or not readable by the role.
+  const pools::Pool* readable_pool(std::uint32_t request_id, std::uint32_t pool_id);
   void on_subscribe(std::uint32_t request_id, const protocol::Subscribe& request);
   void on_resume(std::uint32_t request_id, const protocol::Resume& request);
   void on_unsubscribe(std::uint32_t request_id, const protocol::Unsubscribe& request);
