@@ -1,6 +1,7 @@
 add_library(aquapool_client
   client.cpp
   clock_sync.cpp
+  make_transport.cpp
   replica.cpp
   server_address.cpp
   tcp_transport.cpp
@@ -8,6 +9,9 @@ add_library(aquapool_client
 target_link_libraries(aquapool_client
   PUBLIC aquapool_pools aquapool_protocol Threads::Threads
   PRIVATE Boost::headers spdlog::spdlog aquapool_warnings)
+if(CycloneDDS_FOUND)
+  add_subdirectory(dds)
+endif()
 
 add_executable(aquapool-ctl ctl/main.cpp ctl/commands.cpp)
 target_link_libraries(aquapool-ctl PRIVATE aquapool_client CLI11::CLI11 spdlog::spdlog aquapool_warnings)

@@ -833,9 +833,4 @@ std::optional<protocol::BarrierRelease> TcpTransport::barrier(const protocol::Ba
   return session_->barrier(arrive, timeout);
 }
 
-std::unique_ptr<Transport> make_transport(const std::string& name, const TransportOptions& options) {
-  if (name == "tcp") return std::make_unique<TcpTransport>(options);
-  throw std::invalid_argument("unknown transport '" + name + "' (known: tcp)");
-}
-
 }  // namespace aquapool::client

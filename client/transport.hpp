@@ -1,7 +1,7 @@
 #pragma once
 // The pool-level operations a client needs from the network, independent of how they
 // travel. TcpTransport (tcp_transport.hpp) speaks the aquapool wire protocol to
-// aquapoold; a Cyclone DDS transport will implement the same interface. Nothing
+// aquapoold; DdsTransport (dds/dds_transport.hpp) the same over Cyclone DDS. Nothing
 // here knows about frames, sockets or request ids.
 //
 // Pools are named, not numbered: a server assigns ids, and a restarted server may
@@ -39,6 +39,13 @@ struct TransportOptions {
   std::chrono::milliseconds backoff_initial{100};  // doubles after each failed attempt
   std::chrono::milliseconds backoff_max{2000};
   std::uint32_t max_message_size = protocol::kDefaultMaxMessageSize;
+  // The DDS transport (docs/DDS.md): which domain, which Cyclone DDS XML (empty: the
+  // one in deploy/), how long allocate and list_pools listen for pools published
+  // elsewhere, and the KEEP_LAST depth a late joiner is replayed.
+  std::uint32_t dds_domain = 0;
+  std::string dds_config;
+  std::chrono::milliseconds dds_discovery_wait{300};
+  std::uint32_t dds_history_depth = 4;
 };
 
 enum class ConnectionState { Connecting, Connected, Disconnected, Closed };
@@ -93,7 +100,8 @@ class Transport {
                                                           std::chrono::milliseconds timeout) = 0;
 };
 
-// "tcp" → TcpTransport. Throws std::invalid_argument for an unknown name.
+// "tcp" → TcpTransport, "dds" → DdsTransport (where built with Cyclone DDS). Throws
+// std::invalid_argument for an unknown name.
 std::unique_ptr<Transport> make_transport(const std::string& name, const TransportOptions& options);
 
 }  // namespace aquapool::client

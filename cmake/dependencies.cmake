@@ -14,3 +14,11 @@ find_package(benchmark REQUIRED)
 # The lit-object scene: HDR panoramas (OpenEXR; .hdr through stb) and meshes (assimp).
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+# Optional: the Cyclone DDS transport (docs/DDS.md), built only where cyclonedds-dev
+# and idlc (cyclonedds-tools) are installed.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  message(STATUS "Cyclone DDS ${CycloneDDS_VERSION}: building the DDS transport")
+else()
+  message(STATUS "Cyclone DDS not found: building without the DDS transport")
+endif()

@@ -12,6 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   libassimp-dev assimp-testmodels libopenexr-dev blender-data
   gnuplot-nox iproute2 procps ccache
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()

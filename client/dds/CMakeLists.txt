@@ -1,0 +1,15 @@
+# The Cyclone DDS transport; only built where find_package(CycloneDDS) succeeded.
+idlc_generate(TARGET aquapool_dds_topics FILES pool_topics.idl)
+
+add_library(aquapool_client_dds STATIC commit_assembler.cpp dds_transport.cpp)
+target_link_libraries(aquapool_client_dds
+  PUBLIC aquapool_pools aquapool_protocol Threads::Threads
+  PRIVATE aquapool_dds_topics CycloneDDS::ddsc spdlog::spdlog aquapool_warnings)
+target_include_directories(aquapool_client_dds PUBLIC ${AQUAPOOL_SOURCE_ROOT})
+# The XML the transport uses unless told otherwise (the project has no install step
+# yet, so binaries run from their build tree and find it in the source tree).
+target_compile_definitions(aquapool_client_dds PRIVATE
+  AQUAPOOL_DDS_SOURCE_CONFIG="${AQUAPOOL_SOURCE_ROOT}/deploy/cyclonedds-loopback.xml")
+
+target_link_libraries(aquapool_client PRIVATE aquapool_client_dds)
+target_compile_definitions(aquapool_client PRIVATE AQUAPOOL_WITH_DDS=1)

@@ -1,0 +1,574 @@
+#include "client/dds/dds_transport.hpp"
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <dds/dds.h>
+#include <spdlog/spdlog.h>
+
+#include "client/dds/commit_assembler.hpp"
+#include "pool_topics.h"
+#include "pools/elements.hpp"
+#include "pools/pool.hpp"
+
+namespace aquapool::client {
+
+using protocol::ErrorCode;
+using protocol::ProtocolError;
+
+namespace {
+
+constexpr std::size_t kTakeBatch = 256;
+
+std::int64_t steady_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string dds_error(const char* what, dds_return_t code) {
+  return std::string(what) + ": " + dds_strretcode(code);
+}
+
+dds_entity_t checked(dds_entity_t entity, const char* what) {
+  if (entity < 0) throw ProtocolError(ErrorCode::Internal, dds_error(what, entity));
+  return entity;
+}
+
+// Every topic has the same QoS on both sides, so writers and readers always match.
+dds_qos_t* pool_qos(const TransportOptions& options) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(options.request_timeout.count()));
+  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, static_cast<int32_t>(options.dds_history_depth));
+  return qos;
+}
+
+std::string read_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ProtocolError(ErrorCode::InvalidArgument, "cannot read the Cyclone DDS config '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Takes every sample a reader holds, passing the valid ones to `each`.
+template <typename Sample, typename Each>
+void take_all(dds_entity_t reader, Each&& each) {
+  std::array<void*, kTakeBatch> samples{};
+  std::array<dds_sample_info_t, kTakeBatch> infos{};
+  for (;;) {
+    samples[0] = nullptr;
+    const dds_return_t taken = dds_take(reader, samples.data(), infos.data(), kTakeBatch, kTakeBatch);
+    if (taken <= 0) return;
+    for (dds_return_t i = 0; i < taken; ++i) {
+      if (infos[static_cast<std::size_t>(i)].valid_data) each(*static_cast<const Sample*>(samples[static_cast<std::size_t>(i)]));
+    }
+    dds_return_loan(reader, samples.data(), taken);
+    if (static_cast<std::size_t>(taken) < kTakeBatch) return;
+  }
+}
+
+}  // namespace
+
+std::string default_dds_config_path() { return AQUAPOOL_DDS_SOURCE_CONFIG; }
+
+namespace {
+
+// A domain is process-wide in Cyclone DDS and deleting it deletes every participant
+// in it, so transports of one process share it and the last one out deletes it.
+class DomainRegistry {
+ public:
+  static DomainRegistry& instance() {
+    static DomainRegistry registry;
+    return registry;
+  }
+
+  void acquire(dds_domainid_t id, const std::string& config_path) {
+    std::lock_guard lock(mutex_);
+    auto& entry = domains_[id];
+    if (entry.users++ > 0) return;
+    const auto config = read_config(config_path);
+    entry.entity = dds_create_domain(id, config.c_str());
+    if (entry.entity < 0) {
+      const auto code = entry.entity;
+      domains_.erase(id);
+      throw ProtocolError(ErrorCode::InvalidArgument,
+                          dds_error(("Cyclone DDS rejected the config '" + config_path + "'").c_str(), code));
+    }
+  }
+
+  void release(dds_domainid_t id) {
+    std::lock_guard lock(mutex_);
+    const auto found = domains_.find(id);
+    if (found == domains_.end() || --found->second.users > 0) return;
+    dds_delete(found->second.entity);
+    domains_.erase(found);
+  }
+
+ private:
+  struct Domain {
+    dds_entity_t entity = 0;
+    int users = 0;
+  };
+  std::mutex mutex_;
+  std::map<dds_domainid_t, Domain> domains_;
+};
+
+}  // namespace
+
+// One subscription: its own readers (so TRANSIENT_LOCAL replays the pool's current
+// state to it alone) and the assembler that turns their samples into commits.
+struct DdsSubscription {
+  protocol::PoolInfo shape;
+  SubscriptionHandlers handlers;
+  dds_entity_t element_reader = 0;
+  dds_entity_t marker_reader = 0;
+  std::optional<dds::CommitAssembler> assembler;
+  bool snapshot_delivered = false;
+  bool restarted = false;  // the next snapshot follows lost samples
+};
+
+// What the event thread hands to handlers once the lock is released.
+struct Delivery {
+  std::shared_ptr<DdsSubscription> subscription;
+  dds::AssembledCommits commits;
+  bool after_restart = false;
+};
+
+class DdsTransport::Participant {
+ public:
+  explicit Participant(TransportOptions options) : options_(std::move(options)) {}
+  ~Participant() { close(); }
+
+  void connect() {
+    std::lock_guard lock(mutex_);
+    if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
+    if (participant_ > 0) return;
+    const auto config_path = options_.dds_config.empty() ? default_dds_config_path() : options_.dds_config;
+    domain_id_ = static_cast<dds_domainid_t>(options_.dds_domain);
+    DomainRegistry::instance().acquire(domain_id_, config_path);
+    holds_domain_ = true;
+    participant_ = checked(dds_create_participant(domain_id_, nullptr, nullptr), "creating the DDS participant");
+    dds_qos_t* qos = pool_qos(options_);
+    shape_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_PoolShape_desc, "aquapool_pool_shape", qos, nullptr),
+                           "creating the pool shape topic");
+    marker_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_CommitMarker_desc, "aquapool_commit_marker", qos, nullptr),
+                            "creating the commit marker topic");
+    for (const auto kind : {protocol::PoolKind::Projector, protocol::PoolKind::Pipe, protocol::PoolKind::Sensor,
+                            protocol::PoolKind::Data}) {
+      const auto name = "aquapool_" + std::string(pools::kind_name(kind)) + "_element";
+      element_topics_[kind] =
+          checked(dds_create_topic(participant_, &aquapool_dds_ElementSample_desc, name.c_str(), qos, nullptr),
+                  "creating an element topic");
+      element_writers_[kind] = checked(dds_create_writer(participant_, element_topics_[kind], qos, nullptr),
+                                       "creating an element writer");
+    }
+    shape_writer_ = checked(dds_create_writer(participant_, shape_topic_, qos, nullptr), "creating the shape writer");
+    marker_writer_ = checked(dds_create_writer(participant_, marker_topic_, qos, nullptr), "creating the marker writer");
+    dds_delete_qos(qos);
+    waitset_ = checked(dds_create_waitset(participant_), "creating the waitset");
+    wake_ = checked(dds_create_guardcondition(participant_), "creating the guard condition");
+    dds_waitset_attach(waitset_, wake_, wake_);
+    event_thread_ = std::thread([this] { event_loop(); });
+  }
+
+  void close() {
+    {
+      std::lock_guard lock(mutex_);
+      if (closed_) return;
+      closed_ = true;
+      if (wake_ > 0) dds_set_guardcondition(wake_, true);
+    }
+    snapshot_cv_.notify_all();
+    if (event_thread_.joinable()) event_thread_.join();
+    std::lock_guard lock(mutex_);
+    subscriptions_.clear();
+    // Deleting the participant deletes every reader, writer, topic and condition in it.
+    if (participant_ > 0) dds_delete(participant_);
+    participant_ = 0;
+    if (holds_domain_) DomainRegistry::instance().release(domain_id_);
+    holds_domain_ = false;
+  }
+
+  bool connected() const {
+    std::lock_guard lock(mutex_);
+    return participant_ > 0 && !closed_;
+  }
+
+  void set_connection_handler(std::function<void(const ConnectionEvent&)> handler) {
+    std::lock_guard lock(mutex_);
+    connection_handler_ = std::move(handler);
+  }
+
+  protocol::PoolInfo allocate(const protocol::Allocate& request) {
+    std::optional<protocol::Error> error;
+    const auto size = pools::resolve_element_size(request.kind, request.element_size, request.element_count, {}, error);
+    if (error) throw ProtocolError(error->code, error->message);
+    if (request.name.empty()) throw ProtocolError(ErrorCode::InvalidArgument, "a pool needs a name");
+    // Without a server, "allocate an existing pool" means: whoever already publishes
+    // its shape within the discovery wait owns it, and this is an attach.
+    if (const auto existing = find_published(request.name, options_.dds_discovery_wait)) {
+      if (existing->kind != request.kind || existing->element_size != size ||
+          existing->element_count != request.element_count) {
+        throw ProtocolError(ErrorCode::KindMismatch, "pool '" + request.name + "' is already published as " +
+                                                         std::string(pools::kind_name(existing->kind)) + " × " +
+                                                         std::to_string(existing->element_count) + " of " +
+                                                         std::to_string(existing->element_size) + " bytes");
+      }
+      return remember(*existing);
+    }
+    protocol::PoolInfo info{0, request.name, request.kind, size, request.element_count, 0};
+    const auto remembered = remember(info);
+    aquapool_dds_PoolShape shape{};
+    shape.pool = const_cast<char*>(request.name.c_str());
+    shape.kind = static_cast<uint8_t>(request.kind);
+    shape.element_size = size;
+    shape.element_count = request.element_count;
+    check_write(dds_write(shape_writer_, &shape), "publishing the pool shape");
+    write_marker(request.name, 0, steady_now_ns(), 0, {});
+    return remembered;
+  }
+
+  protocol::PoolInfo attach(const std::string& pool) {
+    if (const auto known = local_info(pool)) return *known;
+    const auto found = find_published(pool, options_.request_timeout);
+    if (!found) {
+      throw ProtocolError(ErrorCode::UnknownPool, "no pool named '" + pool + "' is published in DDS domain " +
+                                                      std::to_string(options_.dds_domain) + " (waited " +
+                                                      std::to_string(options_.request_timeout.count()) + " ms)");
+    }
+    return remember(*found);
+  }
+
+  std::vector<protocol::PoolInfo> list_pools() {
+    std::vector<protocol::PoolInfo> pools;
+    for (const auto& [name, info] : published(options_.dds_discovery_wait, {})) pools.push_back(info);
+    return pools;
+  }
+
+  void subscribe(const std::string& pool, SubscriptionHandlers handlers) {
+    const auto shape = attach(pool);
+    auto subscription = std::make_shared<DdsSubscription>();
+    subscription->shape = shape;
+    subscription->handlers = std::move(handlers);
+    std::unique_lock lock(mutex_);
+    if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
+    if (subscriptions_.contains(pool)) {
+      throw ProtocolError(ErrorCode::InvalidArgument, "already subscribed to pool '" + pool + "'");
+    }
+    open_readers(*subscription);
+    subscriptions_[pool] = subscription;
+    dds_set_guardcondition(wake_, true);
+    const bool whole = snapshot_cv_.wait_for(lock, options_.request_timeout,
+                                             [&] { return closed_ || subscription->snapshot_delivered; });
+    if (whole && subscription->snapshot_delivered) return;
+    close_readers(*subscription);
+    subscriptions_.erase(pool);
+    if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport closed while subscribing");
+    throw ProtocolError(ErrorCode::Timeout, "no whole commit of pool '" + pool + "' arrived within " +
+                                                std::to_string(options_.request_timeout.count()) +
+                                                " ms (is its writer running?)");
+  }
+
+  void unsubscribe(const std::string& pool) {
+    std::lock_guard lock(mutex_);
+    const auto found = subscriptions_.find(pool);
+    if (found == subscriptions_.end()) return;
+    close_readers(*found->second);
+    subscriptions_.erase(found);
+  }
+
+  protocol::WriteAck write(const std::string& pool, std::int64_t present_at_ns,
+                           std::vector<protocol::ElementRange> ranges) {
+    if (!connected()) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
+    // Not mutex_: a reliable write may block on a slow reader, and the event thread
+    // must keep draining this process's own readers meanwhile.
+    std::lock_guard lock(write_mutex_);
+    const auto found = written_.find(pool);
+    if (found == written_.end()) {
+      throw ProtocolError(ErrorCode::UnknownPool, "pool '" + pool + "' is not allocated or attached here");
+    }
+    auto& state = found->second;
+    const auto commit_time = steady_now_ns();
+    const auto version = state.commit(ranges, commit_time, present_at_ns);  // validates the whole batch first
+    std::vector<std::uint32_t> changed;
+    aquapool_dds_ElementSample sample{};
+    sample.pool = const_cast<char*>(pool.c_str());
+    sample.version = version;
+    for (const auto& range : ranges) {
+      for (std::uint32_t i = 0; i < range.count; ++i) {
+        sample.index = range.first + i;
+        sample.bytes._buffer = reinterpret_cast<uint8_t*>(const_cast<std::byte*>(range.bytes.data())) +
+                               std::size_t{i} * state.element_size();
+        sample.bytes._length = state.element_size();
+        sample.bytes._maximum = state.element_size();
+        sample.bytes._release = false;
+        check_write(dds_write(element_writers_.at(state.info().kind), &sample), "writing an element");
+        changed.push_back(sample.index);
+      }
+    }
+    write_marker(pool, version, commit_time, present_at_ns, changed);
+    return {state.info().pool_id, version, commit_time};
+  }
+
+ private:
+  TransportOptions options_;
+  mutable std::mutex mutex_;
+  std::condition_variable snapshot_cv_;
+  bool closed_ = false;
+  dds_domainid_t domain_id_ = 0;
+  bool holds_domain_ = false;
+  dds_entity_t participant_ = 0;
+  dds_entity_t shape_topic_ = 0;
+  dds_entity_t marker_topic_ = 0;
+  dds_entity_t shape_writer_ = 0;
+  dds_entity_t marker_writer_ = 0;
+  std::map<protocol::PoolKind, dds_entity_t> element_topics_;
+  std::map<protocol::PoolKind, dds_entity_t> element_writers_;
+  dds_entity_t waitset_ = 0;
+  dds_entity_t wake_ = 0;
+  std::thread event_thread_;
+  std::function<void(const ConnectionEvent&)> connection_handler_;
+  std::map<std::string, protocol::PoolInfo> known_;  // attached or allocated here, by name
+  std::mutex write_mutex_;                          // guards written_ and the writes themselves
+  std::map<std::string, pools::Pool> written_;       // this process's view as a writer
+  std::map<std::string, std::shared_ptr<DdsSubscription>> subscriptions_;
+
+  static void check_write(dds_return_t code, const char* what) {
+    if (code < 0) throw ProtocolError(ErrorCode::Timeout, dds_error(what, code));
+  }
+
+  void write_marker(const std::string& pool, std::uint64_t version, std::int64_t commit_time_ns,
+                    std::int64_t present_at_ns, std::vector<std::uint32_t> elements) {
+    aquapool_dds_CommitMarker marker{};
+    marker.pool = const_cast<char*>(pool.c_str());
+    marker.version = version;
+    marker.commit_time_ns = commit_time_ns;
+    marker.present_at_ns = present_at_ns;
+    marker.elements._buffer = elements.data();
+    marker.elements._length = static_cast<uint32_t>(elements.size());
+    marker.elements._maximum = marker.elements._length;
+    marker.elements._release = false;
+    check_write(dds_write(marker_writer_, &marker), "writing a commit marker");
+  }
+
+  std::optional<protocol::PoolInfo> local_info(const std::string& pool) const {
+    std::lock_guard lock(mutex_);
+    const auto found = known_.find(pool);
+    if (found == known_.end()) return std::nullopt;
+    return found->second;
+  }
+
+  // Gives the pool this transport's id; a writer here continues from the version the
+  // pool's newest marker carried.
+  protocol::PoolInfo remember(protocol::PoolInfo info) {
+    std::lock_guard lock(mutex_);
+    if (const auto found = known_.find(info.name); found != known_.end()) return found->second;
+    info.pool_id = static_cast<std::uint32_t>(known_.size() + 1);
+    known_.emplace(info.name, info);
+    std::lock_guard write_lock(write_mutex_);
+    written_.emplace(info.name, pools::Pool(info, 0, 0, protocol::Bytes(std::size_t{info.element_size} * info.element_count),
+                                            std::vector<std::uint64_t>(info.element_count, 0)));
+    return info;
+  }
+
+  // The shapes (and newest versions) of the pools published in the domain, waiting at
+  // most `wait` and returning early once `wanted` is seen.
+  std::map<std::string, protocol::PoolInfo> published(std::chrono::milliseconds wait,
+                                                      const std::optional<std::string>& wanted) {
+    dds_entity_t shape_reader = 0;
+    dds_entity_t marker_reader = 0;
+    {
+      std::lock_guard lock(mutex_);
+      if (closed_ || participant_ <= 0) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
+      dds_qos_t* qos = pool_qos(options_);
+      shape_reader = checked(dds_create_reader(participant_, shape_topic_, qos, nullptr), "creating a shape reader");
+      marker_reader = checked(dds_create_reader(participant_, marker_topic_, qos, nullptr), "creating a marker reader");
+      dds_delete_qos(qos);
+    }
+    std::map<std::string, protocol::PoolInfo> shapes;
+    std::map<std::string, std::uint64_t> versions;
+    const auto deadline = std::chrono::steady_clock::now() + wait;
+    for (;;) {
+      take_all<aquapool_dds_PoolShape>(shape_reader, [&](const aquapool_dds_PoolShape& shape) {
+        const auto kind = static_cast<protocol::PoolKind>(shape.kind);
+        if (shape.kind < 1 || shape.kind > 4) {
+          spdlog::warn("DDS: ignoring pool '{}' with unknown kind {}", shape.pool, shape.kind);
+          return;
+        }
+        shapes[shape.pool] = {0, shape.pool, kind, shape.element_size, shape.element_count, 0};
+      });
+      take_all<aquapool_dds_CommitMarker>(marker_reader, [&](const aquapool_dds_CommitMarker& marker) {
+        auto& newest = versions[marker.pool];
+        newest = std::max<std::uint64_t>(newest, marker.version);
+      });
+      const bool seen = wanted && shapes.contains(*wanted) && versions.contains(*wanted);
+      if (seen || std::chrono::steady_clock::now() >= deadline) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    dds_delete(shape_reader);
+    dds_delete(marker_reader);
+    for (auto& [name, info] : shapes) {
+      if (const auto found = versions.find(name); found != versions.end()) info.version = found->second;
+    }
+    return shapes;
+  }
+
+  std::optional<protocol::PoolInfo> find_published(const std::string& pool, std::chrono::milliseconds wait) {
+    auto shapes = published(wait, pool);
+    const auto found = shapes.find(pool);
+    if (found == shapes.end()) return std::nullopt;
+    return found->second;
+  }
+
+  // Caller holds mutex_.
+  void open_readers(DdsSubscription& subscription) {
+    dds_qos_t* qos = pool_qos(options_);
+    // A reader keeps more than the writer's durable depth so that a burst between two
+    // takes does not overwrite samples the assembler still needs.
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, static_cast<int32_t>(options_.dds_history_depth * 64));
+    subscription.element_reader =
+        checked(dds_create_reader(participant_, element_topics_.at(subscription.shape.kind), qos, nullptr),
+                "creating an element reader");
+    subscription.marker_reader =
+        checked(dds_create_reader(participant_, marker_topic_, qos, nullptr), "creating a marker reader");
+    dds_delete_qos(qos);
+    for (const auto reader : {subscription.element_reader, subscription.marker_reader}) {
+      dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
+      dds_waitset_attach(waitset_, reader, reader);
+    }
+    subscription.assembler.emplace(subscription.shape);
+  }
+
+  void close_readers(DdsSubscription& subscription) {
+    for (const auto reader : {subscription.element_reader, subscription.marker_reader}) {
+      dds_waitset_detach(waitset_, reader);
+      dds_delete(reader);
+    }
+    subscription.element_reader = subscription.marker_reader = 0;
+  }
+
+  // Caller holds mutex_. Feeds one subscription's new samples to its assembler.
+  Delivery collect(const std::shared_ptr<DdsSubscription>& subscription) {
+    auto& assembler = *subscription->assembler;
+    const auto& name = subscription->shape.name;
+    take_all<aquapool_dds_ElementSample>(subscription->element_reader, [&](const aquapool_dds_ElementSample& sample) {
+      if (name != sample.pool) return;
+      dds::ElementArrival element{sample.index, sample.version, {}};
+      const auto* bytes = reinterpret_cast<const std::byte*>(sample.bytes._buffer);
+      element.bytes.assign(bytes, bytes + sample.bytes._length);
+      if (!assembler.add_element(std::move(element))) {
+        spdlog::warn("DDS: pool '{}': dropped element {} of {} bytes (does not fit the pool)", name, sample.index,
+                     sample.bytes._length);
+      }
+    });
+    take_all<aquapool_dds_CommitMarker>(subscription->marker_reader, [&](const aquapool_dds_CommitMarker& sample) {
+      if (name != sample.pool) return;
+      dds::MarkerArrival marker{sample.version, sample.commit_time_ns, sample.present_at_ns,
+                                {sample.elements._buffer, sample.elements._buffer + sample.elements._length}};
+      if (!assembler.add_marker(std::move(marker))) {
+        spdlog::warn("DDS: pool '{}': dropped commit marker {} naming elements outside the pool", name, sample.version);
+      }
+    });
+    Delivery delivery{subscription, assembler.drain(), subscription->restarted};
+    if (delivery.commits.snapshot) subscription->restarted = false;
+    if (delivery.commits.lost) {
+      spdlog::warn("DDS: pool '{}': samples were lost before they were taken; reading the pool afresh", name);
+      close_readers(*subscription);
+      open_readers(*subscription);
+      subscription->restarted = true;
+    }
+    return delivery;
+  }
+
+  void event_loop() {
+    {
+      std::function<void(const ConnectionEvent&)> handler;
+      {
+        std::lock_guard lock(mutex_);
+        handler = connection_handler_;
+      }
+      if (handler) {
+        handler({ConnectionState::Connected, "DDS domain " + std::to_string(options_.dds_domain), false});
+      }
+    }
+    for (;;) {
+      dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(50));
+      std::vector<Delivery> deliveries;
+      {
+        std::lock_guard lock(mutex_);
+        if (closed_) return;
+        dds_set_guardcondition(wake_, false);
+        for (const auto& [name, subscription] : subscriptions_) deliveries.push_back(collect(subscription));
+      }
+      for (auto& delivery : deliveries) deliver(delivery);
+    }
+  }
+
+  // Runs handlers without the lock, so they may call non-blocking methods.
+  void deliver(Delivery& delivery) {
+    auto& subscription = *delivery.subscription;
+    if (delivery.commits.snapshot) {
+      const bool first = !subscription.snapshot_delivered;
+      if (subscription.handlers.on_snapshot) {
+        subscription.handlers.on_snapshot(*delivery.commits.snapshot, !first || delivery.after_restart);
+      }
+      if (first) {
+        std::lock_guard lock(mutex_);
+        subscription.snapshot_delivered = true;
+        snapshot_cv_.notify_all();
+      }
+    }
+    if (!subscription.handlers.on_update) return;
+    for (const auto& update : delivery.commits.updates) subscription.handlers.on_update(update);
+  }
+};
+
+DdsTransport::DdsTransport(TransportOptions options) : participant_(std::make_unique<Participant>(std::move(options))) {}
+DdsTransport::~DdsTransport() = default;
+
+void DdsTransport::connect() { participant_->connect(); }
+void DdsTransport::close() { participant_->close(); }
+bool DdsTransport::connected() const { return participant_->connected(); }
+void DdsTransport::set_connection_handler(std::function<void(const ConnectionEvent&)> handler) {
+  participant_->set_connection_handler(std::move(handler));
+}
+protocol::PoolInfo DdsTransport::allocate(const protocol::Allocate& request) { return participant_->allocate(request); }
+protocol::PoolInfo DdsTransport::attach(const std::string& pool) { return participant_->attach(pool); }
+std::vector<protocol::PoolInfo> DdsTransport::list_pools() { return participant_->list_pools(); }
+
+std::vector<protocol::StatsEntry> DdsTransport::stats() {
+  throw ProtocolError(ErrorCode::InvalidArgument, "the DDS transport has no server, so no server counters");
+}
+
+void DdsTransport::subscribe(const std::string& pool, SubscriptionHandlers handlers) {
+  participant_->subscribe(pool, std::move(handlers));
+}
+void DdsTransport::unsubscribe(const std::string& pool) { participant_->unsubscribe(pool); }
+
+protocol::WriteAck DdsTransport::write(const std::string& pool, std::int64_t present_at_ns,
+                                       std::vector<protocol::ElementRange> ranges) {
+  return participant_->write(pool, present_at_ns, std::move(ranges));
+}
+
+// No server clock exists over DDS yet: every process keeps its own, so the sample says
+// offset 0 (docs/DDS.md, "Not done yet").
+ClockSample DdsTransport::clock_ping() {
+  const auto now = steady_now_ns();
+  return {now, now, now, now};
+}
+
+std::optional<protocol::BarrierRelease> DdsTransport::barrier(const protocol::BarrierArrive& arrive,
+                                                              std::chrono::milliseconds) {
+  throw ProtocolError(ErrorCode::InvalidArgument, "swap barrier '" + arrive.group +
+                                                      "': barriers over DDS are not built yet; use --transport tcp");
+}
+
+}  // namespace aquapool::client

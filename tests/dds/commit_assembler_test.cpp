@@ -1,0 +1,144 @@
+// The commit-marker rules without DDS: every interleaving of element samples and
+// markers yields whole commits only, a late joiner rebuilds the newest whole state,
+// and a sample that can no longer arrive is reported instead of drawn around.
+#include "client/dds/commit_assembler.hpp"
+
+#include <gtest/gtest.h>
+
+namespace aquapool::client::dds {
+namespace {
+
+protocol::PoolInfo shape(std::uint32_t count) { return {7, "p", protocol::PoolKind::Data, 4, count, 0}; }
+
+ElementArrival element(std::uint32_t index, std::uint64_t version, std::uint8_t value) {
+  return {index, version, protocol::Bytes(4, std::byte{value})};
+}
+
+MarkerArrival marker(std::uint64_t version, std::vector<std::uint32_t> elements) {
+  return {version, static_cast<std::int64_t>(version) * 10, 0, std::move(elements)};
+}
+
+TEST(CommitAssembler, WaitsForTheFirstMarkerBeforeAnySnapshot) {
+  CommitAssembler assembler(shape(2));
+  ASSERT_TRUE(assembler.add_element(element(0, 1, 5)));
+  const auto out = assembler.drain();
+  EXPECT_FALSE(out.snapshot);
+  EXPECT_FALSE(assembler.has_snapshot());
+}
+
+TEST(CommitAssembler, EmptyFirstMarkerGivesAZeroSnapshot) {
+  CommitAssembler assembler(shape(3));
+  ASSERT_TRUE(assembler.add_marker(marker(0, {})));
+  const auto out = assembler.drain();
+  ASSERT_TRUE(out.snapshot);
+  EXPECT_EQ(out.snapshot->pool.version, 0u);
+  EXPECT_EQ(out.snapshot->pool.pool_id, 7u);
+  EXPECT_EQ(out.snapshot->data, protocol::Bytes(12, std::byte{0}));
+}
+
+TEST(CommitAssembler, MarkerBeforeItsElementsWaitsForAllOfThem) {
+  CommitAssembler assembler(shape(2));
+  assembler.add_marker(marker(0, {}));
+  assembler.drain();
+  assembler.add_marker(marker(1, {0, 1}));
+  assembler.add_element(element(0, 1, 9));
+  EXPECT_TRUE(assembler.drain().updates.empty());  // element 1 still missing: no half commit
+  assembler.add_element(element(1, 1, 9));
+  const auto out = assembler.drain();
+  ASSERT_EQ(out.updates.size(), 1u);
+  EXPECT_EQ(out.updates[0].version, 1u);
+  EXPECT_EQ(out.updates[0].commit_time_ns, 10);
+  ASSERT_EQ(out.updates[0].ranges.size(), 2u);
+  EXPECT_EQ(out.updates[0].ranges[1].bytes, protocol::Bytes(4, std::byte{9}));
+}
+
+TEST(CommitAssembler, ElementsOfTheNextCommitDoNotLeakIntoThisOne) {
+  CommitAssembler assembler(shape(1));
+  assembler.add_marker(marker(0, {}));
+  assembler.drain();
+  assembler.add_element(element(0, 1, 1));
+  assembler.add_element(element(0, 2, 2));  // commit 2 arrived before marker 1
+  assembler.add_marker(marker(1, {0}));
+  auto out = assembler.drain();
+  ASSERT_EQ(out.updates.size(), 1u);
+  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(4, std::byte{1}));
+  assembler.add_marker(marker(2, {0}));
+  out = assembler.drain();
+  ASSERT_EQ(out.updates.size(), 1u);
+  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(4, std::byte{2}));
+}
+
+TEST(CommitAssembler, LateJoinerMidCommitRebuildsTheLastWholeCommit) {
+  CommitAssembler assembler(shape(2));
+  // Replayed: commit 3 wrote both elements, commit 4 only element 0 so far.
+  assembler.add_element(element(0, 3, 3));
+  assembler.add_element(element(1, 3, 3));
+  assembler.add_element(element(0, 4, 4));
+  assembler.add_marker(marker(3, {0, 1}));
+  auto out = assembler.drain();
+  ASSERT_TRUE(out.snapshot);
+  EXPECT_EQ(out.snapshot->pool.version, 3u);
+  EXPECT_EQ(out.snapshot->data, protocol::Bytes(8, std::byte{3}));
+  assembler.add_element(element(1, 4, 4));
+  assembler.add_marker(marker(4, {0, 1}));
+  out = assembler.drain();
+  ASSERT_EQ(out.updates.size(), 1u);
+  EXPECT_EQ(out.updates[0].version, 4u);
+}
+
+TEST(CommitAssembler, LateJoinerWhoseHistoryStartsAfterTheMarkerWaitsForTheNext) {
+  CommitAssembler assembler(shape(1));
+  assembler.add_element(element(0, 6, 6));  // element 0's value at 5 has rolled out
+  assembler.add_marker(marker(5, {}));
+  EXPECT_FALSE(assembler.drain().snapshot);
+  assembler.add_marker(marker(6, {0}));
+  const auto out = assembler.drain();
+  ASSERT_TRUE(out.snapshot);
+  EXPECT_EQ(out.snapshot->pool.version, 6u);
+}
+
+TEST(CommitAssembler, MissingMarkerIsReportedLost) {
+  CommitAssembler assembler(shape(1));
+  assembler.add_marker(marker(0, {}));
+  assembler.drain();
+  assembler.add_element(element(0, 2, 2));
+  assembler.add_marker(marker(2, {0}));  // marker 1 never came
+  EXPECT_TRUE(assembler.drain().lost);
+}
+
+TEST(CommitAssembler, OverwrittenElementIsReportedLost) {
+  CommitAssembler assembler(shape(1));
+  assembler.add_marker(marker(0, {}));
+  assembler.drain();
+  assembler.add_element(element(0, 2, 2));  // its value at 1 was overwritten before it was taken
+  assembler.add_marker(marker(1, {0}));
+  EXPECT_TRUE(assembler.drain().lost);
+}
+
+TEST(CommitAssembler, RejectsSamplesThatDoNotFitTheShape) {
+  CommitAssembler assembler(shape(2));
+  EXPECT_FALSE(assembler.add_element(element(2, 1, 1)));
+  EXPECT_FALSE(assembler.add_element({0, 1, protocol::Bytes(3)}));
+  EXPECT_FALSE(assembler.add_marker(marker(1, {0, 5})));
+  EXPECT_TRUE(assembler.add_marker(marker(0, {})));
+}
+
+TEST(CommitAssembler, DuplicateNamesAndReplaysAreHarmless) {
+  CommitAssembler assembler(shape(1));
+  assembler.add_marker(marker(0, {}));
+  assembler.drain();
+  assembler.add_element(element(0, 1, 1));
+  assembler.add_element(element(0, 1, 1));
+  assembler.add_marker(marker(1, {0, 0}));
+  assembler.add_marker(marker(1, {0, 0}));
+  auto out = assembler.drain();
+  ASSERT_EQ(out.updates.size(), 1u);
+  EXPECT_EQ(out.updates[0].ranges.size(), 1u);
+  assembler.add_marker(marker(1, {0}));  // a replay of what is applied
+  out = assembler.drain();
+  EXPECT_TRUE(out.updates.empty());
+  EXPECT_FALSE(out.lost);
+}
+
+}  // namespace
+}  // namespace aquapool::client::dds

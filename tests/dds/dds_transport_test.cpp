@@ -1,0 +1,271 @@
+// The client's behaviour over the DDS transport, between two real processes on
+// loopback: the peer (dds_peer_main.cpp) writes commits whose floats all equal the
+// commit's number, this process reads through client::Client. No aquapoold runs.
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "client/client.hpp"
+#include "pools/elements.hpp"
+
+namespace aquapool::client {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Each test process takes its own domain, so parallel test runs never see each
+// other's pools.
+std::uint32_t test_domain() { return 1 + static_cast<std::uint32_t>(getpid()) % 200; }
+
+std::string unique_pool(const std::string& stem) { return "dds-test." + stem + "." + std::to_string(getpid()); }
+
+// The peer as a child process with pipes to its stdin and stdout.
+class Peer {
+ public:
+  explicit Peer(std::vector<std::string> args) {
+    int to_child[2];
+    int from_child[2];
+    if (pipe(to_child) != 0 || pipe(from_child) != 0) throw std::runtime_error("pipe failed");
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      dup2(to_child[0], STDIN_FILENO);
+      dup2(from_child[1], STDOUT_FILENO);
+      for (const int fd : {to_child[0], to_child[1], from_child[0], from_child[1]}) ::close(fd);
+      std::vector<char*> argv{const_cast<char*>(AQUAPOOL_DDS_PEER)};
+      for (auto& arg : args) argv.push_back(arg.data());
+      argv.push_back(nullptr);
+      execv(AQUAPOOL_DDS_PEER, argv.data());
+      _exit(127);
+    }
+    ::close(to_child[0]);
+    ::close(from_child[1]);
+    stdin_ = to_child[1];
+    stdout_ = from_child[0];
+  }
+  ~Peer() {
+    if (stdin_ >= 0) ::close(stdin_);  // the peer's cue to exit
+    int status = 0;
+    for (int i = 0; i < 100 && waitpid(pid_, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(50ms);
+    if (waitpid(pid_, &status, WNOHANG) == 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+    }
+    ::close(stdout_);
+  }
+  Peer(const Peer&) = delete;
+  Peer& operator=(const Peer&) = delete;
+
+  // The peer's next line, or throws after `timeout`.
+  std::string line(std::chrono::milliseconds timeout = 10s) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    for (;;) {
+      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
+        auto result = buffer_.substr(0, end);
+        buffer_.erase(0, end + 1);
+        return result;
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      pollfd input{stdout_, POLLIN, 0};
+      if (left.count() <= 0 || poll(&input, 1, static_cast<int>(left.count())) <= 0) {
+        throw std::runtime_error("the DDS peer said nothing within the timeout");
+      }
+      char chunk[256];
+      const auto got = read(stdout_, chunk, sizeof chunk);
+      if (got <= 0) throw std::runtime_error("the DDS peer exited");
+      buffer_.append(chunk, static_cast<std::size_t>(got));
+    }
+  }
+  void say(const std::string& text) {
+    const auto message = text + "\n";
+    ASSERT_EQ(::write(stdin_, message.data(), message.size()), static_cast<ssize_t>(message.size()));
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int stdin_ = -1;
+  int stdout_ = -1;
+  std::string buffer_;
+};
+
+ClientOptions dds_options() {
+  ClientOptions options;
+  options.transport = "dds";
+  options.dds_domain = test_domain();
+  options.request_timeout = 5000ms;
+  return options;
+}
+
+// The one value every float of a whole commit holds, or nullopt for a mixed state.
+std::optional<float> uniform_value(const pools::Pool& state) {
+  std::vector<float> floats(state.data().size() / sizeof(float));
+  std::memcpy(floats.data(), state.data().data(), state.data().size());
+  for (const auto value : floats) {
+    if (value != floats.front()) return std::nullopt;
+  }
+  return floats.front();
+}
+
+bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout = 10s) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(5ms);
+  }
+  return true;
+}
+
+// KEEP_LAST lets a fast writer overwrite samples a reader has not taken yet; the
+// transport then reads the pool afresh, so a subscriber may skip commits (as the TCP
+// server coalesces them) but never sees half of one or an older one.
+TEST(DdsTransport, SubscriberSeesOnlyWholeCommitsInOrder) {
+  const auto pool = unique_pool("live");
+  constexpr int kCommits = 300;
+  Peer peer({"--pool", pool, "--domain", std::to_string(test_domain()), "--elements", "200", "--commits",
+             std::to_string(kCommits)});
+  ASSERT_EQ(peer.line(), "allocated");
+
+  Client client(dds_options());
+  const auto handle = client.attach(pool);
+  EXPECT_EQ(handle.element_count(), 200u);
+  EXPECT_EQ(handle.element_size(), 64u);
+  std::mutex seen_mutex;
+  std::vector<std::uint64_t> versions;
+  int mixed_states = 0;
+  int value_mismatches = 0;
+  client.subscribe(handle, [&](const pools::Pool& state, const protocol::Update&) {
+    std::lock_guard lock(seen_mutex);
+    versions.push_back(state.version());
+    const auto value = uniform_value(state);
+    if (!value) ++mixed_states;
+    else if (static_cast<std::uint64_t>(*value) != state.version()) ++value_mismatches;
+  });
+  peer.say("go");
+  ASSERT_EQ(peer.line(), "wrote " + std::to_string(kCommits));
+  auto reader = client.reader(handle);
+  ASSERT_TRUE(wait_for([&] { return reader.acquire().version() == kCommits; }))
+      << "the subscriber reached version " << reader.acquire().version();
+
+  std::lock_guard lock(seen_mutex);
+  EXPECT_EQ(mixed_states, 0) << "a subscriber saw half a commit";
+  EXPECT_EQ(value_mismatches, 0);
+  ASSERT_FALSE(versions.empty());
+  EXPECT_EQ(versions.front(), 0u);  // subscribed before the first commit
+  for (std::size_t i = 1; i < versions.size(); ++i) EXPECT_GT(versions[i], versions[i - 1]);
+  EXPECT_EQ(uniform_value(reader.acquire()), static_cast<float>(kCommits));
+}
+
+TEST(DdsTransport, LateJoinerGetsTheCurrentStateFromTheWriter) {
+  const auto pool = unique_pool("late");
+  Peer peer({"--pool", pool, "--domain", std::to_string(test_domain()), "--elements", "50", "--commits", "40",
+             "--go-now"});
+  ASSERT_EQ(peer.line(), "allocated");
+  ASSERT_EQ(peer.line(), "wrote 40");
+
+  Client client(dds_options());
+  const auto handle = client.attach(pool);
+  EXPECT_EQ(handle.info_at_attach().version, 40u);
+  std::atomic<std::uint64_t> first_version{0};
+  std::atomic<int> calls{0};
+  client.subscribe(handle, [&](const pools::Pool& state, const protocol::Update& update) {
+    if (calls++ == 0) {
+      first_version = state.version();
+      EXPECT_EQ(update.commits, 0u);  // a snapshot
+    }
+  });
+  auto reader = client.reader(handle);
+  EXPECT_EQ(first_version.load(), 40u);
+  EXPECT_EQ(reader.acquire().version(), 40u);
+  EXPECT_EQ(uniform_value(reader.acquire()), 40.0f);
+}
+
+TEST(DdsTransport, WriterInThisProcessReachesASubscriberInThePeerlessCase) {
+  // Writer and reader in one process share the domain; the write path is checked here
+  // and the bad batches are rejected before anything is published.
+  Client writer(dds_options());
+  const auto pool = unique_pool("local");
+  const auto handle = writer.allocate(pool, protocol::PoolKind::Data, 4, 8);
+  Client reader_client(dds_options());
+  const auto reader_handle = reader_client.attach(pool);
+  reader_client.subscribe(reader_handle);
+  auto reader = reader_client.reader(reader_handle);
+
+  const std::vector<float> two{1.5f, 2.5f};
+  EXPECT_THROW(
+      try { writer.write_element(handle, 4, pools::encode_floats(two)); } catch (const protocol::ProtocolError& e) {
+        EXPECT_EQ(e.code(), protocol::ErrorCode::IndexOutOfRange);
+        throw;
+      },
+      protocol::ProtocolError);
+  EXPECT_THROW(writer.write_element(handle, 0, pools::encode_floats(std::vector<float>{1.0f})),
+               protocol::ProtocolError);
+  const auto ack = writer.write_element(handle, 3, pools::encode_floats(two));
+  EXPECT_EQ(ack.version, 1u);
+  ASSERT_TRUE(wait_for([&] { return reader.acquire().version() == 1; }));
+  float got[2];
+  std::memcpy(got, reader.acquire().element(3).data(), sizeof got);
+  EXPECT_EQ(got[0], 1.5f);
+  EXPECT_EQ(got[1], 2.5f);
+}
+
+TEST(DdsTransport, UnknownPoolFailsWithItsName) {
+  auto options = dds_options();
+  options.request_timeout = 300ms;
+  Client client(options);
+  try {
+    client.attach(unique_pool("nobody-writes-this"));
+    FAIL() << "attach of an unpublished pool returned";
+  } catch (const protocol::ProtocolError& error) {
+    EXPECT_EQ(error.code(), protocol::ErrorCode::UnknownPool);
+    EXPECT_NE(std::string(error.what()).find("nobody-writes-this"), std::string::npos) << error.what();
+  }
+}
+
+TEST(DdsTransport, AllocatingAPublishedPoolWithAnotherShapeIsRefused) {
+  Client first(dds_options());
+  const auto pool = unique_pool("shape");
+  first.allocate(pool, protocol::PoolKind::Data, 4, 8);
+  Client second(dds_options());
+  EXPECT_EQ(second.allocate(pool, protocol::PoolKind::Data, 4, 8).element_count(), 4u);  // same shape: attach
+  try {
+    Client third(dds_options());
+    third.allocate(pool, protocol::PoolKind::Data, 5, 8);
+    FAIL() << "a second shape for one pool was accepted";
+  } catch (const protocol::ProtocolError& error) {
+    EXPECT_EQ(error.code(), protocol::ErrorCode::KindMismatch);
+  }
+}
+
+TEST(DdsTransport, BrokenConfigIsNamed) {
+  auto options = dds_options();
+  options.dds_config = "/nonexistent/cyclone.xml";
+  try {
+    Client client(options);
+    FAIL() << "a missing config was accepted";
+  } catch (const protocol::ProtocolError& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/cyclone.xml"), std::string::npos) << error.what();
+  }
+}
+
+TEST(DdsTransport, BarrierAndStatsSayTheyAreNotBuilt) {
+  Client client(dds_options());
+  EXPECT_THROW(client.stats(), protocol::ProtocolError);
+  EXPECT_THROW(client.barrier("wall", 1, 0, 2, 100ms), protocol::ProtocolError);
+}
+
+}  // namespace
+}  // namespace aquapool::client
