@@ -132,14 +132,12 @@ struct DdsSubscription {
   dds_entity_t marker_reader = 0;
   std::optional<dds::CommitAssembler> assembler;
   bool snapshot_delivered = false;
-  bool restarted = false;  // the next snapshot follows lost samples
 };
 
 // What the event thread hands to handlers once the lock is released.
 struct Delivery {
   std::shared_ptr<DdsSubscription> subscription;
   dds::AssembledCommits commits;
-  bool after_restart = false;
 };
 
 class DdsTransport::Participant {
@@ -477,13 +475,11 @@ class DdsTransport::Participant {
         spdlog::warn("DDS: pool '{}': dropped commit marker {} naming elements outside the pool", name, sample.version);
       }
     });
-    Delivery delivery{subscription, assembler.drain(), subscription->restarted};
-    if (delivery.commits.snapshot) subscription->restarted = false;
+    Delivery delivery{subscription, assembler.drain()};
     if (delivery.commits.lost) {
       spdlog::warn("DDS: pool '{}': samples were lost before they were taken; reading the pool afresh", name);
       close_readers(*subscription);
       open_readers(*subscription);
-      subscription->restarted = true;
     }
     return delivery;
   }
@@ -518,7 +514,8 @@ class DdsTransport::Participant {
     if (delivery.commits.snapshot) {
       const bool first = !subscription.snapshot_delivered;
       if (subscription.handlers.on_snapshot) {
-        subscription.handlers.on_snapshot(*delivery.commits.snapshot, !first || delivery.after_restart);
+        // Every snapshot after the first follows a re-read, as one after a reconnect does.
+        subscription.handlers.on_snapshot(*delivery.commits.snapshot, !first);
       }
       if (first) {
         std::lock_guard lock(mutex_);
