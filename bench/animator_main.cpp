@@ -14,7 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "client/client.hpp"
-#include "client/server_address.hpp"
+#include "client/transport_cli.hpp"
 #include "pools/elements.hpp"
 
 namespace {
@@ -27,16 +27,14 @@ extern "C" void request_stop(int) { stop_requested = true; }
 int main(int argc, char** argv) {
   using namespace aquapool;
   CLI::App app{"aquapool-animator: turns fans and commits their angles at a fixed rate"};
-  std::string server = "127.0.0.1:7400";
-  std::string token_file;
+  client::TransportFlags transport;
   std::string pool_name = "fan";
   std::uint32_t objects = 1;
   std::uint32_t element_floats = 16;
   double rate_hz = 30;
   double speed_deg_per_s = 360;
   double seconds = 0;
-  app.add_option("--server", server, "HOST:PORT of aquapoold")->capture_default_str();
-  app.add_option("--token-file", token_file, "file holding the shared secret");
+  client::add_transport_options(app, transport);
   app.add_option("--pool", pool_name, "data pool the angles go to")->capture_default_str();
   app.add_option("--objects", objects, "number of fans (one data element each)")
       ->check(CLI::Range(1u, 100000u))
@@ -52,7 +50,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
-    auto options = client::options_for_server(server, token_file);
+    auto options = client::client_options(transport);
     options.client_name = "aquapool-animator";
     options.role = "writer";
     client::Client client(options);

@@ -119,6 +119,11 @@ int run_coherence_bench(const CoherenceOptions& o) {
     if (test != "A" && test != "B" && test != "C" && test != "S") {
       throw std::invalid_argument("unknown test '" + test + "' (A, B, C or S)");
     }
+    if ((test == "A" || test == "C") && o.transport.transport == "dds") {
+      std::cout << "Test " << test << " places aquapoold on a remote host; over DDS there is none, so it is skipped "
+                << "(aquapool-bench multihost runs nodes in namespaces over DDS)\n";
+      continue;
+    }
     if ((test == "A" || test == "C") && !netns) {
       std::cout << "Test " << test << " needs a remote host namespace and is skipped: " << no_netns_reason << "\n";
       continue;
@@ -147,6 +152,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
           spec.grabs = o.grabs;
           spec.fps = o.fps;
           spec.latency_budget_ms = o.latency_budget_ms;
+          spec.transport = o.transport;
           spec.scene = test == "C" ? o.scene.parent_path() / "fans-200.json" : o.scene;
           if (test == "C") spec.grid_count = n;
           spec.work_dir = o.out_dir / "runs" / (test + "-" + mode_name + "-" + fixed(rate, 0) + "hz-" + std::to_string(n));
@@ -166,7 +172,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
     std::cerr << rows[i].result.out_of_sync << " of " << rows[i].result.grabs << " out of sync\n";
     add_row(table, rows[i]);
   }
-  std::cout << "\nFrame coherence: " << o.nodes << " nodes at " << o.width << "x" << o.height << ", " << o.fps << " fps, grabbed at 20 Hz; "
+  std::cout << "\nFrame coherence over " << o.transport.transport << ": " << o.nodes << " nodes at " << o.width << "x" << o.height << ", " << o.fps << " fps, grabbed at 20 Hz; "
             << "latency = commit to present of the grabbed frames; locked budget D = " << o.latency_budget_ms
             << " ms\n";
   table.print(std::cout);

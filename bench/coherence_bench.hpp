@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "client/transport_cli.hpp"
+
 namespace aquapool::bench {
 
 struct CoherenceOptions {
@@ -22,6 +24,7 @@ struct CoherenceOptions {
   int latency_budget_ms = 50;
   std::filesystem::path scene;      // default: scenes/fan.json of the source tree
   std::filesystem::path out_dir = "out/coherence";
+  client::TransportFlags transport;  // dds: Tests B and S only (A and C place a server remotely)
 };
 
 int run_coherence_bench(const CoherenceOptions& options);

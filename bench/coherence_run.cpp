@@ -143,6 +143,10 @@ RunResult run_coherence(const RunSpec& spec) {
   const PixelClassifier classifier = calibrate(spec, calibration);
   const std::string id = run_id();
 
+  const bool dds = spec.transport.transport == "dds";
+  if (dds && spec.remote_server) {
+    throw std::invalid_argument("a remote server run (Tests A, C) has no server to place over DDS");
+  }
   std::optional<RemoteHost> remote;
   ServerSpec server_spec;
   // Barrier mode: released frames are presented together this long after the
@@ -158,15 +162,20 @@ RunResult run_coherence(const RunSpec& spec) {
     std::ofstream(token_file) << random_token() << "\n";
     server_spec.extra_args.insert(server_spec.extra_args.end(), {"--token-file", token_file});
   }
-  ServerUnderTest server(server_spec);
-  const std::string address = server_spec.listen + ":" + std::to_string(server.port());
+  // Over DDS nothing may reach for aquapoold: the animator's process holds the pool.
+  std::optional<ServerUnderTest> server;
+  if (!dds) server.emplace(server_spec);
+  auto transport = spec.transport;
+  if (!token_file.empty()) transport.token_file = token_file;
+  const auto transport_args =
+      client::transport_args(transport, server ? server_spec.listen + ":" + std::to_string(server->port()) : "");
 
   ChildSpec animator;
   animator.program = executable_dir() + "/aquapool-animator";
-  animator.args = {"--server", address, "--rate", std::to_string(spec.update_hz), "--objects",
+  animator.args = {"--rate", std::to_string(spec.update_hz), "--objects",
                    std::to_string(spec.objects), "--speed", std::to_string(kSpeedDegPerS), "--pool",
                    calibration.primary_pool()};
-  if (!token_file.empty()) animator.args.insert(animator.args.end(), {"--token-file", token_file});
+  animator.args.insert(animator.args.end(), transport_args.begin(), transport_args.end());
   animator.netns = server_spec.netns;
   animator.log_file = (spec.work_dir / "animator.log").string();
   ChildProcess animator_process(animator);
@@ -177,14 +186,14 @@ RunResult run_coherence(const RunSpec& spec) {
     tap_names.push_back(node::tap_name(id, std::to_string(i)));
     ChildSpec n;
     n.program = executable_dir() + "/aquapool-node";
-    n.args = {"--server", address, "--scene", spec.scene.string(), "--sync",
+    n.args = {"--scene", spec.scene.string(), "--sync",
               std::string(node::sync_mode_name(spec.mode)), "--size",
               std::to_string(spec.width) + "x" + std::to_string(spec.height), "--fps", std::to_string(spec.fps),
               "--tap", tap_names.back(), "--name", "bench-node-" + std::to_string(i), "--latency-budget-ms",
               std::to_string(spec.latency_budget_ms), "--barrier-members", std::to_string(spec.nodes),
               "--log-level", "warn"};
     if (spec.grid_count) n.args.insert(n.args.end(), {"--grid-count", std::to_string(*spec.grid_count)});
-    if (!token_file.empty()) n.args.insert(n.args.end(), {"--token-file", token_file});
+    n.args.insert(n.args.end(), transport_args.begin(), transport_args.end());
     n.log_file = (spec.work_dir / ("node-" + std::to_string(i) + ".log")).string();
     nodes.emplace_back(n);
   }

@@ -1,6 +1,6 @@
 #pragma once
 // One coherence measurement, the AQUA paper's experiment: aquapoold and the animator
-// (on this host or on a "remote host" namespace), N render nodes with identical
+// (on this host or on a "remote host" namespace; over DDS the animator alone), N render nodes with identical
 // viewing conditions, and a grabber that captures every node at a fixed rate,
 // superimposes the frames and counts the pixels that differ.
 
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/stats.hpp"
+#include "client/transport_cli.hpp"
 #include "node/sync_mode.hpp"
 
 namespace aquapool::bench {
@@ -29,6 +30,8 @@ struct RunSpec {
   std::filesystem::path scene;
   std::optional<std::uint32_t> grid_count;  // for a fan_grid scene: = objects
   std::filesystem::path work_dir;  // logs of the children
+  // tcp: aquapoold carries the pools; dds: no server, animator and nodes share a DDS domain.
+  client::TransportFlags transport;
 };
 
 struct RunResult {
@@ -43,7 +46,8 @@ struct RunResult {
   std::uint32_t missing = 0;                  // grabs where a node's tap had no frame for the instant
 };
 
-// Runs one measurement; throws std::runtime_error when a child fails to start.
+// Runs one measurement; throws std::runtime_error when a child fails to start, and
+// std::invalid_argument for a remote server over DDS (there is no server).
 RunResult run_coherence(const RunSpec& spec);
 
 }  // namespace aquapool::bench

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "bench/pingpong.hpp"
@@ -41,9 +42,10 @@ struct ConfigResult {
   bool all_final = true;
 };
 
-client::ClientOptions client_options(std::uint16_t port, const std::string& name, const std::string& role) {
-  client::ClientOptions o;
-  o.port = port;
+client::ClientOptions client_options(const FanoutOptions& options, const std::optional<ServerUnderTest>& server,
+                                     const std::string& name, const std::string& role) {
+  client::ClientOptions o = client::client_options(options.transport);
+  if (server) o.port = server->port();
   o.client_name = name;
   o.role = role;
   o.request_timeout = std::chrono::seconds(5);
@@ -51,8 +53,9 @@ client::ClientOptions client_options(std::uint16_t port, const std::string& name
 }
 
 ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, const FanoutOptions& options) {
-  ServerUnderTest server(ServerSpec{});
-  client::Client writer(client_options(server.port(), "fanout-writer", "writer"));
+  std::optional<ServerUnderTest> server;
+  if (options.transport.transport != "dds") server.emplace(ServerSpec{});
+  client::Client writer(client_options(options, server, "fanout-writer", "writer"));
   const auto pool = writer.allocate("fanout", protocol::PoolKind::Data, 1, floats * 4);
 
   std::vector<std::unique_ptr<SubscriberLog>> logs;
@@ -62,7 +65,7 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
     logs.push_back(std::make_unique<SubscriberLog>());
     auto& log = *logs.back();
     subscribers.push_back(
-        std::make_unique<client::Client>(client_options(server.port(), "fanout-sub-" + std::to_string(i), "node")));
+        std::make_unique<client::Client>(client_options(options, server, "fanout-sub-" + std::to_string(i), "node")));
     subscribers.back()->subscribe(subscribers.back()->attach("fanout"), [&log, &measure_from](const pools::Pool&, const protocol::Update& update) {
       const double latency = static_cast<double>(now_ns() - update.commit_time_ns) / 1000.0;
       std::lock_guard lock(log.mutex);
@@ -88,12 +91,12 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
     last_version = ack.version;
     if (i + 1 == options.warmup_commits) {
       measure_from = ack.version + 1;
-      cpu_before = server.cpu_seconds();
+      cpu_before = server ? server->cpu_seconds() : 0;
       wall_before = Clock::now();
     }
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_before).count();
-  const double cpu = server.cpu_seconds() - cpu_before;
+  const double cpu = server ? server->cpu_seconds() - cpu_before : 0;
 
   // Let the last updates arrive (bounded), then collect.
   const auto deadline = Clock::now() + std::chrono::seconds(5);
@@ -117,7 +120,7 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
   subscribers.clear();
   result.latency = summarize(std::move(all));
   result.commits = total - options.warmup_commits;
-  result.server_cpu_percent = wall > 0 ? 100.0 * cpu / wall : 0;
+  result.server_cpu_percent = server && wall > 0 ? 100.0 * cpu / wall : -1;
   return result;
 }
 
@@ -147,11 +150,11 @@ int run_fanout_bench(const FanoutOptions& options) {
       const auto r = run_config(subscribers, floats, options);
       table.add_row({std::to_string(subscribers), std::to_string(floats), std::to_string(r.commits),
                      std::to_string(r.latency.count), fixed(r.latency.p50, 1), fixed(r.latency.p99, 1),
-                     fixed(r.latency.max, 1), fixed(r.server_cpu_percent, 1), std::to_string(r.coalesced),
+                     fixed(r.latency.max, 1), r.server_cpu_percent < 0 ? "-" : fixed(r.server_cpu_percent, 1), std::to_string(r.coalesced),
                      r.all_final ? "yes" : "NO"});
     }
   }
-  std::cout << "fan-out latency, commit stamp to subscriber callback, " << options.rate_hz << " Hz, "
+  std::cout << "fan-out latency over " << options.transport.transport << ", commit stamp to subscriber callback, " << options.rate_hz << " Hz, "
             << options.seconds << " s per row:\n";
   table.print(std::cout);
   const auto csv = options.out_dir + "/fanout.csv";

@@ -1,11 +1,14 @@
 #pragma once
 // Fan-out latency: one writer commits at a fixed rate, S subscribers record the time
-// from the server's commit stamp to their update callback. Server and subscribers
-// share this host's CLOCK_MONOTONIC, so the difference needs no clock model.
+// from the commit stamp to their update callback. Writer, server and subscribers
+// share this host's CLOCK_MONOTONIC, so the difference needs no clock model. Over
+// DDS there is no server: the writer stamps the commit and the CPU column is "-".
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "client/transport_cli.hpp"
 
 namespace aquapool::bench {
 
@@ -16,6 +19,7 @@ struct FanoutOptions {
   double seconds = 4;       // per configuration, after warm-up
   std::uint32_t warmup_commits = 20;
   std::string out_dir = "out/bench";
+  client::TransportFlags transport;
 };
 
 // Runs every configuration, prints the table and writes fanout.csv; returns 0.

@@ -20,6 +20,7 @@
 #include "bench/snow_bench.hpp"
 #include "bench/soak_bench.hpp"
 #include "bench/tracking_bench.hpp"
+#include "client/transport_cli.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   fanout_cmd->add_option("--rate", fanout.rate_hz, "commits per second")->capture_default_str();
   fanout_cmd->add_option("--seconds", fanout.seconds, "measured seconds per configuration")->capture_default_str();
   fanout_cmd->add_option("--out", fanout.out_dir, "where the CSV goes")->capture_default_str();
+  aquapool::client::add_transport_choice(*fanout_cmd, fanout.transport);
 
   CoherenceOptions coherence;
   coherence.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)->capture_default_str();
   coherence_cmd->add_option("--out", coherence.out_dir, "where tables, CSV and plots go")->capture_default_str();
   coherence_cmd->add_flag("--quick", quick, "Test B at 30 Hz only, every mode: the README's main job");
+  aquapool::client::add_transport_choice(*coherence_cmd, coherence.transport);
 
   ClusterOptions cluster;
   cluster.config = std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/aqua-room.json";

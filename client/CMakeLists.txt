@@ -5,10 +5,13 @@ add_library(aquapool_client
   replica.cpp
   server_address.cpp
   tcp_transport.cpp
+  transport_cli.cpp
 )
 target_link_libraries(aquapool_client
   PUBLIC aquapool_pools aquapool_protocol Threads::Threads
-  PRIVATE Boost::headers spdlog::spdlog aquapool_warnings)
+  PRIVATE Boost::headers CLI11::CLI11 spdlog::spdlog aquapool_warnings)
+# --dds-config loopback|lan name the files in deploy/ (client/transport_cli.hpp).
+target_compile_definitions(aquapool_client PRIVATE AQUAPOOL_DEPLOY_DIR="${AQUAPOOL_SOURCE_ROOT}/deploy")
 if(CycloneDDS_FOUND)
   add_subdirectory(dds)
 endif()
@@ -18,5 +21,5 @@ target_link_libraries(aquapool-ctl PRIVATE aquapool_client CLI11::CLI11 spdlog::
 set_target_properties(aquapool-ctl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_executable(aquapool_client_example examples/mirror_pool.cpp)
-target_link_libraries(aquapool_client_example PRIVATE aquapool_client aquapool_warnings)
+target_link_libraries(aquapool_client_example PRIVATE aquapool_client CLI11::CLI11 aquapool_warnings)
 set_target_properties(aquapool_client_example PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "client/server_address.hpp"
+#include "client/transport_cli.hpp"
 #include "node/render_node.hpp"
 
 namespace {
@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
   using namespace aquapool;
   CLI::App app{"aquapool-node: renders one display of the shared world"};
   node::NodeOptions o;
-  std::string server = "127.0.0.1:7400";
-  std::string token_file;
+  client::TransportFlags transport;
   std::string sync = "free";
   std::string size = "800x600";
   std::string name;
@@ -33,8 +32,7 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   std::string prediction = "none";
   int stale_ms = 500;
-  app.add_option("--server", server, "HOST:PORT of aquapoold")->capture_default_str();
-  app.add_option("--token-file", token_file, "file holding the shared secret");
+  client::add_transport_options(app, transport);
   app.add_option("--name", name, "client name (default: node-<display>)");
   app.add_option("--display", o.display, "element of the pipe pool this node shows")->capture_default_str();
   app.add_option("--pipe-pool", o.pipe_pool, "pipe pool")->capture_default_str();
@@ -86,7 +84,7 @@ int main(int argc, char** argv) {
     o.barrier_timeout = std::chrono::milliseconds(barrier_timeout_ms);
     o.tracking.prediction = *tracking::prediction_from_name(prediction);
     o.tracking.stale_after = std::chrono::milliseconds(stale_ms);
-    o.client = client::options_for_server(server, token_file);
+    o.client = client::client_options(transport);
     o.client.client_name = name.empty() ? "node-" + std::to_string(o.display) : name;
     o.client.role = "node";
     const auto frames = node::run_render_node(o, stop_requested);

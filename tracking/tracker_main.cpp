@@ -16,7 +16,7 @@
 #include <spdlog/spdlog.h>
 
 #include "client/client.hpp"
-#include "client/server_address.hpp"
+#include "client/transport_cli.hpp"
 #include "tracking/replay_file.hpp"
 #include "tracking/tracking_config.hpp"
 #include "tracking/udp_receiver.hpp"
@@ -140,14 +140,12 @@ void run_udp(client::Client& client, SensorWriter& writer, const std::string& li
 int main(int argc, char** argv) {
   CLI::App app{"aquapool-tracker: writes head poses to a sensor pool"};
   app.require_subcommand(1);
-  std::string server = "127.0.0.1:7400";
-  std::string token_file;
+  client::TransportFlags transport;
   std::string role = "writer";
   std::string pool;
   std::uint32_t sensors = 0;
   double seconds = 0;
-  app.add_option("--server", server, "HOST:PORT of aquapoold")->capture_default_str();
-  app.add_option("--token-file", token_file, "file holding the shared secret");
+  client::add_transport_options(app, transport);
   app.add_option("--role", role, "role to connect as")->capture_default_str();
   app.add_option("--pool", pool, "sensor pool (default: the config's, else 'sensors')");
   app.add_option("--sensors", sensors, "sensors in the pool (default: the walk's users, else 1)")
@@ -196,7 +194,7 @@ int main(int argc, char** argv) {
     if (pool.empty()) pool = walk_config.pool;
     if (sensors == 0) sensors = *walk ? static_cast<std::uint32_t>(walk_config.users.size()) : 1;
 
-    auto options = client::options_for_server(server, token_file);
+    auto options = client::client_options(transport);
     options.client_name = "aquapool-tracker";
     options.role = role;
     client::Client client(options);

@@ -1,5 +1,6 @@
-// aquapool-ctl: inspect and poke a running aquapoold.
+// aquapool-ctl: inspect and poke the pools of a running aquapoold, or of a DDS domain.
 //   aquapool-ctl --server 127.0.0.1:7400 --token-file token --role admin list
+//   aquapool-ctl --transport dds --dds-domain 3 watch fan
 //   aquapool-ctl ... dump POOL | write POOL INDEX JSON | watch POOL [--count N] [--seconds S] | stats
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -9,7 +10,7 @@
 #include <iostream>
 
 #include "client/ctl/commands.hpp"
-#include "client/server_address.hpp"
+#include "client/transport_cli.hpp"
 
 namespace {
 
@@ -24,13 +25,10 @@ int main(int argc, char** argv) {
 
   CLI::App app{"aquapool-ctl: list, dump, write and watch the pools of an aquapoold"};
   app.require_subcommand(1);
-  std::string server = "127.0.0.1:7400";
-  std::string token_file;
-  aquapool::client::ClientOptions options;
-  options.client_name = "aquapool-ctl";
-  app.add_option("--server", server, "HOST:PORT of the pool server")->capture_default_str();
-  app.add_option("--token-file", token_file, "file holding the shared token (none: empty token)");
-  app.add_option("--role", options.role, "role to connect as")->capture_default_str();
+  aquapool::client::TransportFlags transport;
+  std::string role = "node";
+  aquapool::client::add_transport_options(app, transport);
+  app.add_option("--role", role, "role to connect as")->capture_default_str();
 
   app.add_subcommand("list", "pools with kind, element size, count and version");
   std::string pool;
@@ -52,10 +50,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const auto address = aquapool::client::options_for_server(server, token_file);
-    options.host = address.host;
-    options.port = address.port;
-    options.token = address.token;
+    auto options = aquapool::client::client_options(transport);
+    options.client_name = "aquapool-ctl";
+    options.role = role;
     // One-shot commands fail rather than wait for a server that went away.
     options.reconnect = watch->parsed();
     aquapool::client::Client client(options);

@@ -2,23 +2,30 @@
 // write a batch and read the replica the way a render thread would.
 //
 //   aquapoold --port 7400 &            (no token: loopback only)
-//   aquapool_client_example 127.0.0.1 7400
+//   aquapool_client_example --server 127.0.0.1:7400
+//   aquapool_client_example --transport dds      (no server: Cyclone DDS on loopback)
 
 #include <iostream>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "client/client.hpp"
+#include "client/transport_cli.hpp"
 #include "pools/elements.hpp"
 
 int main(int argc, char** argv) {
   namespace ap = aquapool;
-  ap::client::ClientOptions options;
-  if (argc > 1) options.host = argv[1];
-  if (argc > 2) options.port = static_cast<std::uint16_t>(std::stoul(argv[2]));
-  options.client_name = "mirror-example";
-  options.role = "writer";  // the default config's writer may allocate, read and write
+  CLI::App app{"aquapool_client_example: allocate, subscribe, write and read one pool"};
+  ap::client::TransportFlags transport;
+  ap::client::add_transport_options(app, transport);
+  CLI11_PARSE(app, argc, argv);
 
   try {
+    auto options = ap::client::client_options(transport);
+    options.client_name = "mirror-example";
+    options.role = "writer";  // the default config's writer may allocate, read and write
+
     // 1. Connect: the constructor authenticates and syncs the clock, or throws.
     ap::client::Client client(options);
 
