@@ -1,6 +1,7 @@
 add_library(aquapool_bench
   bad_client_bench.cpp
   bad_clients.cpp
+  bridged_hosts.cpp
   child_process.cpp
   clock_bench.cpp
   cluster_run.cpp
@@ -13,6 +14,7 @@ add_library(aquapool_bench
   ibl_bench.cpp
   journal_bench.cpp
   lit_frame_bench.cpp
+  multihost_run.cpp
   netns.cpp
   pingpong.cpp
   pixel_classifier.cpp

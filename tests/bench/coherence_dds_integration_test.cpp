@@ -1,0 +1,89 @@
+// The coherence bench over DDS: the animator and two render nodes share a DDS domain
+// and no aquapoold is started. The same sync-mode code path as over TCP; free and
+// locked only, as the DDS barrier is not in this build (docs/DDS.md).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  auto split = [](const std::string& text) {
+    std::vector<std::string> cells;
+    std::stringstream s(text);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    return cells;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Its own domain, so parallel test processes never share pools.
+std::string test_domain() { return std::to_string(1 + getpid() % 200); }
+
+TEST(CoherenceDdsIntegrationTest, TestBRunsOverDdsWithoutAServerAndTestASaysWhyNot) {
+  const auto out = std::filesystem::temp_directory_path() / ("aquapool-coherence-dds-" + std::to_string(getpid()));
+  const auto log = out.string() + ".log";
+  const std::string command = std::string(AQUAPOOL_BENCH) + " coherence --transport dds --dds-domain " + test_domain() +
+                              " --tests A B --modes free locked --rates 30 --grabs 20 --width 320 --height 240 --out " +
+                              out.string() + " > " + log + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << log;
+
+  const auto printed = read_file(log);
+  EXPECT_NE(printed.find("Test A places aquapoold on a remote host; over DDS there is none"), std::string::npos)
+      << printed;
+  EXPECT_NE(printed.find("Frame coherence over dds"), std::string::npos) << printed;
+  const auto rows = read_csv(out / "coherence.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  std::vector<std::string> modes;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("test"), "B");
+    modes.push_back(row.at("mode"));
+    const int grabs = std::stoi(row.at("grabs")), missing = std::stoi(row.at("missing"));
+    EXPECT_EQ(grabs + missing, 20) << row.at("mode");
+    EXPECT_GT(grabs, 0) << row.at("mode");
+    EXPECT_LE(std::stoi(row.at("out_of_sync")), grabs);
+    EXPECT_GE(std::stod(row.at("version_agree_%")), 90.0) << row.at("mode");
+    EXPECT_GT(std::stod(row.at("min_node_fps")), 0.0) << row.at("mode");
+  }
+  EXPECT_EQ(modes, (std::vector<std::string>{"free", "locked"}));
+
+  // Every run directory holds the animator's and the nodes' logs, and no server's:
+  // over TCP the bench writes aquapoold.log beside them.
+  std::size_t runs = 0;
+  for (const auto& run : std::filesystem::directory_iterator(out / "runs")) {
+    ++runs;
+    EXPECT_TRUE(std::filesystem::exists(run.path() / "animator.log")) << run.path();
+    EXPECT_TRUE(std::filesystem::exists(run.path() / "node-1.log")) << run.path();
+    EXPECT_FALSE(std::filesystem::exists(run.path() / "aquapoold.log")) << run.path() << " started a server";
+  }
+  EXPECT_EQ(runs, 2u);
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(log);
+}
+
+}  // namespace
