@@ -50,6 +50,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (write->parsed() && transport.transport == "dds") {
+      // Over DDS a pool's state lives in its writer, and ctl exits at once: late
+      // joiners would never see the value, and a pool that has a writer would get a
+      // second one numbering the same versions (docs/DDS.md).
+      throw std::invalid_argument("write over DDS: the pool's state lives in its writing process, which ctl is not; "
+                                  "write from the process that owns the pool");
+    }
     auto options = aquapool::client::client_options(transport);
     options.client_name = "aquapool-ctl";
     options.role = role;

@@ -1,20 +1,23 @@
-// The client library against real aquapoold child processes on 127.0.0.1: fan-out
-// to many subscribers, atomic commits, late joiners, authentication and rights,
-// reconnect across a server restart, clock offset. Timeouts are hang guards only.
+// The client library against real aquapoold child processes on 127.0.0.1, in what
+// only the TCP transport has: a server that serialises two writers of one pool (over
+// DDS each pool has one writer), the token handshake and role rights (the DDS
+// transport enforces none yet, docs/DDS.md), reconnect to a restarted server (over
+// DDS there is no server to restart). What both transports share is the
+// parameterised suite in client_transport_integration_test.cpp. Timeouts are hang
+// guards only.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <limits>
 #include <map>
-#include <condition_variable>
 #include <mutex>
 #include <thread>
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
+#include "tests/integration/commit_observer.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::client {
@@ -24,10 +27,8 @@ using namespace std::chrono_literals;
 using protocol::ErrorCode;
 using protocol::ProtocolError;
 using test::ServerProcess;
+using namespace test_support;
 
-constexpr auto kHangGuard = 30s;
-constexpr std::uint32_t kElements = 16;
-constexpr std::uint32_t kFloats = 8;
 const std::string kToken = "integration-secret";
 
 // "scene" is declared, so it exists again after a restart; "viewer" may only read.
@@ -51,64 +52,9 @@ ClientOptions options_for(const ServerProcess& server, const std::string& name, 
   return options;
 }
 
-// A commit that gives every element the same value: a state mixing two values is
-// half of one commit.
-std::vector<protocol::ElementRange> uniform_batch(float value) {
-  return {{0, kElements, pools::encode_floats(std::vector<float>(std::size_t{kElements} * kFloats, value))}};
-}
-
-// The value of a state where every float must be equal; NaN (and a test failure)
-// when it is not.
-float uniform_value(const pools::Pool& pool) {
-  const auto data = pools::decode_floats(pool.data());
-  for (const float f : data) {
-    if (f != data.front()) return std::numeric_limits<float>::quiet_NaN();
-  }
-  return data.front();
-}
-
-// What one subscriber saw, filled by its callback on the client's event thread.
-struct Observed {
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<std::uint64_t> versions;
-  std::vector<std::uint32_t> commits;
-  float last_value = 0;
-  std::size_t torn = 0;
-  std::size_t backwards = 0;
-
-  UpdateCallback callback() {
-    return [this](const pools::Pool& state, const protocol::Update& update) {
-      std::lock_guard lock(mutex);
-      if (!versions.empty() && update.version <= versions.back() && update.commits != 0) ++backwards;
-      versions.push_back(update.version);
-      commits.push_back(update.commits);
-      last_value = uniform_value(state);
-      if (std::isnan(last_value)) ++torn;
-      for (const auto& range : update.ranges) {
-        for (const float f : pools::decode_floats(range.bytes)) {
-          if (f != last_value) ++torn;
-        }
-      }
-      changed.notify_all();
-    };
-  }
-
-  bool wait_for_version(std::uint64_t version) {
-    std::unique_lock lock(mutex);
-    return changed.wait_for(lock, kHangGuard, [&] { return !versions.empty() && versions.back() >= version; });
-  }
-
-  bool wait_for_value(float value) {
-    std::unique_lock lock(mutex);
-    return changed.wait_for(lock, kHangGuard, [&] { return !versions.empty() && last_value == value; });
-  }
-};
-
 class ClientIntegrationTest : public ::testing::Test {
  protected:
-  // A barrier that timed out would release early; the hang guard is the limit here.
-  ServerProcess server{{.config_json = kConfig, .token = kToken, .extra_args = {"--barrier-timeout", "30000"}}};
+  ServerProcess server{{.config_json = kConfig, .token = kToken}};
 };
 
 TEST_F(ClientIntegrationTest, TwoWritersThirtySubscribersAllEndAtTheFinalState) {
@@ -182,36 +128,6 @@ TEST_F(ClientIntegrationTest, TwoWritersThirtySubscribersAllEndAtTheFinalState) 
     EXPECT_EQ(reader.acquire().version(), final_version);
     EXPECT_EQ(uniform_value(reader.acquire()), final_value);
   }
-}
-
-TEST_F(ClientIntegrationTest, LateJoinerGetsTheSnapshotThenEveryLaterVersion) {
-  Client writer(options_for(server, "writer", "writer"));
-  const auto scene = writer.attach("scene");
-  for (int i = 1; i <= 40; ++i) writer.write(scene, uniform_batch(static_cast<float>(i)));
-
-  Client late(options_for(server, "late", "node"));
-  Observed seen;
-  late.subscribe(late.attach("scene"), seen.callback());
-  {
-    auto reader = late.reader(scene);
-    EXPECT_EQ(reader.acquire().version(), 40u);  // the snapshot is in before subscribe returns
-    EXPECT_EQ(uniform_value(reader.acquire()), 40.0f);
-  }
-  std::uint64_t final_version = 0;
-  for (int i = 41; i <= 80; ++i) final_version = writer.write(scene, uniform_batch(static_cast<float>(i))).version;
-  ASSERT_TRUE(seen.wait_for_version(final_version));
-
-  std::lock_guard lock(seen.mutex);
-  ASSERT_FALSE(seen.versions.empty());
-  EXPECT_EQ(seen.commits.front(), 0u);  // the snapshot
-  EXPECT_EQ(seen.versions.front(), 40u);
-  for (std::size_t i = 1; i < seen.versions.size(); ++i) {
-    // Coalesced updates may skip versions, but only by the commits they cover.
-    EXPECT_EQ(seen.versions[i] - seen.versions[i - 1], seen.commits[i]) << "update " << i;
-  }
-  EXPECT_EQ(seen.versions.back(), final_version);
-  EXPECT_EQ(seen.last_value, 80.0f);
-  EXPECT_EQ(seen.torn, 0u);
 }
 
 TEST_F(ClientIntegrationTest, WrongTokenIsRefusedBeforeAnyPoolOperation) {
@@ -306,35 +222,6 @@ TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   EXPECT_TRUE(reconnected_after_drop()) << "no Disconnected then Connected(reconnected) event";
-}
-
-TEST_F(ClientIntegrationTest, ClockOffsetOnLoopbackIsSmall) {
-  Client client(options_for(server, "clock", "node"));
-  const auto estimate = client.clock_estimate();
-  ASSERT_GT(estimate.samples, 0u);
-  // One host, one CLOCK_MONOTONIC: the true offset is 0; the bound only excludes
-  // a wrong formula (which would be off by the whole round trip or worse).
-  EXPECT_LT(std::abs(estimate.offset_ns), 5'000'000) << "offset " << estimate.offset_ns << " ns";
-  EXPECT_GE(estimate.rtt_ns, 0);
-  const auto local = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                         std::chrono::steady_clock::now().time_since_epoch())
-                         .count();
-  EXPECT_LT(std::abs(client.server_now_ns() - local), 50'000'000);
-}
-
-TEST_F(ClientIntegrationTest, BarrierReleasesAllMembersTogether) {
-  constexpr std::uint32_t kMembers = 3;
-  std::vector<std::thread> members;
-  std::atomic<int> released{0};
-  for (std::uint32_t m = 0; m < kMembers; ++m) {
-    members.emplace_back([&, m] {
-      Client client(options_for(server, "member-" + std::to_string(m), "node"));
-      const auto release = client.barrier("wall", 1, 10 + m, kMembers, std::chrono::milliseconds(kHangGuard));
-      if (release && release->frame == 1 && release->version == 10 && release->members == kMembers) ++released;
-    });
-  }
-  for (auto& t : members) t.join();
-  EXPECT_EQ(released.load(), static_cast<int>(kMembers));
 }
 
 }  // namespace
