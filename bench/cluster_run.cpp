@@ -8,8 +8,9 @@
 namespace aquapool::bench {
 
 int run_cluster(const ClusterOptions& o) {
-  Room room({.config = o.config, .out_dir = o.out_dir, .update_hz = o.update_hz});
-  std::cout << "aquapoold on " << room.address() << " with the pools of " << o.config.string() << "\n";
+  Room room({.config = o.config, .out_dir = o.out_dir, .update_hz = o.update_hz, .transport = o.transport});
+  std::cout << (o.transport.transport == "dds" ? "pools in " : "aquapoold on ") << room.address() << " with the pools of "
+            << o.config.string() << "\n";
   if (room.head_tracked()) std::cout << "aquapool-tracker walks the users' heads (the config's 'tracking' section)\n";
 
   const auto& names = room.displays();

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include "client/transport_cli.hpp"
+
 namespace aquapool::bench {
 
 struct ClusterOptions {
@@ -14,6 +16,7 @@ struct ClusterOptions {
   double seconds = 4;      // how long the nodes run
   double update_hz = 30;   // the animator's rate
   double fps = 30;
+  client::TransportFlags transport;  // dds: no aquapoold; the bench holds the pipe and projector pools
 };
 
 // Returns 0 when every node ran and wrote frames; the last frame of each display is

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   cluster_cmd->add_option("--seconds", cluster.seconds, "how long the nodes run")->capture_default_str();
   cluster_cmd->add_option("--fps", cluster.fps, "node refresh rate")->capture_default_str();
   cluster_cmd->add_option("--out", cluster.out_dir, "frames, logs and one PNG per display")->capture_default_str();
+  aquapool::client::add_transport_choice(*cluster_cmd, cluster.transport);
 
   ClockBenchOptions clock;
   auto* clock_cmd = app.add_subcommand("clock", "error of the client's server-clock estimate");

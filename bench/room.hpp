@@ -4,8 +4,12 @@
 // the animator, and — when the config has a "tracking" section — aquapool-tracker
 // walking the users' heads. Render nodes are the caller's: node_spec() says how to
 // start display i. Everything stops when the Room goes away.
+//
+// Over DDS there is no aquapoold: this process allocates the pipe and projector pools
+// and holds them (a DDS pool's state lives in its writer) for the Room's lifetime.
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +18,8 @@
 
 #include "bench/child_process.hpp"
 #include "bench/server_under_test.hpp"
+#include "client/client.hpp"
+#include "client/transport_cli.hpp"
 
 namespace aquapool::bench {
 
@@ -21,6 +27,7 @@ struct RoomSpec {
   std::filesystem::path config;
   std::filesystem::path out_dir;  // server config, logs
   double update_hz = 30;          // the animator's rate
+  client::TransportFlags transport;
 };
 
 class Room {
@@ -28,6 +35,7 @@ class Room {
   // Throws std::runtime_error naming the config file and field that is wrong.
   explicit Room(const RoomSpec& spec);
 
+  // Where the pools are: aquapoold's HOST:PORT, or "DDS domain N".
   const std::string& address() const { return address_; }
   const std::vector<std::string>& displays() const { return displays_; }
   // The sensor that display i's first channel's projector names; -1: not tracked.
@@ -43,7 +51,9 @@ class Room {
   std::vector<std::string> displays_;
   std::vector<int> display_sensors_;
   std::optional<ServerUnderTest> server_;
+  std::unique_ptr<client::Client> publisher_;  // DDS: the pipe and projector pools' writer
   std::string address_;
+  std::vector<std::string> transport_args_;
   std::optional<ChildProcess> animator_, tracker_;
 };
 

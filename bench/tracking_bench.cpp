@@ -54,7 +54,7 @@ const node::FrameInfo* shown_at(const FrameLog& log, std::int64_t t) {
 
 ModeResult measure_mode(const TrackingBenchOptions& o, const std::string& mode, const std::string& run_id) {
   const auto dir = o.out_dir / mode;
-  Room room({.config = o.config, .out_dir = dir, .update_hz = 30});
+  Room room({.config = o.config, .out_dir = dir, .update_hz = 30, .transport = {}});
   if (!room.head_tracked()) throw std::runtime_error(o.config.string() + " has no 'tracking' section");
   const auto& displays = room.displays();
   std::vector<std::string> taps;

@@ -83,7 +83,7 @@ class DisplaySource {
       if (e.code() != ErrorCode::UnknownPool) throw;
       default_pipe_ = render::single_channel_pipe(o.width, o.height);
       default_projectors_.push_back(render::projector_for_view(scene.view, o.width, o.height));
-      spdlog::info("node: no '{}' pool on the server; using the scene's view at {}x{}", o.pipe_pool, o.width, o.height);
+      spdlog::info("node: no '{}' pool to attach; using the scene's view at {}x{}", o.pipe_pool, o.width, o.height);
     }
   }
 
