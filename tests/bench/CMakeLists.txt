@@ -10,14 +10,14 @@ add_dependencies(coherence_integration_test aquapool-bench)
 gtest_discover_tests(coherence_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
 
-# Over Cyclone DDS (docs/DDS.md): the coherence bench without aquapoold, and the
-# multi-host run in network namespaces (root and iproute2, else exit 77: skipped).
+# Over Cyclone DDS (docs/DDS.md): the coherence bench and the room without aquapoold,
+# and the multi-host run in network namespaces (root and iproute2, else exit 77: skipped).
 if(CycloneDDS_FOUND)
-  add_executable(coherence_dds_integration_test coherence_dds_integration_test.cpp)
-  target_link_libraries(coherence_dds_integration_test PRIVATE GTest::gtest_main aquapool_warnings)
-  target_compile_definitions(coherence_dds_integration_test PRIVATE AQUAPOOL_BENCH="$<TARGET_FILE:aquapool-bench>")
-  add_dependencies(coherence_dds_integration_test aquapool-bench)
-  gtest_discover_tests(coherence_dds_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
+  add_executable(bench_dds_integration_test coherence_dds_integration_test.cpp cluster_dds_integration_test.cpp)
+  target_link_libraries(bench_dds_integration_test PRIVATE GTest::gtest_main aquapool_warnings)
+  target_compile_definitions(bench_dds_integration_test PRIVATE AQUAPOOL_BENCH="$<TARGET_FILE:aquapool-bench>")
+  add_dependencies(bench_dds_integration_test aquapool-bench)
+  gtest_discover_tests(bench_dds_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
 
   add_test(NAME DdsMultihostIntegrationTest
