@@ -73,6 +73,28 @@ int main(int argc, char** argv) {
   cluster_cmd->add_option("--out", cluster.out_dir, "frames, logs and one PNG per display")->capture_default_str();
   aquapool::client::add_transport_choice(*cluster_cmd, cluster.transport);
 
+  MultihostOptions multihost;
+  multihost.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
+  auto* multihost_cmd = app.add_subcommand(
+      "multihost", "DDS, no server: nodes in namespaces on a bridge; kill one, the others go on; restart it, it rejoins");
+  multihost_cmd->add_option("--nodes", multihost.nodes, "render nodes, one namespace each")->check(CLI::Range(2u, 16u))
+      ->capture_default_str();
+  multihost_cmd->add_option("--sync", multihost.sync, "free | locked")->check(CLI::IsMember({"free", "locked"}))
+      ->capture_default_str();
+  multihost_cmd->add_option("--repeats", multihost.repeats, "kill-and-restart cycles")->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  multihost_cmd->add_option("--away", multihost.away_seconds, "seconds between the kill and the restart")
+      ->check(CLI::Range(0.1, 60.0))->capture_default_str();
+  multihost_cmd->add_option("--fps", multihost.fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  multihost_cmd->add_option("--rate", multihost.update_hz, "animator commits per second")->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  multihost_cmd->add_option("--rejoin-limit", multihost.rejoin_limit_seconds, "seconds a restarted node may take")
+      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  multihost_cmd->add_option("--dds-domain", multihost.dds_domain, "DDS domain inside the namespaces")
+      ->check(CLI::Range(0u, 230u))->capture_default_str();
+  multihost_cmd->add_option("--scene", multihost.scene, "scene the nodes draw")->check(CLI::ExistingFile)->capture_default_str();
+  multihost_cmd->add_option("--out", multihost.out_dir, "where the table, CSV, plot and logs go")->capture_default_str();
+
   ClockBenchOptions clock;
   auto* clock_cmd = app.add_subcommand("clock", "error of the client's server-clock estimate");
   clock_cmd->add_option("--seconds", clock.seconds, "how long to sample")->capture_default_str();
@@ -208,34 +230,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 60.0))->capture_default_str();
   rejoin_cmd->add_option("--out", rejoin.out_dir, "where the CSV and plot go")->capture_default_str();
 
-  MultihostOptions multihost;
-  multihost.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
-  auto* multihost_cmd = app.add_subcommand(
-      "multihost", "DDS, no server: nodes in namespaces on a bridge; kill one, the others go on; restart it, it rejoins");
-  multihost_cmd->add_option("--nodes", multihost.nodes, "render nodes, one namespace each")->check(CLI::Range(2u, 16u))
-      ->capture_default_str();
-  multihost_cmd->add_option("--sync", multihost.sync, "free | locked")->check(CLI::IsMember({"free", "locked"}))
-      ->capture_default_str();
-  multihost_cmd->add_option("--repeats", multihost.repeats, "kill-and-restart cycles")->check(CLI::Range(1u, 100u))
-      ->capture_default_str();
-  multihost_cmd->add_option("--away", multihost.away_seconds, "seconds between the kill and the restart")
-      ->check(CLI::Range(0.1, 60.0))->capture_default_str();
-  multihost_cmd->add_option("--fps", multihost.fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
-  multihost_cmd->add_option("--rate", multihost.update_hz, "animator commits per second")->check(CLI::Range(1.0, 240.0))
-      ->capture_default_str();
-  multihost_cmd->add_option("--rejoin-limit", multihost.rejoin_limit_seconds, "seconds a restarted node may take")
-      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
-  multihost_cmd->add_option("--dds-domain", multihost.dds_domain, "DDS domain inside the namespaces")
-      ->check(CLI::Range(0u, 230u))->capture_default_str();
-  multihost_cmd->add_option("--scene", multihost.scene, "scene the nodes draw")->check(CLI::ExistingFile)->capture_default_str();
-  multihost_cmd->add_option("--out", multihost.out_dir, "where the table, CSV, plot and logs go")->capture_default_str();
-
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*multihost_cmd) return run_multihost(multihost);
     if (*tracking_cmd) return run_tracking_bench(tracking);
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
+    if (*multihost_cmd) return run_multihost(multihost);
     if (*clock_cmd) return run_clock_bench(clock);
     if (*journal_cmd) return run_journal_bench(journal);
     if (*droplet_cmd) return run_droplet_bench(droplet);

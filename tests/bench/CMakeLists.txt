@@ -2,14 +2,6 @@ add_executable(bench_unit_test pixel_classifier_test.cpp)
 target_link_libraries(bench_unit_test PRIVATE aquapool_bench GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(bench_unit_test PROPERTIES LABELS "unit")
 
-add_executable(coherence_integration_test coherence_integration_test.cpp)
-target_link_libraries(coherence_integration_test PRIVATE GTest::gtest_main aquapool_warnings)
-target_compile_definitions(coherence_integration_test PRIVATE AQUAPOOL_BENCH="$<TARGET_FILE:aquapool-bench>")
-add_dependencies(coherence_integration_test aquapool-bench)
-# The nodes render with OSMesa, whose one bounded leak tests/lsan.supp names.
-gtest_discover_tests(coherence_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
-
 # Over Cyclone DDS (docs/DDS.md): the coherence bench and the room without aquapoold,
 # and the multi-host run in network namespaces (root and iproute2, else exit 77: skipped).
 if(CycloneDDS_FOUND)
@@ -25,3 +17,12 @@ if(CycloneDDS_FOUND)
   set_tests_properties(DdsMultihostIntegrationTest PROPERTIES SKIP_RETURN_CODE 77 LABELS "integration" TIMEOUT 300
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
 endif()
+
+add_executable(coherence_integration_test coherence_integration_test.cpp)
+target_link_libraries(coherence_integration_test PRIVATE GTest::gtest_main aquapool_warnings)
+target_compile_definitions(coherence_integration_test PRIVATE AQUAPOOL_BENCH="$<TARGET_FILE:aquapool-bench>")
+add_dependencies(coherence_integration_test aquapool-bench)
+# The nodes render with OSMesa, whose one bounded leak tests/lsan.supp names.
+gtest_discover_tests(coherence_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
+
