@@ -25,4 +25,3 @@ add_dependencies(coherence_integration_test aquapool-bench)
 # The nodes render with OSMesa, whose one bounded leak tests/lsan.supp names.
 gtest_discover_tests(coherence_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
-
