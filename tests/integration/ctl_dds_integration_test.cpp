@@ -35,6 +35,7 @@ class CtlDdsIntegrationTest : public ::testing::Test {
     o.transport = "dds";
     o.dds_domain = domain;
     o.client_name = "ctl-dds-writer";
+    o.role = "writer";  // allocates and writes; ctl itself reads as the default "node"
     o.request_timeout = 5s;
     return o;
   }
