@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
       "multihost", "DDS, no server: nodes in namespaces on a bridge; kill one, the others go on; restart it, it rejoins");
   multihost_cmd->add_option("--nodes", multihost.nodes, "render nodes, one namespace each")->check(CLI::Range(2u, 16u))
       ->capture_default_str();
-  multihost_cmd->add_option("--sync", multihost.sync, "free | locked")->check(CLI::IsMember({"free", "locked"}))
+  multihost_cmd->add_option("--sync", multihost.sync, "free | locked | barrier")
+      ->check(CLI::IsMember({"free", "locked", "barrier"}))
       ->capture_default_str();
   multihost_cmd->add_option("--repeats", multihost.repeats, "kill-and-restart cycles")->check(CLI::Range(1u, 100u))
       ->capture_default_str();

@@ -50,27 +50,54 @@ class InterruptGuard {
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// steady_clock is CLOCK_MONOTONIC, the clock of the taps' present times.
+std::int64_t monotonic_ns(Clock::time_point t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+}
+
 // One life of a render node: its process and its frame tap (a fresh tap name per
-// life, so a reader never maps the ring of a killed predecessor).
+// life, so a reader never maps the ring of a killed predecessor), and every frame the
+// bench saw it present. The ring holds 250 ms of frames and is polled every 20 ms, so
+// none is missed; a node's frame number is no count of frames (a barrier node takes up
+// the group's numbering), the present times are.
 struct NodeLife {
   std::string tap;
+  std::uint32_t node = 0;
   std::unique_ptr<ChildProcess> process;
   std::unique_ptr<node::FrameTapReader> reader;
-  std::uint32_t node = 0;
-  std::uint64_t last_frame = ~std::uint64_t{0};
-  Series timeline;  // a point at the node's lane for every sample that found it drawing
+  std::optional<node::FrameInfo> newest;
+  std::vector<std::int64_t> presented_ns;  // CLOCK_MONOTONIC, of frames drawn from a real version
+  Series timeline;  // a point at the node's lane for every presented frame
 
-  std::optional<node::FrameInfo> latest() {
+  void poll(double seconds_since_start) {
     if (!reader) {
       try {
         reader = std::make_unique<node::FrameTapReader>(tap);
       } catch (const std::runtime_error&) {
-        return std::nullopt;  // not created yet
+        return;  // not created yet
       }
     }
-    const auto frame = reader->latest();
-    if (!frame) return std::nullopt;
-    return frame->info;
+    for (const auto& info : reader->recent_infos()) {
+      if (newest && info.present_time_ns <= newest->present_time_ns) continue;
+      newest = info;
+      if (info.version == 0) continue;
+      presented_ns.push_back(info.present_time_ns);
+      timeline.x.push_back(seconds_since_start);
+      timeline.y.push_back(static_cast<double>(node));
+    }
+  }
+
+  // Frames presented in (from, to] and the longest time without one there, from `from`.
+  std::pair<std::uint64_t, std::int64_t> presented_between(std::int64_t from, std::int64_t to) const {
+    std::uint64_t count = 0;
+    std::int64_t previous = from, longest_gap = 0;
+    for (const auto t : presented_ns) {
+      if (t <= from || t > to) continue;
+      ++count;
+      longest_gap = std::max(longest_gap, t - previous);
+      previous = t;
+    }
+    return {count, std::max(longest_gap, to - previous)};
   }
 };
 
@@ -80,6 +107,7 @@ struct Cycle {
   std::uint64_t version_at_restart = 0;
   double rejoin_ms = -1;  // -1: not within the limit
   std::uint64_t survivor_frames_missed = 0;  // the worst survivor: frames due at fps minus frames presented
+  double survivor_longest_stall_ms = 0;      // the worst survivor's longest time without a new frame
   std::uint64_t survivor_versions_gained = 0;  // the slowest survivor's version advance while the victim was away
   bool survivors_advanced = true;
 };
@@ -120,7 +148,7 @@ class MultihostRun {
     for (std::uint32_t i = 0; i < o_.nodes; ++i) {
       for (;;) {
         sample();
-        const auto info = current(i).latest();
+        const auto& info = current(i).newest;
         if (info && info->version > 0) break;
         if (!current(i).process->running()) throw std::runtime_error("node " + std::to_string(i) + " exited early" + see_log(i));
         if (Clock::now() > deadline) throw std::runtime_error("node " + std::to_string(i) + " drew no version in time" + see_log(i));
@@ -144,7 +172,7 @@ class MultihostRun {
     std::map<std::uint32_t, node::FrameInfo> before;
     for (std::uint32_t i = 0; i < o_.nodes; ++i) {
       if (i == victim) continue;
-      const auto info = current(i).latest();
+      const auto& info = current(i).newest;
       if (!info) throw std::runtime_error("node " + std::to_string(i) + " has no frame before the kill");
       before[i] = *info;
     }
@@ -153,33 +181,34 @@ class MultihostRun {
     const auto killed_at = Clock::now();
     watch_for(o_.away_seconds);
     cycle.away_s = seconds_since(killed_at);
+    const std::int64_t from_ns = monotonic_ns(killed_at), to_ns = monotonic_ns(Clock::now());
 
     cycle.survivor_versions_gained = ~std::uint64_t{0};
     for (const auto& [i, was] : before) {
-      const auto now = current(i).latest();
-      const bool drawing = now && now->frame > was.frame && now->version > was.version && current(i).process->running();
+      const auto& now = current(i).newest;
+      const auto [presented, stall_ns] = current(i).presented_between(from_ns, to_ns);
+      const bool drawing = now && presented > 0 && now->version > was.version && current(i).process->running();
       if (!drawing) {
         std::cerr << "multihost: node " << i << " stopped drawing while node " << victim << " was away\n";
         cycle.survivors_advanced = false;
         cycle.survivor_versions_gained = 0;
         continue;
       }
-      const double elapsed_s = static_cast<double>(now->present_time_ns - was.present_time_ns) / 1e9;
-      const auto due = static_cast<std::uint64_t>(elapsed_s * o_.fps + 0.5);
-      const std::uint64_t presented = now->frame - was.frame;
+      const auto due = static_cast<std::uint64_t>(static_cast<double>(to_ns - from_ns) / 1e9 * o_.fps + 0.5);
       cycle.survivor_frames_missed = std::max(cycle.survivor_frames_missed, due > presented ? due - presented : 0);
+      cycle.survivor_longest_stall_ms = std::max(cycle.survivor_longest_stall_ms, static_cast<double>(stall_ns) / 1e6);
       cycle.survivor_versions_gained = std::min(cycle.survivor_versions_gained, now->version - was.version);
     }
 
     for (const auto& [i, was] : before) {
-      if (const auto now = current(i).latest()) cycle.version_at_restart = std::max(cycle.version_at_restart, now->version);
+      if (const auto& now = current(i).newest) cycle.version_at_restart = std::max(cycle.version_at_restart, now->version);
     }
     start_node(victim);
     const auto restarted_at = Clock::now();
     const auto deadline = restarted_at + std::chrono::duration<double>(o_.rejoin_limit_seconds);
     while (Clock::now() < deadline) {
       sample();
-      const auto info = current(victim).latest();
+      const auto& info = current(victim).newest;
       if (info && info->version >= cycle.version_at_restart) {
         cycle.rejoin_ms = 1000 * seconds_since(restarted_at);
         break;
@@ -227,7 +256,8 @@ class MultihostRun {
     ChildSpec n;
     n.program = executable_dir() + "/aquapool-node";
     n.args = {"--scene", o_.scene.string(), "--sync", o_.sync, "--fps", std::to_string(o_.fps), "--size", "160x120",
-              "--tap", next.tap, "--name", "multihost-node-" + std::to_string(i)};
+              "--tap", next.tap, "--name", "multihost-node-" + std::to_string(i), "--barrier-members",
+              std::to_string(o_.nodes)};
     append_transport(n.args);
     n.netns = hosts_.netns(1 + i);
     n.log_file = (o_.out_dir / "logs" / ("node-" + std::to_string(i) + "-" + life + ".log")).string();
@@ -238,12 +268,7 @@ class MultihostRun {
     const double t = seconds_since(start_);
     for (auto& lives : lives_) {
       auto& life = lives.back();
-      if (!life.process || !life.process->running()) continue;
-      if (const auto info = life.latest(); info && info->version > 0 && info->frame != life.last_frame) {
-        life.last_frame = info->frame;
-        life.timeline.x.push_back(t);
-        life.timeline.y.push_back(static_cast<double>(life.node));
-      }
+      if (life.process && life.process->running()) life.poll(t);
     }
   }
 
@@ -261,8 +286,8 @@ int run_multihost(const MultihostOptions& o) {
     std::cout << "multihost: skipped: " << reason << "\n";
     return kMultihostSkipped;
   }
-  if (o.sync != "free" && o.sync != "locked") {
-    throw std::invalid_argument("--sync " + o.sync + ": the multi-host run takes free or locked");
+  if (o.sync != "free" && o.sync != "locked" && o.sync != "barrier") {
+    throw std::invalid_argument("--sync " + o.sync + ": the multi-host run takes free, locked or barrier");
   }
   if (o.nodes < 2) throw std::invalid_argument("--nodes: a kill needs survivors, so at least 2");
   interrupted = false;
@@ -279,8 +304,8 @@ int run_multihost(const MultihostOptions& o) {
   run.wait_until_all_draw();
   run.watch_for(1.0);
 
-  Table table({"cycle", "killed", "away_s", "survivors_advanced", "survivor_frames_missed", "survivor_versions_gained",
-               "version_at_restart", "rejoin_ms"});
+  Table table({"cycle", "killed", "away_s", "survivors_advanced", "survivor_frames_missed",
+               "survivor_longest_stall_ms", "survivor_versions_gained", "version_at_restart", "rejoin_ms"});
   std::vector<double> rejoin_ms, missed;
   int failures = 0;
   for (std::uint32_t r = 0; r < o.repeats; ++r) {
@@ -296,6 +321,7 @@ int run_multihost(const MultihostOptions& o) {
     missed.push_back(static_cast<double>(c.survivor_frames_missed));
     table.add_row({std::to_string(r + 1), "node " + std::to_string(c.victim), fixed(c.away_s, 2),
                    c.survivors_advanced ? "yes" : "NO", std::to_string(c.survivor_frames_missed),
+                   fixed(c.survivor_longest_stall_ms, 0),
                    std::to_string(c.survivor_versions_gained), std::to_string(c.version_at_restart),
                    c.rejoin_ms < 0 ? "-" : fixed(c.rejoin_ms, 0)});
     run.watch_for(1.0);

@@ -15,7 +15,7 @@ namespace aquapool::bench {
 
 struct MultihostOptions {
   std::uint32_t nodes = 3;
-  std::string sync = "free";  // free | locked (barrier needs the DDS barrier, docs/DDS.md)
+  std::string sync = "free";  // free | locked | barrier (where the DDS transport has a barrier)
   std::uint32_t repeats = 3;  // kill-and-restart cycles, the victim taking turns
   double away_seconds = 2;    // between the kill and the restart
   double fps = 30;
