@@ -255,7 +255,9 @@ class MultihostRun {
     next.timeline.title = "node " + std::to_string(i) + (lives.size() > 1 ? " (restart " + std::to_string(lives.size() - 1) + ")" : "");
     ChildSpec n;
     n.program = executable_dir() + "/aquapool-node";
-    n.args = {"--scene", o_.scene.string(), "--sync", o_.sync, "--fps", std::to_string(o_.fps), "--size", "160x120",
+    // No one publishes display geometry here; an empty --pipe-pool spares each node
+    // the request timeout it would wait to find that out, so the rejoin time is DDS's.
+    n.args = {"--scene", o_.scene.string(), "--pipe-pool", "", "--sync", o_.sync, "--fps", std::to_string(o_.fps), "--size", "160x120",
               "--tap", next.tap, "--name", "multihost-node-" + std::to_string(i), "--barrier-members",
               std::to_string(o_.nodes)};
     append_transport(n.args);

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   client::add_transport_options(app, transport);
   app.add_option("--name", name, "client name (default: node-<display>)");
   app.add_option("--display", o.display, "element of the pipe pool this node shows")->capture_default_str();
-  app.add_option("--pipe-pool", o.pipe_pool, "pipe pool")->capture_default_str();
+  app.add_option("--pipe-pool", o.pipe_pool, "pipe pool (\"\": the scene's view at --size, without looking)")
+      ->capture_default_str();
   app.add_option("--projector-pool", o.projector_pool, "projector pool")->capture_default_str();
   app.add_option("--scene", o.scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
   app.add_option("--grid-count", grid_count, "override the scene's fan_grid count");

@@ -67,10 +67,15 @@ PoolVersionPtr version_of(const pools::Pool& state) {
 }
 
 // The display this node shows: from the pipe and projector pools when the server has
-// them, else the scene's default view at the requested size.
+// them, else the scene's default view at the requested size. An empty pipe pool name
+// skips the look: over DDS an absent pool costs the request timeout to find absent.
 class DisplaySource {
  public:
   DisplaySource(client::Client& client, const NodeOptions& o, const render::Scene& scene) : options_(o) {
+    if (o.pipe_pool.empty()) {
+      use_scene_view(o, scene);
+      return;
+    }
     try {
       const auto pipes = client.attach(o.pipe_pool);
       const auto projectors = client.attach(o.projector_pool);
@@ -81,9 +86,8 @@ class DisplaySource {
       spdlog::info("node: display {} of pool '{}'", o.display, o.pipe_pool);
     } catch (const ProtocolError& e) {
       if (e.code() != ErrorCode::UnknownPool) throw;
-      default_pipe_ = render::single_channel_pipe(o.width, o.height);
-      default_projectors_.push_back(render::projector_for_view(scene.view, o.width, o.height));
-      spdlog::info("node: no '{}' pool to attach; using the scene's view at {}x{}", o.pipe_pool, o.width, o.height);
+      spdlog::info("node: no '{}' pool to attach", o.pipe_pool);
+      use_scene_view(o, scene);
     }
   }
 
@@ -103,6 +107,12 @@ class DisplaySource {
  private:
   const NodeOptions& options_;
   std::optional<client::ReplicaReader> pipes_, projectors_;
+
+  void use_scene_view(const NodeOptions& o, const render::Scene& scene) {
+    default_pipe_ = render::single_channel_pipe(o.width, o.height);
+    default_projectors_.push_back(render::projector_for_view(scene.view, o.width, o.height));
+    spdlog::info("node: the scene's view at {}x{}", o.width, o.height);
+  }
   pools::PipeElement default_pipe_;
   std::vector<pools::ProjectorElement> default_projectors_;
 };

@@ -20,7 +20,7 @@ struct NodeOptions {
   std::filesystem::path scene;
   std::optional<std::uint32_t> grid_count;  // overrides the scene's fan_grid count
   std::uint32_t display = 0;                // element of the pipe pool this node shows
-  std::string pipe_pool = "pipes";          // absent on the server: the scene's default view
+  std::string pipe_pool = "pipes";          // absent on the server, or empty: the scene's default view
   std::string projector_pool = "projectors";
   std::uint32_t width = 800, height = 600;  // used when there is no pipe pool
   SyncMode sync = SyncMode::Free;
