@@ -6,6 +6,13 @@ add_library(aquapool_bench
   cluster_run.cpp
   coherence_bench.cpp
   coherence_run.cpp
+  compare_aquapool_link.cpp
+  compare_bench.cpp
+  compare_link.cpp
+  compare_payload.cpp
+  compare_results.cpp
+  compare_run.cpp
+  compare_sampler.cpp
   droplet_bench.cpp
   fault_bench.cpp
   fault_run.cpp
@@ -30,6 +37,23 @@ target_link_libraries(aquapool_bench PUBLIC aquapool_client aquapool_node aquapo
                       PRIVATE aquapool_warnings)
 target_compile_definitions(aquapool_bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 
+# aquapool-bench compare's baselines (docs/COMPARE.md), each only where its library was found.
+if(CycloneDDS_FOUND)
+  target_compile_definitions(aquapool_bench PRIVATE AQUAPOOL_BENCH_WITH_DDS=1)
+endif()
+if(HIREDIS_FOUND)
+  target_sources(aquapool_bench PRIVATE baselines/free_port.cpp baselines/redis_link.cpp)
+  target_link_libraries(aquapool_bench PRIVATE PkgConfig::HIREDIS)
+  target_compile_definitions(aquapool_bench PRIVATE AQUAPOOL_BENCH_WITH_REDIS=1)
+endif()
+if(LIBZMQ_FOUND)
+  target_sources(aquapool_bench PRIVATE baselines/zmq_link.cpp)
+  target_link_libraries(aquapool_bench PRIVATE PkgConfig::LIBZMQ)
+  target_compile_definitions(aquapool_bench PRIVATE AQUAPOOL_BENCH_WITH_ZMQ=1)
+endif()
+add_executable(aquapool-compare-peer compare_peer_main.cpp)
+target_link_libraries(aquapool-compare-peer PRIVATE aquapool_bench CLI11::CLI11 aquapool_warnings)
+
 add_executable(aquapool-bench main.cpp)
 target_link_libraries(aquapool-bench PRIVATE aquapool_bench CLI11::CLI11 aquapool_warnings)
 target_compile_definitions(aquapool-bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
@@ -37,6 +61,7 @@ target_compile_definitions(aquapool-bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOO
 add_executable(aquapool-animator animator_main.cpp)
 target_link_libraries(aquapool-animator PRIVATE aquapool_client CLI11::CLI11 spdlog::spdlog aquapool_warnings)
 
-set_target_properties(aquapool-bench aquapool-animator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set_target_properties(aquapool-bench aquapool-animator aquapool-compare-peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The bench starts these from its own directory.
 add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node aquapool-tracker aquapool-relay)
+add_dependencies(aquapool-bench aquapool-compare-peer)

@@ -11,6 +11,7 @@
 #include "bench/clock_bench.hpp"
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
+#include "bench/compare_bench.hpp"
 #include "bench/droplet_bench.hpp"
 #include "bench/fanout_bench.hpp"
 #include "bench/fault_bench.hpp"
@@ -203,6 +204,32 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 60.0))->capture_default_str();
   rejoin_cmd->add_option("--out", rejoin.out_dir, "where the CSV and plot go")->capture_default_str();
 
+  CompareOptions compare;
+  bool compare_quick = false;
+  auto* compare_cmd = app.add_subcommand("compare", "aquapool over TCP and DDS against Redis pub/sub and ZeroMQ");
+  compare_cmd->add_option("--systems", compare.systems, "aquapool-tcp, aquapool-dds, redis, zeromq")
+      ->check(CLI::IsMember({"aquapool-tcp", "aquapool-dds", "redis", "zeromq"}))->capture_default_str();
+  compare_cmd->add_option("--subscribers", compare.subscribers, "fan-out: subscriber processes")
+      ->check(CLI::Range(1u, 60u))->capture_default_str();
+  compare_cmd->add_option("--floats", compare.floats, "fan-out: floats per message")
+      ->check(CLI::Range(6u, 1000000u))->capture_default_str();
+  compare_cmd->add_option("--rate", compare.rate_hz, "fan-out: messages per second")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  compare_cmd->add_option("--seconds", compare.seconds, "fan-out: measured seconds per row")
+      ->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  compare_cmd->add_option("--modes", compare.modes, "coherence: free, locked")
+      ->check(CLI::IsMember({"free", "locked"}))->capture_default_str();
+  compare_cmd->add_option("--displays", compare.displays, "coherence: display processes")
+      ->check(CLI::Range(2u, 30u))->capture_default_str();
+  compare_cmd->add_option("--samples", compare.samples, "coherence: samples at 20 Hz")
+      ->check(CLI::Range(1u, 100000u))->capture_default_str();
+  compare_cmd->add_option("--latency-budget-ms", compare.latency_budget_ms, "coherence, locked: D")
+      ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
+  compare_cmd->add_flag("--skip-fanout", compare.skip_fanout, "coherence rows only");
+  compare_cmd->add_flag("--skip-coherence", compare.skip_coherence, "fan-out rows only");
+  compare_cmd->add_option("--out", compare.out_dir, "where tables, CSV and plots go")->capture_default_str();
+  compare_cmd->add_flag("--quick", compare_quick, "smoke run: 1 and 3 subscribers x 100 floats, 0.5 s, 10 samples");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*tracking_cmd) return run_tracking_bench(tracking);
@@ -218,6 +245,7 @@ int main(int argc, char** argv) {
     if (*soak_cmd) return run_soak_bench(soak);
     if (*rejoin_cmd) return run_rejoin_bench(rejoin);
     if (*bad_clients_cmd) return run_bad_client_bench(bad_clients);
+    if (*compare_cmd) return run_compare_bench(compare_quick ? quick_compare_options(compare) : compare);
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};

@@ -22,3 +22,8 @@ if(CycloneDDS_FOUND)
 else()
   message(STATUS "Cyclone DDS not found: building without the DDS transport")
 endif()
+# Optional: the baselines of aquapool-bench compare (docs/COMPARE.md), Redis pub/sub
+# through hiredis (libhiredis-dev) and ZeroMQ (libzmq3-dev); their rows say
+# "not built" where these are missing.
+pkg_check_modules(HIREDIS QUIET IMPORTED_TARGET hiredis)
+pkg_check_modules(LIBZMQ QUIET IMPORTED_TARGET libzmq)

@@ -13,6 +13,7 @@ packages=(
   libassimp-dev assimp-testmodels libopenexr-dev blender-data
   gnuplot-nox iproute2 procps ccache
   cyclonedds-dev cyclonedds-tools
+  redis-server libhiredis-dev libzmq3-dev
 )
 
 missing=()
@@ -34,3 +35,8 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# aquapool-bench compare starts its own redis-server on an ephemeral port; the system
+# service the package starts would only sit on port 6379.
+if command -v systemctl >/dev/null 2>&1 && systemctl is-enabled redis-server >/dev/null 2>&1; then
+  systemctl disable --now redis-server
+fi

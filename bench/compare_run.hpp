@@ -1,0 +1,36 @@
+#pragma once
+// One run of one compared system: start its publishing side, start the peer
+// processes, send warm-up messages until every peer has taken one, then the measured
+// messages at a fixed rate, then End until the peers exit — each step bounded — and
+// collect the peers' result files.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace aquapool::bench {
+
+struct RunPlan {
+  std::string system;
+  std::uint32_t payload_floats = 0;
+  std::uint32_t peers = 0;
+  std::vector<std::string> peer_args;  // role and its options, passed to every peer
+  double rate_hz = 60;
+  std::uint64_t warmup_messages = 20;
+  std::uint64_t measured_messages = 0;
+  std::string work_dir;  // logs, ready and result files; created, emptied first
+};
+
+struct RunOutcome {
+  std::vector<std::string> result_files;  // one per peer, in peer order
+  std::uint64_t first_measured_sequence = 0;
+  std::int64_t first_measured_sent_ns = 0;
+  double measured_seconds = 0;   // first to last measured send
+  std::uint32_t peers_stopped = 0;  // peers that did not end by themselves in time
+};
+
+// Throws std::runtime_error naming the system and the step that failed (a server
+// that did not start, peers not ready in time, a peer that exited early and why).
+RunOutcome run_with_peers(const RunPlan& plan);
+
+}  // namespace aquapool::bench
