@@ -3,8 +3,9 @@
 // it has taken its first message, and ends when the End phase arrives or
 // --max-seconds pass, writing what it saw to --result (compare_results.hpp).
 //   subscriber: every measured message's receive − send time.
-//   display:    a 60 Hz frame loop on the CLOCK_MONOTONIC grid that "shows" the newest
-//               state (free) or the newest sent ≤ slot − D (locked), no rendering.
+//   display:    a 60 Hz frame loop that "shows" the newest state (free, at its own
+//               phase) or, on the CLOCK_MONOTONIC grid, the newest sent ≤ slot − D
+//               (locked); no rendering.
 
 #include <atomic>
 #include <cerrno>
@@ -127,14 +128,27 @@ int run_peer(const PeerOptions& options) {
     const auto period_ns = static_cast<std::int64_t>(1e9 / options.fps);
     const auto budget_ns = static_cast<std::int64_t>(options.latency_budget_ms * 1e6);
     const bool locked = options.sync == "locked";
+    // As aquapool-node's loops: free runs at its own phase (from its start, like a
+    // display without genlock); locked presents on the shared clock's grid and shows
+    // the newest state sent at or before slot − D. A display that woke late shows the
+    // slot it woke in, as a missed vsync does.
+    std::int64_t next_free = monotonic_now_ns();
     while (!inbox.ended() && monotonic_now_ns() < deadline) {
-      const auto now = monotonic_now_ns();
-      sleep_until_ns((now / period_ns + 1) * period_ns);
-      // A display that woke late shows the slot it woke in, as a missed vsync does.
-      const auto woke = monotonic_now_ns();
-      const auto slot = woke - woke % period_ns;
-      const auto state = inbox.newest_sent_by(locked ? slot - budget_ns : woke);
-      result.frames.push_back({slot, monotonic_now_ns(), state ? state->sequence : 0, state ? state->sent_ns : 0});
+      std::int64_t slot = 0;
+      if (locked) {
+        sleep_until_ns((monotonic_now_ns() / period_ns + 1) * period_ns);
+        const auto woke = monotonic_now_ns();
+        slot = woke - woke % period_ns;
+      } else {
+        sleep_until_ns(next_free);
+        slot = next_free;
+        next_free += period_ns;
+      }
+      // Locked's choice depends on the slot only, so its frame is ready by the slot and
+      // shown exactly then (as the node's present stamping does); free shows on waking.
+      const auto state = inbox.newest_sent_by(locked ? slot - budget_ns : monotonic_now_ns());
+      const auto present = locked ? slot : monotonic_now_ns();
+      result.frames.push_back({slot, present, state ? state->sequence : 0, state ? state->sent_ns : 0});
     }
   }
   receiver.reset();
