@@ -33,7 +33,7 @@ struct FanoutRow {
   std::string system, note;
   std::uint32_t floats = 0, subscribers = 0;
   std::uint64_t sent = 0, delivered = 0, lost = 0;
-  Summary latency_us;
+  Summary latency_us, publish_us;
   double updates_per_s = 0, mb_per_s = 0;
   std::string load;
 };
@@ -76,6 +76,7 @@ FanoutRow run_fanout_row(const std::string& system, std::uint32_t floats, std::u
     row.lost += plan.measured_messages - distinct.size();
   }
   row.latency_us = summarize(std::move(latencies));
+  row.publish_us = summarize(outcome.publish_us);
   if (outcome.measured_seconds > 0) {
     row.updates_per_s = static_cast<double>(row.delivered) / outcome.measured_seconds;
     row.mb_per_s = row.updates_per_s * static_cast<double>(floats * sizeof(float)) / 1e6;
@@ -107,6 +108,7 @@ CoherenceRow run_coherence_row(const std::string& system, const std::string& mod
   plan.system = system;
   plan.payload_floats = options.coherence_floats;
   plan.peers = options.displays;
+  plan.spread_phases = mode == "free";
   plan.peer_args = {"--role", "display", "--sync", mode, "--fps", std::to_string(options.display_fps),
                     "--latency-budget-ms", std::to_string(options.latency_budget_ms)};
   plan.rate_hz = options.coherence_rate_hz;
@@ -196,14 +198,15 @@ int run_compare_bench(const CompareOptions& options) {
       }
     }
     Table table({"system", "floats", "subscribers", "sent", "delivered", "lost", "p50_us", "p99_us", "max_us",
-                 "updates_per_s", "MB_per_s", "load_1m", "note"});
+                 "updates_per_s", "MB_per_s", "publish_p50_us", "publish_p99_us", "load_1m", "note"});
     for (const auto& r : rows) {
       const bool ran = r.note.empty() || r.sent > 0;
       table.add_row({r.system, std::to_string(r.floats), std::to_string(r.subscribers), ran ? std::to_string(r.sent) : "-",
                      ran ? std::to_string(r.delivered) : "-", ran ? std::to_string(r.lost) : "-",
                      ran ? fixed(r.latency_us.p50, 1) : "-", ran ? fixed(r.latency_us.p99, 1) : "-",
                      ran ? fixed(r.latency_us.max, 1) : "-", ran ? fixed(r.updates_per_s, 1) : "-",
-                     ran ? fixed(r.mb_per_s, 3) : "-", r.load, r.note});
+                     ran ? fixed(r.mb_per_s, 3) : "-", ran ? fixed(r.publish_us.p50, 1) : "-",
+                     ran ? fixed(r.publish_us.p99, 1) : "-", r.load, r.note});
     }
     std::cout << "\nfan-out, publish to receive (CLOCK_MONOTONIC in the payload), " << fixed(options.rate_hz, 0)
               << " Hz, " << options.seconds << " s per row, one writer, subscriber processes:\n";

@@ -31,6 +31,7 @@ struct PeerOptions {
   LinkOptions link;
   std::string address, role = "subscriber", ready_file, result_file, sync = "free";
   double max_seconds = 60, fps = 60, latency_budget_ms = 50;
+  double phase = 0;  // free: this display's frame phase, as a fraction of the period
 };
 
 // Enough for a locked display at D up to a few seconds of 30–60 Hz states.
@@ -128,11 +129,14 @@ int run_peer(const PeerOptions& options) {
     const auto period_ns = static_cast<std::int64_t>(1e9 / options.fps);
     const auto budget_ns = static_cast<std::int64_t>(options.latency_budget_ms * 1e6);
     const bool locked = options.sync == "locked";
-    // As aquapool-node's loops: free runs at its own phase (from its start, like a
-    // display without genlock); locked presents on the shared clock's grid and shows
-    // the newest state sent at or before slot − D. A display that woke late shows the
-    // slot it woke in, as a missed vsync does.
-    std::int64_t next_free = monotonic_now_ns();
+    // As aquapool-node's loops: free runs at its own phase (a display without genlock;
+    // the bench spreads the phases evenly, so that every system meets the same
+    // geometry instead of whatever its processes' start times gave); locked presents on
+    // the shared clock's grid and shows the newest state sent at or before slot − D. A
+    // display that woke late shows the slot it woke in, as a missed vsync does.
+    const auto phase_ns = static_cast<std::int64_t>(options.phase * static_cast<double>(period_ns));
+    const auto start = monotonic_now_ns();
+    std::int64_t next_free = (start / period_ns + 1) * period_ns + phase_ns;
     while (!inbox.ended() && monotonic_now_ns() < deadline) {
       std::int64_t slot = 0;
       if (locked) {
@@ -181,6 +185,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--latency-budget-ms", options.latency_budget_ms, "display, locked: D")->check(CLI::Range(0.0, 5000.0))
       ->capture_default_str();
+  app.add_option("--phase", options.phase, "display, free: frame phase as a fraction of the period")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--work-dir", options.link.work_dir, "for logs")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {

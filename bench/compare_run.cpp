@@ -73,6 +73,7 @@ RunOutcome run_with_peers(const RunPlan& plan) {
                  "--ready", stem + ".ready", "--result", stem + ".result", "--max-seconds", std::to_string(max_seconds),
                  "--work-dir", work_dir};
     spec.args.insert(spec.args.end(), plan.peer_args.begin(), plan.peer_args.end());
+    if (plan.spread_phases) spec.args.insert(spec.args.end(), {"--phase", std::to_string(static_cast<double>(i) / plan.peers)});
     spec.log_file = stem + ".log";
     peers.push_back({ChildProcess(spec), stem + ".ready", stem + ".result", stem + ".log"});
   }
@@ -110,9 +111,11 @@ RunOutcome run_with_peers(const RunPlan& plan) {
   std::int64_t last_sent_ns = 0;
   for (std::uint64_t i = 0; i < plan.measured_messages; ++i) {
     pacer.wait();
+    const auto before_ns = monotonic_now_ns();
     send(ComparePhase::Measured);
     last_sent_ns = monotonic_now_ns();
-    if (i == 0) outcome.first_measured_sent_ns = last_sent_ns;
+    outcome.publish_us.push_back(static_cast<double>(last_sent_ns - before_ns) / 1000.0);
+    if (i == 0) outcome.first_measured_sent_ns = before_ns;
   }
   outcome.measured_seconds = static_cast<double>(last_sent_ns - outcome.first_measured_sent_ns) / 1e9;
 

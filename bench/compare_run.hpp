@@ -15,6 +15,7 @@ struct RunPlan {
   std::uint32_t payload_floats = 0;
   std::uint32_t peers = 0;
   std::vector<std::string> peer_args;  // role and its options, passed to every peer
+  bool spread_phases = false;          // peer i of N gets --phase i/N
   double rate_hz = 60;
   std::uint64_t warmup_messages = 20;
   std::uint64_t measured_messages = 0;
@@ -27,6 +28,7 @@ struct RunOutcome {
   std::int64_t first_measured_sent_ns = 0;
   double measured_seconds = 0;   // first to last measured send
   std::uint32_t peers_stopped = 0;  // peers that did not end by themselves in time
+  std::vector<double> publish_us;   // how long each measured publish call took in the writer
 };
 
 // Throws std::runtime_error naming the system and the step that failed (a server
