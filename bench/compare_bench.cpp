@@ -20,6 +20,7 @@ namespace aquapool::bench {
 namespace {
 
 constexpr double kSampleHz = 20;  // the coherence bench's grab rate
+constexpr std::uint32_t kSamplerSeed = 20020101;  // any fixed value: the same instants for every system
 constexpr double kSettleSeconds = 0.3;  // measured messages before the first sample, and after the last
 
 std::string load_average() {
@@ -109,6 +110,7 @@ CoherenceRow run_coherence_row(const std::string& system, const std::string& mod
   plan.payload_floats = options.coherence_floats;
   plan.peers = options.displays;
   plan.spread_phases = mode == "free";
+  plan.align_to_clock = true;
   plan.peer_args = {"--role", "display", "--sync", mode, "--fps", std::to_string(options.display_fps),
                     "--latency-budget-ms", std::to_string(options.latency_budget_ms)};
   plan.rate_hz = options.coherence_rate_hz;
@@ -129,7 +131,8 @@ CoherenceRow run_coherence_row(const std::string& system, const std::string& mod
   }
   // Sample only where every display is showing measured states: past D and a settle time.
   const auto first_ns = outcome.first_measured_sent_ns + static_cast<std::int64_t>((budget_s + kSettleSeconds) * 1e9);
-  row.count = sample_displays(displays, first_ns, static_cast<std::int64_t>(1e9 / kSampleHz), options.samples);
+  row.count = sample_displays(
+      displays, jittered_instants(first_ns, static_cast<std::int64_t>(1e9 / kSampleHz), options.samples, kSamplerSeed));
   row.latency_ms = summarize(shown_latencies_ms(displays));
   return row;
 }

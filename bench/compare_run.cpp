@@ -29,17 +29,20 @@ std::string tail_of(const std::string& path) {
   return s.empty() ? "(no output)" : s;
 }
 
-// Sends at a fixed rate; a send that overran its slot does not cause a burst, the
-// pacing restarts from now instead.
+// Sends at a fixed rate, from now or from the next multiple of the period on the
+// clock; after a send that overran its slots the next one waits for the next slot
+// rather than bursting, so the phase stays.
 class Pacer {
  public:
-  explicit Pacer(double rate_hz)
+  Pacer(double rate_hz, bool align_to_clock)
       : period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz))),
-        next_(std::chrono::steady_clock::now()) {}
+        next_(std::chrono::steady_clock::now()) {
+    if (align_to_clock) next_ = std::chrono::steady_clock::time_point((next_.time_since_epoch() / period_ + 1) * period_);
+  }
   void wait() {
     std::this_thread::sleep_until(next_);
     next_ += period_;
-    if (next_ < std::chrono::steady_clock::now()) next_ = std::chrono::steady_clock::now();
+    while (next_ < std::chrono::steady_clock::now()) next_ += period_;
   }
 
  private:
@@ -88,7 +91,7 @@ RunOutcome run_with_peers(const RunPlan& plan) {
     return std::runtime_error(plan.system + ": " + what + (peer ? ": " + tail_of(peer->log_file) : ""));
   };
 
-  Pacer pacer(plan.rate_hz);
+  Pacer pacer(plan.rate_hz, plan.align_to_clock);
   const auto ready_deadline = std::chrono::steady_clock::now() + kReadyTimeout;
   for (std::uint64_t warm = 0;; ++warm) {
     std::uint32_t ready = 0;

@@ -16,6 +16,9 @@ struct RunPlan {
   std::uint32_t peers = 0;
   std::vector<std::string> peer_args;  // role and its options, passed to every peer
   bool spread_phases = false;          // peer i of N gets --phase i/N
+  // Sends on the CLOCK_MONOTONIC grid of 1/rate_hz (where the displays' frames are
+  // too), so every system's writer meets the displays at the same phase.
+  bool align_to_clock = false;
   double rate_hz = 60;
   std::uint64_t warmup_messages = 20;
   std::uint64_t measured_messages = 0;

@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <iterator>
+#include <random>
 #include <stdexcept>
 #include <string>
 
 namespace aquapool::bench {
 
-SyncCount sample_displays(const std::vector<std::vector<ShownFrame>>& displays, std::int64_t first_ns,
-                          std::int64_t period_ns, std::size_t instants) {
+SyncCount sample_displays(const std::vector<std::vector<ShownFrame>>& displays, const std::vector<std::int64_t>& instants) {
   if (displays.size() < 2) {
     throw std::invalid_argument("sampling coherence needs at least two displays, got " + std::to_string(displays.size()));
   }
-  if (period_ns <= 0) throw std::invalid_argument("sampling period must be positive, got " + std::to_string(period_ns) + " ns");
   for (std::size_t d = 0; d < displays.size(); ++d) {
     const auto& frames = displays[d];
     const auto unordered = std::adjacent_find(frames.begin(), frames.end(), [](const ShownFrame& a, const ShownFrame& b) {
@@ -25,8 +24,7 @@ SyncCount sample_displays(const std::vector<std::vector<ShownFrame>>& displays, 
   }
   SyncCount count;
   std::vector<std::uint64_t> shown(displays.size());
-  for (std::size_t k = 0; k < instants; ++k) {
-    const std::int64_t instant = first_ns + static_cast<std::int64_t>(k) * period_ns;
+  for (const auto instant : instants) {
     bool complete = true;
     for (std::size_t d = 0; d < displays.size(); ++d) {
       const auto& frames = displays[d];
@@ -51,6 +49,16 @@ SyncCount sample_displays(const std::vector<std::vector<ShownFrame>>& displays, 
     else count.more_steps += 1;
   }
   return count;
+}
+
+std::vector<std::int64_t> jittered_instants(std::int64_t first_ns, std::int64_t period_ns, std::size_t count,
+                                            std::uint32_t seed) {
+  if (period_ns <= 0) throw std::invalid_argument("sampling period must be positive, got " + std::to_string(period_ns) + " ns");
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<std::int64_t> within(0, period_ns - 1);
+  std::vector<std::int64_t> instants;
+  for (std::size_t k = 0; k < count; ++k) instants.push_back(first_ns + static_cast<std::int64_t>(k) * period_ns + within(random));
+  return instants;
 }
 
 std::vector<double> shown_latencies_ms(const std::vector<std::vector<ShownFrame>>& displays) {

@@ -21,11 +21,19 @@ struct SyncCount {
   std::size_t missing = 0;      // instants where a display had shown nothing yet
 };
 
-// Instants first_ns + k · period_ns for k < instants. At each, a display shows the
-// frame with the latest present_ns ≤ the instant. Throws std::invalid_argument for
-// fewer than two displays, a period ≤ 0, or frames not in present order.
-SyncCount sample_displays(const std::vector<std::vector<ShownFrame>>& displays, std::int64_t first_ns,
-                          std::int64_t period_ns, std::size_t instants);
+// At each instant, a display shows the frame with the latest present_ns ≤ the
+// instant. Throws std::invalid_argument for fewer than two displays or frames not in
+// present order.
+SyncCount sample_displays(const std::vector<std::vector<ShownFrame>>& displays, const std::vector<std::int64_t>& instants);
+
+// `count` instants, one in each period_ns window from first_ns on, at a seeded
+// pseudo-random place in its window. A 20 Hz grid against a 30 Hz writer and 60 Hz
+// displays would only ever look at the same two phases of the cycle, so its count
+// would say where those phases fall rather than how long the displays disagree; the
+// same seed gives every compared system the same instants. Throws
+// std::invalid_argument for a period ≤ 0.
+std::vector<std::int64_t> jittered_instants(std::int64_t first_ns, std::int64_t period_ns, std::size_t count,
+                                            std::uint32_t seed);
 
 // Send-to-present latency of each state a display showed, in ms, taken at the first
 // frame that showed it, over all displays (frames showing nothing are skipped).

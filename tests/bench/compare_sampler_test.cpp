@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <vector>
 
 #include "bench/compare_payload.hpp"
@@ -41,7 +42,7 @@ TEST(CompareSamplerTest, CountsInstantsWhereDisplaysDifferBySteps) {
   };
   for (const auto& c : cases) {
     // Instants at 5, 15, 25, 35 ms: each falls inside one frame of both timelines.
-    const auto count = sample_displays({timeline(c.a), timeline(c.b)}, 5 * kMs, 10 * kMs, 4);
+    const auto count = sample_displays({timeline(c.a), timeline(c.b)}, {5 * kMs, 15 * kMs, 25 * kMs, 35 * kMs});
     const std::size_t missing = c.b.front() == 0 ? 1 : 0;
     EXPECT_EQ(count.missing, missing) << c.name;
     EXPECT_EQ(count.samples, 4 - missing) << c.name;
@@ -54,28 +55,44 @@ TEST(CompareSamplerTest, CountsInstantsWhereDisplaysDifferBySteps) {
 TEST(CompareSamplerTest, AnInstantBeforeADisplaysFirstFrameIsMissingNotOutOfSync) {
   auto late = timeline({1, 2, 3});
   for (auto& f : late) f.present_ns += 100 * kMs;
-  const auto count = sample_displays({timeline({1, 2, 3}), late}, 0, 10 * kMs, 3);
+  const auto count = sample_displays({timeline({1, 2, 3}), late}, {0, 10 * kMs, 20 * kMs});
   EXPECT_EQ(count.missing, 3u);
   EXPECT_EQ(count.samples, 0u);
   EXPECT_EQ(count.out_of_sync, 0u);
 }
 
 TEST(CompareSamplerTest, EmptyDisplaysAndZeroInstantsAreCountedNotCrashed) {
-  EXPECT_EQ(sample_displays({{}, {}}, 0, kMs, 5).missing, 5u);
-  EXPECT_EQ(sample_displays({timeline({1}), timeline({1})}, 0, kMs, 0).samples, 0u);
+  EXPECT_EQ(sample_displays({{}, {}}, {0, 1, 2}).missing, 3u);
+  EXPECT_EQ(sample_displays({timeline({1}), timeline({1})}, {}).samples, 0u);
 }
 
 TEST(CompareSamplerTest, ImpossibleInputsAreRefusedWithTheReason) {
-  EXPECT_THROW(sample_displays({timeline({1})}, 0, kMs, 1), std::invalid_argument);
-  EXPECT_THROW(sample_displays({timeline({1}), timeline({1})}, 0, 0, 1), std::invalid_argument);
+  EXPECT_THROW(sample_displays({timeline({1})}, {0}), std::invalid_argument);
+  EXPECT_THROW(jittered_instants(0, 0, 1, 1), std::invalid_argument);
+  EXPECT_THROW(jittered_instants(0, -5, 1, 1), std::invalid_argument);
   auto unordered = timeline({1, 2});
   std::swap(unordered[0], unordered[1]);
   try {
-    sample_displays({timeline({1, 2}), unordered}, 0, kMs, 1);
+    sample_displays({timeline({1, 2}), unordered}, {0});
     FAIL() << "unordered frames were accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("display 1"), std::string::npos) << e.what();
   }
+}
+
+TEST(CompareSamplerTest, JitteredInstantsFallOneInEachWindowAndRepeatForASeed) {
+  const auto instants = jittered_instants(1000, 50 * kMs, 200, 7);
+  ASSERT_EQ(instants.size(), 200u);
+  std::set<std::int64_t> offsets;
+  for (std::size_t k = 0; k < instants.size(); ++k) {
+    const auto window = 1000 + static_cast<std::int64_t>(k) * 50 * kMs;
+    EXPECT_GE(instants[k], window);
+    EXPECT_LT(instants[k], window + 50 * kMs);
+    offsets.insert(instants[k] - window);
+  }
+  EXPECT_GT(offsets.size(), 190u) << "the phases are spread, not one grid";
+  EXPECT_EQ(instants, jittered_instants(1000, 50 * kMs, 200, 7));
+  EXPECT_NE(instants, jittered_instants(1000, 50 * kMs, 200, 8));
 }
 
 TEST(CompareSamplerTest, ShownLatencyIsTakenAtTheFirstFrameOfEachState) {
