@@ -41,6 +41,7 @@ client::ClientOptions client_options(const LinkOptions& options, const std::stri
   o.transport = transport;
   if (transport == "tcp") o.port = static_cast<std::uint16_t>(number);
   else o.dds_domain = number;
+  o.dds_config = options.dds_config;
   o.client_name = "compare-" + role + "-" + std::to_string(getpid());
   o.role = role;
   o.request_timeout = options.timeout;

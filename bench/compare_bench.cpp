@@ -58,6 +58,7 @@ FanoutRow run_fanout_row(const std::string& system, std::uint32_t floats, std::u
   plan.rate_hz = options.rate_hz;
   plan.warmup_messages = options.warmup_messages;
   plan.measured_messages = static_cast<std::uint64_t>(std::llround(options.seconds * options.rate_hz));
+  plan.dds_config = options.dds_config;
   plan.work_dir = options.out_dir + "/work/fanout-" + system + "-" + std::to_string(floats) + "-" + std::to_string(subscribers);
   const auto outcome = run_with_peers(plan);
 
@@ -117,6 +118,7 @@ CoherenceRow run_coherence_row(const std::string& system, const std::string& mod
   plan.warmup_messages = options.warmup_messages;
   plan.measured_messages =
       static_cast<std::uint64_t>(std::ceil((budget_s + window_s + 2 * kSettleSeconds) * options.coherence_rate_hz));
+  plan.dds_config = options.dds_config;
   plan.work_dir = options.out_dir + "/work/coherence-" + system + "-" + mode;
   const auto outcome = run_with_peers(plan);
 

@@ -32,6 +32,7 @@ struct CompareOptions {
   double latency_budget_ms = 50;  // locked mode's D
   std::uint32_t coherence_floats = 100;
   bool skip_fanout = false, skip_coherence = false;
+  std::string dds_config;  // aquapool-dds rows: another Cyclone DDS XML (empty: deploy/cyclonedds-loopback.xml)
   std::string out_dir = "out/compare";
 };
 

@@ -42,6 +42,7 @@ struct LinkOptions {
   std::uint32_t payload_bytes = 0;
   std::string work_dir;  // for server logs and files
   std::chrono::milliseconds timeout{5000};  // connecting, starting a server
+  std::string dds_config;  // aquapool-dds: Cyclone DDS XML instead of deploy/cyclonedds-loopback.xml
 };
 
 // Starts `options.system`'s server (if any) on an ephemeral loopback port and its

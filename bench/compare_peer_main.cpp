@@ -187,6 +187,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--phase", options.phase, "display, free: frame phase as a fraction of the period")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--dds-config", options.link.dds_config, "aquapool-dds: Cyclone DDS XML")->check(CLI::ExistingFile);
   app.add_option("--work-dir", options.link.work_dir, "for logs")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {

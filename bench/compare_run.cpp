@@ -62,7 +62,7 @@ RunOutcome run_with_peers(const RunPlan& plan) {
   std::filesystem::create_directories(plan.work_dir);
   const auto work_dir = std::filesystem::absolute(plan.work_dir).string();
   const std::uint32_t payload_bytes = plan.payload_floats * static_cast<std::uint32_t>(sizeof(float));
-  LinkOptions link{plan.system, payload_bytes, work_dir, kLinkTimeout};
+  LinkOptions link{plan.system, payload_bytes, work_dir, kLinkTimeout, plan.dds_config};
   auto side = start_publishing_side(link);
 
   const double run_seconds = static_cast<double>(plan.measured_messages + plan.warmup_messages) / plan.rate_hz;
@@ -76,6 +76,7 @@ RunOutcome run_with_peers(const RunPlan& plan) {
                  "--ready", stem + ".ready", "--result", stem + ".result", "--max-seconds", std::to_string(max_seconds),
                  "--work-dir", work_dir};
     spec.args.insert(spec.args.end(), plan.peer_args.begin(), plan.peer_args.end());
+    if (!plan.dds_config.empty()) spec.args.insert(spec.args.end(), {"--dds-config", plan.dds_config});
     if (plan.spread_phases) spec.args.insert(spec.args.end(), {"--phase", std::to_string(static_cast<double>(i) / plan.peers)});
     spec.log_file = stem + ".log";
     peers.push_back({ChildProcess(spec), stem + ".ready", stem + ".result", stem + ".log"});

@@ -23,6 +23,7 @@ struct RunPlan {
   std::uint64_t warmup_messages = 20;
   std::uint64_t measured_messages = 0;
   std::string work_dir;  // logs, ready and result files; created, emptied first
+  std::string dds_config;  // aquapool-dds only; empty: the transport's default
 };
 
 struct RunOutcome {

@@ -225,6 +225,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 100000u))->capture_default_str();
   compare_cmd->add_option("--latency-budget-ms", compare.latency_budget_ms, "coherence, locked: D")
       ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
+  compare_cmd->add_option("--dds-config", compare.dds_config, "aquapool-dds: Cyclone DDS XML to use instead of deploy's")
+      ->check(CLI::ExistingFile);
   compare_cmd->add_flag("--skip-fanout", compare.skip_fanout, "coherence rows only");
   compare_cmd->add_flag("--skip-coherence", compare.skip_coherence, "fan-out rows only");
   compare_cmd->add_option("--out", compare.out_dir, "where tables, CSV and plots go")->capture_default_str();
