@@ -12,7 +12,7 @@ namespace aquapool::bench {
 namespace {
 
 void expect_refused(const std::string& system, const std::string& address, const std::string& named) {
-  LinkOptions options{system, 400, "/tmp", std::chrono::milliseconds(500)};
+  LinkOptions options{system, 400, "/tmp", std::chrono::milliseconds(500), ""};
   if (system_unavailable(system)) GTEST_SKIP() << system << ": " << *system_unavailable(system);
   try {
     connect_receiver(options, address, [](std::span<const std::byte>) {});
