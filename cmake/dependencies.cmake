@@ -22,3 +22,15 @@ if(CycloneDDS_FOUND)
 else()
   message(STATUS "Cyclone DDS not found: building without the DDS transport")
 endif()
+# Optional: the baselines of aquapool-bench compare (docs/COMPARE.md), Redis pub/sub
+# through hiredis (libhiredis-dev) and ZeroMQ (libzmq3-dev); their rows say
+# "not built" where these are missing.
+pkg_check_modules(HIREDIS QUIET IMPORTED_TARGET hiredis)
+pkg_check_modules(LIBZMQ QUIET IMPORTED_TARGET libzmq)
+foreach(baseline HIREDIS LIBZMQ)
+  if(${baseline}_FOUND)
+    message(STATUS "${baseline} ${${baseline}_VERSION}: building its aquapool-bench compare rows")
+  else()
+    message(STATUS "${baseline} not found: its aquapool-bench compare rows say \"not built\"")
+  endif()
+endforeach()
