@@ -253,8 +253,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 100000u))->capture_default_str();
   compare_cmd->add_option("--latency-budget-ms", compare.latency_budget_ms, "coherence, locked: D")
       ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
-  compare_cmd->add_option("--dds-config", compare.dds_config, "aquapool-dds: Cyclone DDS XML to use instead of deploy's")
-      ->check(CLI::ExistingFile);
+  compare_cmd->add_option("--dds-config", compare.dds_config, "aquapool-dds: loopback (default) | lan | a Cyclone DDS XML file");
   compare_cmd->add_flag("--skip-fanout", compare.skip_fanout, "coherence rows only");
   compare_cmd->add_flag("--skip-coherence", compare.skip_coherence, "fan-out rows only");
   compare_cmd->add_option("--out", compare.out_dir, "where tables, CSV and plots go")->capture_default_str();
@@ -276,7 +275,11 @@ int main(int argc, char** argv) {
     if (*soak_cmd) return run_soak_bench(soak);
     if (*rejoin_cmd) return run_rejoin_bench(rejoin);
     if (*bad_clients_cmd) return run_bad_client_bench(bad_clients);
-    if (*compare_cmd) return run_compare_bench(compare_quick ? quick_compare_options(compare) : compare);
+    if (*compare_cmd) {
+      // The same names as every client's --dds-config (loopback, lan), or a file.
+      if (!compare.dds_config.empty()) compare.dds_config = aquapool::client::resolve_dds_config(compare.dds_config);
+      return run_compare_bench(compare_quick ? quick_compare_options(compare) : compare);
+    }
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};
