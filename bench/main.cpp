@@ -17,10 +17,12 @@
 #include "bench/fault_bench.hpp"
 #include "bench/ibl_bench.hpp"
 #include "bench/journal_bench.hpp"
+#include "bench/multihost_run.hpp"
 #include "bench/rejoin_bench.hpp"
 #include "bench/snow_bench.hpp"
 #include "bench/soak_bench.hpp"
 #include "bench/tracking_bench.hpp"
+#include "client/transport_cli.hpp"
 
 int main(int argc, char** argv) {
   using namespace aquapool::bench;
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
   fanout_cmd->add_option("--rate", fanout.rate_hz, "commits per second")->capture_default_str();
   fanout_cmd->add_option("--seconds", fanout.seconds, "measured seconds per configuration")->capture_default_str();
   fanout_cmd->add_option("--out", fanout.out_dir, "where the CSV goes")->capture_default_str();
+  aquapool::client::add_transport_choice(*fanout_cmd, fanout.transport);
 
   CoherenceOptions coherence;
   coherence.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)->capture_default_str();
   coherence_cmd->add_option("--out", coherence.out_dir, "where tables, CSV and plots go")->capture_default_str();
   coherence_cmd->add_flag("--quick", quick, "Test B at 30 Hz only, every mode: the README's main job");
+  aquapool::client::add_transport_choice(*coherence_cmd, coherence.transport);
 
   ClusterOptions cluster;
   cluster.config = std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/aqua-room.json";
@@ -68,6 +72,30 @@ int main(int argc, char** argv) {
   cluster_cmd->add_option("--seconds", cluster.seconds, "how long the nodes run")->capture_default_str();
   cluster_cmd->add_option("--fps", cluster.fps, "node refresh rate")->capture_default_str();
   cluster_cmd->add_option("--out", cluster.out_dir, "frames, logs and one PNG per display")->capture_default_str();
+  aquapool::client::add_transport_choice(*cluster_cmd, cluster.transport);
+
+  MultihostOptions multihost;
+  multihost.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
+  auto* multihost_cmd = app.add_subcommand(
+      "multihost", "DDS, no server: nodes in namespaces on a bridge; kill one, the others go on; restart it, it rejoins");
+  multihost_cmd->add_option("--nodes", multihost.nodes, "render nodes, one namespace each")->check(CLI::Range(2u, 16u))
+      ->capture_default_str();
+  multihost_cmd->add_option("--sync", multihost.sync, "free | locked | barrier")
+      ->check(CLI::IsMember({"free", "locked", "barrier"}))
+      ->capture_default_str();
+  multihost_cmd->add_option("--repeats", multihost.repeats, "kill-and-restart cycles")->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  multihost_cmd->add_option("--away", multihost.away_seconds, "seconds between the kill and the restart")
+      ->check(CLI::Range(0.1, 60.0))->capture_default_str();
+  multihost_cmd->add_option("--fps", multihost.fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  multihost_cmd->add_option("--rate", multihost.update_hz, "animator commits per second")->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  multihost_cmd->add_option("--rejoin-limit", multihost.rejoin_limit_seconds, "seconds a restarted node may take")
+      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  multihost_cmd->add_option("--dds-domain", multihost.dds_domain, "DDS domain inside the namespaces")
+      ->check(CLI::Range(0u, 230u))->capture_default_str();
+  multihost_cmd->add_option("--scene", multihost.scene, "scene the nodes draw")->check(CLI::ExistingFile)->capture_default_str();
+  multihost_cmd->add_option("--out", multihost.out_dir, "where the table, CSV, plot and logs go")->capture_default_str();
 
   ClockBenchOptions clock;
   auto* clock_cmd = app.add_subcommand("clock", "error of the client's server-clock estimate");
@@ -225,8 +253,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 100000u))->capture_default_str();
   compare_cmd->add_option("--latency-budget-ms", compare.latency_budget_ms, "coherence, locked: D")
       ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
-  compare_cmd->add_option("--dds-config", compare.dds_config, "aquapool-dds: Cyclone DDS XML to use instead of deploy's")
-      ->check(CLI::ExistingFile);
+  compare_cmd->add_option("--dds-config", compare.dds_config, "aquapool-dds: loopback (default) | lan | a Cyclone DDS XML file");
   compare_cmd->add_flag("--skip-fanout", compare.skip_fanout, "coherence rows only");
   compare_cmd->add_flag("--skip-coherence", compare.skip_coherence, "fan-out rows only");
   compare_cmd->add_option("--out", compare.out_dir, "where tables, CSV and plots go")->capture_default_str();
@@ -237,6 +264,7 @@ int main(int argc, char** argv) {
     if (*tracking_cmd) return run_tracking_bench(tracking);
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
+    if (*multihost_cmd) return run_multihost(multihost);
     if (*clock_cmd) return run_clock_bench(clock);
     if (*journal_cmd) return run_journal_bench(journal);
     if (*droplet_cmd) return run_droplet_bench(droplet);
@@ -247,7 +275,11 @@ int main(int argc, char** argv) {
     if (*soak_cmd) return run_soak_bench(soak);
     if (*rejoin_cmd) return run_rejoin_bench(rejoin);
     if (*bad_clients_cmd) return run_bad_client_bench(bad_clients);
-    if (*compare_cmd) return run_compare_bench(compare_quick ? quick_compare_options(compare) : compare);
+    if (*compare_cmd) {
+      // The same names as every client's --dds-config (loopback, lan), or a file.
+      if (!compare.dds_config.empty()) compare.dds_config = aquapool::client::resolve_dds_config(compare.dds_config);
+      return run_compare_bench(compare_quick ? quick_compare_options(compare) : compare);
+    }
     if (*coherence_cmd) {
       if (quick) {
         coherence.tests = {"B"};
