@@ -1,5 +1,4 @@
 add_library(aquapool_server
-  access_rights.cpp
   authenticator.cpp
   barrier.cpp
   barrier_service.cpp

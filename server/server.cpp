@@ -23,8 +23,8 @@ asio::ip::tcp::endpoint listen_endpoint(const ServerOptions& options, bool has_t
   return {address, options.port};
 }
 
-AccessRights make_rights(const ServerConfig& config) {
-  return config.roles ? AccessRights(*config.roles) : AccessRights::defaults();
+protocol::AccessRights make_rights(const ServerConfig& config) {
+  return config.roles ? protocol::AccessRights(*config.roles) : protocol::AccessRights::defaults();
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "server/access_rights.hpp"
+#include "protocol/access_rights.hpp"
 #include "server/authenticator.hpp"
 #include "server/barrier_service.hpp"
 #include "server/journal.hpp"
@@ -42,7 +42,7 @@ class Server {
   ServerOptions options_;
   Metrics metrics_;
   Authenticator authenticator_;
-  AccessRights rights_;
+  protocol::AccessRights rights_;
   PoolRegistry pools_;
   SessionManager sessions_;
   BarrierService barriers_;

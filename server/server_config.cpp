@@ -81,10 +81,10 @@ PoolDeclaration read_pool(const json& value, const std::string& where, std::uint
   return pool;
 }
 
-RoleRights read_role(const json& value, const std::string& where) {
+protocol::RoleRights read_role(const json& value, const std::string& where) {
   require_object(value, where);
   reject_unknown_fields(value, where, {"read", "write", "allocate"});
-  RoleRights rights;
+  protocol::RoleRights rights;
   if (value.contains("read")) rights.read = read_patterns(value["read"], where + ".read");
   if (value.contains("write")) rights.write = read_patterns(value["write"], where + ".write");
   if (value.contains("allocate")) {

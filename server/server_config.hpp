@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "protocol/messages.hpp"
-#include "server/access_rights.hpp"
+#include "protocol/access_rights.hpp"
 
 namespace aquapool::server {
 
@@ -35,7 +35,7 @@ struct ServerConfig {
   std::string server_name = "aquapoold";
   std::vector<PoolDeclaration> pools;
   // nullopt: the config has no "roles" and the default roles apply.
-  std::optional<std::map<std::string, RoleRights, std::less<>>> roles;
+  std::optional<std::map<std::string, protocol::RoleRights, std::less<>>> roles;
 };
 
 // Pool shapes are checked against max_message_size (see pool_shape.hpp).

@@ -11,10 +11,13 @@
 
 #include "protocol/messages.hpp"
 
+namespace aquapool::protocol {
+class AccessRights;
+}
+
 namespace aquapool::server {
 
 class Authenticator;
-class AccessRights;
 class PoolRegistry;
 class BarrierService;
 class SessionManager;
@@ -48,7 +51,7 @@ struct ServerOptions {
 struct ServerContext {
   const ServerOptions& options;
   const Authenticator& authenticator;
-  const AccessRights& rights;
+  const protocol::AccessRights& rights;
   PoolRegistry& pools;
   BarrierService& barriers;
   SessionManager& sessions;

@@ -6,7 +6,7 @@
 
 #include "protocol/byte_io.hpp"
 #include "protocol/codec.hpp"
-#include "server/access_rights.hpp"
+#include "protocol/access_rights.hpp"
 #include "server/authenticator.hpp"
 #include "server/barrier_service.hpp"
 #include "server/metrics.hpp"

@@ -26,9 +26,11 @@
 #include "server/pool_registry.hpp"
 #include "server/server_context.hpp"
 
-namespace aquapool::server {
-
+namespace aquapool::protocol {
 struct RoleRights;
+}
+
+namespace aquapool::server {
 
 class Session : public std::enable_shared_from_this<Session>, public Subscriber {
  public:
@@ -107,7 +109,7 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   protocol::Nonce server_nonce_{};
   std::string client_name_;
   std::string role_;
-  const RoleRights* rights_ = nullptr;
+  const protocol::RoleRights* rights_ = nullptr;
 
   std::vector<std::byte> in_;
   std::size_t in_begin_ = 0;  // first byte not yet decoded

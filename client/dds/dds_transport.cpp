@@ -14,9 +14,14 @@
 #include <spdlog/spdlog.h>
 
 #include "client/dds/commit_assembler.hpp"
+#include "client/dds/sync_channels.hpp"
+#include "client/dds/take_samples.hpp"
+#include "client/dds/writer_credentials.hpp"
+#include "client/dds/writer_rights.hpp"
 #include "pool_topics.h"
 #include "pools/elements.hpp"
 #include "pools/pool.hpp"
+#include "protocol/access_rights.hpp"
 
 namespace aquapool::client {
 
@@ -24,8 +29,6 @@ using protocol::ErrorCode;
 using protocol::ProtocolError;
 
 namespace {
-
-constexpr std::size_t kTakeBatch = 256;
 
 std::int64_t steady_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -58,21 +61,13 @@ std::string read_config(const std::string& path) {
   return text.str();
 }
 
-// Takes every sample a reader holds, passing the valid ones to `each`.
-template <typename Sample, typename Each>
-void take_all(dds_entity_t reader, Each&& each) {
-  std::array<void*, kTakeBatch> samples{};
-  std::array<dds_sample_info_t, kTakeBatch> infos{};
-  for (;;) {
-    samples[0] = nullptr;
-    const dds_return_t taken = dds_take(reader, samples.data(), infos.data(), kTakeBatch, kTakeBatch);
-    if (taken <= 0) return;
-    for (dds_return_t i = 0; i < taken; ++i) {
-      if (infos[static_cast<std::size_t>(i)].valid_data) each(*static_cast<const Sample*>(samples[static_cast<std::size_t>(i)]));
-    }
-    dds_return_loan(reader, samples.data(), taken);
-    if (static_cast<std::size_t>(taken) < kTakeBatch) return;
-  }
+// The samples of the pool topics that their writer's rights let through
+// (client/dds/writer_rights.hpp); `allowed` is asked with the sample and its info.
+template <typename Sample, typename Allowed, typename Each>
+void take_allowed(dds_entity_t reader, Allowed&& allowed, Each&& each) {
+  dds::take_samples<Sample>(reader, [&](const Sample& sample, const dds_sample_info_t& info) {
+    if (info.valid_data && allowed(sample, info)) each(sample);
+  });
 }
 
 }  // namespace
@@ -142,19 +137,34 @@ struct Delivery {
 
 class DdsTransport::Participant {
  public:
-  explicit Participant(TransportOptions options) : options_(std::move(options)) {}
+  explicit Participant(TransportOptions options)
+      : options_(std::move(options)),
+        rights_table_(protocol::AccessRights::defaults()),
+        writer_rights_(options_.token, rights_table_) {}
   ~Participant() { close(); }
 
   void connect() {
     std::lock_guard lock(mutex_);
     if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
     if (participant_ > 0) return;
+    // As the server's handshake: an unknown role fails authentication.
+    if (rights_table_.find(options_.role) == nullptr) {
+      throw ProtocolError(ErrorCode::AuthFailed, "role '" + options_.role + "' is not known (DDS roles: node, writer, admin)");
+    }
     const auto config_path = options_.dds_config.empty() ? default_dds_config_path() : options_.dds_config;
     domain_id_ = static_cast<dds_domainid_t>(options_.dds_domain);
     DomainRegistry::instance().acquire(domain_id_, config_path);
     holds_domain_ = true;
     participant_ = checked(dds_create_participant(domain_id_, nullptr, nullptr), "creating the DDS participant");
+    dds_guid_t guid{};
+    dds_get_guid(participant_, &guid);
+    dds::ParticipantGuid participant_guid{};
+    std::copy(std::begin(guid.v), std::end(guid.v), participant_guid.begin());
+    member_ = dds::guid_hex(participant_guid);
+    const auto credentials = dds::writer_credentials(options_.token, participant_guid, options_.client_name, options_.role);
     dds_qos_t* qos = pool_qos(options_);
+    dds_qos_t* writer_qos = pool_qos(options_);
+    dds_qset_userdata(writer_qos, credentials.data(), credentials.size());
     shape_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_PoolShape_desc, "aquapool_pool_shape", qos, nullptr),
                            "creating the pool shape topic");
     marker_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_CommitMarker_desc, "aquapool_commit_marker", qos, nullptr),
@@ -165,15 +175,20 @@ class DdsTransport::Participant {
       element_topics_[kind] =
           checked(dds_create_topic(participant_, &aquapool_dds_ElementSample_desc, name.c_str(), qos, nullptr),
                   "creating an element topic");
-      element_writers_[kind] = checked(dds_create_writer(participant_, element_topics_[kind], qos, nullptr),
+      element_writers_[kind] = checked(dds_create_writer(participant_, element_topics_[kind], writer_qos, nullptr),
                                        "creating an element writer");
     }
-    shape_writer_ = checked(dds_create_writer(participant_, shape_topic_, qos, nullptr), "creating the shape writer");
-    marker_writer_ = checked(dds_create_writer(participant_, marker_topic_, qos, nullptr), "creating the marker writer");
+    shape_writer_ = checked(dds_create_writer(participant_, shape_topic_, writer_qos, nullptr), "creating the shape writer");
+    marker_writer_ = checked(dds_create_writer(participant_, marker_topic_, writer_qos, nullptr), "creating the marker writer");
     dds_delete_qos(qos);
     waitset_ = checked(dds_create_waitset(participant_), "creating the waitset");
     wake_ = checked(dds_create_guardcondition(participant_), "creating the guard condition");
     dds_waitset_attach(waitset_, wake_, wake_);
+    sync_ = std::make_shared<dds::SyncChannels>(participant_, waitset_, writer_qos, member_, options_.request_timeout,
+                                                writer_rights_, [this](const std::string& reference) {
+                                                  reference_changed(reference);
+                                                });
+    dds_delete_qos(writer_qos);
     event_thread_ = std::thread([this] { event_loop(); });
   }
 
@@ -184,10 +199,12 @@ class DdsTransport::Participant {
       closed_ = true;
       if (wake_ > 0) dds_set_guardcondition(wake_, true);
     }
+    if (sync_) sync_->close();
     snapshot_cv_.notify_all();
     if (event_thread_.joinable()) event_thread_.join();
     std::lock_guard lock(mutex_);
     subscriptions_.clear();
+    sync_.reset();
     // Deleting the participant deletes every reader, writer, topic and condition in it.
     if (participant_ > 0) dds_delete(participant_);
     participant_ = 0;
@@ -210,6 +227,9 @@ class DdsTransport::Participant {
     const auto size = pools::resolve_element_size(request.kind, request.element_size, request.element_count, {}, error);
     if (error) throw ProtocolError(error->code, error->message);
     if (request.name.empty()) throw ProtocolError(ErrorCode::InvalidArgument, "a pool needs a name");
+    if (!own_rights().allocate) {
+      throw ProtocolError(ErrorCode::PermissionDenied, "role '" + options_.role + "' may not allocate pools");
+    }
     // Without a server, "allocate an existing pool" means: whoever already publishes
     // its shape within the discovery wait owns it, and this is an attach.
     if (const auto existing = find_published(request.name, options_.dds_discovery_wait)) {
@@ -235,6 +255,9 @@ class DdsTransport::Participant {
   }
 
   protocol::PoolInfo attach(const std::string& pool) {
+    if (!own_rights().can_read(pool)) {
+      throw ProtocolError(ErrorCode::PermissionDenied, "role '" + options_.role + "' may not read pool '" + pool + "'");
+    }
     if (const auto known = local_info(pool)) return *known;
     const auto found = find_published(pool, options_.request_timeout);
     if (!found) {
@@ -275,6 +298,20 @@ class DdsTransport::Participant {
                                                 " ms (is its writer running?)");
   }
 
+  std::optional<protocol::BarrierRelease> barrier(const protocol::BarrierArrive& arrive,
+                                                  std::chrono::milliseconds timeout) {
+    return sync()->barrier(arrive, timeout);
+  }
+
+  ClockSample clock_ping() { return sync()->clock_ping(); }
+
+  std::string member() const {
+    std::lock_guard lock(mutex_);
+    return member_;
+  }
+
+  std::string clock_reference() const { return sync()->reference(); }
+
   void unsubscribe(const std::string& pool) {
     std::lock_guard lock(mutex_);
     const auto found = subscriptions_.find(pool);
@@ -292,6 +329,9 @@ class DdsTransport::Participant {
     const auto found = written_.find(pool);
     if (found == written_.end()) {
       throw ProtocolError(ErrorCode::UnknownPool, "pool '" + pool + "' is not allocated or attached here");
+    }
+    if (!own_rights().can_write(pool)) {
+      throw ProtocolError(ErrorCode::PermissionDenied, "role '" + options_.role + "' may not write pool '" + pool + "'");
     }
     auto& state = found->second;
     const auto commit_time = steady_now_ns();
@@ -318,6 +358,11 @@ class DdsTransport::Participant {
 
  private:
   TransportOptions options_;
+  // The server's default roles: the DDS transport has no server config to read others from.
+  protocol::AccessRights rights_table_;
+  dds::WriterRights writer_rights_;
+  std::string member_;  // this participant's GUID in hex
+  std::shared_ptr<dds::SyncChannels> sync_;  // shared: a barrier() may still be waking up as close() ends
   mutable std::mutex mutex_;
   std::condition_variable snapshot_cv_;
   bool closed_ = false;
@@ -338,6 +383,15 @@ class DdsTransport::Participant {
   std::mutex write_mutex_;                          // guards written_ and the writes themselves
   std::map<std::string, pools::Pool> written_;       // this process's view as a writer
   std::map<std::string, std::shared_ptr<DdsSubscription>> subscriptions_;
+
+  // connect() refused roles that do not exist.
+  std::shared_ptr<dds::SyncChannels> sync() const {
+    std::lock_guard lock(mutex_);
+    if (closed_ || !sync_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
+    return sync_;
+  }
+
+  const protocol::RoleRights& own_rights() const { return *rights_table_.find(options_.role); }
 
   static void check_write(dds_return_t code, const char* what) {
     if (code < 0) throw ProtocolError(ErrorCode::Timeout, dds_error(what, code));
@@ -395,7 +449,12 @@ class DdsTransport::Participant {
     std::map<std::string, std::uint64_t> versions;
     const auto deadline = std::chrono::steady_clock::now() + wait;
     for (;;) {
-      take_all<aquapool_dds_PoolShape>(shape_reader, [&](const aquapool_dds_PoolShape& shape) {
+      take_allowed<aquapool_dds_PoolShape>(
+          shape_reader,
+          [&](const aquapool_dds_PoolShape& shape, const dds_sample_info_t& info) {
+            return writer_rights_.may_allocate(shape_reader, info.publication_handle, shape.pool);
+          },
+          [&](const aquapool_dds_PoolShape& shape) {
         const auto kind = static_cast<protocol::PoolKind>(shape.kind);
         if (shape.kind < 1 || shape.kind > 4) {
           spdlog::warn("DDS: ignoring pool '{}' with unknown kind {}", shape.pool, shape.kind);
@@ -403,7 +462,12 @@ class DdsTransport::Participant {
         }
         shapes[shape.pool] = {0, shape.pool, kind, shape.element_size, shape.element_count, 0};
       });
-      take_all<aquapool_dds_CommitMarker>(marker_reader, [&](const aquapool_dds_CommitMarker& marker) {
+      take_allowed<aquapool_dds_CommitMarker>(
+          marker_reader,
+          [&](const aquapool_dds_CommitMarker& marker, const dds_sample_info_t& info) {
+            return writer_rights_.may_write(marker_reader, info.publication_handle, marker.pool);
+          },
+          [&](const aquapool_dds_CommitMarker& marker) {
         auto& newest = versions[marker.pool];
         newest = std::max<std::uint64_t>(newest, marker.version);
       });
@@ -457,24 +521,34 @@ class DdsTransport::Participant {
   Delivery collect(const std::shared_ptr<DdsSubscription>& subscription) {
     auto& assembler = *subscription->assembler;
     const auto& name = subscription->shape.name;
-    take_all<aquapool_dds_ElementSample>(subscription->element_reader, [&](const aquapool_dds_ElementSample& sample) {
-      if (name != sample.pool) return;
-      dds::ElementArrival element{sample.index, sample.version, {}};
-      const auto* bytes = reinterpret_cast<const std::byte*>(sample.bytes._buffer);
-      element.bytes.assign(bytes, bytes + sample.bytes._length);
-      if (!assembler.add_element(std::move(element))) {
-        spdlog::warn("DDS: pool '{}': dropped element {} of {} bytes (does not fit the pool)", name, sample.index,
-                     sample.bytes._length);
-      }
-    });
-    take_all<aquapool_dds_CommitMarker>(subscription->marker_reader, [&](const aquapool_dds_CommitMarker& sample) {
-      if (name != sample.pool) return;
-      dds::MarkerArrival marker{sample.version, sample.commit_time_ns, sample.present_at_ns,
-                                {sample.elements._buffer, sample.elements._buffer + sample.elements._length}};
-      if (!assembler.add_marker(std::move(marker))) {
-        spdlog::warn("DDS: pool '{}': dropped commit marker {} naming elements outside the pool", name, sample.version);
-      }
-    });
+    // Another pool's samples are skipped silently; a writer not allowed to write this
+    // one is named once (client/dds/writer_rights.hpp).
+    const auto from_writer_of = [&](dds_entity_t reader) {
+      return [&, reader](const auto& sample, const dds_sample_info_t& info) {
+        return name == sample.pool && writer_rights_.may_write(reader, info.publication_handle, name);
+      };
+    };
+    take_allowed<aquapool_dds_ElementSample>(
+        subscription->element_reader, from_writer_of(subscription->element_reader),
+        [&](const aquapool_dds_ElementSample& sample) {
+          dds::ElementArrival element{sample.index, sample.version, {}};
+          const auto* bytes = reinterpret_cast<const std::byte*>(sample.bytes._buffer);
+          element.bytes.assign(bytes, bytes + sample.bytes._length);
+          if (!assembler.add_element(std::move(element))) {
+            spdlog::warn("DDS: pool '{}': dropped element {} of {} bytes (does not fit the pool)", name, sample.index,
+                         sample.bytes._length);
+          }
+        });
+    take_allowed<aquapool_dds_CommitMarker>(
+        subscription->marker_reader, from_writer_of(subscription->marker_reader),
+        [&](const aquapool_dds_CommitMarker& sample) {
+          dds::MarkerArrival marker{sample.version, sample.commit_time_ns, sample.present_at_ns,
+                                    {sample.elements._buffer, sample.elements._buffer + sample.elements._length}};
+          if (!assembler.add_marker(std::move(marker))) {
+            spdlog::warn("DDS: pool '{}': dropped commit marker {} naming elements outside the pool", name,
+                         sample.version);
+          }
+        });
     Delivery delivery{subscription, assembler.drain()};
     if (delivery.commits.lost) {
       spdlog::warn("DDS: pool '{}': samples were lost before they were taken; reading the pool afresh", name);
@@ -505,7 +579,19 @@ class DdsTransport::Participant {
         for (const auto& [name, subscription] : subscriptions_) deliveries.push_back(collect(subscription));
       }
       for (auto& delivery : deliveries) deliver(delivery);
+      sync_->poll();
     }
+  }
+
+  // Samples of the old time base must not mix with the new one's: the same event as
+  // after a reconnect to another server makes Client start its clock estimate afresh.
+  void reference_changed(const std::string& reference) {
+    std::function<void(const ConnectionEvent&)> handler;
+    {
+      std::lock_guard lock(mutex_);
+      handler = connection_handler_;
+    }
+    if (handler) handler({ConnectionState::Connected, "DDS clock reference is now participant " + reference, true});
   }
 
   // Runs handlers without the lock, so they may call non-blocking methods.
@@ -555,17 +641,13 @@ protocol::WriteAck DdsTransport::write(const std::string& pool, std::int64_t pre
   return participant_->write(pool, present_at_ns, std::move(ranges));
 }
 
-// No server clock exists over DDS yet: every process keeps its own, so the sample says
-// offset 0 (docs/DDS.md, "Not done yet").
-ClockSample DdsTransport::clock_ping() {
-  const auto now = steady_now_ns();
-  return {now, now, now, now};
-}
+ClockSample DdsTransport::clock_ping() { return participant_->clock_ping(); }
+std::string DdsTransport::member() const { return participant_->member(); }
+std::string DdsTransport::clock_reference() const { return participant_->clock_reference(); }
 
 std::optional<protocol::BarrierRelease> DdsTransport::barrier(const protocol::BarrierArrive& arrive,
-                                                              std::chrono::milliseconds) {
-  throw ProtocolError(ErrorCode::InvalidArgument, "swap barrier '" + arrive.group +
-                                                      "': barriers over DDS are not built yet; use --transport tcp");
+                                                              std::chrono::milliseconds timeout) {
+  return participant_->barrier(arrive, timeout);
 }
 
 }  // namespace aquapool::client

@@ -6,9 +6,12 @@
 // what the readers received, assembles whole commits (client/dds/commit_assembler.hpp)
 // and runs the subscription handlers. The C API stays inside the .cpp.
 //
-// Not built yet: swap barriers and a shared clock (barrier() throws; clock_ping()
-// returns the local clock), access rights, server counters (stats() throws), more
-// than one writer per pool. See docs/DDS.md, "Not done yet".
+// Swap barriers and the clock need no server either (client/dds/sync_channels.hpp):
+// every member decides its barrier releases itself, and the participant with the
+// lowest GUID alive is the clock reference. Writers carry credentials that readers
+// check against the shared token and the default roles (client/dds/writer_rights.hpp).
+// Not built: server counters (stats() throws), more than one writer per pool. See
+// docs/DDS.md, "Not done yet".
 
 #include <memory>
 
@@ -39,6 +42,11 @@ class DdsTransport final : public Transport {
   ClockSample clock_ping() override;
   std::optional<protocol::BarrierRelease> barrier(const protocol::BarrierArrive& arrive,
                                                   std::chrono::milliseconds timeout) override;
+
+  // This participant's GUID in hex, as barriers and logs name it; empty before connect().
+  std::string member() const;
+  // The GUID of the participant whose clock clock_ping() measures against now.
+  std::string clock_reference() const;
 
  private:
   class Participant;

@@ -3,7 +3,8 @@
 // so a reader can tell a whole commit from half of one. It talks over stdin/stdout:
 // prints "allocated", waits for a "go" line (unless --go-now), writes, prints
 // "wrote N", then keeps its writers (and so the pool's durable state) alive until
-// stdin closes or --hold-ms passes.
+// stdin closes or --hold-ms passes. --token and --name set the credentials it
+// announces (a wrong token makes it the unauthorised writer of the rights test).
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -13,6 +14,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
@@ -25,6 +28,8 @@ int main(int argc, char** argv) {
   std::uint32_t floats_per_element = 16;
   std::uint64_t commits = 10;
   bool go_now = false;
+  std::string token;
+  std::string name = "dds-test-writer";
   int hold_ms = 30000;
   app.add_option("--pool", pool, "pool name")->required();
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
@@ -32,14 +37,20 @@ int main(int argc, char** argv) {
   app.add_option("--floats", floats_per_element, "floats per element")->check(CLI::Range(1, 1024));
   app.add_option("--commits", commits, "commits to write")->check(CLI::Range(0, 100000));
   app.add_flag("--go-now", go_now, "write without waiting for a go line");
+  app.add_option("--token", token, "the shared token (none: empty)");
+  app.add_option("--name", name, "client name its writers announce");
   app.add_option("--hold-ms", hold_ms, "how long to keep the pool alive after writing")->check(CLI::Range(0, 120000));
   CLI11_PARSE(app, argc, argv);
+  // stdout is the conversation with the test.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("dds-peer"));
 
   try {
     aquapool::client::ClientOptions options;
     options.transport = "dds";
     options.dds_domain = domain;
     options.role = "writer";
+    options.token = token;
+    options.client_name = name;
     aquapool::client::Client client(options);
     const auto handle =
         client.allocate(pool, aquapool::protocol::PoolKind::Data, elements, floats_per_element * 4);

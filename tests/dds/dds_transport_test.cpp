@@ -10,16 +10,12 @@
 #include <thread>
 #include <vector>
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
+#include "tests/dds/peer_process.hpp"
 
 namespace aquapool::client {
 namespace {
@@ -32,74 +28,10 @@ std::uint32_t test_domain() { return 1 + static_cast<std::uint32_t>(getpid()) % 
 
 std::string unique_pool(const std::string& stem) { return "dds-test." + stem + "." + std::to_string(getpid()); }
 
-// The peer as a child process with pipes to its stdin and stdout.
-class Peer {
+// The writer peer (dds_peer_main.cpp).
+class Peer : public PeerProcess {
  public:
-  explicit Peer(std::vector<std::string> args) {
-    int to_child[2];
-    int from_child[2];
-    if (pipe(to_child) != 0 || pipe(from_child) != 0) throw std::runtime_error("pipe failed");
-    pid_ = fork();
-    if (pid_ < 0) throw std::runtime_error("fork failed");
-    if (pid_ == 0) {
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      dup2(to_child[0], STDIN_FILENO);
-      dup2(from_child[1], STDOUT_FILENO);
-      for (const int fd : {to_child[0], to_child[1], from_child[0], from_child[1]}) ::close(fd);
-      std::vector<char*> argv{const_cast<char*>(AQUAPOOL_DDS_PEER)};
-      for (auto& arg : args) argv.push_back(arg.data());
-      argv.push_back(nullptr);
-      execv(AQUAPOOL_DDS_PEER, argv.data());
-      _exit(127);
-    }
-    ::close(to_child[0]);
-    ::close(from_child[1]);
-    stdin_ = to_child[1];
-    stdout_ = from_child[0];
-  }
-  ~Peer() {
-    if (stdin_ >= 0) ::close(stdin_);  // the peer's cue to exit
-    int status = 0;
-    for (int i = 0; i < 100 && waitpid(pid_, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(50ms);
-    if (waitpid(pid_, &status, WNOHANG) == 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, &status, 0);
-    }
-    ::close(stdout_);
-  }
-  Peer(const Peer&) = delete;
-  Peer& operator=(const Peer&) = delete;
-
-  // The peer's next line, or throws after `timeout`.
-  std::string line(std::chrono::milliseconds timeout = 10s) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    for (;;) {
-      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
-        auto result = buffer_.substr(0, end);
-        buffer_.erase(0, end + 1);
-        return result;
-      }
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-      pollfd input{stdout_, POLLIN, 0};
-      if (left.count() <= 0 || poll(&input, 1, static_cast<int>(left.count())) <= 0) {
-        throw std::runtime_error("the DDS peer said nothing within the timeout");
-      }
-      char chunk[256];
-      const auto got = read(stdout_, chunk, sizeof chunk);
-      if (got <= 0) throw std::runtime_error("the DDS peer exited");
-      buffer_.append(chunk, static_cast<std::size_t>(got));
-    }
-  }
-  void say(const std::string& text) {
-    const auto message = text + "\n";
-    ASSERT_EQ(::write(stdin_, message.data(), message.size()), static_cast<ssize_t>(message.size()));
-  }
-
- private:
-  pid_t pid_ = -1;
-  int stdin_ = -1;
-  int stdout_ = -1;
-  std::string buffer_;
+  explicit Peer(std::vector<std::string> args) : PeerProcess(AQUAPOOL_DDS_PEER, std::move(args)) {}
 };
 
 ClientOptions dds_options() {
@@ -107,6 +39,13 @@ ClientOptions dds_options() {
   options.transport = "dds";
   options.dds_domain = test_domain();
   options.request_timeout = 5000ms;
+  return options;
+}
+
+// Allocating and writing need a role that may (docs/DDS.md, "Rights").
+ClientOptions writer_options() {
+  auto options = dds_options();
+  options.role = "writer";
   return options;
 }
 
@@ -196,7 +135,7 @@ TEST(DdsTransport, LateJoinerGetsTheCurrentStateFromTheWriter) {
 TEST(DdsTransport, WriterInThisProcessReachesASubscriberInThePeerlessCase) {
   // Writer and reader in one process share the domain; the write path is checked here
   // and the bad batches are rejected before anything is published.
-  Client writer(dds_options());
+  Client writer(writer_options());
   const auto pool = unique_pool("local");
   const auto handle = writer.allocate(pool, protocol::PoolKind::Data, 4, 8);
   Client reader_client(dds_options());
@@ -236,13 +175,13 @@ TEST(DdsTransport, UnknownPoolFailsWithItsName) {
 }
 
 TEST(DdsTransport, AllocatingAPublishedPoolWithAnotherShapeIsRefused) {
-  Client first(dds_options());
+  Client first(writer_options());
   const auto pool = unique_pool("shape");
   first.allocate(pool, protocol::PoolKind::Data, 4, 8);
-  Client second(dds_options());
+  Client second(writer_options());
   EXPECT_EQ(second.allocate(pool, protocol::PoolKind::Data, 4, 8).element_count(), 4u);  // same shape: attach
   try {
-    Client third(dds_options());
+    Client third(writer_options());
     third.allocate(pool, protocol::PoolKind::Data, 5, 8);
     FAIL() << "a second shape for one pool was accepted";
   } catch (const protocol::ProtocolError& error) {
@@ -261,10 +200,9 @@ TEST(DdsTransport, BrokenConfigIsNamed) {
   }
 }
 
-TEST(DdsTransport, BarrierAndStatsSayTheyAreNotBuilt) {
+TEST(DdsTransport, StatsSayThereIsNoServer) {
   Client client(dds_options());
   EXPECT_THROW(client.stats(), protocol::ProtocolError);
-  EXPECT_THROW(client.barrier("wall", 1, 0, 2, 100ms), protocol::ProtocolError);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
-#include "server/access_rights.hpp"
+#include "protocol/access_rights.hpp"
 
 #include <gtest/gtest.h>
 
-namespace aquapool::server {
+namespace aquapool::protocol {
 namespace {
 
 TEST(AccessRightsTest, PatternsMatchExactNamesPrefixesAndEverything) {
@@ -57,4 +57,4 @@ TEST(AccessRightsTest, ARoleMayWriteOnlyWhatItsPatternsName) {
 }
 
 }  // namespace
-}  // namespace aquapool::server
+}  // namespace aquapool::protocol

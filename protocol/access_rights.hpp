@@ -1,13 +1,15 @@
 #pragma once
 // Roles and what each may do to which pools. A pattern is an exact pool name, a prefix
 // ending in `*` ("sensors.*" matches "sensors.head"), or `*` alone (every pool).
+// Here rather than in server/ because the DDS transport (client/dds/) enforces the
+// same roles on the writers it hears, without a server.
 
 #include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace aquapool::server {
+namespace aquapool::protocol {
 
 bool pattern_matches(std::string_view pattern, std::string_view pool_name);
 
@@ -34,4 +36,4 @@ class AccessRights {
   std::map<std::string, RoleRights, std::less<>> roles_;
 };
 
-}  // namespace aquapool::server
+}  // namespace aquapool::protocol

@@ -1,8 +1,8 @@
-#include "server/access_rights.hpp"
+#include "protocol/access_rights.hpp"
 
 #include <algorithm>
 
-namespace aquapool::server {
+namespace aquapool::protocol {
 namespace {
 
 bool any_matches(const std::vector<std::string>& patterns, std::string_view pool_name) {
@@ -34,4 +34,4 @@ const RoleRights* AccessRights::find(std::string_view role) const {
   return it == roles_.end() ? nullptr : &it->second;
 }
 
-}  // namespace aquapool::server
+}  // namespace aquapool::protocol

@@ -1,0 +1,107 @@
+#include "client/dds/barrier_view.hpp"
+
+#include <algorithm>
+
+namespace aquapool::client::dds {
+
+namespace {
+// Enough frames of each member's versions for the frame being decided: no live
+// member is more than one frame ahead of another.
+constexpr std::size_t kVersionsKept = 8;
+}  // namespace
+
+void BarrierView::arrival(const BarrierArrivalSample& sample) {
+  auto [it, created] = members_.try_emplace(sample.member);
+  Member& member = it->second;
+  if (created) {
+    if (lost_ > 0) --lost_;  // joins in the place of one that left
+  } else if (member.state != State::Live && sample.frame > member.latest) {
+    member.state = State::Live;  // arrived again: re-admitted
+    if (lost_ > 0) --lost_;
+  }
+  if (sample.frame >= member.latest && sample.released) member.released = sample.released;
+  member.latest = std::max(member.latest, sample.frame);
+  member.versions[sample.frame] = sample.version;
+  while (member.versions.size() > kVersionsKept) member.versions.erase(member.versions.begin());
+  if (sample.member == self_) expected_ = sample.expected;
+
+  for (const auto& declared : sample.lapsed) {
+    if (declared.member == self_) continue;
+    const auto found = members_.find(declared.member);
+    // An arrival newer than the lapse means the member came back since.
+    if (found != members_.end() && found->second.state == State::Live && found->second.latest < declared.frame) {
+      lapse(found->second, declared.frame);
+    }
+  }
+}
+
+void BarrierView::gone(const std::string& member) {
+  const auto found = members_.find(member);
+  if (found == members_.end() || found->second.state == State::Gone) return;
+  if (found->second.state == State::Live) ++lost_;
+  found->second.state = State::Gone;
+}
+
+std::optional<BarrierDecision> BarrierView::decide(std::uint64_t frame) const {
+  std::uint64_t ahead = frame;
+  for (const auto& [name, member] : members_) {
+    if (name != self_ && member.state != State::Gone) ahead = std::max(ahead, member.latest);
+  }
+  auto decision = count(frame);
+  if (ahead > frame) {
+    // Someone is past `frame`, so it was released; the group's newest released frame
+    // is the one before where the furthest member waits. Whoever released that one
+    // says with which version.
+    decision.frame = ahead - 1;
+    for (const auto& [name, member] : members_) {
+      if (name != self_ && member.state != State::Gone && member.released && member.released->frame == decision.frame) {
+        return BarrierDecision{decision.frame, member.released->version, member.released->members, false};
+      }
+    }
+    return decision;
+  }
+  if (decision.members + lost_ >= expected_) return decision;
+  return std::nullopt;
+}
+
+BarrierDecision BarrierView::expire(std::uint64_t frame) {
+  for (auto& [name, member] : members_) {
+    if (member.state == State::Live && member.latest < frame) lapse(member, frame);
+  }
+  auto decision = count(frame);
+  // Members expected but never seen are not waited for either, until they join.
+  const auto accounted = decision.members + lost_;
+  if (expected_ > accounted) lost_ += expected_ - accounted;
+  decision.timed_out = true;
+  return decision;
+}
+
+std::vector<BarrierLapse> BarrierView::lapsed() const {
+  std::vector<BarrierLapse> out;
+  for (const auto& [name, member] : members_) {
+    if (member.state == State::Lapsed) out.push_back({name, member.lapsed_at});
+  }
+  return out;
+}
+
+void BarrierView::lapse(Member& member, std::uint64_t frame) {
+  member.state = State::Lapsed;
+  member.lapsed_at = frame;
+  ++lost_;
+}
+
+BarrierDecision BarrierView::count(std::uint64_t frame) const {
+  BarrierDecision decision{frame, 0, 0, false};
+  bool any_version = false;
+  for (const auto& [name, member] : members_) {
+    if (member.state != State::Live || member.latest < frame) continue;
+    ++decision.members;
+    if (const auto version = member.versions.find(frame); version != member.versions.end()) {
+      decision.version = any_version ? std::min(decision.version, version->second) : version->second;
+      any_version = true;
+    }
+  }
+  return decision;
+}
+
+}  // namespace aquapool::client::dds

@@ -1,0 +1,93 @@
+#pragma once
+// One member's view of a swap-barrier group over DDS (docs/DDS.md, "Barrier and clock
+// without a server"). There is no server to decide the release: every member sees
+// every member's arrivals and decides for itself by the same rule, so no member is
+// special and none is a single point of failure. Pure logic, no DDS: the transport
+// feeds it the arrival samples (its own included) and asks it whether a frame is
+// released.
+//
+// The rule mirrors server/barrier.hpp. A frame F is released once `expected` members
+// have arrived at F or later, counting members that left (their participant is gone)
+// or lapsed (did not arrive within a timeout) as arrived until a new member joins in
+// their place. A member is at most one frame ahead of the group, so a member seen at
+// a frame after F has seen F released: F is released for this member too (that is
+// also how a restarted member, counting from 0, learns where the group is). A
+// timeout lapses whoever did not arrive, and this member's next arrivals say whom it
+// lapsed, so the others stop waiting for them at once rather than after a timeout of
+// their own. A lapsed member's next arrival re-admits it. Arrivals also say how the
+// member's previous frame was released; a member that learns of a release from one
+// ahead of it takes that release's version, so all draw the same state.
+//
+// Not thread-safe; the owner serialises access.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aquapool::client::dds {
+
+struct BarrierLapse {
+  std::string member;
+  std::uint64_t frame = 0;  // the frame it did not arrive at
+
+  bool operator==(const BarrierLapse&) const = default;
+};
+
+struct BarrierDecision {
+  std::uint64_t frame = 0;    // the frame released: the asked one, or the group's newer one
+  std::uint64_t version = 0;  // the smallest version the counted members reported for it
+  std::uint32_t members = 0;  // the members counted as arrived
+  bool timed_out = false;
+
+  bool operator==(const BarrierDecision&) const = default;
+};
+
+struct BarrierArrivalSample {
+  std::string member;
+  std::uint64_t frame = 0;
+  std::uint64_t version = 0;
+  std::uint32_t expected = 0;
+  std::vector<BarrierLapse> lapsed;         // whom the member no longer waited for
+  std::optional<BarrierDecision> released;  // the member's previous release
+};
+
+class BarrierView {
+ public:
+  explicit BarrierView(std::string self) : self_(std::move(self)) {}
+
+  // Arrival samples in any order and any number of times (a replay counts once).
+  void arrival(const BarrierArrivalSample& sample);
+  // The member's participant left the domain (no live writer for its arrivals).
+  void gone(const std::string& member);
+
+  // Whether this member's arrival at `frame` (already fed in) is released.
+  std::optional<BarrierDecision> decide(std::uint64_t frame) const;
+  // The timeout of `frame` passed: lapses the members that have not arrived, then
+  // releases with whoever did.
+  BarrierDecision expire(std::uint64_t frame);
+
+  // The members this member currently does not wait for, for its next arrival sample.
+  std::vector<BarrierLapse> lapsed() const;
+
+ private:
+  enum class State { Live, Lapsed, Gone };
+  struct Member {
+    State state = State::Live;
+    std::uint64_t latest = 0;
+    std::uint64_t lapsed_at = 0;
+    std::map<std::uint64_t, std::uint64_t> versions;  // frame → version, the newest few
+    std::optional<BarrierDecision> released;          // as its newest arrival said
+  };
+
+  void lapse(Member& member, std::uint64_t frame);
+  BarrierDecision count(std::uint64_t frame) const;
+
+  std::string self_;
+  std::map<std::string, Member> members_;
+  std::uint32_t lost_ = 0;  // members gone or lapsed and not yet replaced
+  std::uint32_t expected_ = 0;  // from this member's own newest arrival
+};
+
+}  // namespace aquapool::client::dds

@@ -1,0 +1,272 @@
+#include "client/dds/sync_channels.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <vector>
+
+#include "client/dds/take_samples.hpp"
+#include "sync_topics.h"
+
+namespace aquapool::client::dds {
+
+using protocol::ErrorCode;
+using protocol::ProtocolError;
+
+namespace {
+
+// Enough history per member for the frames a decision looks at (a member is at
+// most one frame ahead of another), with room for a burst between two takes.
+constexpr int32_t kArrivalDepth = 4;
+constexpr int32_t kArrivalReaderDepth = 16;
+constexpr int32_t kClockDepth = 16;
+
+std::int64_t steady_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+dds_entity_t checked(dds_entity_t entity, const char* what) {
+  if (entity < 0) throw ProtocolError(ErrorCode::Internal, std::string(what) + ": " + dds_strretcode(entity));
+  return entity;
+}
+
+void check_write(dds_return_t code, const char* what) {
+  if (code < 0) throw ProtocolError(ErrorCode::Timeout, std::string(what) + ": " + dds_strretcode(code));
+}
+
+dds_qos_t* sync_qos(std::chrono::milliseconds timeout, dds_durability_kind_t durability, int32_t depth) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(timeout.count()));
+  dds_qset_durability(qos, durability);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
+  return qos;
+}
+
+// A reader and a writer of one topic, the writer with this participant's credentials.
+std::pair<dds_entity_t, dds_entity_t> open_topic(dds_entity_t participant, dds_entity_t waitset,
+                                                 const dds_topic_descriptor_t* type, const char* name,
+                                                 dds_qos_t* qos, const dds_qos_t* writer_qos, int32_t reader_depth) {
+  const auto topic = checked(dds_create_topic(participant, type, name, qos, nullptr), name);
+  dds_qos_t* writer = dds_create_qos();
+  dds_copy_qos(writer, qos);
+  dds_merge_qos(writer, writer_qos);  // adds the credentials only: qos already set the rest
+  const auto writer_entity = checked(dds_create_writer(participant, topic, writer, nullptr), name);
+  dds_delete_qos(writer);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, reader_depth);
+  const auto reader = checked(dds_create_reader(participant, topic, qos, nullptr), name);
+  dds_delete_qos(qos);
+  dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
+  dds_waitset_attach(waitset, reader, reader);
+  return {reader, writer_entity};
+}
+
+}  // namespace
+
+SyncChannels::SyncChannels(dds_entity_t participant, dds_entity_t waitset, const dds_qos_t* writer_qos,
+                           std::string self, std::chrono::milliseconds request_timeout, WriterRights& rights,
+                           std::function<void(const std::string&)> on_reference)
+    : self_(std::move(self)), request_timeout_(request_timeout), rights_(rights), on_reference_(std::move(on_reference)) {
+  std::tie(arrival_reader_, arrival_writer_) =
+      open_topic(participant, waitset, &aquapool_dds_BarrierArrival_desc, "aquapool_barrier_arrival",
+                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kArrivalDepth), writer_qos,
+                 kArrivalReaderDepth);
+  std::tie(candidate_reader_, candidate_writer_) =
+      open_topic(participant, waitset, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
+                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, 1), writer_qos, 1);
+  std::tie(request_reader_, request_writer_) =
+      open_topic(participant, waitset, &aquapool_dds_ClockRequest_desc, "aquapool_clock_request",
+                 sync_qos(request_timeout, DDS_DURABILITY_VOLATILE, kClockDepth), writer_qos, kClockDepth);
+  std::tie(reply_reader_, reply_writer_) =
+      open_topic(participant, waitset, &aquapool_dds_ClockReply_desc, "aquapool_clock_reply",
+                 sync_qos(request_timeout, DDS_DURABILITY_VOLATILE, kClockDepth), writer_qos, kClockDepth);
+  candidates_.insert(self_);
+  announced_reference_ = self_;
+  aquapool_dds_ClockCandidate candidate{};
+  candidate.member = self_.data();
+  check_write(dds_write(candidate_writer_, &candidate), "offering this participant as a clock reference");
+}
+
+void SyncChannels::close() {
+  {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+  }
+  changed_.notify_all();
+}
+
+void SyncChannels::poll() {
+  take_arrivals();
+  take_candidates();
+  answer_requests();
+  take_replies();
+  changed_.notify_all();
+}
+
+void SyncChannels::take_arrivals() {
+  std::lock_guard lock(mutex_);
+  take_samples<aquapool_dds_BarrierArrival>(arrival_reader_, [&](const aquapool_dds_BarrierArrival& sample,
+                                                                 const dds_sample_info_t& info) {
+    auto& view = groups_.try_emplace(sample.group, self_).first->second;
+    if (!info.valid_data) {
+      if (info.instance_state != DDS_IST_ALIVE) view.gone(sample.member);
+      return;
+    }
+    if (!rights_.authenticated(arrival_reader_, info.publication_handle, std::string("barrier ") + sample.group)) {
+      return;
+    }
+    BarrierArrivalSample arrival{sample.member, sample.frame, sample.version, sample.expected, {}, std::nullopt};
+    if (sample.released) {
+      arrival.released = BarrierDecision{sample.released_frame, sample.released_version, sample.released_members, false};
+    }
+    for (std::uint32_t i = 0; i < sample.lapsed._length; ++i) {
+      arrival.lapsed.push_back({sample.lapsed._buffer[i].member, sample.lapsed._buffer[i].frame});
+    }
+    view.arrival(arrival);
+  });
+}
+
+void SyncChannels::take_candidates() {
+  std::lock_guard lock(mutex_);
+  take_samples<aquapool_dds_ClockCandidate>(candidate_reader_, [&](const aquapool_dds_ClockCandidate& sample,
+                                                                   const dds_sample_info_t& info) {
+    if (sample.member == self_) return;
+    if (!info.valid_data) {
+      if (info.instance_state != DDS_IST_ALIVE) candidates_.erase(sample.member);
+      return;
+    }
+    // A forged candidate with a low GUID would otherwise become everyone's time base.
+    if (rights_.authenticated(candidate_reader_, info.publication_handle, "clock reference")) {
+      candidates_.insert(sample.member);
+    }
+  });
+  note_reference();
+}
+
+void SyncChannels::note_reference() {
+  const auto& now = *candidates_.begin();
+  if (now == announced_reference_) return;
+  spdlog::debug("DDS: clock reference is now participant {}{}", now, now == self_ ? " (this one)" : "");
+  announced_reference_ = now;
+  if (on_reference_) on_reference_(now);
+}
+
+void SyncChannels::answer_requests() {
+  std::vector<aquapool_dds_ClockReply> replies;
+  std::vector<std::string> requesters;
+  take_samples<aquapool_dds_ClockRequest>(request_reader_, [&](const aquapool_dds_ClockRequest& sample,
+                                                               const dds_sample_info_t& info) {
+    if (!info.valid_data || sample.reference != self_) return;
+    const auto received = steady_now_ns();
+    if (!rights_.authenticated(request_reader_, info.publication_handle, "clock request")) return;
+    requesters.emplace_back(sample.requester);
+    replies.push_back({nullptr, nullptr, sample.ping, sample.t1, received, 0});
+  });
+  for (std::size_t i = 0; i < replies.size(); ++i) {
+    replies[i].requester = requesters[i].data();
+    replies[i].reference = self_.data();
+    replies[i].t3 = steady_now_ns();
+    const auto code = dds_write(reply_writer_, &replies[i]);
+    if (code < 0) spdlog::warn("DDS: could not answer a clock request of {}: {}", requesters[i], dds_strretcode(code));
+  }
+}
+
+void SyncChannels::take_replies() {
+  std::lock_guard lock(mutex_);
+  take_samples<aquapool_dds_ClockReply>(reply_reader_, [&](const aquapool_dds_ClockReply& sample,
+                                                           const dds_sample_info_t& info) {
+    if (!info.valid_data || sample.requester != self_) return;
+    const auto t4 = steady_now_ns();
+    if (!rights_.authenticated(reply_reader_, info.publication_handle, "clock reply")) return;
+    replies_[sample.ping] = {sample.t1, sample.t2, sample.t3, t4};
+  });
+}
+
+std::string SyncChannels::reference() const {
+  std::lock_guard lock(mutex_);
+  return *candidates_.begin();
+}
+
+ClockSample SyncChannels::clock_ping() {
+  std::unique_lock lock(mutex_);
+  if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
+  const auto reference = *candidates_.begin();
+  if (reference == self_) {
+    // This participant's clock is the time base.
+    const auto now = steady_now_ns();
+    return {now, now, now, now};
+  }
+  const auto sequence = ++next_sequence_;
+  lock.unlock();
+  aquapool_dds_ClockRequest request{};
+  request.requester = self_.data();
+  request.reference = const_cast<char*>(reference.c_str());
+  request.ping = sequence;
+  request.t1 = steady_now_ns();
+  check_write(dds_write(request_writer_, &request), "sending a clock request");
+  lock.lock();
+  const bool answered = changed_.wait_for(lock, request_timeout_, [&] { return closed_ || replies_.contains(sequence); });
+  if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport closed during a clock ping");
+  if (!answered) {
+    throw ProtocolError(ErrorCode::Timeout, "no clock reply from the reference participant " + reference + " within " +
+                                                std::to_string(request_timeout_.count()) + " ms");
+  }
+  const auto sample = replies_.at(sequence);
+  // Replies to pings that timed out are never taken: drop them with this one.
+  replies_.erase(replies_.begin(), std::next(replies_.find(sequence)));
+  return sample;
+}
+
+std::optional<protocol::BarrierRelease> SyncChannels::barrier(const protocol::BarrierArrive& arrive,
+                                                              std::chrono::milliseconds timeout) {
+  if (arrive.group.empty()) throw ProtocolError(ErrorCode::InvalidArgument, "barrier group is empty");
+  if (arrive.expected == 0) {
+    throw ProtocolError(ErrorCode::InvalidArgument,
+                        "barrier '" + arrive.group + "' expects 0 members; it needs at least 1");
+  }
+  std::unique_lock lock(mutex_);
+  if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
+  auto& view = groups_.try_emplace(arrive.group, self_).first->second;
+  const auto previous = last_release_.find(arrive.group);
+  BarrierArrivalSample mine{self_, arrive.frame, arrive.version, arrive.expected, view.lapsed(),
+                            previous == last_release_.end() ? std::nullopt : std::optional(previous->second)};
+  view.arrival(mine);
+  lock.unlock();
+
+  std::vector<aquapool_dds_BarrierLapseEntry> lapsed;
+  for (auto& entry : mine.lapsed) lapsed.push_back({entry.member.data(), entry.frame});
+  aquapool_dds_BarrierArrival sample{};
+  sample.group = const_cast<char*>(arrive.group.c_str());
+  sample.member = self_.data();
+  sample.frame = arrive.frame;
+  sample.version = arrive.version;
+  sample.expected = arrive.expected;
+  sample.lapsed._buffer = lapsed.data();
+  sample.lapsed._length = static_cast<uint32_t>(lapsed.size());
+  sample.lapsed._maximum = sample.lapsed._length;
+  sample.lapsed._release = false;
+  if (mine.released) {
+    sample.released = true;
+    sample.released_frame = mine.released->frame;
+    sample.released_version = mine.released->version;
+    sample.released_members = mine.released->members;
+  }
+  check_write(dds_write(arrival_writer_, &sample), "writing a barrier arrival");
+
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  lock.lock();
+  std::optional<BarrierDecision> decision;
+  changed_.wait_until(lock, deadline, [&] { return closed_ || (decision = view.decide(arrive.frame)).has_value(); });
+  if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport closed during barrier '" + arrive.group + "'");
+  if (!decision) {
+    decision = view.expire(arrive.frame);
+    spdlog::warn("DDS: barrier '{}' frame {}: {} of {} members arrived within {} ms; released without the others, "
+                 "who are no longer waited for until they arrive again",
+                 arrive.group, arrive.frame, decision->members, arrive.expected, timeout.count());
+  }
+  last_release_[arrive.group] = *decision;
+  // Each member releases on its own; there is no shared instant to stamp, so the
+  // member presents when it has drawn (present_at_ns 0).
+  return protocol::BarrierRelease{arrive.group, decision->frame, decision->version, 0, decision->members};
+}
+
+}  // namespace aquapool::client::dds

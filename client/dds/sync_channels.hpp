@@ -1,0 +1,86 @@
+#pragma once
+// Swap barriers and the shared clock over DDS, without a server (docs/DDS.md,
+// "Barrier and clock without a server"). Owned by a DdsTransport's participant.
+//
+// Barrier: every member writes its arrivals to a topic keyed by (group, member) and
+// reads everyone's; each member decides its release itself (client/dds/barrier_view.hpp).
+// Clock: every participant offers itself as a reference; the one with the lowest
+// GUID alive is the reference, answers clock requests, and its steady clock is the
+// time base; it pings nobody (offset 0). When the reference changes, `on_reference`
+// runs (on the event thread), so the caller can drop samples of the old time base.
+//
+// Thread-safety: poll() runs on the transport's event thread; barrier() and
+// clock_ping() block their caller (never the event thread) up to their timeout.
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+
+#include <dds/dds.h>
+
+#include "client/clock_sync.hpp"
+#include "client/dds/barrier_view.hpp"
+#include "client/dds/writer_rights.hpp"
+#include "protocol/messages.hpp"
+
+namespace aquapool::client::dds {
+
+class SyncChannels {
+ public:
+  // `writer_qos` carries this participant's credentials; readers and writers are
+  // created in `participant` and the readers attached to `waitset`.
+  SyncChannels(dds_entity_t participant, dds_entity_t waitset, const dds_qos_t* writer_qos, std::string self,
+               std::chrono::milliseconds request_timeout, WriterRights& rights,
+               std::function<void(const std::string& reference)> on_reference);
+  SyncChannels(const SyncChannels&) = delete;
+  SyncChannels& operator=(const SyncChannels&) = delete;
+
+  // Takes what the readers hold: arrivals, candidates, clock requests (answered if
+  // this participant is the reference) and replies.
+  void poll();
+  // Wakes every waiter; later calls throw ShuttingDown. The entities die with the participant.
+  void close();
+
+  std::optional<protocol::BarrierRelease> barrier(const protocol::BarrierArrive& arrive,
+                                                  std::chrono::milliseconds timeout);
+  ClockSample clock_ping();
+  std::string reference() const;
+
+ private:
+  void take_arrivals();
+  void take_candidates();
+  void answer_requests();
+  void take_replies();
+  void note_reference();  // caller holds mutex_
+
+  std::string self_;
+  std::chrono::milliseconds request_timeout_;
+  WriterRights& rights_;
+  std::function<void(const std::string&)> on_reference_;
+  dds_entity_t arrival_reader_ = 0;
+  dds_entity_t arrival_writer_ = 0;
+  dds_entity_t candidate_reader_ = 0;
+  dds_entity_t candidate_writer_ = 0;
+  dds_entity_t request_reader_ = 0;
+  dds_entity_t request_writer_ = 0;
+  dds_entity_t reply_reader_ = 0;
+  dds_entity_t reply_writer_ = 0;
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  bool closed_ = false;
+  std::map<std::string, BarrierView> groups_;
+  std::map<std::string, BarrierDecision> last_release_;  // per group, for the next arrival
+  std::set<std::string> candidates_;  // participants alive that offer a clock, this one included
+  std::string announced_reference_;
+  std::uint64_t next_sequence_ = 0;
+  std::map<std::uint64_t, ClockSample> replies_;  // by sequence, until clock_ping takes them
+};
+
+}  // namespace aquapool::client::dds

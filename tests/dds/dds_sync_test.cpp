@@ -1,0 +1,312 @@
+// Barriers and the clock over DDS without a server, between real member processes
+// (dds_sync_peer_main.cpp) on loopback: lock-step, a killed member, a restarted one,
+// the clock reference and its hand-over.
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "client/dds/dds_transport.hpp"
+#include "tests/dds/peer_process.hpp"
+
+namespace aquapool::client {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::uint32_t test_domain() { return 1 + static_cast<std::uint32_t>(getpid()) % 200; }
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Arrival {
+  std::uint64_t frame = 0;
+  std::int64_t at_ns = 0;
+};
+
+struct Release {
+  std::uint64_t asked = 0;
+  std::uint64_t frame = 0;
+  std::uint64_t version = 0;
+  std::uint32_t members = 0;
+  std::int64_t elapsed_ms = 0;
+  std::int64_t at_ns = 0;
+};
+
+struct Sample {
+  std::string reference;
+  ClockSample clock;
+};
+
+// A member process whose lines a thread collects while the test waits.
+class Member {
+ public:
+  explicit Member(std::vector<std::string> args) : process_(AQUAPOOL_DDS_SYNC_PEER, with_domain(std::move(args))) {
+    std::istringstream first(process_.line());
+    std::string word;
+    first >> word >> guid_;
+    if (word != "member") throw std::runtime_error("the sync peer did not name itself");
+    reader_ = std::thread([this] { collect(); });
+  }
+  ~Member() {
+    process_.finish();
+    reader_.join();
+  }
+  Member(const Member&) = delete;
+  Member& operator=(const Member&) = delete;
+
+  const std::string& guid() const { return guid_; }
+  void kill_now() { process_.kill_now(); }
+  void finish() { process_.finish(); }
+
+  std::vector<Arrival> arrivals() const {
+    std::lock_guard lock(mutex_);
+    return arrivals_;
+  }
+  std::vector<Release> releases() const {
+    std::lock_guard lock(mutex_);
+    return releases_;
+  }
+  std::vector<Sample> samples() const {
+    std::lock_guard lock(mutex_);
+    return samples_;
+  }
+  bool done() const {
+    std::lock_guard lock(mutex_);
+    return done_;
+  }
+  std::uint64_t newest_release() const {
+    std::lock_guard lock(mutex_);
+    return releases_.empty() ? 0 : releases_.back().frame;
+  }
+
+ private:
+  static std::vector<std::string> with_domain(std::vector<std::string> args) {
+    args.insert(args.begin(), {"--domain", std::to_string(test_domain())});
+    return args;
+  }
+
+  void collect() {
+    try {
+      for (;;) {
+        std::istringstream words(process_.line(600s));
+        std::string kind;
+        words >> kind;
+        std::lock_guard lock(mutex_);
+        if (kind == "arrive") {
+          Arrival a;
+          words >> a.frame >> a.at_ns;
+          arrivals_.push_back(a);
+        } else if (kind == "release") {
+          Release r;
+          words >> r.asked >> r.frame >> r.version >> r.members >> r.elapsed_ms >> r.at_ns;
+          releases_.push_back(r);
+        } else if (kind == "sample") {
+          Sample s;
+          words >> s.reference >> s.clock.t1 >> s.clock.t2 >> s.clock.t3 >> s.clock.t4;
+          samples_.push_back(s);
+        } else if (kind == "done") {
+          done_ = true;
+        }
+      }
+    } catch (const std::runtime_error&) {
+      // The process exited (or was killed): nothing more to read.
+    }
+  }
+
+  PeerProcess process_;
+  std::string guid_;
+  std::thread reader_;
+  mutable std::mutex mutex_;
+  std::vector<Arrival> arrivals_;
+  std::vector<Release> releases_;
+  std::vector<Sample> samples_;
+  bool done_ = false;
+};
+
+bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+  return true;
+}
+
+std::vector<std::string> barrier_args(int index, std::uint64_t frames, int timeout_ms) {
+  return {"barrier", "--group", "wall", "--members", "3", "--frames", std::to_string(frames), "--index",
+          std::to_string(index), "--timeout-ms", std::to_string(timeout_ms)};
+}
+
+// For every frame some member released normally: every member of `members` that
+// arrived at it did so before anyone was released for it, and no one was released
+// for a frame before every member arrived there. Returns how many frames it checked.
+std::size_t expect_nobody_released_before_all_arrived(const std::vector<const Member*>& members,
+                                                      std::uint64_t from_frame) {
+  std::map<std::uint64_t, std::vector<std::int64_t>> arrived;  // frame → each member's arrival
+  for (const auto* member : members) {
+    for (const auto& a : member->arrivals()) arrived[a.frame].push_back(a.at_ns);
+  }
+  std::size_t checked = 0;
+  for (const auto* member : members) {
+    for (const auto& r : member->releases()) {
+      if (r.asked < from_frame || r.asked != r.frame) continue;
+      const auto& times = arrived[r.asked];
+      if (times.size() < members.size()) continue;  // a later member joined past this frame
+      ++checked;
+      EXPECT_GE(r.at_ns, *std::max_element(times.begin(), times.end()))
+          << "member " << member->guid() << " was released for frame " << r.asked << " before all had arrived";
+    }
+  }
+  return checked;
+}
+
+TEST(DdsSyncIntegrationTest, ThreeMembersStayInLockStepFor200Frames) {
+  constexpr std::uint64_t kFrames = 200;
+  // The timeout is a hang guard: no member is late here, so none may time out.
+  Member a(barrier_args(0, kFrames, 20000));
+  Member b(barrier_args(1, kFrames, 20000));
+  Member c(barrier_args(2, kFrames, 20000));
+  ASSERT_TRUE(wait_for([&] { return a.done() && b.done() && c.done(); }, 300s))
+      << "reached frames " << a.newest_release() << ", " << b.newest_release() << ", " << c.newest_release();
+
+  for (const auto* member : {&a, &b, &c}) {
+    const auto releases = member->releases();
+    ASSERT_EQ(releases.size(), kFrames);
+    for (std::uint64_t frame = 0; frame < kFrames; ++frame) {
+      const auto& r = releases[frame];
+      EXPECT_EQ(r.asked, frame);
+      EXPECT_EQ(r.frame, frame);
+      EXPECT_EQ(r.members, 3u) << "frame " << frame;
+      EXPECT_EQ(r.version, 10 * frame) << "the smallest version reported at frame " << frame;
+    }
+  }
+  EXPECT_EQ(expect_nobody_released_before_all_arrived({&a, &b, &c}, 0), 3 * kFrames);
+}
+
+TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadmitted) {
+  constexpr int kTimeoutMs = 1000;
+  Member a(barrier_args(0, 0, kTimeoutMs));
+  Member b(barrier_args(1, 0, kTimeoutMs));
+  auto c = std::make_unique<Member>(barrier_args(2, 0, kTimeoutMs));
+  ASSERT_TRUE(wait_for([&] { return a.newest_release() >= 30 && b.newest_release() >= 30; }, 120s));
+
+  const auto killed_at = now_ns();
+  c->kill_now();
+  const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
+  ASSERT_TRUE(wait_for([&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 30; }, 120s))
+      << "the others stopped at " << a.newest_release() << " and " << b.newest_release();
+  for (const auto* member : {&a, &b}) {
+    int waited_out = 0;
+    int without_c = 0;
+    for (const auto& r : member->releases()) {
+      if (r.at_ns < killed_at) continue;
+      if (r.members == 2) ++without_c;
+      // A wait of most of a timeout: the frame the kill interrupted, at most once.
+      if (r.elapsed_ms >= kTimeoutMs * 9 / 10) ++waited_out;
+    }
+    EXPECT_LE(waited_out, 1) << member->guid() << " waited out the timeout more than once";
+    EXPECT_GE(without_c, 29) << member->guid();
+  }
+
+  const auto restarted_at = now_ns();
+  const auto frame_at_restart = std::max(a.newest_release(), b.newest_release());
+  c.reset();  // reaps the killed process
+  Member restarted(barrier_args(2, 0, kTimeoutMs));
+  const auto counted_by_all = [&] {
+    const auto three_after_restart = [&](const Member& m) {
+      const auto releases = m.releases();
+      return std::count_if(releases.begin(), releases.end(),
+                           [&](const Release& r) { return r.at_ns > restarted_at && r.members == 3; }) >= 20;
+    };
+    return three_after_restart(a) && three_after_restart(b) && three_after_restart(restarted);
+  };
+  ASSERT_TRUE(wait_for(counted_by_all, 120s)) << "the restarted member was not re-admitted";
+  const auto first = restarted.releases().front();
+  EXPECT_GE(first.frame + 1, frame_at_restart) << "the restarted member did not take up the group's numbering";
+  // Lock-step again, from the first frame all three arrived at.
+  const auto releases = restarted.releases();
+  const auto rejoined = std::find_if(releases.begin(), releases.end(), [](const Release& r) {
+                          return r.members == 3 && r.asked == r.frame;
+                        })->asked;
+  EXPECT_GT(expect_nobody_released_before_all_arrived({&a, &b, &restarted}, rejoined), 0u);
+}
+
+TEST(DdsSyncIntegrationTest, TheLowestGuidIsTheClockAndItsLeavingHandsOver) {
+  std::vector<std::unique_ptr<Member>> members;
+  for (int i = 0; i < 3; ++i) members.push_back(std::make_unique<Member>(std::vector<std::string>{"clock", "--interval-ms", "20"}));
+  std::sort(members.begin(), members.end(), [](const auto& x, const auto& y) { return x->guid() < y->guid(); });
+  Member& lowest = *members[0];
+  Member& middle = *members[1];
+  Member& highest = *members[2];
+
+  const auto measured_against = [](const Member& m, const std::string& reference, std::size_t n) {
+    const auto samples = m.samples();
+    return static_cast<std::size_t>(std::count_if(samples.begin(), samples.end(), [&](const Sample& s) {
+             return s.reference == reference;
+           })) >= n;
+  };
+  ASSERT_TRUE(wait_for([&] { return measured_against(highest, lowest.guid(), 10) && measured_against(middle, lowest.guid(), 10); }, 60s))
+      << "the members did not agree on the lowest GUID as the reference";
+  // One host, one steady clock: a reply is stamped after its request was sent and
+  // before its answer arrived, so the offset lies within half the round trip, around 0.
+  const auto expect_one_time_base = [](const Member& m, const std::string& reference) {
+    for (const auto& s : m.samples()) {
+      if (s.reference != reference || s.clock.t1 == s.clock.t4) continue;
+      EXPECT_LE(s.clock.t1, s.clock.t2);
+      EXPECT_LE(s.clock.t2, s.clock.t3);
+      EXPECT_LE(s.clock.t3, s.clock.t4);
+      EXPECT_LE(std::abs(s.clock.offset_ns()), s.clock.rtt_ns() / 2 + 1);
+    }
+  };
+  expect_one_time_base(highest, lowest.guid());
+  expect_one_time_base(middle, lowest.guid());
+  for (const auto& s : lowest.samples()) {
+    if (s.reference == lowest.guid()) {
+      EXPECT_EQ(s.clock.offset_ns(), 0) << "the reference measures against itself";
+    }
+  }
+
+  lowest.finish();
+  ASSERT_TRUE(wait_for([&] { return measured_against(highest, middle.guid(), 10) && measured_against(middle, middle.guid(), 10); }, 60s))
+      << "the reference did not pass to the next lowest GUID";
+  expect_one_time_base(highest, middle.guid());
+}
+
+TEST(DdsSyncIntegrationTest, ABadBarrierIsRefusedAsOnTcpAndASingleMemberIsReleasedAtOnce) {
+  TransportOptions options;
+  options.dds_domain = test_domain();
+  DdsTransport transport(options);
+  transport.connect();
+  const struct {
+    protocol::BarrierArrive arrive;
+    const char* names;
+  } cases[] = {{{"", 0, 0, 2}, "group is empty"}, {{"wall", 0, 0, 0}, "expects 0 members"}};
+  for (const auto& c : cases) {
+    try {
+      transport.barrier(c.arrive, 100ms);
+      FAIL() << c.names;
+    } catch (const protocol::ProtocolError& error) {
+      EXPECT_EQ(error.code(), protocol::ErrorCode::InvalidArgument);
+      EXPECT_NE(std::string(error.what()).find(c.names), std::string::npos) << error.what();
+    }
+  }
+  const auto alone = "alone." + std::to_string(getpid());
+  const auto release = transport.barrier({alone, 4, 17, 1}, 5000ms);
+  ASSERT_TRUE(release);
+  EXPECT_EQ(release->frame, 4u);
+  EXPECT_EQ(release->version, 17u);
+  EXPECT_EQ(release->members, 1u);
+}
+
+}  // namespace
+}  // namespace aquapool::client
