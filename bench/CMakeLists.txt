@@ -6,6 +6,7 @@ add_library(aquapool_bench
   cluster_run.cpp
   coherence_bench.cpp
   coherence_run.cpp
+  ddssync_bench.cpp
   droplet_bench.cpp
   fault_bench.cpp
   fault_run.cpp

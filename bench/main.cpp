@@ -11,6 +11,7 @@
 #include "bench/clock_bench.hpp"
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
+#include "bench/ddssync_bench.hpp"
 #include "bench/droplet_bench.hpp"
 #include "bench/fanout_bench.hpp"
 #include "bench/fault_bench.hpp"
@@ -203,8 +204,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 60.0))->capture_default_str();
   rejoin_cmd->add_option("--out", rejoin.out_dir, "where the CSV and plot go")->capture_default_str();
 
+  DdsSyncOptions ddssync;
+  auto* ddssync_cmd = app.add_subcommand("ddssync", "DDS barrier round time (2/4/8 members) and clock_ping, no server");
+  ddssync_cmd->add_option("--members", ddssync.members, "member counts")->check(CLI::Range(1u, 32u))->capture_default_str();
+  ddssync_cmd->add_option("--frames", ddssync.frames, "measured rounds per member count")->check(CLI::Range(1u, 5000u))
+      ->capture_default_str();
+  ddssync_cmd->add_option("--pings", ddssync.pings, "clock exchanges")->check(CLI::Range(1u, 100000u))->capture_default_str();
+  ddssync_cmd->add_option("--out", ddssync.out_dir, "where the CSV and plot go")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (*ddssync_cmd) return run_ddssync_bench(ddssync);
     if (*tracking_cmd) return run_tracking_bench(tracking);
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);

@@ -1,0 +1,249 @@
+#include "bench/ddssync_bench.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "bench/plot.hpp"
+#include "bench/server_under_test.hpp"
+#include "bench/stats.hpp"
+#include "bench/table.hpp"
+#include "client/transport.hpp"
+
+namespace aquapool::bench {
+namespace {
+
+constexpr std::uint32_t kWarmupFrames = 20;
+// A hang guard, far above any round seen: a member that never arrives fails the run.
+constexpr auto kBarrierTimeout = std::chrono::seconds(10);
+constexpr auto kRunLimit = std::chrono::minutes(5);
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// The 1-minute load: this machine is shared, so every figure says how busy it was.
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  in >> one;
+  return one;
+}
+
+// Which transport a member process uses, and how it reaches the others.
+struct Path {
+  std::string transport;  // "dds", or "tcp" for the aquapoold baseline
+  client::TransportOptions options;
+};
+
+Path dds_path(std::uint32_t domain) {
+  Path path{"dds", {}};
+  path.options.dds_domain = domain;
+  path.options.client_name = "ddssync-bench";
+  path.options.request_timeout = std::chrono::milliseconds(2000);
+  return path;
+}
+
+// What one member measures, written to its pipe as doubles.
+using MemberJob = std::vector<double> (*)(const Path& path, std::uint32_t members, std::uint32_t count);
+
+std::vector<double> barrier_member(const Path& path, std::uint32_t members, std::uint32_t frames) {
+  auto transport = client::make_transport(path.transport, path.options);
+  transport->connect();
+  std::vector<double> rounds_ms;
+  const std::string group = "ddssync-bench";
+  for (std::uint64_t frame = 0; frame < kWarmupFrames + frames; ++frame) {
+    const auto start = now_ns();
+    const auto release = transport->barrier({group, frame, frame, members}, kBarrierTimeout);
+    if (!release || release->members < members) throw std::runtime_error("a barrier round lost a member");
+    if (frame >= kWarmupFrames) rounds_ms.push_back(static_cast<double>(now_ns() - start) / 1e6);
+  }
+  // Stay until every member is through its last round: leaving early would make the
+  // others' last rounds wait for a member that is gone.
+  transport->barrier({group, kWarmupFrames + frames, 0, members}, kBarrierTimeout);
+  transport->close();
+  return rounds_ms;
+}
+
+// Pairs of (round trip µs, |offset| µs) for the exchanges this member made against
+// another participant; the reference member measures against itself and returns none.
+std::vector<double> clock_member(const Path& path, std::uint32_t members, std::uint32_t pings) {
+  auto transport = client::make_transport(path.transport, path.options);
+  transport->connect();
+  const std::string group = "ddssync-bench-clock";
+  // Meet first, so that both have discovered each other and agree on the reference.
+  transport->barrier({group, 0, 0, members}, kBarrierTimeout);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::vector<double> out;
+  for (std::uint32_t i = 0; i < pings; ++i) {
+    const auto sample = transport->clock_ping();
+    if (sample.t1 == sample.t4) continue;  // this member is the reference
+    out.push_back(static_cast<double>(sample.rtt_ns()) / 1e3);
+    out.push_back(std::abs(static_cast<double>(sample.offset_ns())) / 1e3);
+  }
+  transport->barrier({group, 1, 0, members}, kBarrierTimeout);
+  transport->close();
+  return out;
+}
+
+struct Member {
+  pid_t pid = -1;
+  int output = -1;
+};
+
+// Forks `members` processes that each run `job` and send back its doubles; returns
+// them concatenated. Throws if any member fails or the run exceeds its limit.
+std::vector<double> run_members(MemberJob job, const Path& path, std::uint32_t members, std::uint32_t count) {
+  std::vector<Member> children;
+  for (std::uint32_t i = 0; i < members; ++i) {
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      ::close(fds[0]);
+      int status = 0;
+      try {
+        const auto values = job(path, members, count);
+        const auto* bytes = reinterpret_cast<const char*>(values.data());
+        std::size_t left = values.size() * sizeof(double);
+        while (left > 0) {
+          const auto wrote = ::write(fds[1], bytes, left);
+          if (wrote <= 0) break;
+          bytes += wrote;
+          left -= static_cast<std::size_t>(wrote);
+        }
+      } catch (const std::exception& error) {
+        std::cerr << "ddssync member: " << error.what() << "\n";
+        status = 1;
+      }
+      ::close(fds[1]);
+      _exit(status);  // not exit(): the parent's static state is not this process's to tear down
+    }
+    ::close(fds[1]);
+    children.push_back({pid, fds[0]});
+  }
+  std::vector<double> values;
+  const auto deadline = std::chrono::steady_clock::now() + kRunLimit;
+  bool failed = false;
+  for (auto& child : children) {
+    std::string bytes;
+    char chunk[65536];
+    for (;;) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      pollfd input{child.output, POLLIN, 0};
+      if (left.count() <= 0 || poll(&input, 1, static_cast<int>(left.count())) <= 0) {
+        failed = true;
+        break;
+      }
+      const auto got = read(child.output, chunk, sizeof chunk);
+      if (got <= 0) break;
+      bytes.append(chunk, static_cast<std::size_t>(got));
+    }
+    ::close(child.output);
+    if (failed) kill(child.pid, SIGKILL);
+    int status = 0;
+    waitpid(child.pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) failed = true;
+    const auto old = values.size();
+    values.resize(old + bytes.size() / sizeof(double));
+    std::memcpy(values.data() + old, bytes.data(), bytes.size() / sizeof(double) * sizeof(double));
+  }
+  if (failed) throw std::runtime_error("a DDS member process failed or ran past " + std::to_string(kRunLimit.count()) + " min");
+  return values;
+}
+
+}  // namespace
+
+int run_ddssync_bench(const DdsSyncOptions& options) {
+  try {
+    // Fails here, before any fork, where the build has no Cyclone DDS.
+    client::make_transport("dds", client::TransportOptions{});
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "ddssync: " << error.what() << "\n";
+    return 1;
+  }
+  std::filesystem::create_directories(options.out_dir);
+  // A domain of its own, apart from the tests' (1..200).
+  const auto domain = 201 + static_cast<std::uint32_t>(getpid()) % 29;
+  std::cout << "DDS barrier and clock without a server, loopback, domain " << domain << "; load at start "
+            << load_average() << "\n";
+
+  Table barriers({"transport", "members", "rounds", "round_p50_ms", "round_p99_ms", "round_max_ms", "rounds_per_s_p50",
+                  "samples_per_round", "load_1min"});
+  std::vector<Series> series;
+  const auto sweep = [&](const Path& path, const std::string& label, bool all_to_all) {
+    Series p50{label + " p50", {}, {}}, p99{label + " p99", {}, {}};
+    for (const auto members : options.members) {
+      const auto s = summarize(run_members(barrier_member, path, members, options.frames));
+      // Over DDS every member takes every member's arrival; aquapoold takes N and sends N.
+      const auto samples = all_to_all ? members * members : 2 * members;
+      barriers.add_row({label, std::to_string(members), std::to_string(s.count), fixed(s.p50, 3), fixed(s.p99, 3),
+                        fixed(s.max, 3), fixed(s.p50 > 0 ? 1000.0 / s.p50 : 0.0, 0), std::to_string(samples),
+                        load_average()});
+      p50.x.push_back(members);
+      p50.y.push_back(s.p50);
+      p99.x.push_back(members);
+      p99.y.push_back(s.p99);
+    }
+    series.push_back(p50);
+    series.push_back(p99);
+  };
+  sweep(dds_path(domain), "dds", true);
+  {
+    // The same rounds through aquapoold's barrier, for scale.
+    ServerUnderTest server(ServerSpec{});
+    Path tcp{"tcp", {}};
+    tcp.options.port = server.port();
+    tcp.options.client_name = "ddssync-bench";
+    sweep(tcp, "tcp (aquapoold)", false);
+  }
+  std::cout << "\nbarrier round (arrival to release, members arriving back to back), every member's rounds:\n";
+  barriers.print(std::cout);
+  barriers.write_csv((options.out_dir / "ddssync-barrier.csv").string());
+  plot_lines({"Swap barrier round time: DDS without a server vs aquapoold over TCP (loopback)", "members",
+              "round time (ms)", (options.out_dir / "ddssync-barrier.png").string()},
+             series);
+
+  Table clock({"transport", "pings", "rtt_p50_us", "rtt_p99_us", "offset_error_p50_us", "offset_error_p99_us",
+               "offset_error_max_us", "load_1min"});
+  const auto measure_clock = [&](const Path& path, const std::string& label) {
+    const auto pairs = run_members(clock_member, path, 2, options.pings);
+    std::vector<double> rtt, error;
+    for (std::size_t i = 0; i + 1 < pairs.size(); i += 2) {
+      rtt.push_back(pairs[i]);
+      error.push_back(pairs[i + 1]);
+    }
+    const auto r = summarize(rtt);
+    const auto e = summarize(error);
+    clock.add_row({label, std::to_string(r.count), fixed(r.p50, 1), fixed(r.p99, 1), fixed(e.p50, 1), fixed(e.p99, 1),
+                   fixed(e.max, 1), load_average()});
+  };
+  measure_clock(dds_path(domain), "dds");
+  {
+    ServerUnderTest server(ServerSpec{});
+    Path tcp{"tcp", {}};
+    tcp.options.port = server.port();
+    tcp.options.client_name = "ddssync-bench";
+    measure_clock(tcp, "tcp (aquapoold)");
+  }
+  std::cout << "\nclock_ping, back to back, against the elected reference (dds: the other process) or the server "
+               "(tcp); true offset 0, so |offset| is the error:\n";
+  clock.print(std::cout);
+  clock.write_csv((options.out_dir / "ddssync-clock.csv").string());
+  std::cout << "\nCSV, plot (.png, .dat, .gp) in " << options.out_dir.string() << "\n";
+  return 0;
+}
+
+}  // namespace aquapool::bench

@@ -1,0 +1,24 @@
+#pragma once
+// What the DDS transport's serverless swap barrier and clock cost (docs/DDS.md,
+// "Barrier and clock without a server"): the round time of a barrier of N member
+// processes arriving back to back, and a clock exchange's round trip and offset
+// error against the elected reference. Every member is its own process (forked
+// before any DDS entity exists here) with its own participant, on loopback. One
+// kernel clock serves all, so the true offset is 0 and the measured one is the error.
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace aquapool::bench {
+
+struct DdsSyncOptions {
+  std::vector<std::uint32_t> members = {2, 4, 8};
+  std::uint32_t frames = 300;  // measured barrier rounds per member count, after 20 of warm-up
+  std::uint32_t pings = 500;   // clock exchanges, back to back
+  std::filesystem::path out_dir = "out/ddssync";
+};
+
+int run_ddssync_bench(const DdsSyncOptions& options);
+
+}  // namespace aquapool::bench
