@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <random>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -51,6 +52,11 @@ dds_qos_t* pool_qos(const TransportOptions& options) {
   dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, static_cast<int32_t>(options.dds_history_depth));
   return qos;
+}
+
+std::uint64_t random_epoch() {
+  std::random_device device;
+  return (std::uint64_t{device()} << 32) | device();
 }
 
 std::string read_config(const std::string& path) {
@@ -126,6 +132,7 @@ struct DdsSubscription {
   dds_entity_t element_reader = 0;
   dds_entity_t marker_reader = 0;
   std::optional<dds::CommitAssembler> assembler;
+  std::optional<std::uint64_t> writer_epoch;  // of the markers these readers took
   bool snapshot_delivered = false;
 };
 
@@ -362,6 +369,7 @@ class DdsTransport::Participant {
   protocol::AccessRights rights_table_;
   dds::WriterRights writer_rights_;
   std::string member_;  // this participant's GUID in hex
+  const std::uint64_t epoch_ = random_epoch();  // this run's, in every marker it writes
   std::shared_ptr<dds::SyncChannels> sync_;  // shared: a barrier() may still be waking up as close() ends
   mutable std::mutex mutex_;
   std::condition_variable snapshot_cv_;
@@ -402,6 +410,7 @@ class DdsTransport::Participant {
     aquapool_dds_CommitMarker marker{};
     marker.pool = const_cast<char*>(pool.c_str());
     marker.version = version;
+    marker.epoch = epoch_;
     marker.commit_time_ns = commit_time_ns;
     marker.present_at_ns = present_at_ns;
     marker.elements._buffer = elements.data();
@@ -539,9 +548,13 @@ class DdsTransport::Participant {
                          sample.bytes._length);
           }
         });
+    bool writer_restarted = false;
     take_allowed<aquapool_dds_CommitMarker>(
         subscription->marker_reader, from_writer_of(subscription->marker_reader),
         [&](const aquapool_dds_CommitMarker& sample) {
+          if (!subscription->writer_epoch) subscription->writer_epoch = sample.epoch;
+          if (sample.epoch != *subscription->writer_epoch) writer_restarted = true;
+          if (writer_restarted) return;
           dds::MarkerArrival marker{sample.version, sample.commit_time_ns, sample.present_at_ns,
                                     {sample.elements._buffer, sample.elements._buffer + sample.elements._length}};
           if (!assembler.add_marker(std::move(marker))) {
@@ -550,10 +563,13 @@ class DdsTransport::Participant {
           }
         });
     Delivery delivery{subscription, assembler.drain()};
-    if (delivery.commits.lost) {
-      spdlog::warn("DDS: pool '{}': samples were lost before they were taken; reading the pool afresh", name);
+    if (writer_restarted || delivery.commits.lost) {
+      spdlog::warn("DDS: pool '{}': {}; reading the pool afresh", name,
+                   writer_restarted ? "its writer restarted (a new epoch numbers versions from 0 again)"
+                                    : "samples were lost before they were taken");
       close_readers(*subscription);
       open_readers(*subscription);
+      subscription->writer_epoch.reset();
     }
     return delivery;
   }

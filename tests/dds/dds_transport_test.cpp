@@ -132,6 +132,32 @@ TEST(DdsTransport, LateJoinerGetsTheCurrentStateFromTheWriter) {
   EXPECT_EQ(uniform_value(reader.acquire()), 40.0f);
 }
 
+TEST(DdsTransport, ARestartedWritersCommitsAreTakenThoughItsVersionsStartAgain) {
+  const auto pool = unique_pool("restart");
+  const std::vector<std::string> args{"--pool", pool, "--domain", std::to_string(test_domain()), "--elements", "10",
+                                      "--go-now"};
+  auto first_run = args;
+  first_run.insert(first_run.end(), {"--commits", "40"});
+  auto first = std::make_unique<Peer>(first_run);
+  ASSERT_EQ(first->line(), "allocated");
+  ASSERT_EQ(first->line(), "wrote 40");
+  Client client(dds_options());
+  const auto handle = client.attach(pool);
+  client.subscribe(handle);
+  auto reader = client.reader(handle);
+  ASSERT_TRUE(wait_for([&] { return reader.acquire().version() == 40; }));
+
+  first.reset();  // the writer exits; the subscriber keeps what it had
+  auto second_run = args;
+  second_run.insert(second_run.end(), {"--commits", "3"});
+  Peer second(second_run);
+  ASSERT_EQ(second.line(), "allocated");
+  ASSERT_EQ(second.line(), "wrote 3");
+  ASSERT_TRUE(wait_for([&] { return uniform_value(reader.acquire()) == 3.0f; }))
+      << "the subscriber still holds version " << reader.acquire().version();
+  EXPECT_EQ(reader.acquire().version(), 3u);
+}
+
 TEST(DdsTransport, WriterInThisProcessReachesASubscriberInThePeerlessCase) {
   // Writer and reader in one process share the domain; the write path is checked here
   // and the bad batches are rejected before anything is published.
