@@ -126,7 +126,7 @@ void SyncChannels::take_arrivals() {
 }
 
 void SyncChannels::take_candidates() {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   take_samples<aquapool_dds_ClockCandidate>(candidate_reader_, [&](const aquapool_dds_ClockCandidate& sample,
                                                                    const dds_sample_info_t& info) {
     if (sample.member == self_) return;
@@ -139,14 +139,11 @@ void SyncChannels::take_candidates() {
       candidates_.insert(sample.member);
     }
   });
-  note_reference();
-}
-
-void SyncChannels::note_reference() {
-  const auto& now = *candidates_.begin();
+  const auto now = *candidates_.begin();
   if (now == announced_reference_) return;
-  spdlog::debug("DDS: clock reference is now participant {}{}", now, now == self_ ? " (this one)" : "");
   announced_reference_ = now;
+  lock.unlock();  // the callback reaches the caller's own locks
+  spdlog::debug("DDS: clock reference is now participant {}{}", now, now == self_ ? " (this one)" : "");
   if (on_reference_) on_reference_(now);
 }
 

@@ -57,7 +57,6 @@ class SyncChannels {
   void take_candidates();
   void answer_requests();
   void take_replies();
-  void note_reference();  // caller holds mutex_
 
   std::string self_;
   std::chrono::milliseconds request_timeout_;
