@@ -5,6 +5,7 @@
 #include <chrono>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -147,19 +148,26 @@ std::vector<std::string> barrier_args(int index, std::uint64_t frames, int timeo
           std::to_string(index), "--timeout-ms", std::to_string(timeout_ms)};
 }
 
-// For every frame some member released normally: every member of `members` that
-// arrived at it did so before anyone was released for it, and no one was released
-// for a frame before every member arrived there. Returns how many frames it checked.
+// For every frame all of `members` arrived at and every one was released for with all
+// of them counted: no one was released before the last of them arrived. (A release
+// after a timeout counts fewer, and is meant to come without the absent.) Returns how
+// many releases it checked.
 std::size_t expect_nobody_released_before_all_arrived(const std::vector<const Member*>& members,
                                                       std::uint64_t from_frame) {
   std::map<std::uint64_t, std::vector<std::int64_t>> arrived;  // frame → each member's arrival
   for (const auto* member : members) {
     for (const auto& a : member->arrivals()) arrived[a.frame].push_back(a.at_ns);
   }
+  std::set<std::uint64_t> counted_short;  // frames some member released with fewer counted
+  for (const auto* member : members) {
+    for (const auto& r : member->releases()) {
+      if (r.members < members.size()) counted_short.insert(r.asked);
+    }
+  }
   std::size_t checked = 0;
   for (const auto* member : members) {
     for (const auto& r : member->releases()) {
-      if (r.asked < from_frame || r.asked != r.frame) continue;
+      if (r.asked < from_frame || r.asked != r.frame || counted_short.contains(r.asked)) continue;
       const auto& times = arrived[r.asked];
       if (times.size() < members.size()) continue;  // a later member joined past this frame
       ++checked;
