@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -41,14 +42,19 @@ std::string load_average() {
   return one;
 }
 
-// Which transport a member process uses, and how it reaches the others.
+// Which transport a member process uses, how it reaches the others, and for the
+// timeout sweep: its barrier timeout, and the frame at which member 0 dies (without a
+// goodbye: _exit, as a crash) if it does.
 struct Path {
   std::string transport;  // "dds", or "tcp" for the aquapoold baseline
   client::TransportOptions options;
+  std::chrono::milliseconds barrier_timeout = kBarrierTimeout;
+  std::optional<std::uint64_t> first_dies_at;
 };
 
 Path dds_path(std::uint32_t domain) {
-  Path path{"dds", {}};
+  Path path;
+  path.transport = "dds";
   path.options.dds_domain = domain;
   path.options.client_name = "ddssync-bench";
   path.options.request_timeout = std::chrono::milliseconds(2000);
@@ -56,9 +62,10 @@ Path dds_path(std::uint32_t domain) {
 }
 
 // What one member measures, written to its pipe as doubles.
-using MemberJob = std::vector<double> (*)(const Path& path, std::uint32_t members, std::uint32_t count);
+using MemberJob = std::vector<double> (*)(const Path& path, std::uint32_t index, std::uint32_t members,
+                                          std::uint32_t count);
 
-std::vector<double> barrier_member(const Path& path, std::uint32_t members, std::uint32_t frames) {
+std::vector<double> barrier_member(const Path& path, std::uint32_t, std::uint32_t members, std::uint32_t frames) {
   auto transport = client::make_transport(path.transport, path.options);
   transport->connect();
   std::vector<double> rounds_ms;
@@ -78,7 +85,31 @@ std::vector<double> barrier_member(const Path& path, std::uint32_t members, std:
 
 // Pairs of (round trip µs, |offset| µs) for the exchanges this member made against
 // another participant; the reference member measures against itself and returns none.
-std::vector<double> clock_member(const Path& path, std::uint32_t members, std::uint32_t pings) {
+// Pairs of (round ms, members counted) under `path.barrier_timeout`; member 0 may die.
+std::vector<double> timeout_member(const Path& path, std::uint32_t index, std::uint32_t members,
+                                   std::uint32_t frames) {
+  auto transport = client::make_transport(path.transport, path.options);
+  transport->connect();
+  const std::string group = "ddssync-bench-timeout";
+  // Everyone discovered before the timeout matters.
+  transport->barrier({group, 0, 0, members}, kBarrierTimeout);
+  std::vector<double> out;
+  for (std::uint64_t frame = 1; frame <= kWarmupFrames + frames; ++frame) {
+    if (index == 0 && path.first_dies_at && frame == *path.first_dies_at) _exit(0);
+    const auto start = now_ns();
+    const auto release = transport->barrier({group, frame, frame, members}, path.barrier_timeout);
+    if (!release) throw std::runtime_error("no release");
+    if (frame > kWarmupFrames) {
+      out.push_back(static_cast<double>(now_ns() - start) / 1e6);
+      out.push_back(release->members);
+    }
+    frame = std::max(frame, release->frame);
+  }
+  transport->close();
+  return out;
+}
+
+std::vector<double> clock_member(const Path& path, std::uint32_t, std::uint32_t members, std::uint32_t pings) {
   auto transport = client::make_transport(path.transport, path.options);
   transport->connect();
   const std::string group = "ddssync-bench-clock";
@@ -115,7 +146,7 @@ std::vector<double> run_members(MemberJob job, const Path& path, std::uint32_t m
       ::close(fds[0]);
       int status = 0;
       try {
-        const auto values = job(path, members, count);
+        const auto values = job(path, i, members, count);
         const auto* bytes = reinterpret_cast<const char*>(values.data());
         std::size_t left = values.size() * sizeof(double);
         while (left > 0) {
@@ -204,7 +235,8 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
   {
     // The same rounds through aquapoold's barrier, for scale.
     ServerUnderTest server(ServerSpec{});
-    Path tcp{"tcp", {}};
+    Path tcp;
+    tcp.transport = "tcp";
     tcp.options.port = server.port();
     tcp.options.client_name = "ddssync-bench";
     sweep(tcp, "tcp (aquapoold)", false);
@@ -215,6 +247,47 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
   plot_lines({"Swap barrier round time: DDS without a server vs aquapoold over TCP (loopback)", "members",
               "round time (ms)", (options.out_dir / "ddssync-barrier.png").string()},
              series);
+
+  // The barrier timeout is the knob: a short one costs a short stall when a member dies,
+  // but releases rounds without a member that was only slow (they draw unsynchronised).
+  Table sweep_table({"timeout_ms", "members", "rounds", "rounds_short_no_fault_%", "round_p50_ms",
+                     "stall_at_kill_ms", "load_1min"});
+  Series stall{"4 members, one killed", {}, {}}, short_rounds{"4 members, none killed", {}, {}};
+  constexpr std::uint32_t kSweepMembers = 4;
+  for (const auto timeout_ms : options.timeouts_ms) {
+    auto path = dds_path(domain);
+    path.barrier_timeout = std::chrono::milliseconds(timeout_ms);
+    const auto healthy = run_members(timeout_member, path, kSweepMembers, options.frames);
+    std::vector<double> rounds;
+    std::size_t short_count = 0;
+    for (std::size_t i = 0; i + 1 < healthy.size(); i += 2) {
+      rounds.push_back(healthy[i]);
+      if (healthy[i + 1] < kSweepMembers) ++short_count;
+    }
+    path.first_dies_at = kWarmupFrames + options.frames / 2;
+    const auto killed = run_members(timeout_member, path, kSweepMembers, options.frames);
+    double worst = 0;
+    for (std::size_t i = 0; i < killed.size(); i += 2) worst = std::max(worst, killed[i]);
+    const auto s = summarize(rounds);
+    const double short_percent = rounds.empty() ? 0.0 : 100.0 * static_cast<double>(short_count) / static_cast<double>(rounds.size());
+    sweep_table.add_row({std::to_string(timeout_ms), std::to_string(kSweepMembers), std::to_string(s.count),
+                         fixed(short_percent, 2), fixed(s.p50, 3), fixed(worst, 1), load_average()});
+    stall.x.push_back(timeout_ms);
+    stall.y.push_back(worst);
+    short_rounds.x.push_back(timeout_ms);
+    short_rounds.y.push_back(short_percent);
+  }
+  std::cout << "\nbarrier timeout over DDS, " << kSweepMembers << " members: rounds released without a member that "
+               "was only slow (no fault), and the survivors' longest round when one is killed:\n";
+  sweep_table.print(std::cout);
+  sweep_table.write_csv((options.out_dir / "ddssync-timeout.csv").string());
+  plot_lines({"DDS barrier timeout: longest round of the survivors when a member is killed", "timeout (ms)",
+              "stall (ms)", (options.out_dir / "ddssync-timeout-stall.png").string(), true, true},
+             {stall});
+  plot_lines({"DDS barrier timeout: rounds released without a member that was only slow", "timeout (ms)",
+              "rounds released short, no fault (%)", (options.out_dir / "ddssync-timeout-short.png").string(), true,
+              false},
+             {short_rounds});
 
   Table clock({"transport", "pings", "rtt_p50_us", "rtt_p99_us", "offset_error_p50_us", "offset_error_p99_us",
                "offset_error_max_us", "load_1min"});
@@ -233,7 +306,8 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
   measure_clock(dds_path(domain), "dds");
   {
     ServerUnderTest server(ServerSpec{});
-    Path tcp{"tcp", {}};
+    Path tcp;
+    tcp.transport = "tcp";
     tcp.options.port = server.port();
     tcp.options.client_name = "ddssync-bench";
     measure_clock(tcp, "tcp (aquapoold)");

@@ -2,7 +2,9 @@
 // What the DDS transport's serverless swap barrier and clock cost (docs/DDS.md,
 // "Barrier and clock without a server"): the round time of a barrier of N member
 // processes arriving back to back, and a clock exchange's round trip and offset
-// error against the elected reference. Every member is its own process (forked
+// error against the elected reference; and the barrier timeout's trade-off — the stall
+// when a member is killed against rounds released without a member that was only
+// slow. Every member is its own process (forked
 // before any DDS entity exists here) with its own participant, on loopback. One
 // kernel clock serves all, so the true offset is 0 and the measured one is the error.
 
@@ -16,6 +18,7 @@ struct DdsSyncOptions {
   std::vector<std::uint32_t> members = {2, 4, 8};
   std::uint32_t frames = 300;  // measured barrier rounds per member count, after 20 of warm-up
   std::uint32_t pings = 500;   // clock exchanges, back to back
+  std::vector<std::uint32_t> timeouts_ms = {1, 2, 5, 10, 50, 250};  // the barrier-timeout sweep
   std::filesystem::path out_dir = "out/ddssync";
 };
 

@@ -210,6 +210,8 @@ int main(int argc, char** argv) {
   ddssync_cmd->add_option("--frames", ddssync.frames, "measured rounds per member count")->check(CLI::Range(1u, 5000u))
       ->capture_default_str();
   ddssync_cmd->add_option("--pings", ddssync.pings, "clock exchanges")->check(CLI::Range(1u, 100000u))->capture_default_str();
+  ddssync_cmd->add_option("--timeouts-ms", ddssync.timeouts_ms, "barrier timeouts to sweep")
+      ->check(CLI::Range(1u, 10000u))->capture_default_str();
   ddssync_cmd->add_option("--out", ddssync.out_dir, "where the CSV and plot go")->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
