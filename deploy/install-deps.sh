@@ -13,6 +13,7 @@ packages=(
   libassimp-dev assimp-testmodels libopenexr-dev blender-data
   gnuplot-nox iproute2 procps ccache
   cyclonedds-dev cyclonedds-tools
+  openssl
 )
 
 missing=()

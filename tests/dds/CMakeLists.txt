@@ -18,12 +18,13 @@ add_library(aquapool_dds_peer_process STATIC peer_process.cpp)
 target_link_libraries(aquapool_dds_peer_process PUBLIC aquapool_warnings)
 target_include_directories(aquapool_dds_peer_process PUBLIC ${AQUAPOOL_SOURCE_ROOT})
 
-add_executable(dds_transport_test dds_transport_test.cpp dds_sync_test.cpp dds_rights_test.cpp)
+add_executable(dds_transport_test dds_transport_test.cpp dds_sync_test.cpp dds_rights_test.cpp dds_security_test.cpp)
 target_link_libraries(dds_transport_test PRIVATE aquapool_client aquapool_client_dds aquapool_dds_peer_process
   spdlog::spdlog GTest::gtest_main aquapool_warnings)
 target_compile_definitions(dds_transport_test PRIVATE
   AQUAPOOL_DDS_PEER="$<TARGET_FILE:aquapool-dds-peer>"
-  AQUAPOOL_DDS_SYNC_PEER="$<TARGET_FILE:aquapool-dds-sync-peer>")
+  AQUAPOOL_DDS_SYNC_PEER="$<TARGET_FILE:aquapool-dds-sync-peer>"
+  AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 add_dependencies(dds_transport_test aquapool-dds-peer aquapool-dds-sync-peer)
 gtest_discover_tests(dds_transport_test PROPERTIES LABELS "integration")
 

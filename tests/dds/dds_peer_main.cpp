@@ -4,7 +4,8 @@
 // prints "allocated", waits for a "go" line (unless --go-now), writes, prints
 // "wrote N", then keeps its writers (and so the pool's durable state) alive until
 // stdin closes or --hold-ms passes. --token and --name set the credentials it
-// announces (a wrong token makes it the unauthorised writer of the rights test).
+// announces (a wrong token makes it the unauthorised writer of the rights test);
+// --dds-config another Cyclone XML (the DDS Security test's).
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   bool go_now = false;
   std::string token;
   std::string name = "dds-test-writer";
+  std::string dds_config;
   int hold_ms = 30000;
   app.add_option("--pool", pool, "pool name")->required();
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   app.add_flag("--go-now", go_now, "write without waiting for a go line");
   app.add_option("--token", token, "the shared token (none: empty)");
   app.add_option("--name", name, "client name its writers announce");
+  app.add_option("--dds-config", dds_config, "Cyclone DDS XML (none: the loopback one)");
   app.add_option("--hold-ms", hold_ms, "how long to keep the pool alive after writing")->check(CLI::Range(0, 120000));
   CLI11_PARSE(app, argc, argv);
   // stdout is the conversation with the test.
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
     options.role = "writer";
     options.token = token;
     options.client_name = name;
+    options.dds_config = dds_config;
     aquapool::client::Client client(options);
     const auto handle =
         client.allocate(pool, aquapool::protocol::PoolKind::Data, elements, floats_per_element * 4);
