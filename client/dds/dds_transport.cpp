@@ -168,10 +168,9 @@ class DdsTransport::Participant {
     dds::ParticipantGuid participant_guid{};
     std::copy(std::begin(guid.v), std::end(guid.v), participant_guid.begin());
     member_ = dds::guid_hex(participant_guid);
-    const auto credentials = dds::writer_credentials(options_.token, participant_guid, options_.client_name, options_.role);
+    credentials_ = dds::writer_credentials(options_.token, participant_guid, options_.client_name, options_.role);
     dds_qos_t* qos = pool_qos(options_);
-    dds_qos_t* writer_qos = pool_qos(options_);
-    dds_qset_userdata(writer_qos, credentials.data(), credentials.size());
+    dds_qos_t* writer_qos = writer_qos_with_credentials();
     shape_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_PoolShape_desc, "aquapool_pool_shape", qos, nullptr),
                            "creating the pool shape topic");
     marker_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_CommitMarker_desc, "aquapool_commit_marker", qos, nullptr),
@@ -182,11 +181,10 @@ class DdsTransport::Participant {
       element_topics_[kind] =
           checked(dds_create_topic(participant_, &aquapool_dds_ElementSample_desc, name.c_str(), qos, nullptr),
                   "creating an element topic");
-      element_writers_[kind] = checked(dds_create_writer(participant_, element_topics_[kind], writer_qos, nullptr),
-                                       "creating an element writer");
     }
-    shape_writer_ = checked(dds_create_writer(participant_, shape_topic_, writer_qos, nullptr), "creating the shape writer");
-    marker_writer_ = checked(dds_create_writer(participant_, marker_topic_, writer_qos, nullptr), "creating the marker writer");
+    // The pool writers open with the first allocate or write (writer_of): a process
+    // that only reads publishes nothing on the pool topics, which DDS Security's
+    // permissions can then forbid it (deploy/dds-security/).
     dds_delete_qos(qos);
     waitset_ = checked(dds_create_waitset(participant_), "creating the waitset");
     wake_ = checked(dds_create_guardcondition(participant_), "creating the guard condition");
@@ -237,6 +235,10 @@ class DdsTransport::Participant {
     if (!own_rights().allocate) {
       throw ProtocolError(ErrorCode::PermissionDenied, "role '" + options_.role + "' may not allocate pools");
     }
+    // Opened before the discovery wait, so readers have matched them by the first write.
+    const auto shape_writer = writer_of(shape_topic_, "aquapool_pool_shape");
+    writer_of(marker_topic_, "aquapool_commit_marker");
+    writer_of(element_topics_.at(request.kind), "the element topic");
     // Without a server, "allocate an existing pool" means: whoever already publishes
     // its shape within the discovery wait owns it, and this is an attach.
     if (const auto existing = find_published(request.name, options_.dds_discovery_wait)) {
@@ -256,7 +258,7 @@ class DdsTransport::Participant {
     shape.kind = static_cast<uint8_t>(request.kind);
     shape.element_size = size;
     shape.element_count = request.element_count;
-    check_write(dds_write(shape_writer_, &shape), "publishing the pool shape");
+    check_write(dds_write(shape_writer, &shape), "publishing the pool shape");
     write_marker(request.name, 0, steady_now_ns(), 0, {});
     return remembered;
   }
@@ -344,6 +346,7 @@ class DdsTransport::Participant {
     const auto commit_time = steady_now_ns();
     const auto version = state.commit(ranges, commit_time, present_at_ns);  // validates the whole batch first
     std::vector<std::uint32_t> changed;
+    const auto element_writer = writer_of(element_topics_.at(state.info().kind), "the element topic");
     aquapool_dds_ElementSample sample{};
     sample.pool = const_cast<char*>(pool.c_str());
     sample.version = version;
@@ -355,7 +358,7 @@ class DdsTransport::Participant {
         sample.bytes._length = state.element_size();
         sample.bytes._maximum = state.element_size();
         sample.bytes._release = false;
-        check_write(dds_write(element_writers_.at(state.info().kind), &sample), "writing an element");
+        check_write(dds_write(element_writer, &sample), "writing an element");
         changed.push_back(sample.index);
       }
     }
@@ -379,10 +382,10 @@ class DdsTransport::Participant {
   dds_entity_t participant_ = 0;
   dds_entity_t shape_topic_ = 0;
   dds_entity_t marker_topic_ = 0;
-  dds_entity_t shape_writer_ = 0;
-  dds_entity_t marker_writer_ = 0;
   std::map<protocol::PoolKind, dds_entity_t> element_topics_;
-  std::map<protocol::PoolKind, dds_entity_t> element_writers_;
+  std::string credentials_;  // USER_DATA of every writer (client/dds/writer_credentials.hpp)
+  std::mutex writers_mutex_;
+  std::map<dds_entity_t, dds_entity_t> writers_;  // topic → this participant's writer
   dds_entity_t waitset_ = 0;
   dds_entity_t wake_ = 0;
   std::thread event_thread_;
@@ -401,6 +404,26 @@ class DdsTransport::Participant {
 
   const protocol::RoleRights& own_rights() const { return *rights_table_.find(options_.role); }
 
+  // credentials_ is set once, in connect(), before any writer opens.
+  dds_qos_t* writer_qos_with_credentials() const {
+    dds_qos_t* qos = pool_qos(options_);
+    dds_qset_userdata(qos, credentials_.data(), credentials_.size());
+    return qos;
+  }
+
+  dds_entity_t writer_of(dds_entity_t topic, const char* topic_name) {
+    std::lock_guard lock(writers_mutex_);
+    if (const auto found = writers_.find(topic); found != writers_.end()) return found->second;
+    dds_qos_t* qos = writer_qos_with_credentials();
+    const auto writer = dds_create_writer(participant_, topic, qos, nullptr);
+    dds_delete_qos(qos);
+    if (writer == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) {
+      throw ProtocolError(ErrorCode::PermissionDenied,
+                          std::string("DDS Security's permissions do not let this participant publish ") + topic_name);
+    }
+    return writers_.emplace(topic, checked(writer, "creating a writer")).first->second;
+  }
+
   static void check_write(dds_return_t code, const char* what) {
     if (code < 0) throw ProtocolError(ErrorCode::Timeout, dds_error(what, code));
   }
@@ -417,7 +440,7 @@ class DdsTransport::Participant {
     marker.elements._length = static_cast<uint32_t>(elements.size());
     marker.elements._maximum = marker.elements._length;
     marker.elements._release = false;
-    check_write(dds_write(marker_writer_, &marker), "writing a commit marker");
+    check_write(dds_write(writer_of(marker_topic_, "aquapool_commit_marker"), &marker), "writing a commit marker");
   }
 
   std::optional<protocol::PoolInfo> local_info(const std::string& pool) const {

@@ -18,7 +18,8 @@ namespace {
 // most one frame ahead of another), with room for a burst between two takes.
 constexpr int32_t kArrivalDepth = 4;
 constexpr int32_t kArrivalReaderDepth = 16;
-constexpr int32_t kClockDepth = 16;
+// One outstanding ping per requester: only the newest request and reply matter.
+constexpr int32_t kClockDepth = 1;
 
 std::int64_t steady_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -73,12 +74,16 @@ SyncChannels::SyncChannels(dds_entity_t participant, dds_entity_t waitset, const
   std::tie(candidate_reader_, candidate_writer_) =
       open_topic(participant, waitset, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
                  sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, 1), writer_qos, 1);
+  // TRANSIENT_LOCAL although a ping is short-lived: a reference found through its
+  // candidate sample may not have matched this writer yet (nor its reply writer this
+  // reader); the newest request and reply then still arrive once they match, instead
+  // of the ping waiting out the whole timeout.
   std::tie(request_reader_, request_writer_) =
       open_topic(participant, waitset, &aquapool_dds_ClockRequest_desc, "aquapool_clock_request",
-                 sync_qos(request_timeout, DDS_DURABILITY_VOLATILE, kClockDepth), writer_qos, kClockDepth);
+                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kClockDepth), writer_qos, kClockDepth);
   std::tie(reply_reader_, reply_writer_) =
       open_topic(participant, waitset, &aquapool_dds_ClockReply_desc, "aquapool_clock_reply",
-                 sync_qos(request_timeout, DDS_DURABILITY_VOLATILE, kClockDepth), writer_qos, kClockDepth);
+                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kClockDepth), writer_qos, kClockDepth);
   candidates_.insert(self_);
   announced_reference_ = self_;
   aquapool_dds_ClockCandidate candidate{};

@@ -39,7 +39,8 @@ bool WriterRights::check(dds_entity_t reader, dds_instance_handle_t publication,
     }
   }
   if (refusal.empty()) return true;
-  if (warned_.emplace(publication, std::string(subject)).second) {
+  // Keyed by the reason too: "no longer known" may come before the real reason does.
+  if (warned_.emplace(publication, std::string(subject) + '\n' + refusal).second) {
     const bool named = found != nullptr && !found->identity.client_name.empty();
     spdlog::warn("DDS: '{}': dropping what writer '{}' (participant {}) sends: {}", subject,
                  named ? found->identity.client_name : "unnamed", found ? found->participant : "unknown", refusal);

@@ -3,7 +3,7 @@
 // a sample came from, whether that writer's participant proved the shared token
 // (client/dds/writer_credentials.hpp) and whether its role may write the pool, with
 // the roles of protocol/access_rights.hpp. A refused writer is named in one warning
-// per pool; its samples are dropped before anything applies them.
+// per pool and reason; its samples are dropped before anything applies them.
 //
 // Thread-safe: the event thread and callers of allocate/attach both ask.
 
@@ -47,7 +47,7 @@ class WriterRights {
   protocol::AccessRights rights_;
   std::mutex mutex_;
   std::map<dds_instance_handle_t, Writer> writers_;
-  std::set<std::pair<dds_instance_handle_t, std::string>, std::less<>> warned_;
+  std::set<std::pair<dds_instance_handle_t, std::string>, std::less<>> warned_;  // writer, subject + reason
 };
 
 }  // namespace aquapool::client::dds

@@ -93,7 +93,9 @@ TEST(DdsRightsIntegrationTest, AWriterWithTheWrongTokenIsNeverAppliedAndIsNamed)
                                          "--name", "forger"});
   ASSERT_EQ(forger.line(), "allocated");
   ASSERT_EQ(forger.line(), "wrote 5");
-  ASSERT_TRUE(wait_for([&] { return warnings.any_containing("'forger'", "does not match"); }, 10s))
+  // A hang guard only: discovery of the new process now and then takes longer than the
+  // first burst, and Cyclone's next participant announcement is 30 s later.
+  ASSERT_TRUE(wait_for([&] { return warnings.any_containing("'forger'", "does not match"); }, 45s))
       << "no warning named the unauthorised writer";
 
   // The authorised writer's commit still goes through, and is all the subscriber saw.

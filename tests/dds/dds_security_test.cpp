@@ -31,7 +31,7 @@ class DdsSecurityIntegrationTest : public ::testing::Test {
     dir_ = std::filesystem::temp_directory_path() / ("aquapool-dds-security." + std::to_string(getpid()));
     std::filesystem::remove_all(dir_);
     const auto command = std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/dds-security/make-identities.sh " +
-                         dir_.string() + " writer node > " + dir_.string() + ".log 2>&1";
+                         dir_.string() + " writer:writer node:node > " + dir_.string() + ".log 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << "see " << dir_.string() << ".log";
   }
   void TearDown() override {
@@ -68,6 +68,24 @@ TEST_F(DdsSecurityIntegrationTest, CertifiedParticipantsShareAPoolAndAnUncertifi
     FAIL() << "a pool of a participant without a certificate was visible";
   } catch (const protocol::ProtocolError& error) {
     EXPECT_EQ(error.code(), protocol::ErrorCode::UnknownPool);
+  }
+}
+
+TEST_F(DdsSecurityIntegrationTest, ANodeIdentityMayNotPublishAPoolWhateverRoleItClaims) {
+  // The token check would let a process claiming role "writer" allocate; the node
+  // certificate's permissions do not let it open the pool writers.
+  ClientOptions options;
+  options.transport = "dds";
+  options.dds_domain = secure_domain();
+  options.dds_config = (dir_ / "node.xml").string();
+  options.role = "writer";
+  Client impostor(options);
+  try {
+    impostor.allocate("dds-secure-impostor." + std::to_string(getpid()), protocol::PoolKind::Data, 2, 4);
+    FAIL() << "a node identity published a pool";
+  } catch (const protocol::ProtocolError& error) {
+    EXPECT_EQ(error.code(), protocol::ErrorCode::PermissionDenied);
+    EXPECT_NE(std::string(error.what()).find("aquapool_pool_shape"), std::string::npos) << error.what();
   }
 }
 
