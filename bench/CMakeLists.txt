@@ -14,6 +14,7 @@ add_library(aquapool_bench
   compare_results.cpp
   compare_run.cpp
   compare_sampler.cpp
+  ddssync_bench.cpp
   droplet_bench.cpp
   fault_bench.cpp
   fault_run.cpp
