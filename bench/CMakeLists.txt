@@ -11,6 +11,7 @@ add_library(aquapool_bench
   compare_bench.cpp
   compare_link.cpp
   compare_payload.cpp
+  compare_render.cpp
   compare_results.cpp
   compare_run.cpp
   compare_sampler.cpp
@@ -22,6 +23,7 @@ add_library(aquapool_bench
   ibl_bench.cpp
   journal_bench.cpp
   lit_frame_bench.cpp
+  load_average.cpp
   multihost_run.cpp
   netns.cpp
   pingpong.cpp

@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
 
 #include "bench/compare_link.hpp"
+#include "bench/compare_render.hpp"
 #include "bench/compare_results.hpp"
 #include "bench/compare_run.hpp"
 #include "bench/compare_sampler.hpp"
+#include "bench/load_average.hpp"
 #include "bench/plot.hpp"
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
@@ -22,13 +23,6 @@ namespace {
 constexpr double kSampleHz = 20;  // the coherence bench's grab rate
 constexpr std::uint32_t kSamplerSeed = 20020101;  // any fixed value: the same instants for every system
 constexpr double kSettleSeconds = 0.3;  // measured messages before the first sample, and after the last
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one;
-  in >> one;
-  return one.empty() ? "?" : one;
-}
 
 struct FanoutRow {
   std::string system, note;
@@ -172,6 +166,7 @@ CompareOptions quick_compare_options(CompareOptions options) {
   options.seconds = 0.5;
   options.warmup_messages = 5;
   options.samples = 10;
+  options.skip_render = true;  // covered by coherence_dds_integration_test; nodes take seconds to start
   return options;
 }
 
@@ -254,8 +249,10 @@ int run_compare_bench(const CompareOptions& options) {
               << " ms:\n";
     table.print(std::cout);
     table.write_csv(options.out_dir + "/compare_coherence.csv");
+    if (!options.skip_render && !run_render_coherence(options)) failed = true;
   }
-  std::cout << "\nwrote " << options.out_dir << "/compare_fanout.csv, compare_coherence.csv and compare_p99_*.png\n";
+  std::cout << "\nwrote " << options.out_dir
+            << "/compare_fanout.csv, compare_coherence.csv, compare_render_coherence.csv and compare_p99_*.png\n";
   return failed ? 1 : 0;
 }
 

@@ -5,7 +5,8 @@
 // the bench process to subscriber processes (aquapool-compare-peer):
 //   fan-out:   latency p50/p99/max, delivered updates/s and MB/s, messages lost;
 //   coherence: Test B at state level, no rendering — display processes with a 60 Hz
-//              frame loop, free or locked, sampled at 20 Hz for disagreement.
+//              frame loop, free or locked, sampled at 20 Hz for disagreement; and for
+//              aquapool over TCP and DDS also with real render nodes (compare_render.hpp).
 // The bench starts and stops every server and peer itself; each step is bounded in
 // time, and children are reaped however the run ends.
 
@@ -31,7 +32,8 @@ struct CompareOptions {
   double display_fps = 60;
   double latency_budget_ms = 50;  // locked mode's D
   std::uint32_t coherence_floats = 100;
-  bool skip_fanout = false, skip_coherence = false;
+  std::uint32_t render_nodes = 2;    // Test B with aquapool-node, as in the paper
+  bool skip_fanout = false, skip_coherence = false, skip_render = false;
   std::string dds_config;  // aquapool-dds rows: another Cyclone DDS XML (empty: deploy/cyclonedds-loopback.xml)
   std::string out_dir = "out/compare";
 };

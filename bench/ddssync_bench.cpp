@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -15,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "bench/load_average.hpp"
 #include "bench/plot.hpp"
 #include "bench/server_under_test.hpp"
 #include "bench/stats.hpp"
@@ -32,14 +32,6 @@ constexpr auto kRunLimit = std::chrono::minutes(5);
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
-}
-
-// The 1-minute load: this machine is shared, so every figure says how busy it was.
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one;
-  in >> one;
-  return one;
 }
 
 // Which transport a member process uses, how it reaches the others, and for the

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <vector>
 
+#include "bench/load_average.hpp"
 #include "bench/plot.hpp"
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
@@ -146,13 +147,6 @@ double meander_mm(const Paths& paths, const PlaneFrame& plane) {
     sideways.push_back(1000 * w);
   }
   return summarize(sideways).p50;
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one;
-  in >> one;
-  return one;
 }
 
 }  // namespace

@@ -250,13 +250,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"free", "locked"}))->capture_default_str();
   compare_cmd->add_option("--displays", compare.displays, "coherence: display processes")
       ->check(CLI::Range(2u, 30u))->capture_default_str();
-  compare_cmd->add_option("--samples", compare.samples, "coherence: samples at 20 Hz")
+  compare_cmd->add_option("--samples", compare.samples, "coherence: samples (state level) and grabs (render nodes) at 20 Hz")
       ->check(CLI::Range(1u, 100000u))->capture_default_str();
   compare_cmd->add_option("--latency-budget-ms", compare.latency_budget_ms, "coherence, locked: D")
       ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
   compare_cmd->add_option("--dds-config", compare.dds_config, "aquapool-dds: loopback (default) | lan | a Cyclone DDS XML file");
   compare_cmd->add_flag("--skip-fanout", compare.skip_fanout, "coherence rows only");
   compare_cmd->add_flag("--skip-coherence", compare.skip_coherence, "fan-out rows only");
+  compare_cmd->add_flag("--skip-render", compare.skip_render, "coherence at state level only, no render nodes");
+  compare_cmd->add_option("--render-nodes", compare.render_nodes, "coherence with render nodes: aquapool-node processes")
+      ->check(CLI::Range(2u, 8u))->capture_default_str();
   compare_cmd->add_option("--out", compare.out_dir, "where tables, CSV and plots go")->capture_default_str();
   compare_cmd->add_flag("--quick", compare_quick, "smoke run: 1 and 3 subscribers x 100 floats, 0.5 s, 10 samples");
   DdsSyncOptions ddssync;
