@@ -1,6 +1,7 @@
 // The coherence bench over DDS: the animator and two render nodes share a DDS domain
 // and no aquapoold is started. The same sync-mode code path as over TCP; free and
-// locked only, as the DDS barrier is not in this build (docs/DDS.md).
+// locked here (the DDS barrier has its own tests in tests/dds, and the client suite's
+// BarrierReleasesAllMembersTogether/dds).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,29 +12,11 @@
 #include <map>
 #include <sstream>
 
+#include "tests/bench/csv_rows.hpp"
+
 namespace {
 
-std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-  auto split = [](const std::string& text) {
-    std::vector<std::string> cells;
-    std::stringstream s(text);
-    std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell);
-    return cells;
-  };
-  if (std::getline(in, line)) header = split(line);
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
-}
+using aquapool::bench::test::read_csv;
 
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -11,29 +11,11 @@
 #include <map>
 #include <sstream>
 
+#include "tests/bench/csv_rows.hpp"
+
 namespace {
 
-std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-  auto split = [](const std::string& text) {
-    std::vector<std::string> cells;
-    std::stringstream s(text);
-    std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell);
-    return cells;
-  };
-  if (std::getline(in, line)) header = split(line);
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
-}
+using aquapool::bench::test::read_csv;
 
 TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-coherence-" + std::to_string(getpid()));
