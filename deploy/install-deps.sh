@@ -37,7 +37,9 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}"
 # aquapool-bench compare starts its own redis-server on an ephemeral port; the system
-# service the package starts would only sit on port 6379.
-if command -v systemctl >/dev/null 2>&1 && systemctl is-enabled redis-server >/dev/null 2>&1; then
+# service the package starts would only sit on port 6379. Only a service this script
+# just installed is stopped: a Redis the host already ran is left alone.
+if [[ " ${missing[*]} " == *" redis-server "* ]] && command -v systemctl >/dev/null 2>&1 &&
+   systemctl is-enabled redis-server >/dev/null 2>&1; then
   systemctl disable --now redis-server
 fi
