@@ -244,10 +244,14 @@ class DdsTransport::Participant {
     if (const auto existing = find_published(request.name, options_.dds_discovery_wait)) {
       if (existing->kind != request.kind || existing->element_size != size ||
           existing->element_count != request.element_count) {
-        throw ProtocolError(ErrorCode::KindMismatch, "pool '" + request.name + "' is already published as " +
-                                                         std::string(pools::kind_name(existing->kind)) + " × " +
-                                                         std::to_string(existing->element_count) + " of " +
-                                                         std::to_string(existing->element_size) + " bytes");
+        // The code and wording of aquapoold's refusal (server/pool_registry.cpp).
+        throw ProtocolError(ErrorCode::PoolExists,
+                            "pool '" + request.name + "' exists as " + std::to_string(existing->element_count) + " " +
+                                std::string(pools::kind_name(existing->kind)) + " elements of " +
+                                std::to_string(existing->element_size) + " bytes, not " +
+                                std::to_string(request.element_count) + " " +
+                                std::string(pools::kind_name(request.kind)) + " elements of " + std::to_string(size) +
+                                " bytes");
       }
       return remember(*existing);
     }

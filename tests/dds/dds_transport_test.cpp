@@ -211,7 +211,8 @@ TEST(DdsTransport, AllocatingAPublishedPoolWithAnotherShapeIsRefused) {
     third.allocate(pool, protocol::PoolKind::Data, 5, 8);
     FAIL() << "a second shape for one pool was accepted";
   } catch (const protocol::ProtocolError& error) {
-    EXPECT_EQ(error.code(), protocol::ErrorCode::KindMismatch);
+    EXPECT_EQ(error.code(), protocol::ErrorCode::PoolExists);  // as aquapoold answers
+    EXPECT_NE(std::string(error.what()).find("not 5 data elements"), std::string::npos) << error.what();
   }
 }
 

@@ -173,12 +173,10 @@ TEST_P(ClientTransportIntegrationTest, BadRequestsFailWithTheirCodeAndChangeNoth
   EXPECT_EQ(failure_of([&] { writer.write_element(scene, 0, pools::encode_floats(too_short)); }).code,
             ErrorCode::WrongElementSize);
   EXPECT_EQ(failure_of([&] { writer.allocate("", PoolKind::Data, 1, 4); }).code, ErrorCode::InvalidArgument);
-  // The same name with another shape is refused, naming the pool. The two transports
-  // disagree on the code (reported, to be unified in client/dds/): aquapoold says the
-  // pool exists, the DDS transport that the published shape does not match.
-  const ErrorCode reshaped = GetParam() == "tcp" ? ErrorCode::PoolExists : ErrorCode::KindMismatch;
+  // The same name with another shape is refused with one code on both transports,
+  // naming the pool.
   const auto refused = failure_of([&] { writer.allocate(scene.name(), PoolKind::Data, kElements + 1, kFloats * 4); });
-  EXPECT_EQ(refused.code, reshaped);
+  EXPECT_EQ(refused.code, ErrorCode::PoolExists);
   EXPECT_NE(refused.message.find(scene.name()), std::string::npos) << refused.message;
 
   Client reader(options_for("reader", "node"));
