@@ -11,15 +11,12 @@
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
 #include "client/client.hpp"
+#include "client/steady_clock.hpp"
 
 namespace aquapool::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
-}
 
 client::ClientOptions options_for(std::uint16_t port, const std::string& name, const std::string& role) {
   client::ClientOptions o;
@@ -41,7 +38,7 @@ class GoodClients {
     subscriber_.subscribe(subscriber_.attach(pool_name), [this](const pools::Pool& state, const protocol::Update& update) {
       if (update.commits == 0) return;  // the snapshot
       std::lock_guard lock(mutex_);
-      latency_us_.push_back(static_cast<double>(now_ns() - state.commit_time_ns()) / 1000.0);
+      latency_us_.push_back(static_cast<double>(client::steady_now_ns() - state.commit_time_ns()) / 1000.0);
     });
   }
 

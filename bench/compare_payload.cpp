@@ -3,15 +3,8 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
-#include <time.h>
 
 namespace aquapool::bench {
-
-std::int64_t monotonic_now_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
-}
 
 void fill_payload(std::span<std::byte> payload, const PayloadHeader& header) {
   if (payload.size() < kPayloadHeaderBytes || payload.size() % sizeof(float) != 0) {

@@ -27,8 +27,6 @@ struct PayloadHeader {
 inline constexpr std::size_t kPayloadHeaderBytes = 24;
 inline constexpr std::uint32_t kMinPayloadFloats = kPayloadHeaderBytes / sizeof(float);
 
-std::int64_t monotonic_now_ns();
-
 // Writes the header and the fill; throws std::invalid_argument when `payload` is
 // shorter than the header or not a whole number of floats.
 void fill_payload(std::span<std::byte> payload, const PayloadHeader& header);

@@ -15,16 +15,13 @@
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
 #include "client/client.hpp"
+#include "client/steady_clock.hpp"
 #include "pools/elements.hpp"
 
 namespace aquapool::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
-}
 
 // Latencies one subscriber saw, filled on its event thread and read after the run.
 struct SubscriberLog {
@@ -67,7 +64,7 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
     subscribers.push_back(
         std::make_unique<client::Client>(client_options(options, server, "fanout-sub-" + std::to_string(i), "node")));
     subscribers.back()->subscribe(subscribers.back()->attach("fanout"), [&log, &measure_from](const pools::Pool&, const protocol::Update& update) {
-      const double latency = static_cast<double>(now_ns() - update.commit_time_ns) / 1000.0;
+      const double latency = static_cast<double>(client::steady_now_ns() - update.commit_time_ns) / 1000.0;
       std::lock_guard lock(log.mutex);
       log.last_version = update.version;
       if (update.commits == 0 || update.version < measure_from.load()) return;

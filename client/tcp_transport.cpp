@@ -14,6 +14,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "client/steady_clock.hpp"
 #include "protocol/auth_proof.hpp"
 #include "protocol/codec.hpp"
 
@@ -27,11 +28,6 @@ using protocol::Message;
 using protocol::ProtocolError;
 
 namespace {
-
-std::int64_t steady_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 protocol::Nonce random_nonce() {
   // A client nonce must not repeat, it need not be secret: random_device suffices.

@@ -19,6 +19,7 @@
 #include "client/dds/take_samples.hpp"
 #include "client/dds/writer_credentials.hpp"
 #include "client/dds/writer_rights.hpp"
+#include "client/steady_clock.hpp"
 #include "pool_topics.h"
 #include "pools/elements.hpp"
 #include "pools/pool.hpp"
@@ -30,11 +31,6 @@ using protocol::ErrorCode;
 using protocol::ProtocolError;
 
 namespace {
-
-std::int64_t steady_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 std::string dds_error(const char* what, dds_return_t code) {
   return std::string(what) + ": " + dds_strretcode(code);

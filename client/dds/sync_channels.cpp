@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "client/dds/take_samples.hpp"
+#include "client/steady_clock.hpp"
 #include "sync_topics.h"
 
 namespace aquapool::client::dds {
@@ -20,11 +21,6 @@ constexpr int32_t kArrivalDepth = 4;
 constexpr int32_t kArrivalReaderDepth = 16;
 // One outstanding ping per requester: only the newest request and reply matter.
 constexpr int32_t kClockDepth = 1;
-
-std::int64_t steady_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 dds_entity_t checked(dds_entity_t entity, const char* what) {
   if (entity < 0) throw ProtocolError(ErrorCode::Internal, std::string(what) + ": " + dds_strretcode(entity));

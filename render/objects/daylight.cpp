@@ -4,13 +4,17 @@
 
 namespace aquapool::render {
 
-void enable_daylight() {
+void enable_light0_with_colour_material() {
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
   glEnable(GL_NORMALIZE);
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+}
+
+void enable_daylight() {
+  enable_light0_with_colour_material();
   // w = 0: a direction (towards the light), in world coordinates because the modelview
   // holds the camera's view when this runs.
   const GLfloat direction[4] = {-0.35f, 1.0f, -0.55f, 0.0f};

@@ -8,4 +8,8 @@ namespace aquapool::render {
 
 void enable_daylight();
 
+// The fixed-function set-up every lit object shares, whatever its light: GL_LIGHT0 on,
+// normals renormalised, glColor as ambient and diffuse material, both faces lit.
+void enable_light0_with_colour_material();
+
 }  // namespace aquapool::render

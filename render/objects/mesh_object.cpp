@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "render/json_reader.hpp"
+#include "render/objects/daylight.hpp"
 #include "render/mesh/mesh_file.hpp"
 
 namespace aquapool::render {
@@ -28,12 +29,7 @@ void draw_default_lit(const mesh::TriangleMesh& mesh, const Color& albedo) {
   glPopMatrix();
   glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_NORMALIZE);
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  enable_light0_with_colour_material();
   glColor3f(albedo[0], albedo[1], albedo[2]);
   draw_triangles(mesh, nullptr);
 }

@@ -23,15 +23,11 @@
 #include <spdlog/spdlog.h>
 
 #include "client/dds/dds_transport.hpp"
+#include "client/steady_clock.hpp"
 
 namespace {
 
 using namespace aquapool;
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 // Whether stdin closed (the test's cue), without blocking.
 bool told_to_stop() {
@@ -45,10 +41,10 @@ int run_barrier(client::DdsTransport& transport, const std::string& group, std::
                 std::uint64_t frames, std::uint32_t index, std::chrono::milliseconds timeout) {
   for (std::uint64_t frame = 0; (frames == 0 || frame < frames) && !told_to_stop(); ++frame) {
     const auto version = 10 * frame + index;
-    const auto arrived = now_ns();
+    const auto arrived = client::steady_now_ns();
     std::cout << "arrive " << frame << ' ' << arrived << '\n' << std::flush;
     const auto release = transport.barrier({group, frame, version, members}, timeout);
-    const auto released = now_ns();
+    const auto released = client::steady_now_ns();
     if (!release) return 3;
     std::cout << "release " << frame << ' ' << release->frame << ' ' << release->version << ' ' << release->members
               << ' ' << (released - arrived) / 1000000 << ' ' << released << '\n'

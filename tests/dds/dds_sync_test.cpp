@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "client/dds/dds_transport.hpp"
+#include "client/steady_clock.hpp"
 #include "tests/dds/peer_process.hpp"
 
 namespace aquapool::client {
@@ -23,11 +24,6 @@ namespace {
 using namespace std::chrono_literals;
 
 std::uint32_t test_domain() { return 1 + static_cast<std::uint32_t>(getpid()) % 200; }
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 struct Arrival {
   std::uint64_t frame = 0;
@@ -208,7 +204,7 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
   auto c = std::make_unique<Member>(barrier_args(2, 0, kTimeoutMs));
   ASSERT_TRUE(wait_for([&] { return a.newest_release() >= 30 && b.newest_release() >= 30; }, 120s));
 
-  const auto killed_at = now_ns();
+  const auto killed_at = client::steady_now_ns();
   c->kill_now();
   const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
   ASSERT_TRUE(wait_for([&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 30; }, 120s))
@@ -226,7 +222,7 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
     EXPECT_GE(without_c, 29) << member->guid();
   }
 
-  const auto restarted_at = now_ns();
+  const auto restarted_at = client::steady_now_ns();
   const auto frame_at_restart = std::max(a.newest_release(), b.newest_release());
   c.reset();  // reaps the killed process
   Member restarted(barrier_args(2, 0, kTimeoutMs));
