@@ -41,9 +41,11 @@ Client::~Client() {
     stopping_ = true;
   }
   clock_cv_.notify_all();
-  if (clock_thread_.joinable()) clock_thread_.join();
-  // The transport goes first: its handlers use the replicas below.
+  // Closed before the join: a clock ping in flight then ends at once instead of
+  // holding the destructor for its whole request timeout (a reference that left
+  // never answers). Closing also stops the handlers, which use the replicas below.
   transport_->close();
+  if (clock_thread_.joinable()) clock_thread_.join();
   transport_.reset();
 }
 

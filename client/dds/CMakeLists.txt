@@ -1,11 +1,16 @@
 # The Cyclone DDS transport; only built where find_package(CycloneDDS) succeeded.
 idlc_generate(TARGET aquapool_dds_topics FILES pool_topics.idl sync_topics.idl)
+# The generated C types, compiled once (an idlc target hands its sources to every
+# target that links it) for the transport and for tests that write raw samples.
+add_library(aquapool_dds_types STATIC)
+target_link_libraries(aquapool_dds_types PRIVATE aquapool_dds_topics PUBLIC CycloneDDS::ddsc)
+target_include_directories(aquapool_dds_types PUBLIC $<TARGET_PROPERTY:aquapool_dds_topics,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_library(aquapool_client_dds STATIC
   barrier_view.cpp commit_assembler.cpp dds_transport.cpp sync_channels.cpp writer_credentials.cpp writer_rights.cpp)
 target_link_libraries(aquapool_client_dds
   PUBLIC aquapool_pools aquapool_protocol Threads::Threads
-  PRIVATE aquapool_dds_topics CycloneDDS::ddsc OpenSSL::Crypto spdlog::spdlog aquapool_warnings)
+  PRIVATE aquapool_dds_types OpenSSL::Crypto spdlog::spdlog aquapool_warnings)
 target_include_directories(aquapool_client_dds PUBLIC ${AQUAPOOL_SOURCE_ROOT})
 # The XML the transport uses unless told otherwise (the project has no install step
 # yet, so binaries run from their build tree and find it in the source tree).

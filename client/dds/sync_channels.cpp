@@ -202,8 +202,15 @@ ClockSample SyncChannels::clock_ping() {
   request.t1 = steady_now_ns();
   check_write(dds_write(request_writer_, &request), "sending a clock request");
   lock.lock();
-  const bool answered = changed_.wait_for(lock, request_timeout_, [&] { return closed_ || replies_.contains(sequence); });
+  // A reference that leaves cleanly disposes of its candidate at once; its answer will
+  // not come, so the ping ends then rather than at the timeout.
+  const auto reference_left = [&] { return !candidates_.contains(reference); };
+  const bool answered = changed_.wait_for(
+      lock, request_timeout_, [&] { return closed_ || replies_.contains(sequence) || reference_left(); });
   if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport closed during a clock ping");
+  if (!replies_.contains(sequence) && reference_left()) {
+    throw ProtocolError(ErrorCode::Timeout, "the clock reference participant " + reference + " left before it answered");
+  }
   if (!answered) {
     throw ProtocolError(ErrorCode::Timeout, "no clock reply from the reference participant " + reference + " within " +
                                                 std::to_string(request_timeout_.count()) + " ms");

@@ -20,7 +20,7 @@ target_include_directories(aquapool_dds_peer_process PUBLIC ${AQUAPOOL_SOURCE_RO
 
 add_executable(dds_transport_test dds_transport_test.cpp dds_sync_test.cpp dds_rights_test.cpp dds_security_test.cpp)
 target_link_libraries(dds_transport_test PRIVATE aquapool_client aquapool_client_dds aquapool_dds_peer_process
-  spdlog::spdlog GTest::gtest_main aquapool_warnings)
+  aquapool_dds_types spdlog::spdlog GTest::gtest_main aquapool_warnings)
 target_compile_definitions(dds_transport_test PRIVATE
   AQUAPOOL_DDS_PEER="$<TARGET_FILE:aquapool-dds-peer>"
   AQUAPOOL_DDS_SYNC_PEER="$<TARGET_FILE:aquapool-dds-sync-peer>"
