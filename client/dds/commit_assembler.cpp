@@ -15,16 +15,16 @@ CommitAssembler::CommitAssembler(protocol::PoolInfo shape) : shape_(std::move(sh
 
 bool CommitAssembler::add_element(ElementArrival element) {
   if (element.index >= shape_.element_count || element.bytes.size() != shape_.element_size) return false;
-  if (applied_ && element.version <= *applied_) return true;  // a replay of what is applied
+  if (applied_) return true;  // live commits come whole in their markers
   auto& versions = elements_[element.index];
-  if (versions.emplace(element.version, std::move(element.bytes)).second) ++pending_samples_;
+  if (versions.insert_or_assign(element.version, std::move(element.bytes)).second) ++pending_samples_;
   return true;
 }
 
 bool CommitAssembler::add_marker(MarkerArrival marker) {
   const bool fits = std::all_of(marker.elements.begin(), marker.elements.end(),
                                 [&](std::uint32_t index) { return index < shape_.element_count; });
-  if (!fits) return false;
+  if (!fits || marker.values.size() != marker.elements.size() * std::size_t{shape_.element_size}) return false;
   if (applied_ && marker.version <= *applied_) return true;
   const auto version = marker.version;
   if (markers_.emplace(version, std::move(marker)).second) ++pending_samples_;
@@ -89,21 +89,11 @@ AssembledCommits CommitAssembler::drain() {
     }
     if (!applied_) return out;
   }
-  // Live: one writer's samples arrive in order, so the next marker must be applied + 1
-  // and an element already past that version has lost the value this commit needs.
+  // Live: one writer's markers arrive in order, so the next must be applied + 1.
   while (!markers_.empty()) {
-    const auto& marker = markers_.begin()->second;
+    auto& marker = markers_.begin()->second;
     if (marker.version != *applied_ + 1) {
       out.lost = true;
-      return out;
-    }
-    std::vector<std::uint32_t> named = marker.elements;
-    std::sort(named.begin(), named.end());
-    named.erase(std::unique(named.begin(), named.end()), named.end());
-    for (const auto index : named) {
-      const auto found = elements_.find(index);
-      if (found != elements_.end() && found->second.contains(marker.version)) continue;
-      if (found != elements_.end() && found->second.rbegin()->first > marker.version) out.lost = true;
       return out;
     }
     protocol::Update update;
@@ -111,8 +101,17 @@ AssembledCommits CommitAssembler::drain() {
     update.version = marker.version;
     update.commit_time_ns = marker.commit_time_ns;
     update.present_at_ns = marker.present_at_ns;
-    for (const auto index : named) {
-      update.ranges.push_back({index, 1, std::move(elements_[index][marker.version])});
+    // A run of consecutive elements, as a writer's range writes them, is one range again.
+    const auto size = static_cast<std::ptrdiff_t>(shape_.element_size);
+    for (std::size_t i = 0; i < marker.elements.size(); ++i) {
+      const auto first = marker.values.begin() + static_cast<std::ptrdiff_t>(i) * size;
+      auto* last = update.ranges.empty() ? nullptr : &update.ranges.back();
+      if (last != nullptr && last->first + last->count == marker.elements[i]) {
+        last->count += 1;
+        last->bytes.insert(last->bytes.end(), first, first + size);
+      } else {
+        update.ranges.push_back({marker.elements[i], 1, protocol::Bytes(first, first + size)});
+      }
     }
     applied_ = marker.version;
     out.updates.push_back(std::move(update));

@@ -5,10 +5,11 @@
 // what it took and hands on what drain() returns.
 //
 // Before the first snapshot it waits for the newest marker whose commit it can
-// rebuild from what it holds; after that it applies markers strictly in version
-// order, each once every element it names has arrived at that version. A gap (a
-// marker or element sample that can no longer arrive, e.g. a reader history that
-// overflowed) sets `lost`: the caller must start over with fresh readers.
+// rebuild from the element samples it holds; after that it applies markers strictly
+// in version order, each from the bytes it carries, and needs no element samples
+// (the transport then closes its element reader). A gap (a marker or element sample
+// that can no longer arrive, e.g. a reader history that overflowed) sets `lost`: the
+// caller must start over with fresh readers.
 
 #include <cstdint>
 #include <map>
@@ -30,6 +31,7 @@ struct MarkerArrival {
   std::int64_t commit_time_ns = 0;
   std::int64_t present_at_ns = 0;
   std::vector<std::uint32_t> elements;  // the elements commit `version` changed
+  protocol::Bytes values;               // their bytes, element_size each, in that order
 };
 
 struct AssembledCommits {
@@ -45,6 +47,7 @@ class CommitAssembler {
   explicit CommitAssembler(protocol::PoolInfo shape);
 
   // Return false (and keep nothing) for a sample that does not fit the pool's shape.
+  // Of two element samples of one version, the later wins, as in the writer's batch.
   bool add_element(ElementArrival element);
   bool add_marker(MarkerArrival marker);
 

@@ -259,7 +259,7 @@ class DdsTransport::Participant {
     shape.element_size = size;
     shape.element_count = request.element_count;
     check_write(dds_write(shape_writer, &shape), "publishing the pool shape");
-    write_marker(request.name, 0, steady_now_ns(), 0, {});
+    write_marker(request.name, 0, steady_now_ns(), 0, {}, {});
     return remembered;
   }
 
@@ -346,6 +346,7 @@ class DdsTransport::Participant {
     const auto commit_time = steady_now_ns();
     const auto version = state.commit(ranges, commit_time, present_at_ns);  // validates the whole batch first
     std::vector<std::uint32_t> changed;
+    protocol::Bytes values;
     const auto element_writer = writer_of(element_topics_.at(state.info().kind), "the element topic");
     aquapool_dds_ElementSample sample{};
     sample.pool = const_cast<char*>(pool.c_str());
@@ -361,8 +362,9 @@ class DdsTransport::Participant {
         check_write(dds_write(element_writer, &sample), "writing an element");
         changed.push_back(sample.index);
       }
+      values.insert(values.end(), range.bytes.begin(), range.bytes.end());
     }
-    write_marker(pool, version, commit_time, present_at_ns, changed);
+    write_marker(pool, version, commit_time, present_at_ns, changed, values);
     return {state.info().pool_id, version, commit_time};
   }
 
@@ -429,7 +431,7 @@ class DdsTransport::Participant {
   }
 
   void write_marker(const std::string& pool, std::uint64_t version, std::int64_t commit_time_ns,
-                    std::int64_t present_at_ns, std::vector<std::uint32_t> elements) {
+                    std::int64_t present_at_ns, std::vector<std::uint32_t> elements, protocol::Bytes values) {
     aquapool_dds_CommitMarker marker{};
     marker.pool = const_cast<char*>(pool.c_str());
     marker.version = version;
@@ -440,6 +442,10 @@ class DdsTransport::Participant {
     marker.elements._length = static_cast<uint32_t>(elements.size());
     marker.elements._maximum = marker.elements._length;
     marker.elements._release = false;
+    marker.values._buffer = reinterpret_cast<uint8_t*>(values.data());
+    marker.values._length = static_cast<uint32_t>(values.size());
+    marker.values._maximum = marker.values._length;
+    marker.values._release = false;
     check_write(dds_write(writer_of(marker_topic_, "aquapool_commit_marker"), &marker), "writing a commit marker");
   }
 
@@ -542,11 +548,15 @@ class DdsTransport::Participant {
   }
 
   void close_readers(DdsSubscription& subscription) {
-    for (const auto reader : {subscription.element_reader, subscription.marker_reader}) {
-      dds_waitset_detach(waitset_, reader);
-      dds_delete(reader);
-    }
-    subscription.element_reader = subscription.marker_reader = 0;
+    close_reader(subscription.element_reader);
+    close_reader(subscription.marker_reader);
+  }
+
+  void close_reader(dds_entity_t& reader) {
+    if (reader == 0) return;
+    dds_waitset_detach(waitset_, reader);
+    dds_delete(reader);
+    reader = 0;
   }
 
   // Caller holds mutex_. Feeds one subscription's new samples to its assembler.
@@ -560,7 +570,8 @@ class DdsTransport::Participant {
         return name == sample.pool && writer_rights_.may_write(reader, info.publication_handle, name);
       };
     };
-    take_allowed<aquapool_dds_ElementSample>(
+    // Zero once the first snapshot is built (below).
+    if (subscription->element_reader != 0) take_allowed<aquapool_dds_ElementSample>(
         subscription->element_reader, from_writer_of(subscription->element_reader),
         [&](const aquapool_dds_ElementSample& sample) {
           dds::ElementArrival element{sample.index, sample.version, {}};
@@ -578,11 +589,13 @@ class DdsTransport::Participant {
           if (!subscription->writer_epoch) subscription->writer_epoch = sample.epoch;
           if (sample.epoch != *subscription->writer_epoch) writer_restarted = true;
           if (writer_restarted) return;
+          const auto* values = reinterpret_cast<const std::byte*>(sample.values._buffer);
           dds::MarkerArrival marker{sample.version, sample.commit_time_ns, sample.present_at_ns,
-                                    {sample.elements._buffer, sample.elements._buffer + sample.elements._length}};
+                                    {sample.elements._buffer, sample.elements._buffer + sample.elements._length},
+                                    {values, values + sample.values._length}};
           if (!assembler.add_marker(std::move(marker))) {
-            spdlog::warn("DDS: pool '{}': dropped commit marker {} naming elements outside the pool", name,
-                         sample.version);
+            spdlog::warn("DDS: pool '{}': dropped commit marker {} (names elements outside the pool, or its "
+                         "bytes do not match them)", name, sample.version);
           }
         });
     Delivery delivery{subscription, assembler.drain()};
@@ -593,6 +606,10 @@ class DdsTransport::Participant {
       close_readers(*subscription);
       open_readers(*subscription);
       subscription->writer_epoch.reset();
+    } else if (assembler.has_snapshot()) {
+      // Markers carry every later commit whole: the element samples, sent to every
+      // element reader, would only double each commit's traffic.
+      close_reader(subscription->element_reader);
     }
     return delivery;
   }

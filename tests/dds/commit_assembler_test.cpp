@@ -1,7 +1,10 @@
 // The commit-marker rules without DDS: every interleaving of element samples and
 // markers yields whole commits only, a late joiner rebuilds the newest whole state,
-// and a sample that can no longer arrive is reported instead of drawn around.
+// live commits come from their markers alone, and a marker that can no longer arrive
+// is reported instead of drawn around.
 #include "client/dds/commit_assembler.hpp"
+
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
@@ -14,8 +17,10 @@ ElementArrival element(std::uint32_t index, std::uint64_t version, std::uint8_t 
   return {index, version, protocol::Bytes(4, std::byte{value})};
 }
 
-MarkerArrival marker(std::uint64_t version, std::vector<std::uint32_t> elements) {
-  return {version, static_cast<std::int64_t>(version) * 10, 0, std::move(elements)};
+// Commit `version` changed `elements`, each of which it set to `value`.
+MarkerArrival marker(std::uint64_t version, std::vector<std::uint32_t> elements, std::uint8_t value = 0) {
+  protocol::Bytes values(elements.size() * 4, std::byte{value});
+  return {version, static_cast<std::int64_t>(version) * 10, 0, std::move(elements), std::move(values)};
 }
 
 TEST(CommitAssembler, WaitsForTheFirstMarkerBeforeAnySnapshot) {
@@ -36,33 +41,45 @@ TEST(CommitAssembler, EmptyFirstMarkerGivesAZeroSnapshot) {
   EXPECT_EQ(out.snapshot->data, protocol::Bytes(12, std::byte{0}));
 }
 
-TEST(CommitAssembler, MarkerBeforeItsElementsWaitsForAllOfThem) {
+TEST(CommitAssembler, LiveCommitsComeWholeFromTheirMarkersAlone) {
   CommitAssembler assembler(shape(2));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
-  assembler.add_marker(marker(1, {0, 1}));
-  assembler.add_element(element(0, 1, 9));
-  EXPECT_TRUE(assembler.drain().updates.empty());  // element 1 still missing: no half commit
-  assembler.add_element(element(1, 1, 9));
+  assembler.add_element(element(0, 1, 7));  // not needed, and not mixed in
+  assembler.add_marker(marker(1, {0, 1}, 9));
   const auto out = assembler.drain();
   ASSERT_EQ(out.updates.size(), 1u);
   EXPECT_EQ(out.updates[0].version, 1u);
   EXPECT_EQ(out.updates[0].commit_time_ns, 10);
-  ASSERT_EQ(out.updates[0].ranges.size(), 2u);
-  EXPECT_EQ(out.updates[0].ranges[1].bytes, protocol::Bytes(4, std::byte{9}));
+  ASSERT_EQ(out.updates[0].ranges.size(), 1u);
+  EXPECT_EQ(out.updates[0].ranges[0].first, 0u);
+  EXPECT_EQ(out.updates[0].ranges[0].count, 2u);
+  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(8, std::byte{9}));
 }
 
-TEST(CommitAssembler, ElementsOfTheNextCommitDoNotLeakIntoThisOne) {
-  CommitAssembler assembler(shape(1));
+TEST(CommitAssembler, ConsecutiveElementsBecomeOneRangeAndOthersTheirOwn) {
+  CommitAssembler assembler(shape(8));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
-  assembler.add_element(element(0, 1, 1));
-  assembler.add_element(element(0, 2, 2));  // commit 2 arrived before marker 1
-  assembler.add_marker(marker(1, {0}));
-  auto out = assembler.drain();
+  assembler.add_marker(marker(1, {2, 3, 5}, 1));
+  const auto out = assembler.drain();
   ASSERT_EQ(out.updates.size(), 1u);
-  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(4, std::byte{1}));
-  assembler.add_marker(marker(2, {0}));
+  const auto& ranges = out.updates[0].ranges;
+  ASSERT_EQ(ranges.size(), 2u);
+  EXPECT_EQ(ranges[0], (protocol::ElementRange{2, 2, protocol::Bytes(8, std::byte{1})}));
+  EXPECT_EQ(ranges[1], (protocol::ElementRange{5, 1, protocol::Bytes(4, std::byte{1})}));
+}
+
+TEST(CommitAssembler, LateJoinerRebuildsAtItsMarkerWithoutLaterElementsLeakingIn) {
+  CommitAssembler assembler(shape(1));
+  assembler.add_element(element(0, 1, 1));
+  assembler.add_element(element(0, 2, 2));  // commit 2's element came before marker 2
+  assembler.add_marker(marker(1, {0}, 1));
+  auto out = assembler.drain();
+  ASSERT_TRUE(out.snapshot);
+  EXPECT_EQ(out.snapshot->pool.version, 1u);
+  EXPECT_EQ(out.snapshot->data, protocol::Bytes(4, std::byte{1}));
+  assembler.add_marker(marker(2, {0}, 2));
   out = assembler.drain();
   ASSERT_EQ(out.updates.size(), 1u);
   EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(4, std::byte{2}));
@@ -74,16 +91,16 @@ TEST(CommitAssembler, LateJoinerMidCommitRebuildsTheLastWholeCommit) {
   assembler.add_element(element(0, 3, 3));
   assembler.add_element(element(1, 3, 3));
   assembler.add_element(element(0, 4, 4));
-  assembler.add_marker(marker(3, {0, 1}));
+  assembler.add_marker(marker(3, {0, 1}, 3));
   auto out = assembler.drain();
   ASSERT_TRUE(out.snapshot);
   EXPECT_EQ(out.snapshot->pool.version, 3u);
   EXPECT_EQ(out.snapshot->data, protocol::Bytes(8, std::byte{3}));
-  assembler.add_element(element(1, 4, 4));
-  assembler.add_marker(marker(4, {0, 1}));
+  assembler.add_marker(marker(4, {0, 1}, 4));
   out = assembler.drain();
   ASSERT_EQ(out.updates.size(), 1u);
   EXPECT_EQ(out.updates[0].version, 4u);
+  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(8, std::byte{4}));
 }
 
 TEST(CommitAssembler, LateJoinerWhoseHistoryStartsAfterTheMarkerWaitsForTheNext) {
@@ -91,27 +108,27 @@ TEST(CommitAssembler, LateJoinerWhoseHistoryStartsAfterTheMarkerWaitsForTheNext)
   assembler.add_element(element(0, 6, 6));  // element 0's value at 5 has rolled out
   assembler.add_marker(marker(5, {}));
   EXPECT_FALSE(assembler.drain().snapshot);
-  assembler.add_marker(marker(6, {0}));
+  assembler.add_marker(marker(6, {0}, 6));
   const auto out = assembler.drain();
   ASSERT_TRUE(out.snapshot);
   EXPECT_EQ(out.snapshot->pool.version, 6u);
+}
+
+TEST(CommitAssembler, OfTwoElementSamplesOfOneVersionTheLaterWins) {
+  CommitAssembler assembler(shape(1));
+  assembler.add_element(element(0, 1, 1));
+  assembler.add_element(element(0, 1, 2));  // one batch wrote element 0 twice
+  assembler.add_marker(marker(1, {0, 0}, 2));
+  const auto out = assembler.drain();
+  ASSERT_TRUE(out.snapshot);
+  EXPECT_EQ(out.snapshot->data, protocol::Bytes(4, std::byte{2}));
 }
 
 TEST(CommitAssembler, MissingMarkerIsReportedLost) {
   CommitAssembler assembler(shape(1));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
-  assembler.add_element(element(0, 2, 2));
-  assembler.add_marker(marker(2, {0}));  // marker 1 never came
-  EXPECT_TRUE(assembler.drain().lost);
-}
-
-TEST(CommitAssembler, OverwrittenElementIsReportedLost) {
-  CommitAssembler assembler(shape(1));
-  assembler.add_marker(marker(0, {}));
-  assembler.drain();
-  assembler.add_element(element(0, 2, 2));  // its value at 1 was overwritten before it was taken
-  assembler.add_marker(marker(1, {0}));
+  assembler.add_marker(marker(2, {0}, 2));  // marker 1 never came
   EXPECT_TRUE(assembler.drain().lost);
 }
 
@@ -120,20 +137,24 @@ TEST(CommitAssembler, RejectsSamplesThatDoNotFitTheShape) {
   EXPECT_FALSE(assembler.add_element(element(2, 1, 1)));
   EXPECT_FALSE(assembler.add_element({0, 1, protocol::Bytes(3)}));
   EXPECT_FALSE(assembler.add_marker(marker(1, {0, 5})));
+  auto short_values = marker(1, {0, 1});
+  short_values.values.resize(7);
+  EXPECT_FALSE(assembler.add_marker(short_values));
   EXPECT_TRUE(assembler.add_marker(marker(0, {})));
 }
 
-TEST(CommitAssembler, DuplicateNamesAndReplaysAreHarmless) {
+TEST(CommitAssembler, DuplicateNamesApplyInWrittenOrderAndReplaysAreHarmless) {
   CommitAssembler assembler(shape(1));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
-  assembler.add_element(element(0, 1, 1));
-  assembler.add_element(element(0, 1, 1));
-  assembler.add_marker(marker(1, {0, 0}));
-  assembler.add_marker(marker(1, {0, 0}));
+  auto twice = marker(1, {0, 0});
+  std::fill(twice.values.begin() + 4, twice.values.end(), std::byte{2});  // the second write wins
+  assembler.add_marker(twice);
+  assembler.add_marker(twice);
   auto out = assembler.drain();
   ASSERT_EQ(out.updates.size(), 1u);
-  EXPECT_EQ(out.updates[0].ranges.size(), 1u);
+  ASSERT_EQ(out.updates[0].ranges.size(), 2u);
+  EXPECT_EQ(out.updates[0].ranges[1].bytes, protocol::Bytes(4, std::byte{2}));
   assembler.add_marker(marker(1, {0}));  // a replay of what is applied
   out = assembler.drain();
   EXPECT_TRUE(out.updates.empty());
