@@ -10,6 +10,7 @@
 #include "bench/server_under_test.hpp"
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
+#include "bench/tcp_client_options.hpp"
 #include "client/client.hpp"
 #include "client/steady_clock.hpp"
 
@@ -18,23 +19,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-client::ClientOptions options_for(std::uint16_t port, const std::string& name, const std::string& role) {
-  client::ClientOptions o;
-  o.port = port;
-  o.client_name = name;
-  o.role = role;
-  o.request_timeout = std::chrono::seconds(5);
-  return o;
-}
-
 // A writer and a subscriber of one pool, connected before any attack starts (a
 // flood at the connection limit would refuse them otherwise).
 class GoodClients {
  public:
   GoodClients(std::uint16_t port, const std::string& pool_name)
-      : writer_(options_for(port, "good-writer", "writer")),
+      : writer_(tcp_client_options(port, "good-writer", "writer", std::chrono::seconds(5))),
         pool_(writer_.allocate(pool_name, protocol::PoolKind::Data, 16, 16)),
-        subscriber_(options_for(port, "good-subscriber", "node")) {
+        subscriber_(tcp_client_options(port, "good-subscriber", "node", std::chrono::seconds(5))) {
     subscriber_.subscribe(subscriber_.attach(pool_name), [this](const pools::Pool& state, const protocol::Update& update) {
       if (update.commits == 0) return;  // the snapshot
       std::lock_guard lock(mutex_);

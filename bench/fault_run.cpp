@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "bench/stop_on_exit.hpp"
+#include "bench/tcp_client_options.hpp"
 #include "client/client.hpp"
 #include "relay/fault_script.hpp"
 
@@ -21,12 +22,8 @@ constexpr std::uint32_t kElementBytes = kFloatsPerElement * 4;
 
 client::ClientOptions options_for(const FaultRunOptions& run, std::uint16_t port, const std::string& name,
                                   const std::string& role) {
-  client::ClientOptions o;
-  o.port = port;
+  auto o = tcp_client_options(port, name, role, std::chrono::milliseconds(1000));
   o.token = run.token;
-  o.client_name = name;
-  o.role = role;
-  o.request_timeout = std::chrono::milliseconds(1000);
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include "bench/stats.hpp"
 #include "bench/stop_on_exit.hpp"
 #include "bench/table.hpp"
+#include "bench/tcp_client_options.hpp"
 #include "client/client.hpp"
 #include "relay/relay.hpp"
 
@@ -21,6 +22,7 @@ namespace aquapool::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr auto kRequestTimeout = std::chrono::seconds(2);
 
 // Ten seconds of every fault in turn, then over again.
 constexpr const char* kSoakMix =
@@ -43,15 +45,6 @@ double resident_mb(pid_t pid) {
   return 0;
 }
 
-client::ClientOptions options_for(std::uint16_t port, const std::string& name, const std::string& role) {
-  client::ClientOptions o;
-  o.port = port;
-  o.client_name = name;
-  o.role = role;
-  o.request_timeout = std::chrono::seconds(2);
-  return o;
-}
-
 }  // namespace
 
 int run_soak_bench(const SoakOptions& options) {
@@ -62,12 +55,12 @@ int run_soak_bench(const SoakOptions& options) {
   relay::Relay relay({.target_port = server.port()});
   const std::uint32_t elements = (options.floats + 3) / 4;  // 4 floats an element
 
-  client::Client writer(options_for(server.port(), "soak-writer", "writer"));
+  client::Client writer(tcp_client_options(server.port(), "soak-writer", "writer", kRequestTimeout));
   const auto pool = writer.allocate("soak", protocol::PoolKind::Data, elements, 16);
   std::atomic<std::uint64_t> reconnects{0};
   std::vector<std::unique_ptr<client::Client>> subscribers;
   for (std::uint32_t i = 0; i < options.subscribers; ++i) {
-    auto o = options_for(relay.port(), "soak-subscriber-" + std::to_string(i), "node");
+    auto o = tcp_client_options(relay.port(), "soak-subscriber-" + std::to_string(i), "node", kRequestTimeout);
     o.on_connection = [&reconnects](const client::ConnectionEvent& e) {
       if (e.state == client::ConnectionState::Connected && e.reconnected) ++reconnects;
     };
@@ -113,7 +106,7 @@ int run_soak_bench(const SoakOptions& options) {
   // Convergence: every replica at the server's final version with its bytes.
   const auto converge_start = Clock::now();
   const auto final_version = writer.attach("soak").info_at_attach().version;
-  client::Client truth_client(options_for(server.port(), "soak-truth", "node"));
+  client::Client truth_client(tcp_client_options(server.port(), "soak-truth", "node", kRequestTimeout));
   const auto truth_pool = truth_client.attach("soak");
   truth_client.subscribe(truth_pool);
   auto truth = truth_client.reader(truth_pool);
