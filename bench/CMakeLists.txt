@@ -15,10 +15,12 @@ add_library(aquapool_bench
   compare_results.cpp
   compare_run.cpp
   compare_sampler.cpp
+  dds_depth_bench.cpp
   ddssync_bench.cpp
   droplet_bench.cpp
   fault_bench.cpp
   fault_run.cpp
+  forked_members.cpp
   fanout_bench.cpp
   ibl_bench.cpp
   journal_bench.cpp

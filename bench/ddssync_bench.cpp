@@ -2,18 +2,15 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "bench/forked_members.hpp"
 #include "bench/load_average.hpp"
 #include "bench/plot.hpp"
 #include "bench/server_under_test.hpp"
@@ -28,7 +25,7 @@ namespace {
 constexpr std::uint32_t kWarmupFrames = 20;
 // A hang guard, far above any round seen: a member that never arrives fails the run.
 constexpr auto kBarrierTimeout = std::chrono::seconds(10);
-constexpr auto kRunLimit = std::chrono::minutes(5);
+constexpr auto kRunLimit = std::chrono::seconds(300);
 
 // Which transport a member process uses, how it reaches the others, and for the
 // timeout sweep: its barrier timeout, and the frame at which member 0 dies (without a
@@ -50,8 +47,8 @@ Path dds_path(std::uint32_t domain) {
 }
 
 // What one member measures, written to its pipe as doubles.
-using MemberJob = std::vector<double> (*)(const Path& path, std::uint32_t index, std::uint32_t members,
-                                          std::uint32_t count);
+using PathJob = std::vector<double> (*)(const Path& path, std::uint32_t index, std::uint32_t members,
+                                        std::uint32_t count);
 
 std::vector<double> barrier_member(const Path& path, std::uint32_t, std::uint32_t members, std::uint32_t frames) {
   auto transport = client::make_transport(path.transport, path.options);
@@ -116,70 +113,13 @@ std::vector<double> clock_member(const Path& path, std::uint32_t, std::uint32_t 
   return out;
 }
 
-struct Member {
-  pid_t pid = -1;
-  int output = -1;
-};
-
 // Forks `members` processes that each run `job` and send back its doubles; returns
 // them concatenated. Throws if any member fails or the run exceeds its limit.
-std::vector<double> run_members(MemberJob job, const Path& path, std::uint32_t members, std::uint32_t count) {
-  std::vector<Member> children;
-  for (std::uint32_t i = 0; i < members; ++i) {
-    int fds[2];
-    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      ::close(fds[0]);
-      int status = 0;
-      try {
-        const auto values = job(path, i, members, count);
-        const auto* bytes = reinterpret_cast<const char*>(values.data());
-        std::size_t left = values.size() * sizeof(double);
-        while (left > 0) {
-          const auto wrote = ::write(fds[1], bytes, left);
-          if (wrote <= 0) break;
-          bytes += wrote;
-          left -= static_cast<std::size_t>(wrote);
-        }
-      } catch (const std::exception& error) {
-        std::cerr << "ddssync member: " << error.what() << "\n";
-        status = 1;
-      }
-      ::close(fds[1]);
-      _exit(status);  // not exit(): the parent's static state is not this process's to tear down
-    }
-    ::close(fds[1]);
-    children.push_back({pid, fds[0]});
-  }
+std::vector<double> run_members(PathJob job, const Path& path, std::uint32_t members, std::uint32_t count) {
   std::vector<double> values;
-  const auto deadline = std::chrono::steady_clock::now() + kRunLimit;
-  bool failed = false;
-  for (auto& child : children) {
-    std::string bytes;
-    char chunk[65536];
-    for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-      pollfd input{child.output, POLLIN, 0};
-      if (left.count() <= 0 || poll(&input, 1, static_cast<int>(left.count())) <= 0) {
-        failed = true;
-        break;
-      }
-      const auto got = read(child.output, chunk, sizeof chunk);
-      if (got <= 0) break;
-      bytes.append(chunk, static_cast<std::size_t>(got));
-    }
-    ::close(child.output);
-    if (failed) kill(child.pid, SIGKILL);
-    int status = 0;
-    waitpid(child.pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) failed = true;
-    const auto old = values.size();
-    values.resize(old + bytes.size() / sizeof(double));
-    std::memcpy(values.data() + old, bytes.data(), bytes.size() / sizeof(double) * sizeof(double));
-  }
-  if (failed) throw std::runtime_error("a DDS member process failed or ran past " + std::to_string(kRunLimit.count()) + " min");
+  const auto each = run_forked_members(
+      members, [&](std::uint32_t index) { return job(path, index, members, count); }, kRunLimit, "ddssync member");
+  for (const auto& member : each) values.insert(values.end(), member.begin(), member.end());
   return values;
 }
 

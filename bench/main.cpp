@@ -12,6 +12,7 @@
 #include "bench/cluster_run.hpp"
 #include "bench/coherence_bench.hpp"
 #include "bench/compare_bench.hpp"
+#include "bench/dds_depth_bench.hpp"
 #include "bench/ddssync_bench.hpp"
 #include "bench/droplet_bench.hpp"
 #include "bench/fanout_bench.hpp"
@@ -271,10 +272,24 @@ int main(int argc, char** argv) {
   ddssync_cmd->add_option("--timeouts-ms", ddssync.timeouts_ms, "barrier timeouts to sweep")
       ->check(CLI::Range(1u, 10000u))->capture_default_str();
   ddssync_cmd->add_option("--out", ddssync.out_dir, "where the CSV and plot go")->capture_default_str();
+  DdsDepthOptions ddsdepth;
+  auto* ddsdepth_cmd = app.add_subcommand("ddsdepth", "DDS history depth: an unpaced writer against a subscriber's re-reads");
+  ddsdepth_cmd->add_option("--depths", ddsdepth.depths, "dds_history_depth values")->check(CLI::Range(1u, 1024u))
+      ->capture_default_str();
+  ddsdepth_cmd->add_option("--commits", ddsdepth.commits, "commits per run")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  ddsdepth_cmd->add_option("--elements", ddsdepth.elements, "elements per commit (4 floats each)")
+      ->check(CLI::Range(1u, 4096u))->capture_default_str();
+  ddsdepth_cmd->add_option("--subscriber-work-us", ddsdepth.subscriber_work_us, "the subscriber's time per update")
+      ->check(CLI::Range(0u, 1000000u))->capture_default_str();
+  ddsdepth_cmd->add_option("--repeats", ddsdepth.repeats, "runs per depth")->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  ddsdepth_cmd->add_option("--out", ddsdepth.out_dir, "where the CSV and plot go")->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
   try {
     if (*ddssync_cmd) return run_ddssync_bench(ddssync);
+    if (*ddsdepth_cmd) return run_dds_depth_bench(ddsdepth);
     if (*tracking_cmd) return run_tracking_bench(tracking);
     if (*fanout_cmd) return run_fanout_bench(fanout);
     if (*cluster_cmd) return run_cluster(cluster);
