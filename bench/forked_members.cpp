@@ -1,5 +1,6 @@
 #include "bench/forked_members.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
@@ -32,6 +33,9 @@ void write_all(int fd, const std::vector<double>& values) {
 
 std::vector<std::vector<double>> run_forked_members(std::uint32_t count, const MemberJob& job,
                                                     std::chrono::seconds limit, const std::string& what) {
+  // A child that logs would otherwise flush what this process had buffered, again.
+  std::cout.flush();
+  std::fflush(nullptr);
   std::vector<Member> children;
   for (std::uint32_t i = 0; i < count; ++i) {
     int fds[2];

@@ -5,6 +5,16 @@
 #include <iostream>
 
 namespace aquapool::bench {
+namespace {
+
+// A gnuplot single-quoted string: only a quote itself needs escaping, by doubling.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
 
 bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
   const std::string stem = spec.path.substr(0, spec.path.rfind('.'));
@@ -20,16 +30,16 @@ bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
   {
     std::ofstream out(script);
     out << "set terminal pngcairo size 900,560 noenhanced font 'Sans,11'\n"
-        << "set output '" << spec.path << "'\n"
-        << "set title '" << spec.title << "'\n"
-        << "set xlabel '" << spec.x_label << "'\nset ylabel '" << spec.y_label << "'\n"
+        << "set output " << quoted(spec.path) << "\n"
+        << "set title " << quoted(spec.title) << "\n"
+        << "set xlabel " << quoted(spec.x_label) << "\nset ylabel " << quoted(spec.y_label) << "\n"
         << "set grid\nset key outside right top\n";
     if (spec.log_x) out << "set logscale x\n";
     if (spec.log_y) out << "set logscale y\n";
     out << "plot ";
     for (std::size_t i = 0; i < series.size(); ++i) {
-      out << (i ? ", " : "") << "'" << data << "' index " << i << " with linespoints lw 2 pt 7 title '"
-          << series[i].title << "'";
+      out << (i ? ", " : "") << quoted(data) << " index " << i << " with linespoints lw 2 pt 7 title "
+          << quoted(series[i].title);
     }
     out << "\n";
   }
