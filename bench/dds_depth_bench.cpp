@@ -138,7 +138,7 @@ int run_dds_depth_bench(const DdsDepthOptions& options) {
   Table runs({"depth", "repeat", "commits", "commits_per_s", "write_p50_us", "write_p99_us", "re_reads",
               "skipped_commits", "half_commits", "versions_back", "lag_ms", "load_1min"});
   Table medians({"depth", "runs", "commits_per_s", "re_reads", "skipped_commits", "lag_ms"});
-  Series skipped{"commits skipped (median of the runs)", {}, {}}, lag{"lag (median of the runs)", {}, {}};
+  Series re_reads{"re-reads (median of the runs)", {}, {}}, lag{"lag (median of the runs)", {}, {}};
   bool wrong = false;
   for (const auto depth : options.depths) {
     std::vector<double> rates, rereads, skips, lags;
@@ -167,8 +167,8 @@ int run_dds_depth_bench(const DdsDepthOptions& options) {
     const auto median = [](const std::vector<double>& v) { return summarize(v).p50; };
     medians.add_row({std::to_string(depth), std::to_string(options.repeats), fixed(median(rates), 0),
                      fixed(median(rereads), 1), fixed(median(skips), 0), fixed(median(lags), 1)});
-    skipped.x.push_back(depth);
-    skipped.y.push_back(median(skips));
+    re_reads.x.push_back(depth);
+    re_reads.y.push_back(median(rereads));
     lag.x.push_back(depth);
     lag.y.push_back(std::max(median(lags), 0.1));  // a log axis; the table has the value
   }
@@ -178,13 +178,13 @@ int run_dds_depth_bench(const DdsDepthOptions& options) {
   medians.print(std::cout);
   runs.write_csv((options.out_dir / "ddsdepth-runs.csv").string());
   medians.write_csv((options.out_dir / "ddsdepth.csv").string());
-  // What depth buys (commits the slow subscriber still gets) and what it costs (how
-  // far behind the writer it ends): two plots, two units.
-  plot_lines({"DDS history depth, a subscriber too slow for its writer: commits it skips",
-              "dds_history_depth", "commits skipped of " + std::to_string(options.commits),
-              (options.out_dir / "ddsdepth-skipped.png").string(), true, false},
-             {skipped});
-  plot_lines({"DDS history depth, a subscriber too slow for its writer: how far behind it ends",
+  // What depth buys (fewer re-reads of the pool) and how far behind the writer the
+  // subscriber ends either way: two plots, two units.
+  plot_lines({"DDS history depth: how often a slow subscriber reads the pool afresh",
+              "dds_history_depth", "re-reads in a run of " + std::to_string(options.commits) + " commits",
+              (options.out_dir / "ddsdepth-rereads.png").string(), true, false},
+             {re_reads});
+  plot_lines({"DDS history depth: how far behind a slow subscriber ends",
               "dds_history_depth", "lag behind the writer's last commit (ms)",
               (options.out_dir / "ddsdepth-lag.png").string(), true, true},
              {lag});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <iterator>
+#include <span>
 
 namespace aquapool::client::dds {
 
@@ -89,34 +90,45 @@ AssembledCommits CommitAssembler::drain() {
     }
     if (!applied_) return out;
   }
-  // Live: one writer's markers arrive in order, so the next must be applied + 1.
-  while (!markers_.empty()) {
-    auto& marker = markers_.begin()->second;
-    if (marker.version != *applied_ + 1) {
+  // Live: one writer's markers arrive in order, so the next must be applied + 1. The
+  // markers taken together become one update of their newest values, as aquapoold
+  // coalesces the commits a subscriber has not yet been sent: a subscriber that fell
+  // behind catches up in one step instead of working through a backlog.
+  std::map<std::uint32_t, std::span<const std::byte>> newest;  // index → bytes in markers_
+  const MarkerArrival* last = nullptr;
+  std::uint32_t commits = 0;
+  for (const auto& [version, marker] : markers_) {
+    if (version != *applied_ + commits + 1) {
       out.lost = true;
       return out;
     }
-    protocol::Update update;
-    update.pool_id = shape_.pool_id;
-    update.version = marker.version;
-    update.commit_time_ns = marker.commit_time_ns;
-    update.present_at_ns = marker.present_at_ns;
-    // A run of consecutive elements, as a writer's range writes them, is one range again.
-    const auto size = static_cast<std::ptrdiff_t>(shape_.element_size);
+    const auto size = std::size_t{shape_.element_size};
     for (std::size_t i = 0; i < marker.elements.size(); ++i) {
-      const auto first = marker.values.begin() + static_cast<std::ptrdiff_t>(i) * size;
-      auto* last = update.ranges.empty() ? nullptr : &update.ranges.back();
-      if (last != nullptr && last->first + last->count == marker.elements[i]) {
-        last->count += 1;
-        last->bytes.insert(last->bytes.end(), first, first + size);
-      } else {
-        update.ranges.push_back({marker.elements[i], 1, protocol::Bytes(first, first + size)});
-      }
+      newest[marker.elements[i]] = std::span(marker.values).subspan(i * size, size);
     }
-    applied_ = marker.version;
-    out.updates.push_back(std::move(update));
-    forget_up_to(*applied_);
+    last = &marker;
+    ++commits;
   }
+  if (last == nullptr) return out;
+  protocol::Update update;
+  update.pool_id = shape_.pool_id;
+  update.version = last->version;
+  update.commits = commits;
+  update.commit_time_ns = last->commit_time_ns;
+  update.present_at_ns = last->present_at_ns;
+  // A run of consecutive elements is one range.
+  for (const auto& [index, bytes] : newest) {
+    auto* run = update.ranges.empty() ? nullptr : &update.ranges.back();
+    if (run == nullptr || run->first + run->count != index) {
+      update.ranges.push_back({index, 0, {}});
+      run = &update.ranges.back();
+    }
+    run->count += 1;
+    run->bytes.insert(run->bytes.end(), bytes.begin(), bytes.end());
+  }
+  applied_ = update.version;
+  out.update = std::move(update);
+  forget_up_to(*applied_);
   return out;
 }
 

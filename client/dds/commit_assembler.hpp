@@ -6,8 +6,8 @@
 //
 // Before the first snapshot it waits for the newest marker whose commit it can
 // rebuild from the element samples it holds; after that it applies markers strictly
-// in version order, each from the bytes it carries, and needs no element samples
-// (the transport then closes its element reader). A gap (a marker or element sample
+// in version order, from the bytes they carry, all that a drain finds as one update,
+// and needs no element samples (the transport then closes its element reader). A gap (a marker or element sample
 // that can no longer arrive, e.g. a reader history that overflowed) sets `lost`: the
 // caller must start over with fresh readers.
 
@@ -36,7 +36,9 @@ struct MarkerArrival {
 
 struct AssembledCommits {
   std::optional<protocol::Snapshot> snapshot;  // the first whole state
-  std::vector<protocol::Update> updates;       // then each later commit, in order
+  // Then the later commits taken since, as one update of their newest values
+  // (update.commits says how many), as aquapoold coalesces for a busy subscriber.
+  std::optional<protocol::Update> update;
   bool lost = false;
 };
 

@@ -665,8 +665,9 @@ class DdsTransport::Participant {
         snapshot_cv_.notify_all();
       }
     }
-    if (!subscription.handlers.on_update) return;
-    for (const auto& update : delivery.commits.updates) subscription.handlers.on_update(update);
+    if (delivery.commits.update && subscription.handlers.on_update) {
+      subscription.handlers.on_update(*delivery.commits.update);
+    }
   }
 };
 

@@ -1,7 +1,8 @@
 // `aquapool-bench ddsdepth` with real writer and subscriber processes over DDS: a
 // subscriber too slow for its writer never sees half a commit or a version go back
-// (the bench exits 1 if it did), re-reads when its reader history overflows, and does
-// not when the history holds every commit of the run.
+// (the bench exits 1 if it did), and takes the commits it could not keep up with
+// coalesced, as aquapoold sends them, not by re-reading the pool: at depth 16 its
+// reader holds more markers than the run writes, so nothing can be lost, yet it skips.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -24,13 +25,12 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-TEST(DdsDepthIntegrationTest, ASlowSubscriberSkipsWholeCommitsOnlyAndADeepEnoughHistorySkipsNone) {
+TEST(DdsDepthIntegrationTest, ASlowSubscriberGetsWholeCoalescedCommitsWithoutReReading) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-ddsdepth-" + std::to_string(getpid()));
   const auto log = out.string() + ".log";
-  // Depth 16: the reader keeps 1,024 markers, more than the 400 commits, so nothing can
-  // be overwritten. Depth 1: 64, while the subscriber takes 5 ms per update.
+  // 20 ms per update: 50 updates/s, far below any writer's commit rate here.
   const std::string command = std::string(AQUAPOOL_BENCH) +
-                              " ddsdepth --depths 1 16 --commits 400 --repeats 1 --subscriber-work-us 5000 --out " +
+                              " ddsdepth --depths 1 16 --commits 400 --repeats 1 --subscriber-work-us 20000 --out " +
                               out.string() + " > " + log + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << read_file(log);
 
@@ -39,13 +39,10 @@ TEST(DdsDepthIntegrationTest, ASlowSubscriberSkipsWholeCommitsOnlyAndADeepEnough
   for (const auto& row : rows) {
     EXPECT_EQ(row.at("half_commits"), "0") << "depth " << row.at("depth");
     EXPECT_EQ(row.at("versions_back"), "0") << "depth " << row.at("depth");
-    EXPECT_GE(std::stoi(row.at("skipped_commits")), 0) << "depth " << row.at("depth");
   }
-  EXPECT_EQ(rows[0].at("depth"), "1");
-  EXPECT_GE(std::stoi(rows[0].at("re_reads")), 1) << read_file(log);
   EXPECT_EQ(rows[1].at("depth"), "16");
   EXPECT_EQ(rows[1].at("re_reads"), "0") << read_file(log);
-  EXPECT_EQ(rows[1].at("skipped_commits"), "0") << read_file(log);
+  EXPECT_GT(std::stoi(rows[1].at("skipped_commits")), 0) << "commits were delivered one by one, not coalesced";
   std::filesystem::remove_all(out);
   std::filesystem::remove(log);
 }

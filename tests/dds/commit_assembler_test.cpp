@@ -48,13 +48,33 @@ TEST(CommitAssembler, LiveCommitsComeWholeFromTheirMarkersAlone) {
   assembler.add_element(element(0, 1, 7));  // not needed, and not mixed in
   assembler.add_marker(marker(1, {0, 1}, 9));
   const auto out = assembler.drain();
-  ASSERT_EQ(out.updates.size(), 1u);
-  EXPECT_EQ(out.updates[0].version, 1u);
-  EXPECT_EQ(out.updates[0].commit_time_ns, 10);
-  ASSERT_EQ(out.updates[0].ranges.size(), 1u);
-  EXPECT_EQ(out.updates[0].ranges[0].first, 0u);
-  EXPECT_EQ(out.updates[0].ranges[0].count, 2u);
-  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(8, std::byte{9}));
+  ASSERT_TRUE(out.update);
+  EXPECT_EQ(out.update->version, 1u);
+  EXPECT_EQ(out.update->commit_time_ns, 10);
+  ASSERT_EQ(out.update->ranges.size(), 1u);
+  EXPECT_EQ(out.update->ranges[0].first, 0u);
+  EXPECT_EQ(out.update->ranges[0].count, 2u);
+  EXPECT_EQ(out.update->ranges[0].bytes, protocol::Bytes(8, std::byte{9}));
+}
+
+TEST(CommitAssembler, MarkersTakenTogetherBecomeOneUpdateOfTheNewestValues) {
+  CommitAssembler assembler(shape(4));
+  assembler.add_marker(marker(0, {}));
+  assembler.drain();
+  assembler.add_marker(marker(1, {0, 1}, 1));
+  assembler.add_marker(marker(2, {1}, 2));
+  assembler.add_marker(marker(3, {3}, 3));
+  const auto out = assembler.drain();
+  ASSERT_TRUE(out.update);
+  EXPECT_EQ(out.update->version, 3u);
+  EXPECT_EQ(out.update->commits, 3u);
+  EXPECT_EQ(out.update->commit_time_ns, 30);
+  ASSERT_EQ(out.update->ranges.size(), 2u);
+  protocol::Bytes first_two(4, std::byte{1});
+  first_two.insert(first_two.end(), 4, std::byte{2});
+  EXPECT_EQ(out.update->ranges[0], (protocol::ElementRange{0, 2, first_two}));
+  EXPECT_EQ(out.update->ranges[1], (protocol::ElementRange{3, 1, protocol::Bytes(4, std::byte{3})}));
+  EXPECT_FALSE(assembler.drain().update) << "nothing is applied twice";
 }
 
 TEST(CommitAssembler, ConsecutiveElementsBecomeOneRangeAndOthersTheirOwn) {
@@ -63,8 +83,8 @@ TEST(CommitAssembler, ConsecutiveElementsBecomeOneRangeAndOthersTheirOwn) {
   assembler.drain();
   assembler.add_marker(marker(1, {2, 3, 5}, 1));
   const auto out = assembler.drain();
-  ASSERT_EQ(out.updates.size(), 1u);
-  const auto& ranges = out.updates[0].ranges;
+  ASSERT_TRUE(out.update);
+  const auto& ranges = out.update->ranges;
   ASSERT_EQ(ranges.size(), 2u);
   EXPECT_EQ(ranges[0], (protocol::ElementRange{2, 2, protocol::Bytes(8, std::byte{1})}));
   EXPECT_EQ(ranges[1], (protocol::ElementRange{5, 1, protocol::Bytes(4, std::byte{1})}));
@@ -81,8 +101,8 @@ TEST(CommitAssembler, LateJoinerRebuildsAtItsMarkerWithoutLaterElementsLeakingIn
   EXPECT_EQ(out.snapshot->data, protocol::Bytes(4, std::byte{1}));
   assembler.add_marker(marker(2, {0}, 2));
   out = assembler.drain();
-  ASSERT_EQ(out.updates.size(), 1u);
-  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(4, std::byte{2}));
+  ASSERT_TRUE(out.update);
+  EXPECT_EQ(out.update->ranges[0].bytes, protocol::Bytes(4, std::byte{2}));
 }
 
 TEST(CommitAssembler, LateJoinerMidCommitRebuildsTheLastWholeCommit) {
@@ -98,9 +118,9 @@ TEST(CommitAssembler, LateJoinerMidCommitRebuildsTheLastWholeCommit) {
   EXPECT_EQ(out.snapshot->data, protocol::Bytes(8, std::byte{3}));
   assembler.add_marker(marker(4, {0, 1}, 4));
   out = assembler.drain();
-  ASSERT_EQ(out.updates.size(), 1u);
-  EXPECT_EQ(out.updates[0].version, 4u);
-  EXPECT_EQ(out.updates[0].ranges[0].bytes, protocol::Bytes(8, std::byte{4}));
+  ASSERT_TRUE(out.update);
+  EXPECT_EQ(out.update->version, 4u);
+  EXPECT_EQ(out.update->ranges[0].bytes, protocol::Bytes(8, std::byte{4}));
 }
 
 TEST(CommitAssembler, LateJoinerWhoseHistoryStartsAfterTheMarkerWaitsForTheNext) {
@@ -152,12 +172,12 @@ TEST(CommitAssembler, DuplicateNamesApplyInWrittenOrderAndReplaysAreHarmless) {
   assembler.add_marker(twice);
   assembler.add_marker(twice);
   auto out = assembler.drain();
-  ASSERT_EQ(out.updates.size(), 1u);
-  ASSERT_EQ(out.updates[0].ranges.size(), 2u);
-  EXPECT_EQ(out.updates[0].ranges[1].bytes, protocol::Bytes(4, std::byte{2}));
+  ASSERT_TRUE(out.update);
+  ASSERT_EQ(out.update->ranges.size(), 1u);
+  EXPECT_EQ(out.update->ranges[0].bytes, protocol::Bytes(4, std::byte{2}));
   assembler.add_marker(marker(1, {0}));  // a replay of what is applied
   out = assembler.drain();
-  EXPECT_TRUE(out.updates.empty());
+  EXPECT_FALSE(out.update);
   EXPECT_FALSE(out.lost);
 }
 
