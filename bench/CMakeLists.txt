@@ -15,6 +15,7 @@ add_library(aquapool_bench
   compare_results.cpp
   compare_run.cpp
   compare_sampler.cpp
+  dds_bench_domain.cpp
   dds_depth_bench.cpp
   ddssync_bench.cpp
   droplet_bench.cpp

@@ -6,15 +6,12 @@
 
 #include <unistd.h>
 
+#include "bench/dds_bench_domain.hpp"
 #include "bench/server_under_test.hpp"
 #include "client/client.hpp"
 
 namespace aquapool::bench {
 namespace {
-
-// Above the 1..200 the DDS tests take from their pids, so a bench run and a test run
-// on this host never share a domain.
-std::uint32_t bench_dds_domain() { return 201 + static_cast<std::uint32_t>(getpid()) % 29; }
 
 // address = "<port or domain>:<pool>"
 struct AquapoolAddress {

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "bench/dds_bench_domain.hpp"
 #include "bench/forked_members.hpp"
 #include "bench/load_average.hpp"
 #include "bench/plot.hpp"
@@ -119,16 +120,9 @@ std::vector<double> subscriber_member(const Run& run) {
 }  // namespace
 
 int run_dds_depth_bench(const DdsDepthOptions& options) {
-  try {
-    // Fails here, before any fork, where the build has no Cyclone DDS.
-    client::make_transport("dds", client::TransportOptions{});
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "ddsdepth: " << error.what() << "\n";
-    return 1;
-  }
+  if (!dds_transport_built("ddsdepth")) return 1;
   std::filesystem::create_directories(options.out_dir);
-  // A domain of its own, apart from the tests' (1..200).
-  const auto domain = 201 + static_cast<std::uint32_t>(getpid()) % 29;
+  const auto domain = bench_dds_domain();
   std::cout << "DDS history depth: an unpaced writer process, " << options.commits << " commits of "
             << options.elements << " elements (" << options.elements * kFloatsPerElement * 4
             << " bytes) each, one subscriber process spending " << options.subscriber_work_us

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "bench/dds_bench_domain.hpp"
 #include "bench/forked_members.hpp"
 #include "bench/load_average.hpp"
 #include "bench/plot.hpp"
@@ -126,16 +127,9 @@ std::vector<double> run_members(PathJob job, const Path& path, std::uint32_t mem
 }  // namespace
 
 int run_ddssync_bench(const DdsSyncOptions& options) {
-  try {
-    // Fails here, before any fork, where the build has no Cyclone DDS.
-    client::make_transport("dds", client::TransportOptions{});
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "ddssync: " << error.what() << "\n";
-    return 1;
-  }
+  if (!dds_transport_built("ddssync")) return 1;
   std::filesystem::create_directories(options.out_dir);
-  // A domain of its own, apart from the tests' (1..200).
-  const auto domain = 201 + static_cast<std::uint32_t>(getpid()) % 29;
+  const auto domain = bench_dds_domain();
   std::cout << "DDS barrier and clock without a server, loopback, domain " << domain << "; load at start "
             << load_average() << "\n";
 

@@ -2,7 +2,7 @@ add_executable(bench_unit_test pixel_classifier_test.cpp compare_sampler_test.cp
 target_link_libraries(bench_unit_test PRIVATE aquapool_bench GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(bench_unit_test PROPERTIES LABELS "unit")
 
-# Tests that run the real aquapool-bench binary and read what it wrote (csv_rows.hpp).
+# Tests that run the real aquapool-bench binary and read what it wrote (bench_output.hpp).
 function(add_bench_run_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main aquapool_warnings)

@@ -7,17 +7,12 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "tests/bench/bench_output.hpp"
 
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using aquapool::bench::test::read_text;
 
 TEST(ClusterDdsIntegrationTest, EveryDisplayShowsItsPipeFromPoolsTheBenchPublishes) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-cluster-dds-" + std::to_string(getpid()));
@@ -25,13 +20,13 @@ TEST(ClusterDdsIntegrationTest, EveryDisplayShowsItsPipeFromPoolsTheBenchPublish
   const std::string command = std::string(AQUAPOOL_BENCH) + " cluster --transport dds --dds-domain " +
                               std::to_string(1 + getpid() % 200) + " --seconds 3 --fps 10 --out " + out.string() +
                               " > " + log + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_file(log);
-  EXPECT_NE(read_file(log).find("pools in DDS domain"), std::string::npos) << read_file(log);
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(log);
+  EXPECT_NE(read_text(log).find("pools in DDS domain"), std::string::npos) << read_text(log);
   EXPECT_FALSE(std::filesystem::exists(out / "aquapoold.log")) << "a server was started";
 
   const std::vector<std::string> displays{"table", "corner-1", "corner-2", "corner-3", "corner-4"};
   for (std::size_t i = 0; i < displays.size(); ++i) {
-    const auto node_log = read_file(out / (displays[i] + ".log"));
+    const auto node_log = read_text(out / (displays[i] + ".log"));
     EXPECT_NE(node_log.find("display " + std::to_string(i) + " of pool 'pipes'"), std::string::npos) << node_log;
     EXPECT_NE(node_log.find("head tracking from sensor pool 'sensors'"), std::string::npos) << node_log;
     EXPECT_TRUE(std::filesystem::exists(out / (displays[i] + ".png"))) << displays[i];

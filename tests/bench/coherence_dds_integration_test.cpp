@@ -8,22 +8,14 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
-#include "tests/bench/csv_rows.hpp"
+#include "tests/bench/bench_output.hpp"
 
 namespace {
 
 using aquapool::bench::test::read_csv;
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using aquapool::bench::test::read_text;
 
 // Its own domain, so parallel test processes never share pools.
 std::string test_domain() { return std::to_string(1 + getpid() % 200); }
@@ -36,7 +28,7 @@ TEST(CoherenceDdsIntegrationTest, TestBRunsOverDdsWithoutAServerAndTestASaysWhyN
                               out.string() + " > " + log + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << "see " << log;
 
-  const auto printed = read_file(log);
+  const auto printed = read_text(log);
   EXPECT_NE(printed.find("Test A places aquapoold on a remote host; over DDS there is none"), std::string::npos)
       << printed;
   EXPECT_NE(printed.find("Frame coherence over dds"), std::string::npos) << printed;

@@ -7,11 +7,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
-#include "tests/bench/csv_rows.hpp"
+#include "tests/bench/bench_output.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <set>
 #include <sstream>
 
-#include "tests/bench/csv_rows.hpp"
+#include "tests/bench/bench_output.hpp"
 
 namespace {
 

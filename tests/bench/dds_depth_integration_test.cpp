@@ -9,21 +9,13 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "tests/bench/csv_rows.hpp"
+#include "tests/bench/bench_output.hpp"
 
 namespace {
 
 using aquapool::bench::test::read_csv;
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using aquapool::bench::test::read_text;
 
 TEST(DdsDepthIntegrationTest, ASlowSubscriberGetsWholeCoalescedCommitsWithoutReReading) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-ddsdepth-" + std::to_string(getpid()));
@@ -32,16 +24,16 @@ TEST(DdsDepthIntegrationTest, ASlowSubscriberGetsWholeCoalescedCommitsWithoutReR
   const std::string command = std::string(AQUAPOOL_BENCH) +
                               " ddsdepth --depths 1 16 --commits 400 --repeats 1 --subscriber-work-us 20000 --out " +
                               out.string() + " > " + log + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_file(log);
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(log);
 
   const auto rows = read_csv(out / "ddsdepth-runs.csv");
-  ASSERT_EQ(rows.size(), 2u) << read_file(log);
+  ASSERT_EQ(rows.size(), 2u) << read_text(log);
   for (const auto& row : rows) {
     EXPECT_EQ(row.at("half_commits"), "0") << "depth " << row.at("depth");
     EXPECT_EQ(row.at("versions_back"), "0") << "depth " << row.at("depth");
   }
   EXPECT_EQ(rows[1].at("depth"), "16");
-  EXPECT_EQ(rows[1].at("re_reads"), "0") << read_file(log);
+  EXPECT_EQ(rows[1].at("re_reads"), "0") << read_text(log);
   EXPECT_GT(std::stoi(rows[1].at("skipped_commits")), 0) << "commits were delivered one by one, not coalesced";
   std::filesystem::remove_all(out);
   std::filesystem::remove(log);

@@ -1,6 +1,7 @@
 #pragma once
-// The rows of a CSV a bench wrote, each as column name → cell (a missing cell is
-// empty), for integration tests that check what a real run reported.
+// What a real aquapool-bench run wrote, for the integration tests that check it: a
+// file as text (its log), and the rows of a CSV, each as column name → cell (a
+// missing cell is empty).
 
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,13 @@
 #include <vector>
 
 namespace aquapool::bench::test {
+
+inline std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 inline std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
   auto split = [](const std::string& text) {
