@@ -1,4 +1,4 @@
-add_library(aquapool_node frame_tap.cpp head_tracking.cpp state_history.cpp sync_mode.cpp render_node.cpp)
+add_library(aquapool_node frame_tap.cpp head_tracking.cpp sync_mode.cpp render_node.cpp)
 target_link_libraries(aquapool_node PUBLIC aquapool_client aquapool_render aquapool_tracking PRIVATE spdlog::spdlog rt aquapool_warnings)
 
 add_executable(aquapool-node main.cpp)

@@ -66,6 +66,28 @@ TEST(PoseTest, TheHistoryKeepsTheLastValidSampleWhenANaNPoseArrives) {
   EXPECT_DOUBLE_EQ(samples[0].pose.position.x(), 1.0);
 }
 
+// It once kept ignoring every version below the old ones, and head tracking froze
+// until the new server's versions caught up.
+TEST(PoseTest, TheHistoryStartsOverWhenARestartedServerNumbersVersionsAfresh) {
+  SensorHistory history;
+  auto version = [](std::uint64_t v, std::int64_t t) {
+    auto out = std::make_shared<SensorVersion>();
+    out->version = v;
+    out->present_at_ns = t;
+    out->sensors.resize(1);
+    out->sensors[0].timestamp_ns = t;
+    return out;
+  };
+  history.push(version(500, 100));
+  history.push(version(501, 200));
+  history.push(version(1, 300));  // aquapoold restarted without a journal
+  ASSERT_NE(history.newest(), nullptr);
+  EXPECT_EQ(history.newest()->version, 1u);
+  const auto samples = history.samples(0, 1, 3);
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_EQ(samples[0].time_ns, 300) << "the old server's samples are not mixed in";
+}
+
 TEST(PoseTest, AnUnchangedSensorInLaterVersionsIsOneSample) {
   SensorHistory history;
   for (std::uint64_t v = 1; v <= 4; ++v) {
