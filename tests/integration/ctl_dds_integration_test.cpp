@@ -5,25 +5,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <atomic>
-#include <cstdio>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace aquapool::client {
 namespace {
 
 using namespace std::chrono_literals;
-
-struct CtlRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
 
 class CtlDdsIntegrationTest : public ::testing::Test {
  protected:
@@ -40,17 +33,9 @@ class CtlDdsIntegrationTest : public ::testing::Test {
     return o;
   }
 
-  CtlRun ctl(const std::string& arguments) const {
-    const std::string command = std::string(AQUAPOOL_CTL_PATH) + " --transport dds --dds-domain " +
-                                std::to_string(domain) + " " + arguments + " 2>&1";
-    CtlRun run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return run;
-    std::array<char, 4096> buffer{};
-    while (const auto n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+  test::RunResult ctl(const std::string& arguments) const {
+    return test::run_command(std::string(AQUAPOOL_CTL_PATH) + " --transport dds --dds-domain " +
+                             std::to_string(domain) + " " + arguments);
   }
 };
 

@@ -4,10 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
 #include <thread>
 
 #include "client/client.hpp"
@@ -27,11 +24,6 @@ const std::string kConfig = R"({
   "roles": {"admin": {"read": ["*"], "write": ["*"], "allocate": true}, "node": {"read": ["*"]}}
 })";
 
-struct CtlRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
 class CtlIntegrationTest : public ::testing::Test {
  protected:
   ServerProcess server{{.config_json = kConfig, .token = kToken, .extra_args = {}}};
@@ -39,18 +31,9 @@ class CtlIntegrationTest : public ::testing::Test {
 
   void SetUp() override { std::ofstream(token_file) << kToken << '\n'; }
 
-  CtlRun ctl(const std::string& role, const std::string& arguments) {
-    const std::string command = std::string(AQUAPOOL_CTL_PATH) + " --server 127.0.0.1:" +
-                                std::to_string(server.port()) + " --token-file " + token_file + " --role " + role +
-                                " " + arguments + " 2>&1";
-    CtlRun run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return run;
-    std::array<char, 4096> buffer{};
-    while (const auto n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+  test::RunResult ctl(const std::string& role, const std::string& arguments) {
+    return test::run_command(std::string(AQUAPOOL_CTL_PATH) + " --server 127.0.0.1:" + std::to_string(server.port()) +
+                             " --token-file " + token_file + " --role " + role + " " + arguments);
   }
 };
 

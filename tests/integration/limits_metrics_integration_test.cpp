@@ -9,9 +9,7 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
-#include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
 
 #include "client/client.hpp"
 #include "protocol/codec.hpp"
@@ -121,15 +119,10 @@ TEST(LimitsMetricsIntegrationTest, CtlStatsPrintsTheCounters) {
     const auto pool = client.allocate("p", protocol::PoolKind::Data, 1, 4);
     client.write_element(pool, 0, protocol::Bytes(4));
   }
-  const std::string command =
-      std::string(AQUAPOOL_CTL_PATH) + " --server 127.0.0.1:" + std::to_string(server.port()) + " stats 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (const auto n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  const auto run =
+      test::run_command(std::string(AQUAPOOL_CTL_PATH) + " --server 127.0.0.1:" + std::to_string(server.port()) + " stats");
+  const auto& output = run.output;
+  ASSERT_EQ(run.exit_code, 0) << output;
   EXPECT_NE(output.find("\naquapool_commits_total 1\n"), std::string::npos) << output;
   EXPECT_NE(output.find("aquapool_journal_unsynced_bytes 0\n"), std::string::npos) << output;
 }

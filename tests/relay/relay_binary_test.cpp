@@ -3,31 +3,17 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
-#include <sys/wait.h>
 #include <unistd.h>
+
+#include "tests/support/run_command.hpp"
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string output;
-};
-
-Outcome run_relay(const std::string& args) {
-  const std::string command = std::string(AQUAPOOL_RELAY_PATH) + " " + args + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
-  const int raw = ::pclose(pipe);
-  outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return outcome;
+aquapool::test::RunResult run_relay(const std::string& args) {
+  return aquapool::test::run_command(std::string(AQUAPOOL_RELAY_PATH) + " " + args);
 }
 
 std::string write_script(const std::string& name, const std::string& text) {
@@ -49,7 +35,7 @@ TEST(RelayBinaryTest, BadInputExitsOneNamingWhatWasWrong) {
   };
   for (const auto& c : cases) {
     const auto outcome = run_relay(c.args);
-    EXPECT_EQ(outcome.status, 1) << c.args << "\n" << outcome.output;
+    EXPECT_EQ(outcome.exit_code, 1) << c.args << "\n" << outcome.output;
     EXPECT_NE(outcome.output.find(c.message), std::string::npos) << c.args << "\n" << outcome.output;
   }
   std::filesystem::remove(bad_script);
@@ -58,7 +44,7 @@ TEST(RelayBinaryTest, BadInputExitsOneNamingWhatWasWrong) {
 TEST(RelayBinaryTest, RunsItsScriptAndStopsAfterSeconds) {
   const auto script = write_script("good.txt", "0 delay 5 5\n100 cut\n200 clear\n");
   const auto outcome = run_relay("--target 127.0.0.1:9 --script " + script + " --seconds 0.5");
-  EXPECT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_NE(outcome.output.find("script at 200 ms: clear"), std::string::npos) << outcome.output;
   EXPECT_NE(outcome.output.find("relay stopped:"), std::string::npos) << outcome.output;
   std::filesystem::remove(script);

@@ -1,5 +1,5 @@
-# Helpers shared by every integration test that needs a real aquapoold.
-add_library(aquapool_test_support STATIC server_process.cpp)
+# Helpers shared by the integration tests that run real aquapoold (and other binaries).
+add_library(aquapool_test_support STATIC run_command.cpp server_process.cpp)
 target_include_directories(aquapool_test_support PUBLIC ${AQUAPOOL_SOURCE_ROOT})
 target_compile_definitions(aquapool_test_support PRIVATE AQUAPOOLD_PATH="$<TARGET_FILE:aquapoold>")
 target_link_libraries(aquapool_test_support PRIVATE aquapool_warnings)

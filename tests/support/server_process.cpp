@@ -36,8 +36,6 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-int decode_status(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status); }
-
 // fork + exec with stdout and stderr appended to `log`; the child dies with us.
 pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& log) {
   std::vector<char*> argv;
@@ -119,7 +117,7 @@ void ServerProcess::start() {
     int status = 0;
     if (wait_for_exit(pid_, 0ms, status)) {
       pid_ = -1;
-      throw std::runtime_error("aquapoold exited with status " + std::to_string(decode_status(status)) +
+      throw std::runtime_error("aquapoold exited with status " + std::to_string(exit_code_of(status)) +
                                " before listening:\n" + log());
     }
     if (std::chrono::steady_clock::now() >= deadline) {
@@ -134,7 +132,7 @@ bool ServerProcess::running() {
   if (pid_ < 0) return false;
   int status = 0;
   if (wait_for_exit(pid_, 0ms, status)) {
-    status_ = decode_status(status);
+    status_ = exit_code_of(status);
     pid_ = -1;
     return false;
   }
@@ -155,7 +153,7 @@ int ServerProcess::stop(std::chrono::milliseconds grace) {
     ::kill(pid_, SIGKILL);
     wait_for_exit(pid_, 10s, status);
   }
-  status_ = decode_status(status);
+  status_ = exit_code_of(status);
   pid_ = -1;
   return status_;
 }
@@ -177,7 +175,7 @@ RunResult run_aquapoold(const std::vector<std::string>& args, std::chrono::milli
     ::kill(pid, SIGKILL);
     wait_for_exit(pid, 10s, status);
   }
-  RunResult result{decode_status(status), read_file(log)};
+  RunResult result{exit_code_of(status), read_file(log)};
   std::error_code ec;
   std::filesystem::remove_all(directory, ec);
   return result;

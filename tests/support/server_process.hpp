@@ -18,6 +18,8 @@
 
 #include <sys/types.h>
 
+#include "tests/support/run_command.hpp"
+
 namespace aquapool::test {
 
 struct ServerProcessOptions {
@@ -61,11 +63,6 @@ class ServerProcess {
   pid_t pid_ = -1;
   int status_ = 0;
   std::uint16_t port_ = 0;
-};
-
-struct RunResult {
-  int exit_code = 0;   // -signal if killed
-  std::string output;  // stdout and stderr together
 };
 
 // Runs aquapoold with `args` to its end (for start-up errors); kills it after `timeout`.
