@@ -14,10 +14,9 @@ void BarrierView::arrival(const BarrierArrivalSample& sample) {
   auto [it, created] = members_.try_emplace(sample.member);
   Member& member = it->second;
   if (created) {
-    if (lost_ > 0) --lost_;  // joins in the place of one that left
-  } else if (member.state != State::Live && sample.frame > member.latest) {
+    if (waived_ > 0) --waived_;  // one of those never seen has joined after all
+  } else if (member.state == State::Lapsed && sample.frame > member.latest) {
     member.state = State::Live;  // arrived again: re-admitted
-    if (lost_ > 0) --lost_;
   }
   if (sample.frame >= member.latest && sample.released) member.released = sample.released;
   member.latest = std::max(member.latest, sample.frame);
@@ -36,16 +35,16 @@ void BarrierView::arrival(const BarrierArrivalSample& sample) {
 }
 
 void BarrierView::gone(const std::string& member) {
-  const auto found = members_.find(member);
-  if (found == members_.end() || found->second.state == State::Gone) return;
-  if (found->second.state == State::Live) ++lost_;
-  found->second.state = State::Gone;
+  if (const auto found = members_.find(member); found != members_.end()) found->second.state = State::Gone;
 }
 
 std::optional<BarrierDecision> BarrierView::decide(std::uint64_t frame) const {
   std::uint64_t ahead = frame;
+  bool waiting = false;
   for (const auto& [name, member] : members_) {
-    if (name != self_ && member.state != State::Gone) ahead = std::max(ahead, member.latest);
+    if (member.state != State::Live) continue;
+    if (name != self_) ahead = std::max(ahead, member.latest);
+    if (member.latest < frame) waiting = true;
   }
   auto decision = count(frame);
   if (ahead > frame) {
@@ -54,13 +53,14 @@ std::optional<BarrierDecision> BarrierView::decide(std::uint64_t frame) const {
     // says with which version.
     decision.frame = ahead - 1;
     for (const auto& [name, member] : members_) {
-      if (name != self_ && member.state != State::Gone && member.released && member.released->frame == decision.frame) {
+      if (name != self_ && member.state == State::Live && member.released &&
+          member.released->frame == decision.frame) {
         return BarrierDecision{decision.frame, member.released->version, member.released->members, false};
       }
     }
     return decision;
   }
-  if (decision.members + lost_ >= expected_) return decision;
+  if (!waiting && members_.size() + waived_ >= expected_) return decision;
   return std::nullopt;
 }
 
@@ -68,10 +68,9 @@ BarrierDecision BarrierView::expire(std::uint64_t frame) {
   for (auto& [name, member] : members_) {
     if (member.state == State::Live && member.latest < frame) lapse(member, frame);
   }
+  const auto known = static_cast<std::uint32_t>(members_.size());
+  if (expected_ > known + waived_) waived_ = expected_ - known;
   auto decision = count(frame);
-  // Members expected but never seen are not waited for either, until they join.
-  const auto accounted = decision.members + lost_;
-  if (expected_ > accounted) lost_ += expected_ - accounted;
   decision.timed_out = true;
   return decision;
 }
@@ -87,14 +86,13 @@ std::vector<BarrierLapse> BarrierView::lapsed() const {
 void BarrierView::lapse(Member& member, std::uint64_t frame) {
   member.state = State::Lapsed;
   member.lapsed_at = frame;
-  ++lost_;
 }
 
 BarrierDecision BarrierView::count(std::uint64_t frame) const {
   BarrierDecision decision{frame, 0, 0, false};
   bool any_version = false;
   for (const auto& [name, member] : members_) {
-    if (member.state != State::Live || member.latest < frame) continue;
+    if (member.state == State::Lapsed || member.latest < frame) continue;
     ++decision.members;
     if (const auto version = member.versions.find(frame); version != member.versions.end()) {
       decision.version = any_version ? std::min(decision.version, version->second) : version->second;

@@ -6,17 +6,22 @@
 // feeds it the arrival samples (its own included) and asks it whether a frame is
 // released.
 //
-// The rule mirrors server/barrier.hpp. A frame F is released once `expected` members
-// have arrived at F or later, counting members that left (their participant is gone)
-// or lapsed (did not arrive within a timeout) as arrived until a new member joins in
-// their place. A member is at most one frame ahead of the group, so a member seen at
-// a frame after F has seen F released: F is released for this member too (that is
-// also how a restarted member, counting from 0, learns where the group is). A
-// timeout lapses whoever did not arrive, and this member's next arrivals say whom it
-// lapsed, so the others stop waiting for them at once rather than after a timeout of
-// their own. A lapsed member's next arrival re-admits it. Arrivals also say how the
-// member's previous frame was released; a member that learns of a release from one
-// ahead of it takes that release's version, so all draw the same state.
+// The rule mirrors server/barrier.hpp. A frame F is released once every live member
+// this member knows of has arrived at F or later and it knows of `expected` members
+// in all: those alive, those that left (their participant is gone) and those lapsed
+// (did not arrive within a timeout) are all counted towards the group's size, so a
+// member that left is not waited for, and a new member joining in its place is. A
+// member that left after arriving at F still counts as arrived, with its version: the
+// members that released F before it left counted it too. A member is at most one
+// frame ahead of the group, so a member seen at a frame after F has seen F released:
+// F is released for this member too (that is also how a restarted member, counting
+// from 0, learns where the group is). A timeout lapses whoever did not arrive, and
+// stops waiting for members expected but never seen until as many join; this
+// member's next arrivals say whom it lapsed, so the others stop waiting for them at
+// once rather than after a timeout of their own. A lapsed member's next arrival
+// re-admits it. Arrivals also say how the member's previous frame was released; a
+// member that learns of a release from one ahead of it takes that release's version,
+// so all draw the same state.
 //
 // Not thread-safe; the owner serialises access.
 
@@ -82,11 +87,13 @@ class BarrierView {
   };
 
   void lapse(Member& member, std::uint64_t frame);
+  // The members that arrived at `frame` or later (the gone ones too), the smallest of
+  // their versions for it.
   BarrierDecision count(std::uint64_t frame) const;
 
   std::string self_;
   std::map<std::string, Member> members_;
-  std::uint32_t lost_ = 0;  // members gone or lapsed and not yet replaced
+  std::uint32_t waived_ = 0;  // members expected but never seen that a timeout stopped waiting for
   std::uint32_t expected_ = 0;  // from this member's own newest arrival
 };
 

@@ -6,8 +6,9 @@
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <random>
 #include <mutex>
+#include <optional>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -142,8 +143,7 @@ class DdsTransport::Participant {
  public:
   explicit Participant(TransportOptions options)
       : options_(std::move(options)),
-        rights_table_(protocol::AccessRights::defaults()),
-        writer_rights_(options_.token, rights_table_) {}
+        rights_table_(protocol::AccessRights::defaults()) {}
   ~Participant() { close(); }
 
   void connect() {
@@ -159,6 +159,7 @@ class DdsTransport::Participant {
     DomainRegistry::instance().acquire(domain_id_, config_path);
     holds_domain_ = true;
     participant_ = checked(dds_create_participant(domain_id_, nullptr, nullptr), "creating the DDS participant");
+    writer_rights_.emplace(participant_, options_.token, rights_table_);
     dds_guid_t guid{};
     dds_get_guid(participant_, &guid);
     dds::ParticipantGuid participant_guid{};
@@ -186,7 +187,7 @@ class DdsTransport::Participant {
     wake_ = checked(dds_create_guardcondition(participant_), "creating the guard condition");
     dds_waitset_attach(waitset_, wake_, wake_);
     sync_ = std::make_shared<dds::SyncChannels>(participant_, waitset_, writer_qos, member_, options_.request_timeout,
-                                                writer_rights_, [this](const std::string& reference) {
+                                                *writer_rights_, [this](const std::string& reference) {
                                                   reference_changed(reference);
                                                 });
     dds_delete_qos(writer_qos);
@@ -372,7 +373,7 @@ class DdsTransport::Participant {
   TransportOptions options_;
   // The server's default roles: the DDS transport has no server config to read others from.
   protocol::AccessRights rights_table_;
-  dds::WriterRights writer_rights_;
+  std::optional<dds::WriterRights> writer_rights_;  // from connect(): it reads the participant's discovery
   std::string member_;  // this participant's GUID in hex
   const std::uint64_t epoch_ = random_epoch();  // this run's, in every marker it writes
   std::shared_ptr<dds::SyncChannels> sync_;  // shared: a barrier() may still be waking up as close() ends
@@ -490,7 +491,7 @@ class DdsTransport::Participant {
       take_allowed<aquapool_dds_PoolShape>(
           shape_reader,
           [&](const aquapool_dds_PoolShape& shape, const dds_sample_info_t& info) {
-            return writer_rights_.may_allocate(shape_reader, info.publication_handle, shape.pool);
+            return writer_rights_->may_allocate(info.publication_handle, shape.pool);
           },
           [&](const aquapool_dds_PoolShape& shape) {
         const auto kind = static_cast<protocol::PoolKind>(shape.kind);
@@ -503,7 +504,7 @@ class DdsTransport::Participant {
       take_allowed<aquapool_dds_CommitMarker>(
           marker_reader,
           [&](const aquapool_dds_CommitMarker& marker, const dds_sample_info_t& info) {
-            return writer_rights_.may_write(marker_reader, info.publication_handle, marker.pool);
+            return writer_rights_->may_write(info.publication_handle, marker.pool);
           },
           [&](const aquapool_dds_CommitMarker& marker) {
         auto& newest = versions[marker.pool];
@@ -567,7 +568,7 @@ class DdsTransport::Participant {
     // one is named once (client/dds/writer_rights.hpp).
     const auto from_writer_of = [&](dds_entity_t reader) {
       return [&, reader](const auto& sample, const dds_sample_info_t& info) {
-        return name == sample.pool && writer_rights_.may_write(reader, info.publication_handle, name);
+        return name == sample.pool && writer_rights_->may_write(info.publication_handle, name);
       };
     };
     // Zero once the first snapshot is built (below).

@@ -112,7 +112,7 @@ void SyncChannels::take_arrivals() {
       if (info.instance_state != DDS_IST_ALIVE) view.gone(sample.member);
       return;
     }
-    if (!rights_.authenticated(arrival_reader_, info.publication_handle, std::string("barrier ") + sample.group)) {
+    if (!rights_.authenticated(info.publication_handle, std::string("barrier ") + sample.group)) {
       return;
     }
     BarrierArrivalSample arrival{sample.member, sample.frame, sample.version, sample.expected, {}, std::nullopt};
@@ -136,7 +136,7 @@ void SyncChannels::take_candidates() {
       return;
     }
     // A forged candidate with a low GUID would otherwise become everyone's time base.
-    if (rights_.authenticated(candidate_reader_, info.publication_handle, "clock reference")) {
+    if (rights_.authenticated(info.publication_handle, "clock reference")) {
       candidates_.insert(sample.member);
     }
   });
@@ -155,7 +155,7 @@ void SyncChannels::answer_requests() {
                                                                const dds_sample_info_t& info) {
     if (!info.valid_data || sample.reference != self_) return;
     const auto received = steady_now_ns();
-    if (!rights_.authenticated(request_reader_, info.publication_handle, "clock request")) return;
+    if (!rights_.authenticated(info.publication_handle, "clock request")) return;
     requesters.emplace_back(sample.requester);
     replies.push_back({nullptr, nullptr, sample.ping, sample.t1, received, 0});
   });
@@ -174,7 +174,7 @@ void SyncChannels::take_replies() {
                                                            const dds_sample_info_t& info) {
     if (!info.valid_data || sample.requester != self_) return;
     const auto t4 = steady_now_ns();
-    if (!rights_.authenticated(reply_reader_, info.publication_handle, "clock reply")) return;
+    if (!rights_.authenticated(info.publication_handle, "clock reply")) return;
     replies_[sample.ping] = {sample.t1, sample.t2, sample.t3, t4};
   });
 }

@@ -4,28 +4,39 @@
 
 #include <spdlog/spdlog.h>
 
+#include "client/dds/take_samples.hpp"
+#include "protocol/error.hpp"
+
 namespace aquapool::client::dds {
 
-bool WriterRights::may_write(dds_entity_t reader, dds_instance_handle_t publication, std::string_view pool) {
-  return check(reader, publication, pool, Need::Write);
+WriterRights::WriterRights(dds_entity_t participant, std::string token, protocol::AccessRights rights)
+    : publications_(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr)),
+      token_(std::move(token)),
+      rights_(std::move(rights)) {
+  if (publications_ < 0) {
+    throw protocol::ProtocolError(protocol::ErrorCode::Internal, std::string("creating the DCPSPublication reader: ") +
+                                                                     dds_strretcode(publications_));
+  }
 }
 
-bool WriterRights::may_allocate(dds_entity_t reader, dds_instance_handle_t publication, std::string_view pool) {
-  return check(reader, publication, pool, Need::Allocate);
+bool WriterRights::may_write(dds_instance_handle_t publication, std::string_view pool) {
+  return check(publication, pool, Need::Write);
 }
 
-bool WriterRights::authenticated(dds_entity_t reader, dds_instance_handle_t publication, std::string_view what) {
-  return check(reader, publication, what, Need::Token);
+bool WriterRights::may_allocate(dds_instance_handle_t publication, std::string_view pool) {
+  return check(publication, pool, Need::Allocate);
 }
 
-bool WriterRights::check(dds_entity_t reader, dds_instance_handle_t publication, std::string_view subject,
-                         Need need) {
+bool WriterRights::authenticated(dds_instance_handle_t publication, std::string_view what) {
+  return check(publication, what, Need::Token);
+}
+
+bool WriterRights::check(dds_instance_handle_t publication, std::string_view subject, Need need) {
   std::lock_guard lock(mutex_);
-  const Writer* found = writer(reader, publication);
+  const Writer* found = writer(publication);
   std::string refusal;
   if (found == nullptr) {
-    // Unmatched by now (it left between the sample and this question): unverifiable.
-    refusal = "its writer is no longer known";
+    refusal = "its writer was never announced on DCPSPublication";
   } else if (!found->identity.proven) {
     refusal = found->identity.problem;
   } else if (need != Need::Token) {
@@ -39,7 +50,6 @@ bool WriterRights::check(dds_entity_t reader, dds_instance_handle_t publication,
     }
   }
   if (refusal.empty()) return true;
-  // Keyed by the reason too: "no longer known" may come before the real reason does.
   if (warned_.emplace(publication, std::string(subject) + '\n' + refusal).second) {
     const bool named = found != nullptr && !found->identity.client_name.empty();
     spdlog::warn("DDS: '{}': dropping what writer '{}' (participant {}) sends: {}", subject,
@@ -49,24 +59,50 @@ bool WriterRights::check(dds_entity_t reader, dds_instance_handle_t publication,
 }
 
 // Caller holds mutex_.
-const WriterRights::Writer* WriterRights::writer(dds_entity_t reader, dds_instance_handle_t publication) {
-  if (const auto found = writers_.find(publication); found != writers_.end()) return &found->second;
-  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, publication);
-  if (endpoint == nullptr) return nullptr;
-  Writer entry;
-  ParticipantGuid guid{};
-  std::copy(std::begin(endpoint->participant_key.v), std::end(endpoint->participant_key.v), guid.begin());
-  entry.participant = guid_hex(guid);
-  void* data = nullptr;
-  std::size_t size = 0;
-  std::string user_data;
-  if (endpoint->qos != nullptr && dds_qget_userdata(endpoint->qos, &data, &size) && data != nullptr) {
-    user_data.assign(static_cast<const char*>(data), size);
-    dds_free(data);
+const WriterRights::Writer* WriterRights::writer(dds_instance_handle_t publication) {
+  auto found = writers_.find(publication);
+  if (found == writers_.end()) {
+    // Announced before its first sample could reach a reader: a miss means not taken yet.
+    learn_publications();
+    found = writers_.find(publication);
   }
-  dds_builtintopic_free_endpoint(endpoint);
-  entry.identity = check_writer_credentials(token_, guid, user_data);
-  return &writers_.emplace(publication, std::move(entry)).first->second;
+  return found == writers_.end() ? nullptr : &found->second;
+}
+
+void WriterRights::learn_publications() {
+  const auto now = std::chrono::steady_clock::now();
+  take_samples<dds_builtintopic_endpoint_t>(publications_, [&](const dds_builtintopic_endpoint_t& endpoint,
+                                                               const dds_sample_info_t& info) {
+    if (info.valid_data && !writers_.contains(info.instance_handle)) {
+      Writer entry;
+      ParticipantGuid guid{};
+      std::copy(std::begin(endpoint.participant_key.v), std::end(endpoint.participant_key.v), guid.begin());
+      entry.participant = guid_hex(guid);
+      void* data = nullptr;
+      std::size_t size = 0;
+      std::string user_data;
+      if (endpoint.qos != nullptr && dds_qget_userdata(endpoint.qos, &data, &size) && data != nullptr) {
+        user_data.assign(static_cast<const char*>(data), size);
+        dds_free(data);
+      }
+      entry.identity = check_writer_credentials(token_, guid, user_data);
+      writers_.emplace(info.instance_handle, std::move(entry));
+    }
+    if (info.instance_state != DDS_IST_ALIVE) {
+      if (const auto gone = writers_.find(info.instance_handle); gone != writers_.end() && !gone->second.left) {
+        gone->second.left = now;
+      }
+    }
+  });
+  for (auto it = writers_.begin(); it != writers_.end();) {
+    if (!it->second.left || now - *it->second.left <= kRemembered) {
+      ++it;
+      continue;
+    }
+    const auto handle = it->first;
+    std::erase_if(warned_, [&](const auto& warning) { return warning.first == handle; });
+    it = writers_.erase(it);
+  }
 }
 
 }  // namespace aquapool::client::dds

@@ -5,10 +5,19 @@
 // the roles of protocol/access_rights.hpp. A refused writer is named in one warning
 // per pool and reason; its samples are dropped before anything applies them.
 //
+// Writers are learnt from the DCPSPublication built-in topic, not from the reader's
+// matched publications: a sample outlives its writer (a member released from a
+// barrier may delete its participant before this one's event thread takes its
+// arrival), and a writer gone from the matches could no longer be checked, so its
+// last samples would be dropped. A publication announced there stays known for
+// kRemembered after it left.
+//
 // Thread-safe: the event thread and callers of allocate/attach both ask.
 
+#include <chrono>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -23,26 +32,37 @@ namespace aquapool::client::dds {
 
 class WriterRights {
  public:
-  WriterRights(std::string token, protocol::AccessRights rights) : token_(std::move(token)), rights_(std::move(rights)) {}
+  // Long enough for a gone writer's last samples to be taken by any reader of this
+  // participant that is not stalled for longer.
+  static constexpr std::chrono::seconds kRemembered{60};
 
-  // `publication` is the sample's dds_sample_info_t::publication_handle, `reader` the
-  // reader that took it.
-  bool may_write(dds_entity_t reader, dds_instance_handle_t publication, std::string_view pool);
-  bool may_allocate(dds_entity_t reader, dds_instance_handle_t publication, std::string_view pool);
+  // Opens the built-in publication reader on `participant`, which deletes it with
+  // itself.
+  WriterRights(dds_entity_t participant, std::string token, protocol::AccessRights rights);
+  WriterRights(const WriterRights&) = delete;
+  WriterRights& operator=(const WriterRights&) = delete;
+
+  // `publication` is the sample's dds_sample_info_t::publication_handle.
+  bool may_write(dds_instance_handle_t publication, std::string_view pool);
+  bool may_allocate(dds_instance_handle_t publication, std::string_view pool);
   // For barrier arrivals and clock samples: any role, as on TCP, but the token proven.
-  bool authenticated(dds_entity_t reader, dds_instance_handle_t publication, std::string_view what);
+  bool authenticated(dds_instance_handle_t publication, std::string_view what);
 
  private:
   struct Writer {
     WriterIdentity identity;
     std::string participant;  // GUID in hex
+    std::optional<std::chrono::steady_clock::time_point> left;
   };
   enum class Need { Token, Write, Allocate };
 
-  bool check(dds_entity_t reader, dds_instance_handle_t publication, std::string_view subject, Need need);
-  // nullptr when the reader no longer matches that writer.
-  const Writer* writer(dds_entity_t reader, dds_instance_handle_t publication);
+  bool check(dds_instance_handle_t publication, std::string_view subject, Need need);
+  // nullptr when no such publication was ever announced (or it left long ago).
+  const Writer* writer(dds_instance_handle_t publication);
+  // Caller holds mutex_. Takes the publications announced or gone since the last call.
+  void learn_publications();
 
+  dds_entity_t publications_ = 0;
   std::string token_;
   protocol::AccessRights rights_;
   std::mutex mutex_;

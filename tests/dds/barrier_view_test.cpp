@@ -91,6 +91,27 @@ TEST(BarrierViewTest, AGoneMemberIsNotWaitedForUntilANewOneJoins) {
   EXPECT_TRUE(view.decide(3));
 }
 
+TEST(BarrierViewTest, AMemberThatArrivedAndLeftStillCountsWithItsVersion) {
+  // b and c were released at 1 (having seen all three) and closed before this member
+  // took b's departure: the release this member makes must be the one they made.
+  BarrierView view("c");
+  view.arrival(at("a", 1, 10));
+  view.arrival(at("b", 1, 11));
+  view.gone("a");
+  view.arrival(at("c", 1, 12));
+  EXPECT_EQ(view.decide(1), (BarrierDecision{1, 10, 3, false}));
+}
+
+TEST(BarrierViewTest, AMemberThatLeftBeforeArrivingIsNotCounted) {
+  BarrierView view("a");
+  for (const auto* member : {"a", "b", "c"}) view.arrival(at(member, 1));
+  view.gone("c");
+  view.arrival(at("a", 2, 5));
+  EXPECT_FALSE(view.decide(2)) << "b has not arrived at 2";
+  view.arrival(at("b", 2, 6));
+  EXPECT_EQ(view.decide(2), (BarrierDecision{2, 5, 2, false}));
+}
+
 TEST(BarrierViewTest, ATimeoutLapsesTheAbsentAndLaterFramesDoNotWaitForThem) {
   BarrierView view("a");
   for (const auto* member : {"a", "b", "c"}) view.arrival(at(member, 1));

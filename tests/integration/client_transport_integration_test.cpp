@@ -202,20 +202,6 @@ TEST_P(ClientTransportIntegrationTest, ClockOffsetOnOneHostIsSmall) {
 
 TEST_P(ClientTransportIntegrationTest, BarrierReleasesAllMembersTogether) {
   constexpr std::uint32_t kMembers = 3;
-  {
-    // The DDS barrier is built in client/dds/ by another branch; until it is there
-    // this says so instead of passing. The members below are the same either way.
-    Client probe(options_for("probe", "node"));
-    try {
-      probe.barrier(pool_name("probe"), 1, 0, 1, std::chrono::milliseconds(kHangGuard));
-    } catch (const ProtocolError& e) {
-      if (GetParam() == "dds" && e.code() == ErrorCode::InvalidArgument &&
-          std::string(e.what()).find("not built yet") != std::string::npos) {
-        GTEST_SKIP() << e.what();
-      }
-      throw;
-    }
-  }
   const std::string group = pool_name("wall");
   std::vector<std::thread> members;
   std::atomic<int> released{0};
