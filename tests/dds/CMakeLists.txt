@@ -19,7 +19,7 @@ target_link_libraries(aquapool_dds_peer_process PUBLIC aquapool_warnings)
 target_include_directories(aquapool_dds_peer_process PUBLIC ${AQUAPOOL_SOURCE_ROOT})
 
 add_executable(dds_transport_test dds_transport_test.cpp dds_sync_test.cpp dds_rights_test.cpp dds_security_test.cpp
-  writer_rights_test.cpp)
+  writer_rights_test.cpp candidate_writer.cpp)
 target_link_libraries(dds_transport_test PRIVATE aquapool_client aquapool_client_dds aquapool_dds_peer_process
   aquapool_dds_types spdlog::spdlog GTest::gtest_main aquapool_warnings)
 target_compile_definitions(dds_transport_test PRIVATE

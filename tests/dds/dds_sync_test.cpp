@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -18,9 +19,8 @@
 
 #include "client/client.hpp"
 #include "client/dds/dds_transport.hpp"
-#include "client/dds/writer_credentials.hpp"
 #include "client/steady_clock.hpp"
-#include "sync_topics.h"
+#include "tests/dds/candidate_writer.hpp"
 #include "tests/dds/peer_process.hpp"
 
 namespace aquapool::client {
@@ -144,46 +144,15 @@ bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeo
   return true;
 }
 
-// A clock candidate that never answers a ping: a bare participant in this process's
-// domain (opened by a transport first, with its config) offering member "0", below
-// every GUID in hex, with valid credentials, so that every transport takes it as the
-// reference. leave() deletes its writer, as a participant that exits cleanly does.
-class SilentReference {
- public:
-  explicit SilentReference(std::uint32_t domain) {
-    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
-    if (participant_ < 0) throw std::runtime_error("creating the silent reference's participant");
-    dds_guid_t guid{};
-    dds_get_guid(participant_, &guid);
-    dds::ParticipantGuid participant_guid{};
-    std::copy(std::begin(guid.v), std::end(guid.v), participant_guid.begin());
-    const auto credentials = dds::writer_credentials("", participant_guid, "silent-reference", "node");
-    dds_qos_t* qos = dds_create_qos();
-    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-    dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-    const auto topic = dds_create_topic(participant_, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
-                                        qos, nullptr);
-    dds_qset_userdata(qos, credentials.data(), credentials.size());
-    writer_ = dds_create_writer(participant_, topic, qos, nullptr);
-    dds_delete_qos(qos);
-    if (topic < 0 || writer_ < 0) throw std::runtime_error("creating the silent reference's candidate writer");
-    aquapool_dds_ClockCandidate candidate{};
-    candidate.member = const_cast<char*>(kMember);
-    if (dds_write(writer_, &candidate) < 0) throw std::runtime_error("offering the silent reference");
-  }
-  ~SilentReference() { dds_delete(participant_); }
-  SilentReference(const SilentReference&) = delete;
-  SilentReference& operator=(const SilentReference&) = delete;
+// A clock candidate that never answers a ping offers member "0", below every GUID in
+// hex, with valid credentials, so that every transport takes it as the reference.
+constexpr const char* kSilentMember = "0";
 
-  void leave() { dds_delete(writer_); }
-
-  static constexpr const char* kMember = "0";
-
- private:
-  dds_entity_t participant_ = 0;
-  dds_entity_t writer_ = 0;
-};
+std::unique_ptr<dds::CandidateWriter> silent_reference(std::uint32_t domain) {
+  auto silent = std::make_unique<dds::CandidateWriter>(static_cast<dds_domainid_t>(domain), "", "silent-reference");
+  silent->offer(kSilentMember);
+  return silent;
+}
 
 std::vector<std::string> barrier_args(int index, std::uint64_t frames, int timeout_ms) {
   return {"barrier", "--group", "wall", "--members", "3", "--frames", std::to_string(frames), "--index",
@@ -364,8 +333,8 @@ TEST(DdsSyncIntegrationTest, APingToAReferenceThatLeavesEndsWhenItLeavesNotAtIts
   options.request_timeout = 60s;
   DdsTransport transport(options);
   transport.connect();
-  SilentReference silent(options.dds_domain);
-  ASSERT_TRUE(wait_for([&] { return transport.clock_reference() == SilentReference::kMember; }, 30s))
+  const auto silent = silent_reference(options.dds_domain);
+  ASSERT_TRUE(wait_for([&] { return transport.clock_reference() == kSilentMember; }, 30s))
       << "the silent candidate did not become the reference";
 
   std::string error;
@@ -378,12 +347,12 @@ TEST(DdsSyncIntegrationTest, APingToAReferenceThatLeavesEndsWhenItLeavesNotAtIts
   });
   std::this_thread::sleep_for(300ms);  // the ping waits: nobody answers for "0"
   const auto left = std::chrono::steady_clock::now();
-  silent.leave();
+  silent->withdraw();
   pinging.join();
   const auto waited = std::chrono::steady_clock::now() - left;
   EXPECT_NE(error.find("left before it answered"), std::string::npos) << error;
   EXPECT_LT(waited, options.request_timeout / 2) << "the ping waited for its timeout after the reference left";
-  EXPECT_NE(transport.clock_reference(), SilentReference::kMember);
+  EXPECT_NE(transport.clock_reference(), kSilentMember);
 }
 
 // The clock thread of a Client pings on its own; destroying the Client must not wait
@@ -397,8 +366,8 @@ TEST(DdsSyncIntegrationTest, AClientClosesAtOnceWhileItsClockPingWaitsForAnAnswe
   auto client = std::make_unique<Client>(options);
   DdsTransport observer(options);  // sees the reference the client's transport sees
   observer.connect();
-  SilentReference silent(options.dds_domain);
-  ASSERT_TRUE(wait_for([&] { return observer.clock_reference() == SilentReference::kMember; }, 30s));
+  const auto silent = silent_reference(options.dds_domain);
+  ASSERT_TRUE(wait_for([&] { return observer.clock_reference() == kSilentMember; }, 30s));
   std::this_thread::sleep_for(300ms);  // > 10 clock intervals: the client's ping to "0" is waiting
   const auto closing = std::chrono::steady_clock::now();
   client.reset();

@@ -1,8 +1,9 @@
 // WriterRights against real Cyclone DDS participants of one process: a sample is
 // checked by the writer it came from even after that writer left, which is how a
 // barrier arrival of a member that was released and closed at once still counts.
-#include <algorithm>
 #include <chrono>
+#include <functional>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -10,139 +11,108 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "client/dds/writer_credentials.hpp"
+#include "client/dds/dds_transport.hpp"
 #include "client/dds/writer_rights.hpp"
 #include "protocol/access_rights.hpp"
 #include "sync_topics.h"
+#include "tests/dds/candidate_writer.hpp"
 
 namespace aquapool::client::dds {
 namespace {
 
 using namespace std::chrono_literals;
 
-dds_domainid_t test_domain() { return 1 + static_cast<dds_domainid_t>(getpid()) % 200; }
-
-dds_qos_t* durable_qos() {
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-  return qos;
-}
-
-// A participant with one clock-candidate writer carrying credentials made with `token`.
-class CandidateWriter {
- public:
-  CandidateWriter(const std::string& token, const std::string& name) {
-    participant_ = dds_create_participant(test_domain(), nullptr, nullptr);
-    EXPECT_GT(participant_, 0);
-    dds_guid_t guid{};
-    dds_get_guid(participant_, &guid);
-    ParticipantGuid participant_guid{};
-    std::copy(std::begin(guid.v), std::end(guid.v), participant_guid.begin());
-    const auto credentials = writer_credentials(token, participant_guid, name, "node");
-    dds_qos_t* qos = durable_qos();
-    const auto topic = dds_create_topic(participant_, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
-                                        qos, nullptr);
-    dds_qset_userdata(qos, credentials.data(), credentials.size());
-    writer_ = dds_create_writer(participant_, topic, qos, nullptr);
-    dds_delete_qos(qos);
-    EXPECT_GT(writer_, 0);
-  }
-  ~CandidateWriter() { leave(); }
-  CandidateWriter(const CandidateWriter&) = delete;
-  CandidateWriter& operator=(const CandidateWriter&) = delete;
-
-  void offer(const std::string& member) {
-    aquapool_dds_ClockCandidate candidate{};
-    candidate.member = const_cast<char*>(member.c_str());
-    ASSERT_GE(dds_write(writer_, &candidate), 0);
-  }
-  void leave() {
-    if (participant_ > 0) dds_delete(participant_);
-    participant_ = 0;
-  }
-
- private:
-  dds_entity_t participant_ = 0;
-  dds_entity_t writer_ = 0;
-};
+constexpr const char* kToken = "shared-token";
 
 class WriterRightsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    participant_ = dds_create_participant(test_domain(), nullptr, nullptr);
+    TransportOptions options;
+    options.dds_domain = 1 + static_cast<std::uint32_t>(getpid()) % 200;
+    domain_ = static_cast<dds_domainid_t>(options.dds_domain);
+    opener_.emplace(options);  // opens the domain with the project's loopback config
+    opener_->connect();
+    participant_ = dds_create_participant(domain_, nullptr, nullptr);
     ASSERT_GT(participant_, 0);
-    dds_qos_t* qos = durable_qos();
+    dds_qos_t* qos = dds_create_qos();
+    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+    dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 16);
     const auto topic = dds_create_topic(participant_, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
                                         qos, nullptr);
     reader_ = dds_create_reader(participant_, topic, qos, nullptr);
     dds_delete_qos(qos);
     ASSERT_GT(reader_, 0);
+    rights_.emplace(participant_, kToken, protocol::AccessRights::defaults());
   }
-  void TearDown() override { dds_delete(participant_); }
+  void TearDown() override {
+    rights_.reset();
+    dds_delete(participant_);
+  }
 
-  // The publication handle of the one sample `member` offered, taken once it is there.
-  dds_instance_handle_t take_offer_of(const std::string& member) {
+  // Whether this participant's rights let through the one sample a writer with
+  // `token` offered, asked after the writer's participant was deleted.
+  bool accepted_after_its_writer_left(const std::string& token, const std::string& member) {
+    CandidateWriter writer(domain_, token, "short-lived");
+    writer.offer(member);
+    // The sample must be held before the writer leaves: a reader that matched later
+    // would get nothing from a writer that is gone.
+    if (!wait_until([&] { return holds(member); })) {
+      ADD_FAILURE() << "the sample of " << member << " never reached the reader";
+      return false;
+    }
+    writer.leave();
+    return rights_->authenticated(take_publication_of(member), "clock reference");
+  }
+
+  std::optional<WriterRights> rights_;
+
+ private:
+  static bool wait_until(const std::function<bool()>& done) {
     const auto deadline = std::chrono::steady_clock::now() + 10s;
-    while (std::chrono::steady_clock::now() < deadline) {
-      void* samples[1] = {nullptr};
-      dds_sample_info_t info{};
-      while (dds_take(reader_, samples, &info, 1, 1) > 0) {
-        const auto* sample = static_cast<const aquapool_dds_ClockCandidate*>(samples[0]);
-        const bool wanted = info.valid_data && member == sample->member;
-        const auto handle = info.publication_handle;
-        dds_return_loan(reader_, samples, 1);
-        if (wanted) return handle;
-      }
+    while (!done()) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
       std::this_thread::sleep_for(5ms);
     }
-    ADD_FAILURE() << "no sample offered by " << member;
-    return 0;
+    return true;
   }
 
-  // Holds until the writer's sample sits in the reader, so that it is there before the
-  // writer leaves (a late-joining reader would get nothing from a writer that left).
-  void wait_until_held() {
-    const auto deadline = std::chrono::steady_clock::now() + 10s;
-    while (std::chrono::steady_clock::now() < deadline) {
-      void* samples[1] = {nullptr};
-      dds_sample_info_t info{};
-      if (dds_read(reader_, samples, &info, 1, 1) > 0) {
-        dds_return_loan(reader_, samples, 1);
-        return;
-      }
-      std::this_thread::sleep_for(5ms);
+  // Reads (without taking) or takes the reader's samples, looking for `member`'s.
+  std::optional<dds_instance_handle_t> find(const std::string& member, bool take) {
+    void* samples[16] = {};
+    dds_sample_info_t infos[16];
+    const auto n = take ? dds_take(reader_, samples, infos, 16, 16) : dds_read(reader_, samples, infos, 16, 16);
+    std::optional<dds_instance_handle_t> found;
+    for (int i = 0; i < n; ++i) {
+      const auto* sample = static_cast<const aquapool_dds_ClockCandidate*>(samples[i]);
+      if (infos[i].valid_data && member == sample->member) found = infos[i].publication_handle;
     }
-    FAIL() << "the writer's sample never reached the reader";
+    if (n > 0) dds_return_loan(reader_, samples, n);
+    return found;
+  }
+  bool holds(const std::string& member) { return find(member, false).has_value(); }
+  dds_instance_handle_t take_publication_of(const std::string& member) {
+    const auto found = find(member, true);
+    EXPECT_TRUE(found) << "the sample of " << member << " was not there to take";
+    return found.value_or(0);
   }
 
+  dds_domainid_t domain_ = 0;
+  std::optional<DdsTransport> opener_;
   dds_entity_t participant_ = 0;
   dds_entity_t reader_ = 0;
 };
 
 TEST_F(WriterRightsTest, ASampleIsCheckedByItsWriterAfterTheWriterLeft) {
-  WriterRights rights(participant_, "shared-token", protocol::AccessRights::defaults());
-  CandidateWriter writer("shared-token", "short-lived");
-  writer.offer("member-a");
-  wait_until_held();
-  writer.leave();
-  EXPECT_TRUE(rights.authenticated(take_offer_of("member-a"), "clock reference"));
+  EXPECT_TRUE(accepted_after_its_writer_left(kToken, "member-a"));
 }
 
 TEST_F(WriterRightsTest, AWriterWithAnotherTokenStaysRefusedAfterItLeft) {
-  WriterRights rights(participant_, "shared-token", protocol::AccessRights::defaults());
-  CandidateWriter writer("guessed-token", "forger");
-  writer.offer("member-f");
-  wait_until_held();
-  writer.leave();
-  EXPECT_FALSE(rights.authenticated(take_offer_of("member-f"), "clock reference"));
+  EXPECT_FALSE(accepted_after_its_writer_left("guessed-token", "member-f"));
 }
 
 TEST_F(WriterRightsTest, APublicationNeverAnnouncedIsRefused) {
-  WriterRights rights(participant_, "", protocol::AccessRights::defaults());
-  EXPECT_FALSE(rights.authenticated(0x5eed, "clock reference"));
+  EXPECT_FALSE(rights_->authenticated(0x5eed, "clock reference"));
 }
 
 }  // namespace
