@@ -12,7 +12,7 @@
 #include "bench/table.hpp"
 #include "bench/tcp_client_options.hpp"
 #include "client/client.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench {
 namespace {
@@ -30,7 +30,7 @@ class GoodClients {
     subscriber_.subscribe(subscriber_.attach(pool_name), [this](const pools::Pool& state, const protocol::Update& update) {
       if (update.commits == 0) return;  // the snapshot
       std::lock_guard lock(mutex_);
-      latency_us_.push_back(static_cast<double>(client::steady_now_ns() - state.commit_time_ns()) / 1000.0);
+      latency_us_.push_back(static_cast<double>(protocol::steady_now_ns() - state.commit_time_ns()) / 1000.0);
     });
   }
 

@@ -15,7 +15,7 @@
 #include "bench/netns.hpp"
 #include "bench/pixel_classifier.hpp"
 #include "bench/server_under_test.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "node/frame_tap.hpp"
 #include "render/gl_context.hpp"
 #include "render/image.hpp"
@@ -31,7 +31,7 @@ constexpr double kSpeedDegPerS = 360;  // the paper's fan
 constexpr std::size_t kCalibratedSteps = 4;
 
 void sleep_until_ns(std::int64_t t) {
-  const auto wait = t - client::steady_now_ns();
+  const auto wait = t - protocol::steady_now_ns();
   if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
 }
 
@@ -207,7 +207,7 @@ RunResult run_coherence(const RunSpec& spec) {
   // chance to present up to g (a camera filming genlocked displays).
   constexpr std::int64_t kCaptureMarginNs = 20'000'000;
   const auto period_ns = static_cast<std::int64_t>(1e9 / spec.grab_hz);
-  const std::int64_t start = client::steady_now_ns();
+  const std::int64_t start = protocol::steady_now_ns();
   for (std::uint32_t g = 0; g < spec.grabs; ++g) {
     const std::int64_t instant = start + g * period_ns;
     sleep_until_ns(instant + kCaptureMarginNs);

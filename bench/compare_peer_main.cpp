@@ -22,7 +22,7 @@
 #include "bench/compare_payload.hpp"
 #include "bench/compare_results.hpp"
 #include "bench/stop_on_exit.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace {
 
@@ -51,7 +51,7 @@ class Inbox {
   explicit Inbox(PeerOptions options) : options_(std::move(options)) {}
 
   void take(std::span<const std::byte> payload) {
-    const auto received_ns = aquapool::client::steady_now_ns();
+    const auto received_ns = aquapool::protocol::steady_now_ns();
     const auto header = read_payload_header(payload);
     std::lock_guard lock(mutex_);
     if (!header || payload.size() != options_.link.payload_bytes) {
@@ -104,12 +104,12 @@ class Inbox {
 };
 
 int run_peer(const PeerOptions& options) {
-  const auto deadline = aquapool::client::steady_now_ns() + static_cast<std::int64_t>(options.max_seconds * 1e9);
+  const auto deadline = aquapool::protocol::steady_now_ns() + static_cast<std::int64_t>(options.max_seconds * 1e9);
   Inbox inbox(options);
   auto receiver = connect_receiver(options.link, options.address, [&inbox](std::span<const std::byte> p) { inbox.take(p); });
 
   if (options.role == "subscriber") {
-    while (!inbox.ended() && aquapool::client::steady_now_ns() < deadline) receiver->poll(kPollSlice);
+    while (!inbox.ended() && aquapool::protocol::steady_now_ns() < deadline) receiver->poll(kPollSlice);
     receiver.reset();
     write_subscriber_result(options.result_file, inbox.subscriber_result());
     return inbox.ended() ? 0 : 3;
@@ -136,13 +136,13 @@ int run_peer(const PeerOptions& options) {
     // the shared clock's grid and shows the newest state sent at or before slot − D. A
     // display that woke late shows the slot it woke in, as a missed vsync does.
     const auto phase_ns = static_cast<std::int64_t>(options.phase * static_cast<double>(period_ns));
-    const auto start = aquapool::client::steady_now_ns();
+    const auto start = aquapool::protocol::steady_now_ns();
     std::int64_t next_free = (start / period_ns + 1) * period_ns + phase_ns;
-    while (!inbox.ended() && aquapool::client::steady_now_ns() < deadline) {
+    while (!inbox.ended() && aquapool::protocol::steady_now_ns() < deadline) {
       std::int64_t slot = 0;
       if (locked) {
-        sleep_until_ns((aquapool::client::steady_now_ns() / period_ns + 1) * period_ns);
-        const auto woke = aquapool::client::steady_now_ns();
+        sleep_until_ns((aquapool::protocol::steady_now_ns() / period_ns + 1) * period_ns);
+        const auto woke = aquapool::protocol::steady_now_ns();
         slot = woke - woke % period_ns;
       } else {
         sleep_until_ns(next_free);
@@ -151,8 +151,8 @@ int run_peer(const PeerOptions& options) {
       }
       // Locked's choice depends on the slot only, so its frame is ready by the slot and
       // shown exactly then (as the node's present stamping does); free shows on waking.
-      const auto state = inbox.newest_sent_by(locked ? slot - budget_ns : aquapool::client::steady_now_ns());
-      const auto present = locked ? slot : aquapool::client::steady_now_ns();
+      const auto state = inbox.newest_sent_by(locked ? slot - budget_ns : aquapool::protocol::steady_now_ns());
+      const auto present = locked ? slot : aquapool::protocol::steady_now_ns();
       result.frames.push_back({slot, present, state ? state->sequence : 0, state ? state->sent_ns : 0});
     }
   }

@@ -9,7 +9,7 @@
 #include "bench/child_process.hpp"
 #include "bench/compare_link.hpp"
 #include "bench/compare_payload.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench {
 namespace {
@@ -86,7 +86,7 @@ RunOutcome run_with_peers(const RunPlan& plan) {
   std::vector<std::byte> payload(payload_bytes);
   std::uint64_t sequence = 0;
   auto send = [&](ComparePhase phase) {
-    fill_payload(payload, {client::steady_now_ns(), ++sequence, phase});
+    fill_payload(payload, {protocol::steady_now_ns(), ++sequence, phase});
     side->publish(payload);
   };
   auto fail = [&](const std::string& what, const Peer* peer) -> std::runtime_error {
@@ -116,9 +116,9 @@ RunOutcome run_with_peers(const RunPlan& plan) {
   std::int64_t last_sent_ns = 0;
   for (std::uint64_t i = 0; i < plan.measured_messages; ++i) {
     pacer.wait();
-    const auto before_ns = client::steady_now_ns();
+    const auto before_ns = protocol::steady_now_ns();
     send(ComparePhase::Measured);
-    last_sent_ns = client::steady_now_ns();
+    last_sent_ns = protocol::steady_now_ns();
     outcome.publish_us.push_back(static_cast<double>(last_sent_ns - before_ns) / 1000.0);
     if (i == 0) outcome.first_measured_sent_ns = before_ns;
   }

@@ -17,7 +17,7 @@
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
 #include "client/client.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench {
 namespace {
@@ -56,18 +56,18 @@ std::vector<double> writer_member(const Run& run) {
   writer.barrier(run.pool, 0, 0, 2, kMeetTimeout);  // the subscriber holds its replica
   std::vector<float> floats(std::size_t{run.elements} * kFloatsPerElement);
   std::vector<double> write_us;
-  const auto start = client::steady_now_ns();
+  const auto start = protocol::steady_now_ns();
   for (std::uint32_t k = 1; k <= run.commits; ++k) {
     std::fill(floats.begin(), floats.end(), static_cast<float>(k));
     protocol::Bytes bytes(floats.size() * sizeof(float));
     std::memcpy(bytes.data(), floats.data(), bytes.size());
     std::vector<protocol::ElementRange> ranges;
     ranges.push_back({0, run.elements, std::move(bytes)});
-    const auto before = client::steady_now_ns();
+    const auto before = protocol::steady_now_ns();
     writer.write(pool, std::move(ranges));
-    write_us.push_back(static_cast<double>(client::steady_now_ns() - before) / 1e3);
+    write_us.push_back(static_cast<double>(protocol::steady_now_ns() - before) / 1e3);
   }
-  const auto end = client::steady_now_ns();
+  const auto end = protocol::steady_now_ns();
   writer.barrier(run.pool, 1, 0, 2, kCatchUpLimit + kMeetTimeout);  // keep the pool alive until it caught up
   const auto s = summarize(write_us);
   return {static_cast<double>(run.commits) / (static_cast<double>(end - start) / 1e9), s.p50, s.p99,
@@ -100,7 +100,7 @@ std::vector<double> subscriber_member(const Run& run) {
       }
     }
     newest = std::max<std::uint64_t>(newest.load(), version);
-    if (version >= run.commits && reached_ns == 0) reached_ns = client::steady_now_ns();
+    if (version >= run.commits && reached_ns == 0) reached_ns = protocol::steady_now_ns();
     std::this_thread::sleep_for(run.subscriber_work);
   });
   subscriber.barrier(run.pool, 0, 0, 2, kMeetTimeout);

@@ -17,7 +17,7 @@
 #include "bench/server_under_test.hpp"
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "client/transport.hpp"
 
 namespace aquapool::bench {
@@ -57,10 +57,10 @@ std::vector<double> barrier_member(const Path& path, std::uint32_t, std::uint32_
   std::vector<double> rounds_ms;
   const std::string group = "ddssync-bench";
   for (std::uint64_t frame = 0; frame < kWarmupFrames + frames; ++frame) {
-    const auto start = client::steady_now_ns();
+    const auto start = protocol::steady_now_ns();
     const auto release = transport->barrier({group, frame, frame, members}, kBarrierTimeout);
     if (!release || release->members < members) throw std::runtime_error("a barrier round lost a member");
-    if (frame >= kWarmupFrames) rounds_ms.push_back(static_cast<double>(client::steady_now_ns() - start) / 1e6);
+    if (frame >= kWarmupFrames) rounds_ms.push_back(static_cast<double>(protocol::steady_now_ns() - start) / 1e6);
   }
   // Stay until every member is through its last round: leaving early would make the
   // others' last rounds wait for a member that is gone.
@@ -82,11 +82,11 @@ std::vector<double> timeout_member(const Path& path, std::uint32_t index, std::u
   std::vector<double> out;
   for (std::uint64_t frame = 1; frame <= kWarmupFrames + frames; ++frame) {
     if (index == 0 && path.first_dies_at && frame == *path.first_dies_at) _exit(0);
-    const auto start = client::steady_now_ns();
+    const auto start = protocol::steady_now_ns();
     const auto release = transport->barrier({group, frame, frame, members}, path.barrier_timeout);
     if (!release) throw std::runtime_error("no release");
     if (frame > kWarmupFrames) {
-      out.push_back(static_cast<double>(client::steady_now_ns() - start) / 1e6);
+      out.push_back(static_cast<double>(protocol::steady_now_ns() - start) / 1e6);
       out.push_back(release->members);
     }
     frame = std::max(frame, release->frame);

@@ -15,7 +15,7 @@
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
 #include "client/client.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "pools/elements.hpp"
 
 namespace aquapool::bench {
@@ -64,7 +64,7 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
     subscribers.push_back(
         std::make_unique<client::Client>(client_options(options, server, "fanout-sub-" + std::to_string(i), "node")));
     subscribers.back()->subscribe(subscribers.back()->attach("fanout"), [&log, &measure_from](const pools::Pool&, const protocol::Update& update) {
-      const double latency = static_cast<double>(client::steady_now_ns() - update.commit_time_ns) / 1000.0;
+      const double latency = static_cast<double>(protocol::steady_now_ns() - update.commit_time_ns) / 1000.0;
       std::lock_guard lock(log.mutex);
       log.last_version = update.version;
       if (update.commits == 0 || update.version < measure_from.load()) return;

@@ -18,7 +18,7 @@
 #include "bench/stats.hpp"
 #include "bench/stop_on_exit.hpp"
 #include "bench/table.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "node/frame_tap.hpp"
 
 namespace aquapool::bench {
@@ -124,7 +124,7 @@ RejoinResult run_once(const RejoinOptions& options, Loss loss, int run) {
   while ((survivor.frames().size() < 30 || returning.frames().size() < 30) && Clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  const std::int64_t lost_at = client::steady_now_ns();
+  const std::int64_t lost_at = protocol::steady_now_ns();
   if (loss == Loss::Kill) {
     ::kill(node1->pid(), SIGKILL);
     node1->wait(std::chrono::seconds(5));
@@ -133,7 +133,7 @@ RejoinResult run_once(const RejoinOptions& options, Loss loss, int run) {
     ::kill(node1->pid(), SIGSTOP);
   }
   std::this_thread::sleep_for(std::chrono::duration<double>(options.away_seconds));
-  const std::int64_t back_at = client::steady_now_ns();
+  const std::int64_t back_at = protocol::steady_now_ns();
   if (loss == Loss::Kill) {
     returning.watch(tap1b);  // a fresh process makes a fresh tap
     node1.emplace(node_spec(options, address, tap1b, 1));
@@ -147,7 +147,7 @@ RejoinResult run_once(const RejoinOptions& options, Loss loss, int run) {
   result.returning = returning.frames();
   const double period_ns = 1e9 / options.fps;
   result.survivor_slots_missed_at_loss = slots_missed(result.survivor, lost_at, back_at, period_ns);
-  result.survivor_slots_missed_at_return = slots_missed(result.survivor, back_at, client::steady_now_ns(), period_ns);
+  result.survivor_slots_missed_at_return = slots_missed(result.survivor, back_at, protocol::steady_now_ns(), period_ns);
   for (const auto& f : result.returning) {
     if (f.present_time_ns <= back_at) continue;
     if (result.first_frame_ms < 0) result.first_frame_ms = static_cast<double>(f.present_time_ns - back_at) / 1e6;

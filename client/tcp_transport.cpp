@@ -14,7 +14,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "protocol/auth_proof.hpp"
 #include "protocol/codec.hpp"
 
@@ -183,7 +183,7 @@ class TcpTransport::Session {
   ClockSample clock_ping() {
     auto t4 = std::make_shared<std::int64_t>(0);
     const auto pong = call<protocol::ClockPong>(protocol::ClockPing{}, std::nullopt,
-                                                [t4](const Message&) { *t4 = steady_now_ns(); });
+                                                [t4](const Message&) { *t4 = protocol::steady_now_ns(); });
     return {pong.t1, pong.t2, pong.t3, *t4};
   }
 
@@ -328,7 +328,7 @@ class TcpTransport::Session {
       // t1 is taken here, on the thread that sends, as t4 is on the thread that
       // receives: a stamp on the caller's thread would add the hand-over to the I/O
       // thread to one leg only and skew the offset by half of it.
-      if (auto* ping = std::get_if<protocol::ClockPing>(&request)) ping->t1 = steady_now_ns();
+      if (auto* ping = std::get_if<protocol::ClockPing>(&request)) ping->t1 = protocol::steady_now_ns();
       send({id, std::move(request)});
     });
     if (future.wait_until(deadline) != std::future_status::ready) {

@@ -3,7 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/metrics.hpp"
-#include "server/server_clock.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::server {
 
@@ -37,7 +37,7 @@ void BarrierService::dispatch(const std::vector<BarrierReleaseEvent>& events) {
                    event.members.size(), event.expected);
     }
     const auto present_at =
-        now_ns() + std::chrono::duration_cast<std::chrono::nanoseconds>(present_lead_).count();
+        protocol::steady_now_ns() + std::chrono::duration_cast<std::chrono::nanoseconds>(present_lead_).count();
     const protocol::BarrierRelease release{event.group, event.frame, event.version, present_at,
                                            static_cast<std::uint32_t>(event.members.size())};
     for (const MemberId member : event.members) deliver_(member, release);

@@ -10,7 +10,7 @@
 #include "server/authenticator.hpp"
 #include "server/barrier_service.hpp"
 #include "server/metrics.hpp"
-#include "server/server_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "server/session_manager.hpp"
 
 namespace aquapool::server {
@@ -94,7 +94,7 @@ void Session::on_read(const boost::system::error_code& ec, std::size_t bytes) {
     return;
   }
   context_.metrics.bytes_in += bytes;
-  last_read_ns_ = now_ns();
+  last_read_ns_ = protocol::steady_now_ns();
   in_end_ += bytes;
   process_input();
 }
@@ -296,7 +296,7 @@ void Session::on_write_batch(std::uint32_t request_id, const protocol::WriteBatc
     return send_error(request_id, ErrorCode::PermissionDenied,
                       "role '" + role_ + "' may not write pool '" + pool->info().name + "'");
   }
-  auto result = context_.pools.commit(request, now_ns());
+  auto result = context_.pools.commit(request, protocol::steady_now_ns());
   if (auto* error = std::get_if<protocol::Error>(&result)) {
     return send_error(request_id, error->code, std::move(error->message));
   }
@@ -375,7 +375,7 @@ void Session::do_write() {
     replies_.pop_front();
     if (next.frame) queued_bytes_ -= next.frame->size();
     if (next.pong) {
-      std::get<protocol::ClockPong>(next.pong->message).t3 = now_ns();
+      std::get<protocol::ClockPong>(next.pong->message).t3 = protocol::steady_now_ns();
       next.frame = std::make_shared<const protocol::Bytes>(protocol::encode(*next.pong));
     }
     frame = std::move(next.frame);

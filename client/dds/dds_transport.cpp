@@ -20,7 +20,7 @@
 #include "client/dds/take_samples.hpp"
 #include "client/dds/writer_credentials.hpp"
 #include "client/dds/writer_rights.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "pool_topics.h"
 #include "pools/elements.hpp"
 #include "pools/pool.hpp"
@@ -260,7 +260,7 @@ class DdsTransport::Participant {
     shape.element_size = size;
     shape.element_count = request.element_count;
     check_write(dds_write(shape_writer, &shape), "publishing the pool shape");
-    write_marker(request.name, 0, steady_now_ns(), 0, {}, {});
+    write_marker(request.name, 0, protocol::steady_now_ns(), 0, {}, {});
     return remembered;
   }
 
@@ -344,7 +344,7 @@ class DdsTransport::Participant {
       throw ProtocolError(ErrorCode::PermissionDenied, "role '" + options_.role + "' may not write pool '" + pool + "'");
     }
     auto& state = found->second;
-    const auto commit_time = steady_now_ns();
+    const auto commit_time = protocol::steady_now_ns();
     const auto version = state.commit(ranges, commit_time, present_at_ns);  // validates the whole batch first
     std::vector<std::uint32_t> changed;
     protocol::Bytes values;

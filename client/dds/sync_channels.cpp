@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "client/dds/take_samples.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "sync_topics.h"
 
 namespace aquapool::client::dds {
@@ -154,7 +154,7 @@ void SyncChannels::answer_requests() {
   take_samples<aquapool_dds_ClockRequest>(request_reader_, [&](const aquapool_dds_ClockRequest& sample,
                                                                const dds_sample_info_t& info) {
     if (!info.valid_data || sample.reference != self_) return;
-    const auto received = steady_now_ns();
+    const auto received = protocol::steady_now_ns();
     if (!rights_.authenticated(info.publication_handle, "clock request")) return;
     requesters.emplace_back(sample.requester);
     replies.push_back({nullptr, nullptr, sample.ping, sample.t1, received, 0});
@@ -162,7 +162,7 @@ void SyncChannels::answer_requests() {
   for (std::size_t i = 0; i < replies.size(); ++i) {
     replies[i].requester = requesters[i].data();
     replies[i].reference = self_.data();
-    replies[i].t3 = steady_now_ns();
+    replies[i].t3 = protocol::steady_now_ns();
     const auto code = dds_write(reply_writer_, &replies[i]);
     if (code < 0) spdlog::warn("DDS: could not answer a clock request of {}: {}", requesters[i], dds_strretcode(code));
   }
@@ -173,7 +173,7 @@ void SyncChannels::take_replies() {
   take_samples<aquapool_dds_ClockReply>(reply_reader_, [&](const aquapool_dds_ClockReply& sample,
                                                            const dds_sample_info_t& info) {
     if (!info.valid_data || sample.requester != self_) return;
-    const auto t4 = steady_now_ns();
+    const auto t4 = protocol::steady_now_ns();
     if (!rights_.authenticated(info.publication_handle, "clock reply")) return;
     replies_[sample.ping] = {sample.t1, sample.t2, sample.t3, t4};
   });
@@ -190,7 +190,7 @@ ClockSample SyncChannels::clock_ping() {
   const auto reference = *candidates_.begin();
   if (reference == self_) {
     // This participant's clock is the time base.
-    const auto now = steady_now_ns();
+    const auto now = protocol::steady_now_ns();
     return {now, now, now, now};
   }
   const auto sequence = ++next_sequence_;
@@ -199,7 +199,7 @@ ClockSample SyncChannels::clock_ping() {
   request.requester = self_.data();
   request.reference = const_cast<char*>(reference.c_str());
   request.ping = sequence;
-  request.t1 = steady_now_ns();
+  request.t1 = protocol::steady_now_ns();
   check_write(dds_write(request_writer_, &request), "sending a clock request");
   lock.lock();
   // A reference that leaves cleanly disposes of its candidate at once; its answer will

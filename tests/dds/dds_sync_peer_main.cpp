@@ -23,7 +23,7 @@
 #include <spdlog/spdlog.h>
 
 #include "client/dds/dds_transport.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace {
 
@@ -41,10 +41,10 @@ int run_barrier(client::DdsTransport& transport, const std::string& group, std::
                 std::uint64_t frames, std::uint32_t index, std::chrono::milliseconds timeout) {
   for (std::uint64_t frame = 0; (frames == 0 || frame < frames) && !told_to_stop(); ++frame) {
     const auto version = 10 * frame + index;
-    const auto arrived = client::steady_now_ns();
+    const auto arrived = protocol::steady_now_ns();
     std::cout << "arrive " << frame << ' ' << arrived << '\n' << std::flush;
     const auto release = transport.barrier({group, frame, version, members}, timeout);
-    const auto released = client::steady_now_ns();
+    const auto released = protocol::steady_now_ns();
     if (!release) return 3;
     std::cout << "release " << frame << ' ' << release->frame << ' ' << release->version << ' ' << release->members
               << ' ' << (released - arrived) / 1000000 << ' ' << released << '\n'

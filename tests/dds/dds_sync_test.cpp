@@ -19,7 +19,7 @@
 
 #include "client/client.hpp"
 #include "client/dds/dds_transport.hpp"
-#include "client/steady_clock.hpp"
+#include "protocol/steady_clock.hpp"
 #include "tests/dds/candidate_writer.hpp"
 #include "tests/dds/peer_process.hpp"
 
@@ -219,7 +219,7 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
   auto c = std::make_unique<Member>(barrier_args(2, 0, kTimeoutMs));
   ASSERT_TRUE(wait_for([&] { return a.newest_release() >= 30 && b.newest_release() >= 30; }, 120s));
 
-  const auto killed_at = client::steady_now_ns();
+  const auto killed_at = protocol::steady_now_ns();
   c->kill_now();
   const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
   ASSERT_TRUE(wait_for([&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 30; }, 120s))
@@ -237,7 +237,7 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
     EXPECT_GE(without_c, 29) << member->guid();
   }
 
-  const auto restarted_at = client::steady_now_ns();
+  const auto restarted_at = protocol::steady_now_ns();
   const auto frame_at_restart = std::max(a.newest_release(), b.newest_release());
   c.reset();  // reaps the killed process
   Member restarted(barrier_args(2, 0, kTimeoutMs));
