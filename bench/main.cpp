@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
   tracking_cmd->add_option("--noise-mm", tracking.noise_mm, "sensor noise of the scored walk")
       ->check(CLI::Range(0.0, 100.0))->capture_default_str();
   tracking_cmd->add_option("--out", tracking.out_dir, "where tables, CSV and plots go")->capture_default_str();
+  aquapool::client::add_transport_choice(*tracking_cmd, tracking.transport);
 
   JournalBenchOptions journal;
   auto* journal_cmd = app.add_subcommand("journal", "commit latency per --fsync policy, restore time per journal size");

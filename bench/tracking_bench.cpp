@@ -54,7 +54,7 @@ const node::FrameInfo* shown_at(const FrameLog& log, std::int64_t t) {
 
 ModeResult measure_mode(const TrackingBenchOptions& o, const std::string& mode, const std::string& run_id) {
   const auto dir = o.out_dir / mode;
-  Room room({.config = o.config, .out_dir = dir, .update_hz = 30, .transport = {}});
+  Room room({.config = o.config, .out_dir = dir, .update_hz = 30, .transport = o.transport});
   if (!room.head_tracked()) throw std::runtime_error(o.config.string() + " has no 'tracking' section");
   const auto& displays = room.displays();
   std::vector<std::string> taps;
@@ -106,7 +106,8 @@ ModeResult measure_mode(const TrackingBenchOptions& o, const std::string& mode, 
                                                   static_cast<double>(end.present_time_ns - begin.present_time_ns));
   }
   // Motion to photon: the tracker and the nodes share this host's CLOCK_MONOTONIC,
-  // which is also the server's clock, so sample stamps and present times compare.
+  // which is also the server's clock (or over DDS the clock reference's), so sample
+  // stamps and present times compare.
   for (std::size_t i = 0; i < logs.size(); ++i) {
     if (room.display_sensors()[i] < 0) continue;
     std::int64_t newest_used = 0;
@@ -229,7 +230,7 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
                  "eye_spread_p99_mm", "eye_spread_max_mm", "min_node_fps", "missing"});
   std::vector<Series> cdf;
   for (const auto& mode : o.modes) {
-    std::cout << "tracking: " << mode << " mode, " << o.seconds << " s ..." << std::endl;
+    std::cout << "tracking: " << mode << " mode over " << o.transport.transport << ", " << o.seconds << " s ..." << std::endl;
     auto r = measure_mode(o, mode, run_id);
     latency.add_row({mode, fixed(config.rate_hz, 0), fixed(o.fps, 0), std::to_string(r.m2p_ms.count),
                      fixed(r.m2p_ms.p50, 1), fixed(r.m2p_ms.p99, 1), std::to_string(r.grabs),
@@ -245,7 +246,8 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
     cdf.push_back(std::move(s));
     modes.push_back(std::move(r));
   }
-  std::cout << "\n== motion to photon and the eyes of each user's displays (AQUA config) ==\n";
+  std::cout << "\n== motion to photon and the eyes of each user's displays (AQUA config, over " << o.transport.transport
+            << ") ==\n";
   latency.print(std::cout);
   latency.write_csv((o.out_dir / "tracking_latency.csv").string());
   plot_lines({"Motion to photon per sync mode (AQUA room, " + fixed(config.rate_hz, 0) + " Hz walk, " + fixed(o.fps, 0) +

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "client/transport_cli.hpp"
+
 namespace aquapool::bench {
 
 struct TrackingBenchOptions {
@@ -28,6 +30,7 @@ struct TrackingBenchOptions {
   double noise_mm = 0.5;                 // the walk's sensor noise in part 2
   double walk_seconds = 120;             // walk time scored per horizon in part 2
   std::filesystem::path out_dir = "out/tracking";
+  client::TransportFlags transport;      // tcp: the room's own aquapoold; dds: no server
 };
 
 int run_tracking_bench(const TrackingBenchOptions& options);

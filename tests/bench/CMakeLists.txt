@@ -11,11 +11,11 @@ function(add_bench_run_test name)
   add_dependencies(${name} aquapool-bench)
 endfunction()
 
-# Over Cyclone DDS (docs/DDS.md): the coherence bench and the room without aquapoold,
+# Over Cyclone DDS (docs/DDS.md): the coherence bench, the room and head tracking without aquapoold,
 # the history-depth sweep, and the multi-host run in network namespaces (root and iproute2, else exit 77: skipped).
 if(CycloneDDS_FOUND)
   add_bench_run_test(bench_dds_integration_test coherence_dds_integration_test.cpp cluster_dds_integration_test.cpp
-    dds_depth_integration_test.cpp)
+    dds_depth_integration_test.cpp tracking_dds_integration_test.cpp)
   gtest_discover_tests(bench_dds_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
 
