@@ -250,10 +250,10 @@ class DdsTransport::Participant {
                                 std::string(pools::kind_name(request.kind)) + " elements of " + std::to_string(size) +
                                 " bytes");
       }
-      return remember(*existing);
+      return remember(*existing, Role::Reader);
     }
     protocol::PoolInfo info{0, request.name, request.kind, size, request.element_count, 0};
-    const auto remembered = remember(info);
+    const auto remembered = remember(info, Role::Writer);
     aquapool_dds_PoolShape shape{};
     shape.pool = const_cast<char*>(request.name.c_str());
     shape.kind = static_cast<uint8_t>(request.kind);
@@ -275,7 +275,7 @@ class DdsTransport::Participant {
                                                       std::to_string(options_.dds_domain) + " (waited " +
                                                       std::to_string(options_.request_timeout.count()) + " ms)");
     }
-    return remember(*found);
+    return remember(*found, Role::Reader);
   }
 
   std::vector<protocol::PoolInfo> list_pools() {
@@ -335,9 +335,15 @@ class DdsTransport::Participant {
     if (!connected()) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
     // Not mutex_: a reliable write may block on a slow reader, and the event thread
     // must keep draining this process's own readers meanwhile.
-    std::lock_guard lock(write_mutex_);
+    std::unique_lock lock(write_mutex_);
     const auto found = written_.find(pool);
     if (found == written_.end()) {
+      lock.unlock();  // local_info takes mutex_, which remember() holds before write_mutex_
+      if (local_info(pool)) {
+        throw ProtocolError(ErrorCode::PermissionDenied,
+                            "pool '" + pool + "' was allocated by another participant, which writes it; over DDS "
+                            "a pool has one writer, since two would number the same versions (docs/DDS.md)");
+      }
       throw ProtocolError(ErrorCode::UnknownPool, "pool '" + pool + "' is not allocated or attached here");
     }
     if (!own_rights().can_write(pool)) {
@@ -457,13 +463,17 @@ class DdsTransport::Participant {
     return found->second;
   }
 
-  // Gives the pool this transport's id; a writer here continues from the version the
-  // pool's newest marker carried.
-  protocol::PoolInfo remember(protocol::PoolInfo info) {
+  // Over DDS the participant that published a pool's shape is its one writer: nothing
+  // serialises two writers' versions as aquapoold does.
+  enum class Role { Reader, Writer };
+
+  // Gives the pool this transport's id, and the writer its view of the pool.
+  protocol::PoolInfo remember(protocol::PoolInfo info, Role role) {
     std::lock_guard lock(mutex_);
     if (const auto found = known_.find(info.name); found != known_.end()) return found->second;
     info.pool_id = static_cast<std::uint32_t>(known_.size() + 1);
     known_.emplace(info.name, info);
+    if (role == Role::Reader) return info;
     std::lock_guard write_lock(write_mutex_);
     written_.emplace(info.name, pools::Pool(info, 0, 0, protocol::Bytes(std::size_t{info.element_size} * info.element_count),
                                             std::vector<std::uint64_t>(info.element_count, 0)));

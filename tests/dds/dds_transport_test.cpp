@@ -216,6 +216,31 @@ TEST(DdsTransport, AllocatingAPublishedPoolWithAnotherShapeIsRefused) {
   }
 }
 
+// Nothing serialises two writers' versions over DDS, so only the participant that
+// published a pool's shape writes it: a second one is refused before it publishes,
+// and the owner's commits go on reaching it.
+TEST(DdsTransport, OnlyThePoolsAllocatorWritesIt) {
+  Client owner(writer_options());
+  const auto pool = unique_pool("one-writer");
+  const auto owned = owner.allocate(pool, protocol::PoolKind::Data, 2, 4);
+  Client second(writer_options());
+  const auto attached = second.allocate(pool, protocol::PoolKind::Data, 2, 4);  // same shape: attach
+  second.subscribe(attached);
+  auto seen = second.reader(attached);
+  try {
+    second.write_element(attached, 0, pools::encode_floats(std::vector<float>{9.0f}));
+    FAIL() << "a second writer of one pool was let write";
+  } catch (const protocol::ProtocolError& error) {
+    EXPECT_EQ(error.code(), protocol::ErrorCode::PermissionDenied);
+    EXPECT_NE(std::string(error.what()).find("one writer"), std::string::npos) << error.what();
+  }
+  const auto ack = owner.write_element(owned, 1, pools::encode_floats(std::vector<float>{2.0f}));
+  ASSERT_TRUE(wait_for([&] { return seen.acquire().version() == ack.version; }));
+  float value = 0;
+  std::memcpy(&value, seen.acquire().element(0).data(), sizeof value);
+  EXPECT_EQ(value, 0.0f) << "the refused write reached a reader";
+}
+
 TEST(DdsTransport, BrokenConfigIsNamed) {
   auto options = dds_options();
   options.dds_config = "/nonexistent/cyclone.xml";
