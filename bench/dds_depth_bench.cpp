@@ -74,6 +74,17 @@ std::vector<double> writer_member(const Run& run) {
           static_cast<double>(end)};
 }
 
+// Whether every float of the pool holds `value`: the whole of one commit.
+bool every_float_is(const pools::Pool& state, float value) {
+  const auto bytes = state.data();
+  for (std::size_t at = 0; at + sizeof(float) <= bytes.size(); at += sizeof(float)) {
+    float held = 0;
+    std::memcpy(&held, bytes.data() + at, sizeof(float));
+    if (held != value) return false;
+  }
+  return true;
+}
+
 // Member 1: a replica of the pool. Returns {re-reads, versions seen, half commits,
 // versions back, first version, steady ns when it held commit N}.
 std::vector<double> subscriber_member(const Run& run) {
@@ -87,18 +98,7 @@ std::vector<double> subscriber_member(const Run& run) {
     if (update.commits == 0) ++snapshots;
     if (seen++ == 0) first = version;
     if (version < newest) ++back;
-    for (std::uint32_t i = 0; i < state.element_count(); ++i) {
-      const auto bytes = state.element(i);
-      float value = 0;
-      for (std::size_t at = 0; at < bytes.size(); at += sizeof(float)) {
-        std::memcpy(&value, bytes.data() + at, sizeof(float));
-        if (value != static_cast<float>(version)) {
-          ++half;
-          i = state.element_count();
-          break;
-        }
-      }
-    }
+    if (!every_float_is(state, static_cast<float>(version))) ++half;
     newest = std::max<std::uint64_t>(newest.load(), version);
     if (version >= run.commits && reached_ns == 0) reached_ns = protocol::steady_now_ns();
     std::this_thread::sleep_for(run.subscriber_work);

@@ -17,8 +17,8 @@
 #include "bench/server_under_test.hpp"
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
-#include "protocol/steady_clock.hpp"
 #include "client/transport.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench {
 namespace {

@@ -15,8 +15,8 @@
 #include "bench/stats.hpp"
 #include "bench/table.hpp"
 #include "client/client.hpp"
-#include "protocol/steady_clock.hpp"
 #include "pools/elements.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench {
 namespace {

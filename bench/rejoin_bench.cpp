@@ -18,8 +18,8 @@
 #include "bench/stats.hpp"
 #include "bench/stop_on_exit.hpp"
 #include "bench/table.hpp"
-#include "protocol/steady_clock.hpp"
 #include "node/frame_tap.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench {
 namespace {

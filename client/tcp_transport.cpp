@@ -14,9 +14,9 @@
 #include <thread>
 #include <unordered_map>
 
-#include "protocol/steady_clock.hpp"
 #include "protocol/auth_proof.hpp"
 #include "protocol/codec.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::client {
 

@@ -53,10 +53,7 @@ class VersionHistory {
   // returns false.
   template <typename Visit>
   void newest_first(Visit&& visit) const {
-    std::lock_guard lock(mutex_);
-    for (auto it = versions_.rbegin(); it != versions_.rend(); ++it) {
-      if (!visit(**it)) return;
-    }
+    newest_first_held([&](const Ptr& held) { return visit(*held); });
   }
 
  private:
@@ -64,13 +61,22 @@ class VersionHistory {
   std::deque<Ptr> versions_;
   std::size_t capacity_;
 
-  template <typename Match>
-  Ptr find_newest(Match&& match) const {
+  template <typename Visit>
+  void newest_first_held(Visit&& visit) const {
     std::lock_guard lock(mutex_);
     for (auto it = versions_.rbegin(); it != versions_.rend(); ++it) {
-      if (match(**it)) return *it;
+      if (!visit(*it)) return;
     }
-    return nullptr;
+  }
+
+  template <typename Match>
+  Ptr find_newest(Match&& match) const {
+    Ptr found;
+    newest_first_held([&](const Ptr& held) {
+      if (match(*held)) found = held;
+      return !found;
+    });
+    return found;
   }
 };
 

@@ -2,8 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include "server/metrics.hpp"
 #include "protocol/steady_clock.hpp"
+#include "server/metrics.hpp"
 
 namespace aquapool::server {
 

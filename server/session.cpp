@@ -7,10 +7,10 @@
 #include "protocol/byte_io.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/access_rights.hpp"
+#include "protocol/steady_clock.hpp"
 #include "server/authenticator.hpp"
 #include "server/barrier_service.hpp"
 #include "server/metrics.hpp"
-#include "protocol/steady_clock.hpp"
 #include "server/session_manager.hpp"
 
 namespace aquapool::server {

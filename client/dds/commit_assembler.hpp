@@ -7,9 +7,9 @@
 // Before the first snapshot it waits for the newest marker whose commit it can
 // rebuild from the element samples it holds; after that it applies markers strictly
 // in version order, from the bytes they carry, all that a drain finds as one update,
-// and needs no element samples (the transport then closes its element reader). A gap (a marker or element sample
-// that can no longer arrive, e.g. a reader history that overflowed) sets `lost`: the
-// caller must start over with fresh readers.
+// and needs no element samples (the transport then closes its element reader). A gap
+// (a marker or element sample that can no longer arrive, e.g. a reader history that
+// overflowed) sets `lost`: the caller must start over with fresh readers.
 
 #include <cstdint>
 #include <map>

@@ -20,11 +20,11 @@
 #include "client/dds/take_samples.hpp"
 #include "client/dds/writer_credentials.hpp"
 #include "client/dds/writer_rights.hpp"
-#include "protocol/steady_clock.hpp"
 #include "pool_topics.h"
 #include "pools/elements.hpp"
 #include "pools/pool.hpp"
 #include "protocol/access_rights.hpp"
+#include "protocol/steady_clock.hpp"
 
 namespace aquapool::client {
 
