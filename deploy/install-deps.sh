@@ -38,8 +38,16 @@ apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}"
 # aquapool-bench compare starts its own redis-server on an ephemeral port; the system
 # service the package starts would only sit on port 6379. Only a service this script
-# just installed is stopped: a Redis the host already ran is left alone.
-if [[ " ${missing[*]} " == *" redis-server "* ]] && command -v systemctl >/dev/null 2>&1 &&
-   systemctl is-enabled redis-server >/dev/null 2>&1; then
-  systemctl disable --now redis-server
+# just installed is stopped: a Redis the host already ran is left alone. A host
+# without systemd as init (every container) has unit files that `systemctl
+# is-enabled` reads but no manager to act on them, so systemctl is used only where
+# systemd runs, and the SysV script (invoke-rc.d) otherwise; neither failing stops the install.
+if [[ " ${missing[*]} " == *" redis-server "* ]]; then
+  if [ -d /run/systemd/system ] && command -v systemctl >/dev/null 2>&1; then
+    systemctl disable --now redis-server >/dev/null 2>&1 ||
+      echo "install-deps: could not stop the redis-server service (left running)" >&2
+  elif command -v invoke-rc.d >/dev/null 2>&1; then
+    invoke-rc.d redis-server stop >/dev/null 2>&1 || true
+  fi
 fi
+echo "install-deps: ${#missing[@]} packages installed"
