@@ -22,6 +22,7 @@ add_library(aquapool_bench
   fault_bench.cpp
   fault_run.cpp
   forked_members.cpp
+  grab_instants.cpp
   fanout_bench.cpp
   ibl_bench.cpp
   journal_bench.cpp

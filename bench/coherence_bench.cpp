@@ -1,10 +1,13 @@
 #include "bench/coherence_bench.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <random>
 
 #include "bench/coherence_run.hpp"
+#include "bench/load_average.hpp"
 #include "bench/netns.hpp"
 #include "bench/plot.hpp"
 #include "bench/table.hpp"
@@ -24,8 +27,8 @@ std::string paper_figure(const std::string& test, double rate, std::uint32_t obj
   if (test == "B") return rate == 10 ? "3" : "<A";
   if (objects <= 100) return "1-4";
   if (objects == 180) return "7";
-  if (objects >= 200) return "~10";
-  return "4-7";
+  if (objects == 200) return "~10";
+  return "-";  // the paper gives no figure for this count
 }
 
 constexpr std::uint32_t kScaleNodes = 30;
@@ -34,7 +37,24 @@ struct Row {
   std::string test, mode;
   double rate = 0;
   std::uint32_t objects = 1;
-  RunResult result;
+  std::vector<RunResult> runs;
+  // The run whose out_of_sync is the median: its other figures stand for the cell.
+  const RunResult& median() const {
+    std::vector<std::size_t> order(runs.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return runs[a].out_of_sync < runs[b].out_of_sync; });
+    return runs[order[order.size() / 2]];
+  }
+  std::uint32_t fewest() const {
+    std::uint32_t n = runs.front().out_of_sync;
+    for (const auto& r : runs) n = std::min(n, r.out_of_sync);
+    return n;
+  }
+  std::uint32_t most() const {
+    std::uint32_t n = 0;
+    for (const auto& r : runs) n = std::max(n, r.out_of_sync);
+    return n;
+  }
 };
 
 std::string share(std::uint32_t part, std::uint32_t whole) {
@@ -42,27 +62,56 @@ std::string share(std::uint32_t part, std::uint32_t whole) {
 }
 
 void add_row(Table& table, const Row& r) {
-  const auto& s = r.result;
+  const auto& s = r.median();
   std::uint32_t two_plus = 0;
   for (std::size_t k = 2; k < s.steps_by_pixels.size(); ++k) two_plus += s.steps_by_pixels[k];
   table.add_row({r.test, r.mode, fixed(r.rate, 0), std::to_string(r.objects), std::to_string(s.grabs),
-                 std::to_string(s.out_of_sync), paper_figure(r.test, r.rate, r.objects),
+                 std::to_string(s.out_of_sync), std::to_string(r.fewest()), std::to_string(r.most()),
+                 std::to_string(r.runs.size()), r.mode == "free" ? fixed(s.model_expected, 1) : "-",
+                 paper_figure(r.test, r.rate, r.objects),
                  std::to_string(s.steps_by_pixels.size() > 1 ? s.steps_by_pixels[1] : 0), std::to_string(two_plus),
                  share(s.classifier_agrees, s.grabs), fixed(s.commit_to_present_ms.p50, 1),
-                 fixed(s.commit_to_present_ms.p99, 1), fixed(s.min_node_fps, 1), std::to_string(s.missing)});
+                 fixed(s.commit_to_present_ms.p99, 1), s.grid_hz > 0 ? fixed(s.grid_hz, 1) : "-",
+                 fixed(s.min_node_fps, 1), std::to_string(s.missing)});
+}
+
+Series spread_series(const std::string& title) { return Series{title, {}, {}}; }
+
+void add_point(Series& s, double x, const Row& r) {
+  s.x.push_back(x);
+  s.y.push_back(r.median().out_of_sync);
+  s.y_min.push_back(r.fewest());
+  s.y_max.push_back(r.most());
 }
 
 void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out, std::uint32_t grabs) {
-  const std::string per = " per " + std::to_string(grabs);
+  const std::string per = " per " + std::to_string(grabs) + " (median, bars: min-max of the repeats)";
   const std::string of = "out-of-sync grabs of " + std::to_string(grabs);
+  // Every cell by mode as bars: the quick run's one cell, and an overview of any run.
+  {
+    std::vector<Series> series;
+    std::vector<std::pair<double, std::string>> tics;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto& r = rows[i];
+      auto s = spread_series(r.mode);
+      add_point(s, static_cast<double>(i), r);
+      series.push_back(s);
+      tics.emplace_back(static_cast<double>(i), r.test + " " + r.mode + " " +
+                                                    (r.test == "C" ? std::to_string(r.objects) + " obj"
+                                                                   : fixed(r.rate, 0) + " Hz"));
+    }
+    PlotSpec spec{"Out-of-sync grabs" + per, "cell", of, (out / "out-of-sync-by-mode.png").string()};
+    spec.bars = true;
+    spec.x_tics = tics;
+    if (rows.size() <= 24) plot_lines(spec, series);
+  }
   for (const std::string test : {"A", "B"}) {
     std::map<std::string, Series> by_mode;
     for (const auto& r : rows) {
       if (r.test != test) continue;
       auto& s = by_mode[r.mode];
       s.title = r.mode;
-      s.x.push_back(r.rate);
-      s.y.push_back(r.result.out_of_sync);
+      add_point(s, r.rate, r);
     }
     if (by_mode.empty()) continue;
     std::vector<Series> series;
@@ -77,8 +126,7 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out,
     if (r.test != "C") continue;
     auto& s = by_mode[r.mode];
     s.title = r.mode;
-    s.x.push_back(r.objects);
-    s.y.push_back(r.result.out_of_sync);
+    add_point(s, r.objects, r);
   }
   if (!by_mode.empty()) {
     std::vector<Series> series;
@@ -93,9 +141,10 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out,
     for (const auto& r : rows) {
       if (r.test != test || r.mode != "free") continue;
       Series s{fixed(r.rate, 0) + " Hz", {}, {}};
-      for (std::size_t i = 0; i < 20 && i < r.result.pixel_differences.size(); ++i) {
+      const auto& median = r.median();
+      for (std::size_t i = 0; i < 20 && i < median.pixel_differences.size(); ++i) {
         s.x.push_back(static_cast<double>(i + 1));
-        s.y.push_back(static_cast<double>(r.result.pixel_differences[i]));
+        s.y.push_back(static_cast<double>(median.pixel_differences[i]));
       }
       series.push_back(s);
     }
@@ -152,6 +201,8 @@ int run_coherence_bench(const CoherenceOptions& o) {
           spec.grabs = o.grabs;
           spec.fps = o.fps;
           spec.latency_budget_ms = o.latency_budget_ms;
+          spec.barrier_present_lead_ms = o.barrier_present_lead_ms;
+          spec.extra_draw_ms = o.extra_draw_ms;
           spec.transport = o.transport;
           spec.scene = test == "C" ? o.scene.parent_path() / "fans-200.json" : o.scene;
           if (test == "C") spec.grid_count = n;
@@ -163,18 +214,30 @@ int run_coherence_bench(const CoherenceOptions& o) {
     }
   }
 
-  Table table({"test", "mode", "rate_hz", "objects", "grabs", "out_of_sync", "paper", "1_step", "2+_steps",
-               "version_agree_%", "latency_p50_ms", "latency_p99_ms", "min_node_fps", "missing"});
+  const std::uint64_t seed = o.seed ? *o.seed : std::random_device{}();
+  std::cout << "grab instants: one at random in each 50 ms slot, seed " << seed << " (--seed " << seed
+            << " repeats them); " << o.repeats << " run(s) a cell; 1-minute load before: " << load_average()
+            << "\n";
+  Table table({"test", "mode", "rate_hz", "objects", "grabs", "out_of_sync", "out_of_sync_min", "out_of_sync_max",
+               "runs", "model_expected", "paper", "1_step", "2+_steps", "version_agree_%", "latency_p50_ms",
+               "latency_p99_ms", "grid_hz", "min_node_fps", "missing"});
   for (std::size_t i = 0; i < specs.size(); ++i) {
     std::cerr << "[" << i + 1 << "/" << specs.size() << "] Test " << rows[i].test << ", " << rows[i].mode << ", "
-              << rows[i].rate << " Hz, " << rows[i].objects << " objects ... " << std::flush;
-    rows[i].result = run_coherence(specs[i]);
-    std::cerr << rows[i].result.out_of_sync << " of " << rows[i].result.grabs << " out of sync\n";
+              << rows[i].rate << " Hz, " << rows[i].objects << " objects ..." << std::flush;
+    for (std::uint32_t k = 0; k < o.repeats; ++k) {
+      RunSpec spec = specs[i];
+      spec.seed = seed + 1000 * i + k;
+      spec.work_dir = specs[i].work_dir / ("run-" + std::to_string(k));
+      rows[i].runs.push_back(run_coherence(spec));
+      std::cerr << " " << rows[i].runs.back().out_of_sync << std::flush;
+    }
+    std::cerr << " of " << rows[i].runs.back().grabs << " out of sync\n";
     add_row(table, rows[i]);
   }
   std::cout << "\nFrame coherence over " << o.transport.transport << ": " << o.nodes << " nodes at " << o.width << "x" << o.height << ", " << o.fps << " fps, grabbed at 20 Hz; "
             << "latency = commit to present of the grabbed frames; locked budget D = " << o.latency_budget_ms
-            << " ms\n";
+            << " ms; out_of_sync is the median of the runs; 1-minute load after: " << load_average()
+            << "\n";
   table.print(std::cout);
   table.write_csv((o.out_dir / "coherence.csv").string());
   write_plots(rows, o.out_dir, o.grabs);

@@ -1,10 +1,12 @@
 #pragma once
 // The AQUA paper's Tests A, B and C in every sync mode, side by side with the paper's
 // figures, and a scale test S (30 nodes with small viewports, 10,000 shared floats per
-// commit at 30 Hz): a table on the terminal, coherence.csv, and PNG plots under --out.
+// commit at 30 Hz): each cell run --repeats times, a table of medians and spreads on
+// the terminal, coherence.csv, and PNG plots under --out.
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,10 @@ struct CoherenceOptions {
   std::uint32_t width = 800, height = 600;  // the paper's; Test S uses 160x120
   double fps = 60;
   int latency_budget_ms = 50;
+  int barrier_present_lead_ms = 5;
+  std::uint32_t repeats = 3;        // runs of each cell: the table gives the median and the spread
+  std::optional<std::uint64_t> seed;  // of the grab instants; default: a random one, printed
+  std::uint32_t extra_draw_ms = 0;  // the last node draws this much slower
   std::filesystem::path scene;      // default: scenes/fan.json of the source tree
   std::filesystem::path out_dir = "out/coherence";
   client::TransportFlags transport;  // dds: Tests B and S only (A and C place a server remotely)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include "bench/child_process.hpp"
+#include "bench/grab_instants.hpp"
 #include "bench/netns.hpp"
 #include "bench/pixel_classifier.hpp"
 #include "bench/server_under_test.hpp"
@@ -99,6 +101,19 @@ PixelClassifier calibrate(const RunSpec& spec, CalibrationRenderer& renderer) {
   return PixelClassifier(counts);
 }
 
+// The mean of phases on a circle of `period` (a phase near 0 and one near the period
+// are close, not far apart).
+double circular_mean(const std::vector<double>& phases, double period) {
+  if (phases.empty()) return 0;
+  double x = 0, y = 0;
+  for (const double p : phases) {
+    x += std::cos(2 * M_PI * p / period);
+    y += std::sin(2 * M_PI * p / period);
+  }
+  const double angle = std::atan2(y, x);
+  return (angle < 0 ? angle + 2 * M_PI : angle) * period / (2 * M_PI);
+}
+
 std::string random_token() {
   std::random_device device;
   std::string token;
@@ -146,9 +161,9 @@ RunResult run_coherence(const RunSpec& spec) {
   }
   std::optional<RemoteHost> remote;
   ServerSpec server_spec;
-  // Barrier mode: released frames are presented together this long after the
-  // release, time enough for every node to draw a frame of up to 200 fans here.
-  server_spec.extra_args = {"--barrier-present-lead-ms", "20"};
+  // Barrier mode: a swap release comes once every member has drawn the frame; the
+  // lead is only the release's way to the members.
+  server_spec.extra_args = {"--barrier-present-lead-ms", std::to_string(spec.barrier_present_lead_ms)};
   server_spec.log_file = (spec.work_dir / "aquapoold.log").string();
   std::string token_file;
   if (spec.remote_server) {
@@ -190,12 +205,18 @@ RunResult run_coherence(const RunSpec& spec) {
               std::to_string(spec.latency_budget_ms), "--barrier-members", std::to_string(spec.nodes),
               "--log-level", "warn"};
     if (spec.grid_count) n.args.insert(n.args.end(), {"--grid-count", std::to_string(*spec.grid_count)});
+    n.args.insert(n.args.end(), {"--status-slot", std::to_string(i)});
+    if (spec.extra_draw_ms > 0 && i + 1 == spec.nodes) {
+      n.args.insert(n.args.end(), {"--extra-draw-ms", std::to_string(spec.extra_draw_ms)});
+    }
     n.args.insert(n.args.end(), transport_args.begin(), transport_args.end());
     n.log_file = (spec.work_dir / ("node-" + std::to_string(i) + ".log")).string();
     nodes.emplace_back(n);
   }
   const auto taps = open_taps(tap_names, nodes);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // clock sync and pacing settle
+  // Clock sync and pacing settle; locked nodes agree on their grid from the status
+  // the nodes publish once a second (and at once when what they need changes).
+  std::this_thread::sleep_for(std::chrono::milliseconds(spec.mode == node::SyncMode::Locked ? 2000 : 500));
 
   RunResult result;
   result.steps_by_pixels.assign(kCalibratedSteps + 1, 0);
@@ -207,9 +228,12 @@ RunResult run_coherence(const RunSpec& spec) {
   // chance to present up to g (a camera filming genlocked displays).
   constexpr std::int64_t kCaptureMarginNs = 20'000'000;
   const auto period_ns = static_cast<std::int64_t>(1e9 / spec.grab_hz);
-  const std::int64_t start = protocol::steady_now_ns();
-  for (std::uint32_t g = 0; g < spec.grabs; ++g) {
-    const std::int64_t instant = start + g * period_ns;
+  const auto instants = stratified_instants(protocol::steady_now_ns(), period_ns, spec.grabs, spec.seed);
+  const double frame_ns = 1e9 / spec.fps;
+  std::vector<std::vector<double>> phases(spec.nodes);  // each node's present phase against node 0's
+  std::vector<double> grid_periods;
+  std::ofstream disagreements(spec.work_dir / "out-of-sync-grabs.txt");
+  for (const std::int64_t instant : instants) {
     sleep_until_ns(instant + kCaptureMarginNs);
     std::vector<node::TappedFrame> frames;
     for (std::uint32_t i = 0; i < spec.nodes; ++i) {
@@ -225,6 +249,10 @@ RunResult run_coherence(const RunSpec& spec) {
       continue;
     }
     result.grabs += 1;
+    for (std::uint32_t i = 0; i < spec.nodes; ++i) {
+      phases[i].push_back(static_cast<double>(frames[i].info.present_time_ns - frames[0].info.present_time_ns));
+    }
+    if (frames[0].info.grid_period_ns > 0) grid_periods.push_back(static_cast<double>(frames[0].info.grid_period_ns));
     const render::Image reference = to_image(frames[0]);
     std::size_t worst_pixels = 0, worst_pixel_steps = 0, worst_version_steps = 0;
     for (std::uint32_t i = 1; i < spec.nodes; ++i) {
@@ -236,13 +264,29 @@ RunResult run_coherence(const RunSpec& spec) {
       const auto a = frames[0].info.version, b = frames[i].info.version;
       worst_version_steps = std::max<std::size_t>(worst_version_steps, a > b ? a - b : b - a);
     }
-    if (worst_pixels > 0) result.out_of_sync += 1;
+    if (worst_pixels > 0) {
+      result.out_of_sync += 1;
+      // What each display showed at the instant, for reading a run afterwards.
+      disagreements << "grab at " << instant << ":";
+      for (const auto& f : frames) {
+        disagreements << " [frame " << f.info.frame << " version " << f.info.version << " presented "
+                      << f.info.present_time_ns - instant << " ns before, drawn " << f.info.present_time_ns - f.info.drawn_at_ns
+                      << " ns before that, grid " << f.info.grid_period_ns << "]";
+      }
+      disagreements << "\n";
+    }
     result.pixel_differences.push_back(worst_pixels);
     result.steps_by_pixels[std::min(worst_pixel_steps, kCalibratedSteps)] += 1;
     result.steps_by_version[std::min(worst_version_steps, kCalibratedSteps + 1)] += 1;
     if (worst_pixel_steps == worst_version_steps) result.classifier_agrees += 1;
   }
   std::sort(result.pixel_differences.rbegin(), result.pixel_differences.rend());
+  if (spec.mode == node::SyncMode::Locked && !grid_periods.empty()) result.grid_hz = 1e9 / summarize(grid_periods).p50;
+  if (spec.mode == node::SyncMode::Free) {
+    std::vector<double> node_phases;
+    for (const auto& p : phases) node_phases.push_back(circular_mean(p, frame_ns));
+    result.model_expected = free_mode_expected(node_phases, frame_ns, 1e9 / spec.update_hz) * result.grabs;
+  }
   result.commit_to_present_ms = summarize(latency_ms);
   result.min_node_fps = 1e9;
   for (std::uint32_t i = 0; i < spec.nodes; ++i) {

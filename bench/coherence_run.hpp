@@ -1,8 +1,9 @@
 #pragma once
 // One coherence measurement, the AQUA paper's experiment: aquapoold and the animator
 // (on this host or on a "remote host" namespace; over DDS the animator alone), N render nodes with identical
-// viewing conditions, and a grabber that captures every node at a fixed rate,
-// superimposes the frames and counts the pixels that differ.
+// viewing conditions, and a grabber that captures every node once in each slot of
+// its rate at a random instant (grab_instants.hpp), superimposes the frames and
+// counts the pixels that differ.
 
 #include <cstdint>
 #include <filesystem>
@@ -27,6 +28,9 @@ struct RunSpec {
   std::uint32_t width = 800, height = 600;
   double fps = 60;
   int latency_budget_ms = 50;
+  int barrier_present_lead_ms = 5;  // aquapoold's: a swap release is presented this long after it
+  std::uint64_t seed = 1;           // the grab instants'
+  std::uint32_t extra_draw_ms = 0;  // added to the last node's draws: a slower member
   std::filesystem::path scene;
   std::optional<std::uint32_t> grid_count;  // for a fan_grid scene: = objects
   std::filesystem::path work_dir;  // logs of the children
@@ -44,6 +48,8 @@ struct RunResult {
   Summary commit_to_present_ms;               // of every grabbed frame
   double min_node_fps = 0;                    // the slowest node's presented frame rate
   std::uint32_t missing = 0;                  // grabs where a node's tap had no frame for the instant
+  double grid_hz = 0;                         // locked: the grid the grabbed frames lay on (0: not locked)
+  double model_expected = 0;                  // free: out-of-sync grabs the δ/P model predicts from the phases
 };
 
 // Runs one measurement; throws std::runtime_error when a child fails to start, and

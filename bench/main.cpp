@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   coherence.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
   bool quick = false;
   auto* coherence_cmd = app.add_subcommand("coherence", "the AQUA paper's Tests A, B, C in every sync mode");
-  coherence_cmd->add_option("--tests", coherence.tests, "A (remote server), B (same host), C (object count)")
+  coherence_cmd->add_option("--tests", coherence.tests, "A (remote server), B (same host), C (object count), S (30 nodes, 10,000 floats)")
       ->capture_default_str();
   coherence_cmd->add_option("--modes", coherence.modes, "free, locked, barrier")->capture_default_str();
   coherence_cmd->add_option("--rates", coherence.rates, "update rates of Tests A and B, Hz")->capture_default_str();
@@ -64,7 +64,15 @@ int main(int argc, char** argv) {
   coherence_cmd->add_option("--scene", coherence.scene, "scene of Tests A and B (Test C: fans-200.json beside it)")
       ->check(CLI::ExistingFile)->capture_default_str();
   coherence_cmd->add_option("--out", coherence.out_dir, "where tables, CSV and plots go")->capture_default_str();
-  coherence_cmd->add_flag("--quick", quick, "Test B at 30 Hz only, every mode: the README's main job");
+  coherence_cmd->add_option("--repeats", coherence.repeats, "runs of each cell (median and spread); --quick: 1")
+      ->check(CLI::Range(1u, 100u))->capture_default_str();
+  coherence_cmd->add_option("--seed", coherence.seed, "seed of the grab instants (default: random, printed)");
+  coherence_cmd->add_option("--barrier-present-lead-ms", coherence.barrier_present_lead_ms,
+                            "barrier: a swap release is presented this long after it")
+      ->check(CLI::Range(0, 1000))->capture_default_str();
+  coherence_cmd->add_option("--extra-draw-ms", coherence.extra_draw_ms, "the last node draws this much slower")
+      ->check(CLI::Range(0u, 1000u))->capture_default_str();
+  coherence_cmd->add_flag("--quick", quick, "Test B at 30 Hz only, every mode, one run: the README's main job");
   aquapool::client::add_transport_choice(*coherence_cmd, coherence.transport);
 
   ClusterOptions cluster;
@@ -314,6 +322,7 @@ int main(int argc, char** argv) {
       if (quick) {
         coherence.tests = {"B"};
         coherence.rates = {30};
+        coherence.repeats = 1;
       }
       return run_coherence_bench(coherence);
     }

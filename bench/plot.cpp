@@ -23,7 +23,12 @@ bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
     std::ofstream out(data);
     for (const auto& s : series) {
       out << "# " << s.title << "\n";
-      for (std::size_t i = 0; i < s.x.size(); ++i) out << s.x[i] << " " << s.y[i] << "\n";
+      const bool spread = s.y_min.size() == s.x.size() && s.y_max.size() == s.x.size();
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        out << s.x[i] << " " << s.y[i];
+        if (spread) out << " " << s.y_min[i] << " " << s.y_max[i];
+        out << "\n";
+      }
       out << "\n\n";  // gnuplot: a new data block per series
     }
   }
@@ -36,10 +41,21 @@ bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
         << "set grid\nset key outside right top\n";
     if (spec.log_x) out << "set logscale x\n";
     if (spec.log_y) out << "set logscale y\n";
+    if (spec.bars) out << "set style fill solid 0.6 border -1\nset boxwidth 0.6\nset yrange [0:*]\nset offsets 0.5, 0.5, 0, 0\n";
+    if (!spec.x_tics.empty()) {
+      out << "set xtics (";
+      for (std::size_t i = 0; i < spec.x_tics.size(); ++i) {
+        out << (i ? ", " : "") << quoted(spec.x_tics[i].second) << " " << spec.x_tics[i].first;
+      }
+      out << ")\n";
+    }
     out << "plot ";
     for (std::size_t i = 0; i < series.size(); ++i) {
-      out << (i ? ", " : "") << quoted(data) << " index " << i << " with linespoints lw 2 pt 7 title "
-          << quoted(series[i].title);
+      const bool spread = !series[i].y_min.empty();
+      const char* style = spec.bars ? (spread ? "boxerrorbars" : "boxes")
+                                    : (spread ? "yerrorlines lw 2 pt 7" : "linespoints lw 2 pt 7");
+      out << (i ? ", " : "") << quoted(data) << " index " << i << (spread && spec.bars ? " using 1:2:3:4:(0.3)" : "")
+          << " with " << style << " title " << quoted(series[i].title);
     }
     out << "\n";
   }

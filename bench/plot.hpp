@@ -10,12 +10,15 @@ namespace aquapool::bench {
 struct Series {
   std::string title;
   std::vector<double> x, y;
+  std::vector<double> y_min{}, y_max{};  // when given (one per point): the spread of repeats, drawn as bars
 };
 
 struct PlotSpec {
   std::string title, x_label, y_label;
   std::string path;  // the PNG; the .dat and .gp go beside it
   bool log_x = false, log_y = false;
+  bool bars = false;  // boxes at each x instead of lines (a category per x)
+  std::vector<std::pair<double, std::string>> x_tics{};  // named positions on x (categories)
 };
 
 // Returns false (and says why on stderr) when gnuplot is missing or fails; the data

@@ -13,7 +13,7 @@ namespace aquapool::node {
 namespace {
 
 constexpr std::uint32_t kTapMagic = 0x50415451;  // "QTAP"
-constexpr std::uint32_t kTapVersion = 2;
+constexpr std::uint32_t kTapVersion = 3;  // 3: FrameInfo has the draw end and the grid period
 
 struct TapHeader {
   std::uint32_t magic;

@@ -25,6 +25,8 @@ struct FrameInfo {
   std::int64_t sensor_time_ns = 0;    // server-clock stamp of the newest head sample drawn; 0: untracked
   std::uint64_t sensor_version = 0;   // sensor-pool version drawn
   std::array<float, 3> eye{};         // the first channel's eye (its midpoint when head-tracked)
+  std::int64_t drawn_at_ns = 0;       // CLOCK_MONOTONIC when its drawing ended
+  std::int64_t grid_period_ns = 0;    // the pace or grid it was scheduled on (0: none)
 };
 
 struct TappedFrame {

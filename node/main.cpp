@@ -58,6 +58,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "velocity", "acceleration"}))->capture_default_str();
   app.add_option("--sensor-stale-ms", stale_ms, "head tracking: report a sensor silent this long as stale")
       ->check(CLI::Range(1, 600000))->capture_default_str();
+  std::uint32_t status_slot = 0;
+  auto* status_slot_option = app.add_option("--status-slot", status_slot,
+                                            "element of the node-status pool this node writes (default: --display)");
+  double free_phase_ms = 0;
+  auto* free_phase_option = app.add_option("--free-phase-ms", free_phase_ms,
+                                           "free mode: start phase within a frame period (default: random)")
+                                ->check(CLI::Range(0.0, 1000.0));
+  int extra_draw_ms = 0;
+  app.add_option("--extra-draw-ms", extra_draw_ms, "added to every draw, as a slower machine would take (tests, benches)")
+      ->check(CLI::Range(0, 10000))->capture_default_str();
   app.add_option("--tap", o.tap, "frame tap (POSIX shared memory) name");
   app.add_option("--out", o.out_dir, "directory for PNG frames");
   app.add_option("--out-every", o.out_every, "write every n-th frame as PNG")->check(CLI::Range(1u, 1000000u))
@@ -82,6 +92,11 @@ int main(int argc, char** argv) {
     o.sync = *node::sync_mode_from_name(sync);
     if (grid_count > 0) o.grid_count = grid_count;
     o.latency_budget = std::chrono::milliseconds(budget_ms);
+    if (*status_slot_option) o.status_slot = status_slot;
+    if (*free_phase_option) {
+      o.free_phase = std::chrono::nanoseconds(static_cast<std::int64_t>(free_phase_ms * 1e6));
+    }
+    o.extra_draw = std::chrono::milliseconds(extra_draw_ms);
     o.barrier_timeout = std::chrono::milliseconds(barrier_timeout_ms);
     o.tracking.prediction = *tracking::prediction_from_name(prediction);
     o.tracking.stale_after = std::chrono::milliseconds(stale_ms);

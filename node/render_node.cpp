@@ -1,15 +1,23 @@
 #include "node/render_node.hpp"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
+#include <deque>
 #include <map>
+#include <random>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 
+#include "node/barrier_scheduler.hpp"
 #include "node/frame_tap.hpp"
+#include "node/frame_times.hpp"
+#include "node/free_scheduler.hpp"
+#include "node/locked_grid.hpp"
+#include "node/locked_scheduler.hpp"
+#include "node/node_status.hpp"
 #include "node/state_history.hpp"
+#include "node/status_publisher.hpp"
 #include "pools/elements.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
@@ -31,11 +39,6 @@ std::int64_t local_now_ns() {
 void sleep_until_local(std::int64_t local_ns) {
   const std::int64_t wait = local_ns - local_now_ns();
   if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
-}
-
-// Server-clock time to this host's clock, with the client's current offset estimate.
-std::int64_t to_local(const client::Client& client, std::int64_t server_ns) {
-  return server_ns - (client.server_now_ns() - local_now_ns());
 }
 
 // A data pool the animator may not have allocated yet: wait for it, boundedly — 30 s,
@@ -117,12 +120,70 @@ class DisplaySource {
   std::vector<pools::ProjectorElement> default_projectors_;
 };
 
-// What a frame draws and when it is shown.
-struct FramePlan {
-  PoolVersionPtr primary;           // the scene's first data pool at the chosen version
-  tracking::SensorVersionPtr sensors;  // the sensor pool at the chosen version (head tracking)
-  std::int64_t present_local_ns = 0;  // 0: as soon as drawn
+// The steady clock and the Client's estimate of the server's.
+class SteadyFrameClock : public FrameClock {
+ public:
+  explicit SteadyFrameClock(const client::Client& client) : client_(client) {}
+  std::int64_t local_now_ns() const override { return aquapool::node::local_now_ns(); }
+  std::int64_t server_now_ns() const override { return client_.server_now_ns(); }
+  void sleep_until_local(std::int64_t local_ns) override { aquapool::node::sleep_until_local(local_ns); }
+
+ private:
+  const client::Client& client_;
 };
+
+std::int64_t random_phase_ns(std::int64_t period_ns) {
+  std::random_device device;
+  return std::uniform_int_distribution<std::int64_t>(0, period_ns - 1)(device);
+}
+
+// A server whose roles do not let nodes write the node-status pool costs the node
+// its status and locked mode its common grid (it stays at the display rate), not
+// its frames.
+std::unique_ptr<StatusPublisher> publish_status(client::Client& client, std::uint32_t slot) {
+  try {
+    return std::make_unique<StatusPublisher>(client, slot);
+  } catch (const ProtocolError& e) {
+    spdlog::warn("node: no node status published ({}); locked mode stays on the display's own grid", e.what());
+    return nullptr;
+  }
+}
+
+// Locked nodes follow the grid that the node-status pool's versions decide.
+void follow_grid(client::Client& client, const std::shared_ptr<LockedGrid>& grid) {
+  const auto pool = client.attach(std::string(kNodeStatusPool));
+  client.subscribe(pool, [grid](const pools::Pool& state, const protocol::Update&) {
+    std::vector<NodeStatus> statuses;
+    for (std::uint32_t i = 0; i < state.element_count(); ++i) {
+      try {
+        if (auto s = decode_node_status(state.element(i))) statuses.push_back(*s);
+      } catch (const ProtocolError& e) {
+        spdlog::warn("node: node-status slot {} ignored: {}", i, e.what());
+      }
+    }
+    grid->on_status(statuses, state.commit_time_ns());
+  });
+}
+
+std::unique_ptr<FrameScheduler> make_scheduler(const NodeOptions& o, FrameClock& clock, client::Client& client,
+                                               const StateHistory* primary, const std::shared_ptr<LockedGrid>& grid) {
+  const auto period_ns = static_cast<std::int64_t>(1e9 / o.fps);
+  switch (o.sync) {
+    case SyncMode::Free:
+      return std::make_unique<FreeScheduler>(clock, period_ns,
+                                             o.free_phase ? o.free_phase->count() % period_ns : random_phase_ns(period_ns));
+    case SyncMode::Locked:
+      return std::make_unique<LockedScheduler>(clock, *grid);
+    case SyncMode::Barrier: {
+      BarrierSettings settings{o.barrier_group, o.barrier_members, o.barrier_timeout, period_ns};
+      auto meet = [&client](const protocol::BarrierArrive& a, std::chrono::milliseconds timeout) {
+        return client.barrier(a.group, a.frame, a.version, a.expected, timeout);
+      };
+      return std::make_unique<BarrierScheduler>(clock, primary, meet, settings);
+    }
+  }
+  throw std::logic_error("unknown sync mode");
+}
 
 }  // namespace
 
@@ -159,91 +220,91 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
 
   const auto period_ns = static_cast<std::int64_t>(1e9 / o.fps);
-  const auto budget_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(o.latency_budget).count();
+  SteadyFrameClock clock(client);
+  FrameTimes draw_times;
+  std::shared_ptr<LockedGrid> grid;
+  if (o.sync == SyncMode::Locked) {
+    const auto budget_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(o.latency_budget).count();
+    grid = std::make_shared<LockedGrid>(GridRule{period_ns, budget_ns});
+  }
+  const auto status_out = publish_status(client, o.status_slot.value_or(o.display));
+  if (grid && status_out) follow_grid(client, grid);
+  const auto scheduler = make_scheduler(o, clock, client, primary, grid);
+
   const std::int64_t start_local = local_now_ns();
   const std::int64_t end_local = o.seconds > 0 ? start_local + static_cast<std::int64_t>(o.seconds * 1e9) : 0;
-  std::int64_t next_local = start_local;
-
-  std::array<std::int64_t, 16> frame_times{};  // the last frames' draw times, for locked mode's lead
-  std::int64_t slowest_recent_frame_ns = 0;
+  NodeStatus status;
+  status.sync = o.sync;
+  std::deque<std::int64_t> recent_presents;  // the last second's, for the status's fps
   std::int64_t last_draw_ns = 0;
-  std::uint64_t frame = 0;
-  for (; !stop && (o.frames == 0 || frame < o.frames) && (end_local == 0 || local_now_ns() < end_local); ++frame) {
-    FramePlan plan;
-    switch (o.sync) {
-      case SyncMode::Free:
-        sleep_until_local(next_local);
-        next_local += period_ns;
-        if (primary) plan.primary = primary->newest();
-        plan.sensors = heads.newest();
+  std::uint64_t presented = 0;
+  for (; !stop && (o.frames == 0 || presented < o.frames) && (end_local == 0 || local_now_ns() < end_local);
+       ++presented) {
+    const FramePlan plan = scheduler->begin_frame();
+    PoolVersionPtr drawn;
+    if (primary) {
+      drawn = plan.pick.from(*primary);
+      // A member that rejoined may no longer hold the version the group shows.
+      if (!drawn && plan.pick.rule == StatePick::Rule::AtVersion) drawn = primary->newest();
+    }
+    tracking::SensorVersionPtr sensors;
+    switch (plan.pick.rule) {
+      case StatePick::Rule::Newest:
+        sensors = heads.newest();
         break;
-      case SyncMode::Locked: {
-        // Frames sit on a grid of the server clock. The state for T is known D before
-        // T, so the node may draw well ahead: twice its slowest recent frame, at least
-        // half a period, at most D/2 (the rest of D is the updates' time to arrive).
-        const std::int64_t lead = std::clamp(2 * slowest_recent_frame_ns, period_ns / 2, std::max(budget_ns / 2, period_ns / 2));
-        const std::int64_t present_server = ((client.server_now_ns() + lead) / period_ns + 1) * period_ns;
-        sleep_until_local(to_local(client, present_server - lead));
-        if (primary) plan.primary = primary->newest_stamped_before(present_server - budget_ns);
-        plan.sensors = heads.stamped_before(present_server - budget_ns);
-        plan.present_local_ns = to_local(client, present_server);
+      case StatePick::Rule::StampedBefore:
+        sensors = heads.stamped_before(plan.pick.stamp_limit_ns);
         break;
-      }
-      case SyncMode::Barrier: {
-        sleep_until_local(next_local);
-        next_local += period_ns;
-        const auto held = primary ? primary->newest() : nullptr;
-        const auto release = client.barrier(o.barrier_group, frame, held ? held->version : 0, o.barrier_members,
-                                            o.barrier_timeout);
-        if (!release) {
-          spdlog::warn("node: barrier '{}' frame {} not released in time", o.barrier_group, frame);
-          if (primary) plan.primary = held;
-        } else {
-          if (primary) plan.primary = primary->at_version(release->version);
-          if (release->present_at_ns != 0) plan.present_local_ns = to_local(client, release->present_at_ns);
-          // A node that (re)joins a running group is told the group's frame and
-          // takes up its numbering, so that its next arrival meets the others.
-          frame = std::max(frame, release->frame);
-        }
+      case StatePick::Rule::AtVersion:
         // The heads meet at a barrier of their own: the sensor pool changes at another
         // rate than the data, and the members must draw the same sample.
         if (heads.active()) {
-          plan.sensors = heads.agreed(o.barrier_group + "-sensors", frame, o.barrier_members, o.barrier_timeout);
+          sensors = heads.agreed(o.barrier_group + "-sensors", plan.frame, o.barrier_members, o.barrier_timeout);
         }
         break;
-      }
     }
 
     render::SimulationInput input;
-    if (plan.primary) input.tick = plan.primary->version;
+    if (drawn) input.tick = drawn->version;
     for (const auto& [name, history] : histories) {
-      const auto version = history.get() == primary ? plan.primary : history->newest();
+      const auto version = history.get() == primary ? drawn : history->newest();
       if (version) input.data[name] = version->elements;
     }
     const std::int64_t draw_start = local_now_ns();
     world.step(input);
-    // Heads are predicted to when this frame is shown; free mode shows it one draw time from now.
-    const std::int64_t present_server = plan.present_local_ns != 0
-                                            ? client.server_now_ns() + (plan.present_local_ns - local_now_ns())
-                                            : client.server_now_ns() + last_draw_ns;
+    // Heads are predicted to when this frame is shown: its slot when it has one, else
+    // one draw time from now.
+    const std::int64_t present_server =
+        plan.present_server_ns != 0 ? plan.present_server_ns : client.server_now_ns() + last_draw_ns;
     const auto pipe = display.pipe();
-    const auto tracked = heads.apply(plan.sensors, pipe, display.projectors(), present_server);
+    const auto tracked = heads.apply(sensors, pipe, display.projectors(), present_server);
     const render::Image image = render::render_frame(*context, world, tracked.view.pipe, tracked.view.projectors);
-    last_draw_ns = local_now_ns() - draw_start;
-    frame_times[frame % frame_times.size()] = last_draw_ns;
-    slowest_recent_frame_ns = *std::max_element(frame_times.begin(), frame_times.end());
+    if (o.extra_draw.count() > 0) std::this_thread::sleep_for(o.extra_draw);
+    const std::int64_t drawn_at = local_now_ns();
+    last_draw_ns = drawn_at - draw_start;
+    draw_times.add(drawn_at, last_draw_ns);
 
-    FrameInfo info;
-    info.frame = frame;
     // A frame ready before its scheduled present is shown exactly then, as a display
     // swaps on its vertical blank whenever this process wakes up; a late one is shown
-    // when it is ready (a missed swap). Free mode has no schedule: shown when drawn.
-    info.present_time_ns = std::max(plan.present_local_ns, local_now_ns());
-    info.version = plan.primary ? plan.primary->version : 0;
+    // when it is ready (a missed swap). Without a schedule a frame is shown when drawn.
+    const std::int64_t scheduled = scheduler->end_frame(plan, last_draw_ns);
+    const std::int64_t now = local_now_ns();
+    if (scheduled != 0 && now > scheduled) {
+      ++status.missed_presents;
+      spdlog::debug("node: frame {} shown {:.1f} ms after its present time (drawn in {:.1f} ms, p95 {:.1f}, grid {:.1f} ms)", plan.frame,
+                   static_cast<double>(now - scheduled) / 1e6, static_cast<double>(last_draw_ns) / 1e6,
+                   static_cast<double>(draw_times.p95_ns()) / 1e6, static_cast<double>(plan.grid_period_ns) / 1e6);
+    }
+    FrameInfo info;
+    info.frame = plan.frame;
+    info.present_time_ns = std::max(scheduled, now);
+    info.drawn_at_ns = drawn_at;
+    info.grid_period_ns = plan.grid_period_ns;
+    info.version = drawn ? drawn->version : 0;
     info.tick = input.tick;
-    info.commit_time_ns = plan.primary ? plan.primary->commit_time_ns : 0;
+    info.commit_time_ns = drawn ? drawn->commit_time_ns : 0;
     info.sensor_time_ns = tracked.sensor_time_ns;
-    info.sensor_version = plan.sensors ? plan.sensors->version : 0;
+    info.sensor_version = sensors ? sensors->version : 0;
     if (pipe.channel_count > 0) info.eye = tracked.view.projectors.at(pipe.channels[0].projector).eye;
     if (tap && (image.width() != tap_width || image.height() != tap_height)) {
       tap_width = image.width();  // the pipe element changed the display's size
@@ -251,12 +312,21 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
       tap = std::make_unique<FrameTapWriter>(o.tap, tap_width, tap_height, tap_slots);
     }
     if (tap) tap->present(info, image.bytes().data());
-    if (!o.out_dir.empty() && frame % o.out_every == 0) {
-      render::write_png(image, o.out_dir / ("frame-" + std::to_string(frame) + ".png"));
+    if (!o.out_dir.empty() && presented % o.out_every == 0) {
+      render::write_png(image, o.out_dir / ("frame-" + std::to_string(plan.frame) + ".png"));
     }
-    if (plan.present_local_ns != 0) sleep_until_local(plan.present_local_ns);  // the next frame starts after this swap
+
+    recent_presents.push_back(info.present_time_ns);
+    while (recent_presents.front() <= info.present_time_ns - 1'000'000'000) recent_presents.pop_front();
+    status.frames = presented + 1;
+    status.drawn_version = info.version;
+    status.frame_time_p95_ns = draw_times.p95_ns();
+    status.fps = static_cast<float>(recent_presents.size());
+    status.grid_multiple = needed_multiple(status.frame_time_p95_ns, period_ns, status.grid_multiple);
+    if (status_out) status_out->update(status);
+    if (scheduled != 0) sleep_until_local(scheduled);  // the next frame starts after this swap
   }
-  return frame;
+  return presented;
 }
 
 }  // namespace aquapool::node

@@ -1,7 +1,8 @@
 #pragma once
 // One render node: follows one display's pipe element and its projectors, keeps the
 // scene's data pools, and draws frames paced to its refresh rate in the chosen sync
-// mode, presenting each to the frame tap (and, every so often, to a PNG).
+// mode, presenting each to the frame tap (and, every so often, to a PNG). It
+// publishes its frame times and state to the node-status pool (node_status.hpp).
 
 #include <chrono>
 #include <cstdint>
@@ -33,6 +34,9 @@ struct NodeOptions {
   std::string tap;                          // frame tap name; empty: none
   std::filesystem::path out_dir;            // PNGs; empty: none
   std::uint32_t out_every = 60;             // write every n-th frame as PNG
+  std::optional<std::uint32_t> status_slot;  // element of the node-status pool; default: display
+  std::optional<std::chrono::nanoseconds> free_phase;  // free mode's start phase; default: random
+  std::chrono::milliseconds extra_draw{0};  // added to every draw, as a slower machine would take
   std::uint64_t frames = 0;                 // stop after this many (0: until stopped)
   double seconds = 0;                       // stop after this long (0: until stopped)
 };

@@ -21,10 +21,11 @@ bool pattern_matches(std::string_view pattern, std::string_view pool_name) {
 
 bool RoleRights::can_read(std::string_view pool_name) const { return any_matches(read, pool_name); }
 bool RoleRights::can_write(std::string_view pool_name) const { return any_matches(write, pool_name); }
+bool RoleRights::can_allocate(std::string_view pool_name) const { return allocate || can_write(pool_name); }
 
 AccessRights AccessRights::defaults() {
   const RoleRights everything{{"*"}, {"*"}, true};
-  return AccessRights({{"node", RoleRights{{"*"}, {}, false}}, {"writer", everything}, {"admin", everything}});
+  return AccessRights({{"node", RoleRights{{"*"}, {std::string(kNodeStatusPool)}, false}}, {"writer", everything}, {"admin", everything}});
 }
 
 AccessRights::AccessRights(std::map<std::string, RoleRights, std::less<>> roles) : roles_(std::move(roles)) {}

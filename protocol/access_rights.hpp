@@ -11,20 +11,27 @@
 
 namespace aquapool::protocol {
 
+// Where every render node publishes its frame times and state (node/node_status.hpp).
+inline constexpr std::string_view kNodeStatusPool = "node-status";
+
 bool pattern_matches(std::string_view pattern, std::string_view pool_name);
 
 struct RoleRights {
   std::vector<std::string> read;
   std::vector<std::string> write;
-  bool allocate = false;
+  bool allocate = false;  // may create any pool
 
   bool can_read(std::string_view pool_name) const;
   bool can_write(std::string_view pool_name) const;
+  // A role may create the pools it may write ("allocate" extends that to every pool):
+  // a render node publishes its status into a pool nobody else allocates.
+  bool can_allocate(std::string_view pool_name) const;
 };
 
 class AccessRights {
  public:
-  // node: read everything; writer and admin: read, write and allocate everything.
+  // node: read everything, write (and so create) the node-status pool; writer and
+  // admin: read, write and allocate everything.
   static AccessRights defaults();
 
   explicit AccessRights(std::map<std::string, RoleRights, std::less<>> roles);

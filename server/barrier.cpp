@@ -18,7 +18,7 @@ std::vector<BarrierReleaseEvent> BarrierBoard::arrive(MemberId member, std::stri
     // Behind the group (a node that restarted counts from 0 again): released at once
     // as the group's newest frame, so it continues from there and meets the others
     // at the next one.
-    out.push_back({it->first, *group.last_released, {member}, version, expected, false});
+    out.push_back({it->first, *group.last_released, {member}, group.last_version, expected, false});
     return out;
   }
   auto [pending_it, created] = group.pending.try_emplace(frame);
@@ -109,7 +109,10 @@ BarrierReleaseEvent BarrierBoard::release(const std::string& name, Group& group,
                                           bool timed_out) {
   auto node = group.pending.extract(frame);
   Pending& pending = node.mapped();
-  group.last_released = std::max(group.last_released.value_or(frame), frame);
+  if (!group.last_released || frame >= *group.last_released) {
+    group.last_released = frame;
+    group.last_version = pending.min_version;
+  }
   return {name, frame, std::move(pending.arrived), pending.min_version, pending.expected, timed_out};
 }
 

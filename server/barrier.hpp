@@ -12,8 +12,9 @@
 // node costs one timeout, not one per frame) until they arrive again, which
 // re-admits them.
 // Frames must increase within a group: an arrival for a frame that was already
-// released is released at once, as the group's newest released frame, which tells
-// a member that fell behind (or restarted) where the group is.
+// released is released at once, as the group's newest released frame with the
+// version that frame drew, which tells a member that fell behind (or restarted)
+// where the group is and what it shows.
 
 #include <chrono>
 #include <cstdint>
@@ -63,6 +64,7 @@ class BarrierBoard {
     std::set<MemberId> members;
     std::uint32_t lost = 0;  // members gone and not yet replaced
     std::optional<std::uint64_t> last_released;
+    std::uint64_t last_version = 0;  // the version the newest released frame drew
     std::map<std::uint64_t, Pending> pending;
   };
 

@@ -197,8 +197,9 @@ void Session::handle_request(std::uint32_t request_id, protocol::Message& messag
 // --- requests -----------------------------------------------------------------
 
 void Session::on_allocate(std::uint32_t request_id, const protocol::Allocate& request) {
-  if (!rights_->allocate) {
-    return send_error(request_id, ErrorCode::PermissionDenied, "role '" + role_ + "' may not allocate pools");
+  if (!rights_->can_allocate(request.name)) {
+    return send_error(request_id, ErrorCode::PermissionDenied,
+                      "role '" + role_ + "' may not allocate pool '" + request.name + "'");
   }
   const bool existed = context_.pools.find(request.name) != nullptr;
   if (!existed && context_.pools.owned_by(client_name_) >= context_.options.max_pools_per_client) {

@@ -229,8 +229,9 @@ class DdsTransport::Participant {
     const auto size = pools::resolve_element_size(request.kind, request.element_size, request.element_count, {}, error);
     if (error) throw ProtocolError(error->code, error->message);
     if (request.name.empty()) throw ProtocolError(ErrorCode::InvalidArgument, "a pool needs a name");
-    if (!own_rights().allocate) {
-      throw ProtocolError(ErrorCode::PermissionDenied, "role '" + options_.role + "' may not allocate pools");
+    if (!own_rights().can_allocate(request.name)) {
+      throw ProtocolError(ErrorCode::PermissionDenied,
+                          "role '" + options_.role + "' may not allocate pool '" + request.name + "'");
     }
     // Opened before the discovery wait, so readers have matched them by the first write.
     const auto shape_writer = writer_of(shape_topic_, "aquapool_pool_shape");

@@ -45,8 +45,8 @@ bool WriterRights::check(dds_instance_handle_t publication, std::string_view sub
       refusal = "role '" + found->identity.role + "' is not known";
     } else if (need == Need::Write && !role->can_write(subject)) {
       refusal = "role '" + found->identity.role + "' may not write it";
-    } else if (need == Need::Allocate && !role->allocate) {
-      refusal = "role '" + found->identity.role + "' may not allocate pools";
+    } else if (need == Need::Allocate && !role->can_allocate(subject)) {
+      refusal = "role '" + found->identity.role + "' may not allocate it";
     }
   }
   if (refusal.empty()) return true;

@@ -34,6 +34,10 @@ TEST(AccessRightsTest, DefaultRolesReadEverythingAndOnlyWritersWrite) {
   ASSERT_NE(node, nullptr);
   EXPECT_TRUE(node->can_read("any.pool"));
   EXPECT_FALSE(node->can_write("any.pool"));
+  EXPECT_FALSE(node->can_allocate("any.pool"));
+  // Its own status pool is the one a node writes, and creates when first there.
+  EXPECT_TRUE(node->can_write("node-status"));
+  EXPECT_TRUE(node->can_allocate("node-status"));
   EXPECT_FALSE(node->allocate);
   for (const char* role : {"writer", "admin"}) {
     const RoleRights* r = rights.find(role);

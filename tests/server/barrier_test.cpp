@@ -124,11 +124,12 @@ TEST_F(BarrierTest, AnExpectedMemberThatNeverJoinedIsWaitedForOnlyOnce) {
   EXPECT_EQ(board.arrive(1, "g", 2, 0, 2, t0 + 1s).size(), 1u);
 }
 
-TEST_F(BarrierTest, AMemberThatRestartsFromFrameZeroIsToldTheGroupsFrame) {
-  board.arrive(1, "g", 7, 0, 1, t0);
-  const auto events = board.arrive(2, "g", 0, 3, 2, t0 + 1ms);
+TEST_F(BarrierTest, AMemberThatRestartsFromFrameZeroIsToldTheGroupsFrameAndVersion) {
+  board.arrive(1, "g", 7, 5, 1, t0);
+  const auto events = board.arrive(2, "g", 0, 9, 2, t0 + 1ms);
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].frame, 7u);
+  EXPECT_EQ(events[0].version, 5u) << "the version frame 7 drew, not the newcomer's own";
   EXPECT_EQ(events[0].members, (std::vector<MemberId>{2}));
   board.arrive(1, "g", 8, 0, 2, t0 + 2ms);
   EXPECT_EQ(board.arrive(2, "g", 8, 0, 2, t0 + 2ms).size(), 1u) << "both meet at the next frame";

@@ -1,0 +1,45 @@
+#pragma once
+// What each render node publishes about itself in the node-status data pool: its
+// frame times, the grid multiple it needs in locked mode, what it drew and how it is
+// doing. Locked nodes derive their common grid from it (locked_grid.hpp); an operator
+// reads it (`aquapool-ctl dump node-status`, later the console).
+//
+// One element per node, at its status slot (--status-slot, by default its display);
+// the element is kNodeStatusElementSize bytes of fixed little-endian fields, the
+// rest zero, so fields can be added without reshaping the pool.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "node/sync_mode.hpp"
+#include "protocol/access_rights.hpp"
+#include "protocol/messages.hpp"
+
+namespace aquapool::node {
+
+using protocol::kNodeStatusPool;
+inline constexpr std::uint32_t kNodeStatusSlots = 64;
+inline constexpr std::uint32_t kNodeStatusElementSize = 64;
+
+struct NodeStatus {
+  std::int64_t written_at_ns = 0;        // server clock; 0: the slot was never written
+  std::int64_t frame_time_p95_ns = 0;    // draws of the last second
+  std::uint64_t drawn_version = 0;       // data-pool version of the newest frame
+  std::uint64_t frames = 0;              // presented so far
+  std::uint64_t missed_presents = 0;     // frames shown after their scheduled time
+  float fps = 0;                         // presented frames per second, last second
+  SyncMode sync = SyncMode::Free;
+  std::uint32_t grid_multiple = 1;       // locked: display periods its frames need
+  bool stopped = false;                  // written once when the node stops cleanly
+
+  bool operator==(const NodeStatus&) const = default;
+};
+
+protocol::Bytes encode_node_status(const NodeStatus& status);
+// nullopt for an element that was never written (all zero); throws
+// protocol::ProtocolError(WrongElementSize or InvalidArgument) naming the field for
+// a malformed one.
+std::optional<NodeStatus> decode_node_status(std::span<const std::byte> bytes);
+
+}  // namespace aquapool::node
