@@ -24,7 +24,7 @@ TEST(CoherenceDdsIntegrationTest, TestBRunsOverDdsWithoutAServerAndTestASaysWhyN
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-coherence-dds-" + std::to_string(getpid()));
   const auto log = out.string() + ".log";
   const std::string command = std::string(AQUAPOOL_BENCH) + " coherence --transport dds --dds-domain " + test_domain() +
-                              " --tests A B --modes free locked --rates 30 --grabs 20 --width 320 --height 240 --out " +
+                              " --tests A B --modes free locked --rates 30 --grabs 20 --repeats 1 --width 320 --height 240 --out " +
                               out.string() + " > " + log + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << "see " << log;
 
@@ -50,11 +50,12 @@ TEST(CoherenceDdsIntegrationTest, TestBRunsOverDdsWithoutAServerAndTestASaysWhyN
   // Every run directory holds the animator's and the nodes' logs, and no server's:
   // over TCP the bench writes aquapoold.log beside them.
   std::size_t runs = 0;
-  for (const auto& run : std::filesystem::directory_iterator(out / "runs")) {
+  for (const auto& cell : std::filesystem::directory_iterator(out / "runs")) {
     ++runs;
-    EXPECT_TRUE(std::filesystem::exists(run.path() / "animator.log")) << run.path();
-    EXPECT_TRUE(std::filesystem::exists(run.path() / "node-1.log")) << run.path();
-    EXPECT_FALSE(std::filesystem::exists(run.path() / "aquapoold.log")) << run.path() << " started a server";
+    const auto run = cell.path() / "run-0";
+    EXPECT_TRUE(std::filesystem::exists(run / "animator.log")) << run;
+    EXPECT_TRUE(std::filesystem::exists(run / "node-1.log")) << run;
+    EXPECT_FALSE(std::filesystem::exists(run / "aquapoold.log")) << run << " started a server";
   }
   EXPECT_EQ(runs, 2u);
   std::filesystem::remove_all(out);

@@ -3,8 +3,10 @@
 // taps, grabber, classifier, CSV — not the speed of this machine.
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -14,10 +16,11 @@
 namespace {
 
 using aquapool::bench::test::read_csv;
+using aquapool::bench::test::read_text;
 
 TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-coherence-" + std::to_string(getpid()));
-  const std::string command = std::string(AQUAPOOL_BENCH) + " coherence --tests B --rates 30 --grabs 20 --width 320 --height 240 --out " +
+  const std::string command = std::string(AQUAPOOL_BENCH) + " coherence --tests B --rates 30 --grabs 20 --repeats 2 --width 320 --height 240 --out " +
                               out.string() + " > " + (out.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << "see " << out.string() << ".log";
 
@@ -32,11 +35,22 @@ TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree
     // speed (a sanitizer build grabs slowly); that some do is the machinery's part.
     EXPECT_GT(grabs, 0) << row.at("mode");
     EXPECT_LE(std::stoi(row.at("out_of_sync")), grabs);
+    // Two runs a cell: the median lies within their spread.
+    EXPECT_EQ(row.at("runs"), "2") << row.at("mode");
+    EXPECT_LE(std::stoi(row.at("out_of_sync_min")), std::stoi(row.at("out_of_sync"))) << row.at("mode");
+    EXPECT_LE(std::stoi(row.at("out_of_sync")), std::stoi(row.at("out_of_sync_max"))) << row.at("mode");
+    // Locked mode says which grid its frames lay on: a whole number of display periods.
+    if (row.at("mode") == "locked") {
+      const double periods = 60.0 / std::stod(row.at("grid_hz"));
+      EXPECT_NEAR(periods, std::round(periods), 0.01) << row.at("grid_hz");
+    }
     // Pixel counts and tap versions are two independent readings of the same grabs.
     EXPECT_GE(std::stod(row.at("version_agree_%")), 90.0) << row.at("mode");
     EXPECT_GT(std::stod(row.at("min_node_fps")), 0.0) << row.at("mode");
   }
   EXPECT_EQ(modes, (std::vector<std::string>{"free", "locked", "barrier"}));
+  EXPECT_NE(read_text(out.string() + ".log").find("grab instants: one at random in each 50 ms slot, seed "),
+            std::string::npos);
   std::filesystem::remove_all(out);
   std::filesystem::remove(out.string() + ".log");
 }

@@ -1,0 +1,94 @@
+// Barrier mode with real processes: aquapoold and two aquapool-node processes on
+// loopback, one of them slowed on purpose (--extra-draw-ms). What is checked is when
+// the frames are shown, from the frame taps — never how fast anything ran.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "client/client.hpp"
+#include "node/frame_tap.hpp"
+#include "pools/elements.hpp"
+#include "tests/support/server_process.hpp"
+
+namespace aquapool {
+namespace {
+
+using namespace std::chrono_literals;
+
+class BarrierIntegrationTest : public ::testing::Test {
+ protected:
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("aquapool-barrier-" + std::to_string(getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir); }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+  // Starts a node in the background; its pid lands in dir/<name>.pid.
+  void start_node(std::uint16_t port, const std::string& name, const std::string& tap, std::uint32_t slot,
+                  const std::string& extra) const {
+    const std::string command = std::string(AQUAPOOL_NODE) + " --server 127.0.0.1:" + std::to_string(port) +
+                                " --scene " + AQUAPOOL_SOURCE_DIR + "/scenes/fan.json --pipe-pool '' --size 160x120" +
+                                " --sync barrier --barrier-members 2 --barrier-timeout-ms 20000 --frames 40" +
+                                " --name " + name + " --tap " + tap + " --status-slot " + std::to_string(slot) + " " +
+                                extra + " > " + (dir / (name + ".log")).string() + " 2>&1 & echo $! > " +
+                                (dir / (name + ".pid")).string();
+    ASSERT_EQ(std::system(command.c_str()), 0);
+  }
+};
+
+TEST_F(BarrierIntegrationTest, NoFrameIsShownBeforeTheSlowestMemberHasDrawnItAndAllShowItTogether) {
+  test::ServerProcess server({.extra_args = {"--barrier-present-lead-ms", "5"}});
+  client::ClientOptions o;
+  o.port = server.port();
+  o.client_name = "barrier-test";
+  o.role = "admin";
+  o.connect_timeout = o.request_timeout = 10s;
+  client::Client writer(o);
+  const auto fan = writer.allocate("fan", protocol::PoolKind::Data, 1);
+  std::vector<float> angle(16, 0.0f);  // one default-sized data element: the first float is the angle
+  angle[0] = 30.0f;
+  writer.write_element(fan, 0, pools::encode_floats(angle));
+
+  const std::string id = std::to_string(getpid());
+  const std::string fast_tap = node::tap_name(id, "fast"), slow_tap = node::tap_name(id, "slow");
+  start_node(server.port(), "fast", fast_tap, 0, "");
+  start_node(server.port(), "slow", slow_tap, 1, "--extra-draw-ms 40");
+
+  // Every frame either node presents, read from the taps while they run (bounded).
+  std::map<std::uint64_t, node::FrameInfo> fast, slow;
+  std::unique_ptr<node::FrameTapReader> fast_reader, slow_reader;
+  const auto deadline = std::chrono::steady_clock::now() + 90s;
+  while ((fast.size() < 40 || slow.size() < 40) && std::chrono::steady_clock::now() < deadline) {
+    try {
+      if (!fast_reader) fast_reader = std::make_unique<node::FrameTapReader>(fast_tap);
+      if (!slow_reader) slow_reader = std::make_unique<node::FrameTapReader>(slow_tap);
+    } catch (const std::runtime_error&) {
+      std::this_thread::sleep_for(20ms);  // not created yet
+      continue;
+    }
+    for (const auto& info : fast_reader->recent_infos()) fast[info.frame] = info;
+    for (const auto& info : slow_reader->recent_infos()) slow[info.frame] = info;
+    std::this_thread::sleep_for(5ms);  // the ring holds 250 ms of frames
+  }
+
+  std::size_t common = 0;
+  for (const auto& [frame, f] : fast) {
+    const auto s = slow.find(frame);
+    if (s == slow.end() || f.version == 0) continue;
+    ++common;
+    EXPECT_EQ(f.version, s->second.version) << "frame " << frame;
+    EXPECT_GE(f.present_time_ns, s->second.drawn_at_ns) << "frame " << frame << " shown before the slow draw ended";
+    EXPECT_GE(s->second.present_time_ns, f.drawn_at_ns) << "frame " << frame;
+    // One present time for both, each node converting it with its own clock estimate.
+    EXPECT_NEAR(static_cast<double>(f.present_time_ns), static_cast<double>(s->second.present_time_ns), 2e6)
+        << "frame " << frame;
+  }
+  EXPECT_GE(common, 30u) << fast.size() << " and " << slow.size() << " frames seen; see " << dir;
+}
+
+}  // namespace
+}  // namespace aquapool
