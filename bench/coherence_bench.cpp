@@ -201,7 +201,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
           spec.grabs = o.grabs;
           spec.fps = o.fps;
           spec.latency_budget_ms = o.latency_budget_ms;
-          spec.barrier_present_lead_ms = o.barrier_present_lead_ms;
+          spec.barrier_present_lead_ms = o.barrier_present_lead_ms.value_or(test == "S" ? 25 : 5);
           spec.extra_draw_ms = o.extra_draw_ms;
           spec.transport = o.transport;
           spec.scene = test == "C" ? o.scene.parent_path() / "fans-200.json" : o.scene;
@@ -236,7 +236,9 @@ int run_coherence_bench(const CoherenceOptions& o) {
   }
   std::cout << "\nFrame coherence over " << o.transport.transport << ": " << o.nodes << " nodes at " << o.width << "x" << o.height << ", " << o.fps << " fps, grabbed at 20 Hz; "
             << "latency = commit to present of the grabbed frames; locked budget D = " << o.latency_budget_ms
-            << " ms; out_of_sync is the median of the runs; 1-minute load after: " << load_average()
+            << " ms; barrier present lead "
+            << (o.barrier_present_lead_ms ? std::to_string(*o.barrier_present_lead_ms) + " ms" : "5 ms (Test S 25 ms)")
+            << "; out_of_sync is the median of the runs; 1-minute load after: " << load_average()
             << "\n";
   table.print(std::cout);
   table.write_csv((o.out_dir / "coherence.csv").string());

@@ -24,7 +24,9 @@ struct CoherenceOptions {
   std::uint32_t width = 800, height = 600;  // the paper's; Test S uses 160x120
   double fps = 60;
   int latency_budget_ms = 50;
-  int barrier_present_lead_ms = 5;
+  // Barrier: a swap release is presented this long after it, time for it to reach
+  // every member; default 5 ms, and 25 ms for Test S's 30 nodes on a small host.
+  std::optional<int> barrier_present_lead_ms;
   std::uint32_t repeats = 3;        // runs of each cell: the table gives the median and the spread
   std::optional<std::uint64_t> seed;  // of the grab instants; default: a random one, printed
   std::uint32_t extra_draw_ms = 0;  // the last node draws this much slower

@@ -68,8 +68,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 100u))->capture_default_str();
   coherence_cmd->add_option("--seed", coherence.seed, "seed of the grab instants (default: random, printed)");
   coherence_cmd->add_option("--barrier-present-lead-ms", coherence.barrier_present_lead_ms,
-                            "barrier: a swap release is presented this long after it")
-      ->check(CLI::Range(0, 1000))->capture_default_str();
+                            "barrier: a swap release is presented this long after it (default 5, Test S 25)")
+      ->check(CLI::Range(0, 1000));
   coherence_cmd->add_option("--extra-draw-ms", coherence.extra_draw_ms, "the last node draws this much slower")
       ->check(CLI::Range(0u, 1000u))->capture_default_str();
   coherence_cmd->add_flag("--quick", quick, "Test B at 30 Hz only, every mode, one run: the README's main job");

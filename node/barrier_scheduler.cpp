@@ -31,6 +31,7 @@ FramePlan BarrierScheduler::begin_frame() {
     plan.pick = {StatePick::Rule::AtVersion, 0, held_version};
   }
   plan.frame = frame_;
+  plan.start_local_ns = clock_.local_now_ns();  // drawing waits for the release, not for a wake-up
   return plan;
 }
 

@@ -21,8 +21,14 @@ std::int64_t FrameTimes::p95_ns() const {
   return draws[rank];
 }
 
+std::int64_t FrameTimes::max_ns() const {
+  std::int64_t longest = 0;
+  for (const auto& s : samples_) longest = std::max(longest, s.draw_ns);
+  return longest;
+}
+
 std::uint32_t needed_multiple(std::int64_t p95_ns, std::int64_t base_period_ns, std::uint32_t current) {
-  constexpr double kGrowMargin = 1.25, kShrinkMargin = 1.5;
+  constexpr double kGrowMargin = 1.5, kShrinkMargin = 2.0;
   const auto fits = [&](std::uint32_t m, double margin) {
     return static_cast<double>(p95_ns) * margin <= static_cast<double>(m) * static_cast<double>(base_period_ns);
   };

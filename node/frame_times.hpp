@@ -1,6 +1,7 @@
 #pragma once
-// A node's recent frame times — the p95 of the draws of the last second — and the
-// grid multiple it asks for in locked mode: how many display periods its frames need.
+// A window of recent durations — a node's frame times, its updates' lag — with their
+// p95 over the last second, and the whole number of display periods a duration
+// asks for in locked mode.
 
 #include <cstdint>
 #include <deque>
@@ -15,6 +16,8 @@ class FrameTimes {
   void add(std::int64_t end_ns, std::int64_t draw_ns);
   // The 95th percentile (nearest rank) of the draws in the window; 0 before any.
   std::int64_t p95_ns() const;
+  // The longest in the window; 0 before any.
+  std::int64_t max_ns() const;
 
  private:
   struct Sample {
@@ -24,10 +27,10 @@ class FrameTimes {
   std::deque<Sample> samples_;
 };
 
-// The smallest multiple m of `base_period_ns` that holds frames of `p95_ns` with a
-// quarter to spare. Hysteresis against flapping at a boundary: from `current`, the
-// multiple grows as soon as the frames need it, and shrinks only once one less would
-// hold them with half to spare.
+// The smallest multiple m of `base_period_ns` that holds `p95_ns` with half to spare
+// (a p95 leaves one frame in twenty slower, and a busy host's tail is long).
+// Hysteresis against flapping at a boundary: from `current`, the multiple grows as
+// soon as it is needed, and shrinks only once one less would hold twice the p95.
 std::uint32_t needed_multiple(std::int64_t p95_ns, std::int64_t base_period_ns, std::uint32_t current);
 
 }  // namespace aquapool::node

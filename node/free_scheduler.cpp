@@ -14,8 +14,9 @@ FramePlan FreeScheduler::begin_frame() {
     next_local_ns_ = now;  // a node that fell behind takes up the pace from here, without a burst
   }
   clock_.sleep_until_local(next_local_ns_);
+  const std::int64_t start = next_local_ns_;
   next_local_ns_ += period_ns_;
-  return {frame_++, {StatePick::Rule::Newest}, 0, period_ns_};
+  return {frame_++, {StatePick::Rule::Newest}, 0, period_ns_, start};
 }
 
 std::int64_t FreeScheduler::end_frame(const FramePlan&, std::int64_t) { return 0; }

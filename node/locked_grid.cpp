@@ -1,66 +1,128 @@
 #include "node/locked_grid.hpp"
 
 #include <algorithm>
-#include <iterator>
+
+#include "protocol/byte_io.hpp"
+#include "protocol/error.hpp"
 
 namespace aquapool::node {
 namespace {
 
+using protocol::ErrorCode;
+using protocol::ProtocolError;
+
+constexpr std::uint32_t kGridPlanSize = 64;
+
 std::int64_t ceil_to(std::int64_t t, std::int64_t period) {
-  const std::int64_t q = t / period;
-  const std::int64_t s = q * period;
+  const std::int64_t s = t / period * period;
   return s >= t ? s : s + period;
 }
 
-GridDecision grid_of(const GridRule& rule, std::uint32_t multiple, std::int64_t switch_at_ns) {
-  GridDecision d;
-  d.multiple = multiple;
-  d.period_ns = rule.base_period_ns * multiple;
-  d.budget_ns = std::max(rule.budget_ns, d.period_ns + rule.budget_ns / 2);
-  d.switch_at_ns = switch_at_ns;
-  return d;
+bool live_locked(const GridRule& rule, const NodeStatus& s, std::int64_t now_ns) {
+  return s.sync == SyncMode::Locked && !s.stopped && s.written_at_ns >= now_ns - rule.live_within_ns;
 }
 
 }  // namespace
 
-GridDecision decide_grid(const GridRule& rule, std::span<const NodeStatus> statuses, std::int64_t commit_time_ns) {
-  std::uint32_t multiple = 1;
-  for (const auto& s : statuses) {
-    const bool live = !s.stopped && s.written_at_ns >= commit_time_ns - rule.live_within_ns;
-    if (live && s.sync == SyncMode::Locked) multiple = std::max(multiple, s.grid_multiple);
-  }
-  const std::int64_t period = rule.base_period_ns * multiple;
-  return grid_of(rule, multiple, ceil_to(commit_time_ns + rule.switch_delay_ns, period));
+protocol::Bytes encode_grid_plan(const GridPlan& p) {
+  protocol::Bytes out;
+  protocol::ByteWriter w(out);
+  w.integer(p.now.multiple);
+  w.integer(p.now.lag_multiple);
+  w.integer(p.next.multiple);
+  w.integer(p.next.lag_multiple);
+  w.integer(p.switch_at_ns);
+  w.integer(p.planned_by);
+  out.resize(kGridPlanSize);
+  return out;
 }
 
-LockedGrid::LockedGrid(GridRule rule) : rule_(rule) {}
-
-GridDecision LockedGrid::initial() const { return grid_of(rule_, 1, 0); }
-
-void LockedGrid::on_status(std::span<const NodeStatus> statuses, std::int64_t commit_time_ns) {
-  const GridDecision d = decide_grid(rule_, statuses, commit_time_ns);
-  std::lock_guard lock(mutex_);
-  // The grid in force just before the switch: a decision that keeps it changes nothing.
-  auto after = decisions_.lower_bound(d.switch_at_ns);
-  const GridDecision before = after == decisions_.begin() ? initial() : std::prev(after)->second;
-  // A later status reversing a pending switch replaces it: decisions are kept in
-  // switch order, and one never takes effect behind a later one's back.
-  decisions_.erase(after, decisions_.end());
-  if (before.multiple != d.multiple) decisions_.emplace(d.switch_at_ns, d);
-  // Switches long past are history once a later one is in force too.
-  constexpr std::int64_t kKeepNs = 10'000'000'000;
-  while (decisions_.size() > 1 && std::next(decisions_.begin())->first < commit_time_ns - kKeepNs) {
-    decisions_.erase(decisions_.begin());
+std::optional<GridPlan> decode_grid_plan(std::span<const std::byte> bytes) {
+  if (bytes.size() != kGridPlanSize) {
+    throw ProtocolError(ErrorCode::WrongElementSize,
+                        "a node-grid element is 64 bytes, got " + std::to_string(bytes.size()));
   }
+  if (std::all_of(bytes.begin(), bytes.end(), [](std::byte b) { return b == std::byte{0}; })) return std::nullopt;
+  protocol::ByteReader r(bytes);
+  GridPlan p;
+  p.now.multiple = r.integer<std::uint32_t>("now.multiple");
+  p.now.lag_multiple = r.integer<std::uint32_t>("now.lag_multiple");
+  p.next.multiple = r.integer<std::uint32_t>("next.multiple");
+  p.next.lag_multiple = r.integer<std::uint32_t>("next.lag_multiple");
+  p.switch_at_ns = r.integer<std::int64_t>("switch_at_ns");
+  p.planned_by = r.integer<std::uint32_t>("planned_by");
+  constexpr std::uint32_t kMax = 600;  // ten seconds of display periods at 60 Hz
+  const std::pair<const char*, std::uint32_t> multiples[] = {{"now.multiple", p.now.multiple},
+                                                             {"now.lag_multiple", p.now.lag_multiple},
+                                                             {"next.multiple", p.next.multiple},
+                                                             {"next.lag_multiple", p.next.lag_multiple}};
+  for (const auto& [field, value] : multiples) {
+    if (value == 0 || value > kMax) {
+      throw ProtocolError(ErrorCode::InvalidArgument, std::string("node-grid ") + field + ": " +
+                                                          std::to_string(value) + " is not within 1.." +
+                                                          std::to_string(kMax));
+    }
+  }
+  return p;
+}
+
+Grid needed_grid(const GridRule& rule, std::span<const SlotStatus> statuses, std::int64_t now_ns) {
+  Grid g;
+  for (const auto& [slot, s] : statuses) {
+    if (!live_locked(rule, s, now_ns)) continue;
+    g.multiple = std::max(g.multiple, s.grid_multiple);
+    g.lag_multiple = std::max(g.lag_multiple, s.lag_multiple);
+  }
+  return g;
+}
+
+std::optional<GridPlan> replan(const GridRule& rule, std::span<const SlotStatus> statuses,
+                               const std::optional<GridPlan>& current, std::int64_t now_ns, std::uint32_t self) {
+  std::optional<std::uint32_t> leader;
+  for (const auto& [slot, s] : statuses) {
+    if (live_locked(rule, s, now_ns) && (!leader || slot < *leader)) leader = slot;
+  }
+  if (leader != self) return std::nullopt;
+  const Grid needed = needed_grid(rule, statuses, now_ns);
+  const GridPlan plan = current.value_or(GridPlan{});
+  if (plan.next == needed) return std::nullopt;
+  if (current && now_ns < plan.switch_at_ns + rule.settle_ns) return std::nullopt;
+  // Far enough ahead that the plan reaches every node first, the slowest included:
+  // twice the longest update lag any live node saw in the last second.
+  std::int64_t lag = 0;
+  for (const auto& [slot, s] : statuses) {
+    if (live_locked(rule, s, now_ns)) lag = std::max(lag, s.update_lag_max_ns);
+  }
+  const std::int64_t period = rule.base_period_ns * needed.multiple;
+  GridPlan next;
+  next.now = plan.next;  // the switch has passed: its grid is the one in force
+  next.next = needed;
+  next.switch_at_ns = ceil_to(now_ns + std::max(rule.min_switch_delay_ns, 2 * lag), period);
+  next.planned_by = self;
+  return next;
+}
+
+GridDecision decision_of(const GridRule& rule, const Grid& grid) {
+  GridDecision d;
+  d.grid = grid;
+  d.period_ns = rule.base_period_ns * grid.multiple;
+  const std::int64_t lag = rule.base_period_ns * grid.lag_multiple;
+  d.budget_ns = std::max(rule.budget_ns, d.period_ns + std::max(rule.budget_ns / 2, lag));
+  return d;
+}
+
+void LockedGrid::on_plan(const GridPlan& plan) {
+  std::lock_guard lock(mutex_);
+  plan_ = plan;
 }
 
 GridSlot LockedGrid::next_slot(std::int64_t time_ns) const {
   std::lock_guard lock(mutex_);
-  auto next = decisions_.upper_bound(time_ns);
-  const GridDecision current = next == decisions_.begin() ? initial() : std::prev(next)->second;
-  const std::int64_t slot = ceil_to(time_ns, current.period_ns);
-  if (next != decisions_.end() && slot >= next->first) return {next->first, next->second};
-  return {slot, current};
+  const GridDecision before = decision_of(rule_, plan_.now), after = decision_of(rule_, plan_.next);
+  if (time_ns >= plan_.switch_at_ns) return {ceil_to(time_ns, after.period_ns), after};
+  const std::int64_t slot = ceil_to(time_ns, before.period_ns);
+  if (slot >= plan_.switch_at_ns) return {plan_.switch_at_ns, after};
+  return {slot, before};
 }
 
 }  // namespace aquapool::node

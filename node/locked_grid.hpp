@@ -1,68 +1,105 @@
 #pragma once
 // Locked mode's common grid (docs/SYNC.md, "locked"). Frames are presented at slots
 // of the server clock, multiples of a grid period that is a whole number of display
-// periods, so that the slowest live node makes every slot. Every node derives the
-// grid from the same node-status versions by the same rule — no node decides for the
-// others — and a change takes effect at a slot agreed from the version's commit
-// stamp, far enough ahead that every node holds that version by then: no two nodes
-// are on different grids at the same instant.
+// periods, so that the slowest live node makes every slot, and they draw the state
+// stamped a budget D before the slot, so that the state has reached every node.
+//
+// One live node — the locked node of the lowest status slot — writes the grid plan
+// to the node-grid pool: the grid in force, the grid to come and the slot it starts
+// at, far enough ahead that every node holds the plan by then. Every node reads its
+// slots from the newest plan it holds. A plan is replaced only after its switch has
+// passed, so the newest plan alone says the grid for every instant from now on: a
+// node that missed a plan (a coalesced update, a late subscription) still agrees.
 //
 // No sockets and no clock: times are server-clock ns passed in.
 
 #include <cstdint>
-#include <map>
 #include <mutex>
+#include <optional>
 #include <span>
 
 #include "node/node_status.hpp"
 
 namespace aquapool::node {
 
+inline constexpr std::string_view kNodeGridPool = protocol::kNodeGridPool;
+
 struct GridRule {
-  std::int64_t base_period_ns = 16'666'667;  // 1/fps
-  std::int64_t budget_ns = 50'000'000;       // D as configured
-  std::int64_t switch_delay_ns = 300'000'000;
+  std::int64_t base_period_ns = 16'666'667;     // 1/fps
+  std::int64_t budget_ns = 50'000'000;          // D as configured
+  std::int64_t min_switch_delay_ns = 500'000'000;  // a plan's switch at least this far ahead
   std::int64_t live_within_ns = 3'000'000'000;  // a status older than this is a dead node's
+  std::int64_t settle_ns = 1'000'000'000;       // a switch stands this long before the next plan
 };
 
+// A grid: its period and the D it draws with, as whole numbers of display periods.
+struct Grid {
+  std::uint32_t multiple = 1;      // the period: multiple × the display period
+  std::uint32_t lag_multiple = 1;  // the slowest node's update lag, in display periods
+
+  bool operator==(const Grid&) const = default;
+};
+
+// What the node-grid pool holds: before switch_at the grid `now`, from it on `next`.
+struct GridPlan {
+  Grid now, next;
+  std::int64_t switch_at_ns = 0;  // server clock, a slot of `next`
+  std::uint32_t planned_by = 0;   // the status slot of the node that wrote it
+
+  bool operator==(const GridPlan&) const = default;
+};
+
+protocol::Bytes encode_grid_plan(const GridPlan& plan);
+// nullopt for a pool never written (all zero); ProtocolError naming the field else.
+std::optional<GridPlan> decode_grid_plan(std::span<const std::byte> bytes);
+
+struct SlotStatus {
+  std::uint32_t slot = 0;
+  NodeStatus status;
+};
+
+// The grid the live locked nodes need: the largest grid and lag multiples among them.
+Grid needed_grid(const GridRule& rule, std::span<const SlotStatus> statuses, std::int64_t now_ns);
+
+// The leader's step, for the node at status slot `self`: the plan to write now, or
+// nullopt when this node is not the leader, the plan in the pool already leads to
+// the grid needed, or its switch has not stood long enough.
+std::optional<GridPlan> replan(const GridRule& rule, std::span<const SlotStatus> statuses,
+                               const std::optional<GridPlan>& current, std::int64_t now_ns, std::uint32_t self);
+
 struct GridDecision {
-  std::int64_t switch_at_ns = 0;  // the first slot on this grid, a multiple of period_ns
-  std::uint32_t multiple = 1;
-  std::int64_t period_ns = 0;     // multiple × the display period
-  // D in force: a frame at slot T draws the newest state stamped ≤ T − D. It grows
-  // with the period so that a draw started up to one period ahead still leaves D/2
-  // for the state to arrive.
+  Grid grid;
+  std::int64_t period_ns = 0;
+  // D in force: a frame at slot T draws the newest state stamped ≤ T − D. A draw
+  // starts up to one period before T, and by then the state must be there: D is at
+  // least a period plus the larger of D/2 and the slowest live node's update lag.
   std::int64_t budget_ns = 0;
 
   bool operator==(const GridDecision&) const = default;
 };
 
-// The grid that a node-status version committed at `commit_time_ns` asks for: the
-// largest grid_multiple among the live locked nodes (1 if there is none), from the
-// first slot of that grid at least switch_delay after the commit.
-GridDecision decide_grid(const GridRule& rule, std::span<const NodeStatus> statuses, std::int64_t commit_time_ns);
+GridDecision decision_of(const GridRule& rule, const Grid& grid);
 
 struct GridSlot {
   std::int64_t time_ns = 0;
   GridDecision grid;
 };
 
-// The grid's history as one node learns it. Thread-safe: the status callback feeds
-// it, the render thread asks it for slots.
+// The newest plan one node holds. Thread-safe: the pool's update callback feeds it,
+// the render thread asks it for slots.
 class LockedGrid {
  public:
-  explicit LockedGrid(GridRule rule);
+  explicit LockedGrid(GridRule rule) : rule_(rule) {}
 
-  void on_status(std::span<const NodeStatus> statuses, std::int64_t commit_time_ns);
+  void on_plan(const GridPlan& plan);
   // The first slot at or after `time_ns`, with the grid it lies on.
   GridSlot next_slot(std::int64_t time_ns) const;
   const GridRule& rule() const { return rule_; }
 
  private:
-  GridDecision initial() const;
   GridRule rule_;
   mutable std::mutex mutex_;
-  std::map<std::int64_t, GridDecision> decisions_;  // by switch time
+  GridPlan plan_;  // before any: the display's own grid
 };
 
 }  // namespace aquapool::node

@@ -18,8 +18,10 @@ FramePlan LockedScheduler::begin_frame() {
   // Drawing starts up to one grid period ahead: the whole period is the frame's to
   // draw in, and the state it picks (stamped a grid's D before the slot) is there by
   // then, D being at least a period and half the configured D (locked_grid.hpp).
-  clock_.sleep_until_local(clock_.to_local(slot.time_ns - slot.grid.period_ns));
+  const std::int64_t start = std::max(clock_.local_now_ns(), clock_.to_local(slot.time_ns - slot.grid.period_ns));
+  clock_.sleep_until_local(start);
   FramePlan plan;
+  plan.start_local_ns = start;
   plan.frame = frame_++;
   plan.pick = {StatePick::Rule::StampedBefore, slot.time_ns - slot.grid.budget_ns, 0};
   plan.present_server_ns = slot.time_ns;

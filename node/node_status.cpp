@@ -22,6 +22,8 @@ protocol::Bytes encode_node_status(const NodeStatus& s) {
   w.integer(static_cast<std::uint8_t>(s.sync));
   w.integer(static_cast<std::uint8_t>(s.stopped ? 1 : 0));
   w.integer(s.grid_multiple);
+  w.integer(s.update_lag_max_ns);
+  w.integer(s.lag_multiple);
   out.resize(kNodeStatusElementSize);
   return out;
 }
@@ -44,12 +46,15 @@ std::optional<NodeStatus> decode_node_status(std::span<const std::byte> bytes) {
   const auto sync = r.integer<std::uint8_t>("sync");
   const auto stopped = r.integer<std::uint8_t>("stopped");
   s.grid_multiple = r.integer<std::uint32_t>("grid_multiple");
+  s.update_lag_max_ns = r.integer<std::int64_t>("update_lag_max_ns");
+  s.lag_multiple = r.integer<std::uint32_t>("lag_multiple");
   if (sync > static_cast<std::uint8_t>(SyncMode::Barrier)) {
     throw ProtocolError(ErrorCode::InvalidArgument, "node-status sync: " + std::to_string(sync) +
                                                         " is no sync mode (0 free, 1 locked, 2 barrier)");
   }
   if (stopped > 1) throw ProtocolError(ErrorCode::InvalidArgument, "node-status stopped: expected 0 or 1");
   if (s.grid_multiple == 0) throw ProtocolError(ErrorCode::InvalidArgument, "node-status grid_multiple: 0");
+  if (s.lag_multiple == 0) throw ProtocolError(ErrorCode::InvalidArgument, "node-status lag_multiple: 0");
   s.sync = static_cast<SyncMode>(sync);
   s.stopped = stopped == 1;
   return s;

@@ -24,7 +24,7 @@ inline constexpr std::uint32_t kNodeStatusElementSize = 64;
 
 struct NodeStatus {
   std::int64_t written_at_ns = 0;        // server clock; 0: the slot was never written
-  std::int64_t frame_time_p95_ns = 0;    // draws of the last second
+  std::int64_t frame_time_p95_ns = 0;    // last second's, from when each frame was due to start to its draw's end
   std::uint64_t drawn_version = 0;       // data-pool version of the newest frame
   std::uint64_t frames = 0;              // presented so far
   std::uint64_t missed_presents = 0;     // frames shown after their scheduled time
@@ -32,6 +32,8 @@ struct NodeStatus {
   SyncMode sync = SyncMode::Free;
   std::uint32_t grid_multiple = 1;       // locked: display periods its frames need
   bool stopped = false;                  // written once when the node stops cleanly
+  std::int64_t update_lag_max_ns = 0;    // last second's longest, from a version's stamp to its arrival here
+  std::uint32_t lag_multiple = 1;        // locked: display periods its updates need to arrive
 
   bool operator==(const NodeStatus&) const = default;
 };

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <deque>
 #include <map>
+#include <mutex>
 #include <random>
 #include <thread>
 
@@ -12,6 +13,7 @@
 #include "node/barrier_scheduler.hpp"
 #include "node/frame_tap.hpp"
 #include "node/frame_times.hpp"
+#include "node/grid_keeper.hpp"
 #include "node/free_scheduler.hpp"
 #include "node/locked_grid.hpp"
 #include "node/locked_scheduler.hpp"
@@ -120,6 +122,26 @@ class DisplaySource {
   std::vector<pools::ProjectorElement> default_projectors_;
 };
 
+// How late the updates arrive here: from a version's present_at stamp to its arrival
+// (server clock). Filled on the event thread, read by the render thread.
+class UpdateLag {
+ public:
+  void add(std::int64_t now_ns, std::int64_t lag_ns) {
+    std::lock_guard lock(mutex_);
+    window_.add(now_ns, std::max<std::int64_t>(lag_ns, 0));
+  }
+  // The longest of the last second: a version that arrives after the frame that
+  // should draw it makes that display disagree, so the tail is what counts.
+  std::int64_t max_ns() const {
+    std::lock_guard lock(mutex_);
+    return window_.max_ns();
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  FrameTimes window_;
+};
+
 // The steady clock and the Client's estimate of the server's.
 class SteadyFrameClock : public FrameClock {
  public:
@@ -137,32 +159,27 @@ std::int64_t random_phase_ns(std::int64_t period_ns) {
   return std::uniform_int_distribution<std::int64_t>(0, period_ns - 1)(device);
 }
 
-// A server whose roles do not let nodes write the node-status pool costs the node
-// its status and locked mode its common grid (it stays at the display rate), not
-// its frames.
-std::unique_ptr<StatusPublisher> publish_status(client::Client& client, std::uint32_t slot) {
+// A server whose roles do not let nodes write the node-status and node-grid pools
+// costs the node its status and locked mode its common grid (it stays at the
+// display's own), not its frames.
+struct StatusOut {
+  std::unique_ptr<GridKeeper> keeper;  // locked mode only
+  std::unique_ptr<StatusPublisher> publisher;
+};
+
+StatusOut publish_status(client::Client& client, std::uint32_t slot, const std::shared_ptr<LockedGrid>& grid) {
+  StatusOut out;
   try {
-    return std::make_unique<StatusPublisher>(client, slot);
+    if (grid) out.keeper = std::make_unique<GridKeeper>(client, grid, slot);
+    GridKeeper* keeper = out.keeper.get();
+    out.publisher = std::make_unique<StatusPublisher>(client, slot, [keeper] {
+      if (keeper) keeper->plan_if_leading();
+    });
   } catch (const ProtocolError& e) {
     spdlog::warn("node: no node status published ({}); locked mode stays on the display's own grid", e.what());
-    return nullptr;
+    out = {};
   }
-}
-
-// Locked nodes follow the grid that the node-status pool's versions decide.
-void follow_grid(client::Client& client, const std::shared_ptr<LockedGrid>& grid) {
-  const auto pool = client.attach(std::string(kNodeStatusPool));
-  client.subscribe(pool, [grid](const pools::Pool& state, const protocol::Update&) {
-    std::vector<NodeStatus> statuses;
-    for (std::uint32_t i = 0; i < state.element_count(); ++i) {
-      try {
-        if (auto s = decode_node_status(state.element(i))) statuses.push_back(*s);
-      } catch (const ProtocolError& e) {
-        spdlog::warn("node: node-status slot {} ignored: {}", i, e.what());
-      }
-    }
-    grid->on_status(statuses, state.commit_time_ns());
-  });
+  return out;
 }
 
 std::unique_ptr<FrameScheduler> make_scheduler(const NodeOptions& o, FrameClock& clock, client::Client& client,
@@ -199,12 +216,18 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   // Shared with the update callbacks, which the Client may run until it is destroyed
   // (after these locals, as it was made before them).
   std::map<std::string, std::shared_ptr<StateHistory>> histories;
+  auto lag = std::make_shared<UpdateLag>();  // of the scene's first pool, the one the modes pick from
   for (const auto& name : pool_names) {
     auto& history = histories[name];
     history = std::make_shared<StateHistory>();
     const auto handle = attach_when_present(client, name, o.seconds, stop);
-    client.subscribe(handle, [h = history](const pools::Pool& state, const protocol::Update&) {
+    const bool primary_pool = name == pool_names.front();
+    client.subscribe(handle, [h = history, lag, primary_pool, &client](const pools::Pool& state,
+                                                                         const protocol::Update& update) {
       h->push(version_of(state));
+      if (primary_pool && update.commits > 0 && state.present_at_ns() != 0) {
+        lag->add(client.server_now_ns(), client.server_now_ns() - state.present_at_ns());
+      }
     });
   }
   StateHistory* primary = pool_names.empty() ? nullptr : histories.at(pool_names.front()).get();
@@ -221,14 +244,16 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
 
   const auto period_ns = static_cast<std::int64_t>(1e9 / o.fps);
   SteadyFrameClock clock(client);
-  FrameTimes draw_times;
+  FrameTimes frame_times;  // from when each frame was due to start to its draw's end
   std::shared_ptr<LockedGrid> grid;
   if (o.sync == SyncMode::Locked) {
     const auto budget_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(o.latency_budget).count();
-    grid = std::make_shared<LockedGrid>(GridRule{period_ns, budget_ns});
+    GridRule rule;
+    rule.base_period_ns = period_ns;
+    rule.budget_ns = budget_ns;
+    grid = std::make_shared<LockedGrid>(rule);
   }
-  const auto status_out = publish_status(client, o.status_slot.value_or(o.display));
-  if (grid && status_out) follow_grid(client, grid);
+  const auto status_out = publish_status(client, o.status_slot.value_or(o.display), grid);
   const auto scheduler = make_scheduler(o, clock, client, primary, grid);
 
   const std::int64_t start_local = local_now_ns();
@@ -282,7 +307,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     if (o.extra_draw.count() > 0) std::this_thread::sleep_for(o.extra_draw);
     const std::int64_t drawn_at = local_now_ns();
     last_draw_ns = drawn_at - draw_start;
-    draw_times.add(drawn_at, last_draw_ns);
+    frame_times.add(drawn_at, drawn_at - plan.start_local_ns);
 
     // A frame ready before its scheduled present is shown exactly then, as a display
     // swaps on its vertical blank whenever this process wakes up; a late one is shown
@@ -293,7 +318,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
       ++status.missed_presents;
       spdlog::debug("node: frame {} shown {:.1f} ms after its present time (drawn in {:.1f} ms, p95 {:.1f}, grid {:.1f} ms)", plan.frame,
                    static_cast<double>(now - scheduled) / 1e6, static_cast<double>(last_draw_ns) / 1e6,
-                   static_cast<double>(draw_times.p95_ns()) / 1e6, static_cast<double>(plan.grid_period_ns) / 1e6);
+                   static_cast<double>(frame_times.p95_ns()) / 1e6, static_cast<double>(plan.grid_period_ns) / 1e6);
     }
     FrameInfo info;
     info.frame = plan.frame;
@@ -320,10 +345,12 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     while (recent_presents.front() <= info.present_time_ns - 1'000'000'000) recent_presents.pop_front();
     status.frames = presented + 1;
     status.drawn_version = info.version;
-    status.frame_time_p95_ns = draw_times.p95_ns();
+    status.frame_time_p95_ns = frame_times.p95_ns();
     status.fps = static_cast<float>(recent_presents.size());
     status.grid_multiple = needed_multiple(status.frame_time_p95_ns, period_ns, status.grid_multiple);
-    if (status_out) status_out->update(status);
+    status.update_lag_max_ns = lag->max_ns();
+    status.lag_multiple = needed_multiple(status.update_lag_max_ns, period_ns, status.lag_multiple);
+    if (status_out.publisher) status_out.publisher->update(status);
     if (scheduled != 0) sleep_until_local(scheduled);  // the next frame starts after this swap
   }
   return presented;

@@ -8,7 +8,7 @@
 
 namespace aquapool::node {
 
-StatusPublisher::StatusPublisher(client::Client& client, std::uint32_t slot)
+StatusPublisher::StatusPublisher(client::Client& client, std::uint32_t slot, std::function<void()> after_write)
     : client_(client),
       pool_([&] {
         if (slot >= kNodeStatusSlots) {
@@ -19,6 +19,7 @@ StatusPublisher::StatusPublisher(client::Client& client, std::uint32_t slot)
                                kNodeStatusElementSize);
       }()),
       slot_(slot),
+      after_write_(std::move(after_write)),
       thread_([this] { loop(); }) {}
 
 StatusPublisher::~StatusPublisher() {
@@ -56,6 +57,13 @@ void StatusPublisher::loop() {
     urgent_ = false;
     lock.unlock();
     const bool ok = write(status);
+    if (ok && after_write_) {
+      try {
+        after_write_();
+      } catch (const std::exception& e) {
+        spdlog::warn("node: after the status write: {}", e.what());
+      }
+    }
     lock.lock();
     if (!ok) return;
     written_multiple_ = status.grid_multiple;

@@ -8,6 +8,7 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -21,7 +22,9 @@ class StatusPublisher {
  public:
   // Throws std::invalid_argument for a slot beyond the pool, ProtocolError when the
   // pool cannot be allocated or attached.
-  StatusPublisher(client::Client& client, std::uint32_t slot);
+  // `after_write`, if given, runs on the publisher's thread after each write (locked
+  // mode's leader plans the grid there); its exceptions are logged.
+  StatusPublisher(client::Client& client, std::uint32_t slot, std::function<void()> after_write = {});
   // Writes the status once more, marked stopped.
   ~StatusPublisher();
   StatusPublisher(const StatusPublisher&) = delete;
@@ -37,6 +40,7 @@ class StatusPublisher {
   client::Client& client_;
   client::PoolHandle pool_;
   std::uint32_t slot_;
+  std::function<void()> after_write_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<NodeStatus> pending_;

@@ -11,8 +11,10 @@
 
 namespace aquapool::protocol {
 
-// Where every render node publishes its frame times and state (node/node_status.hpp).
+// Where every render node publishes its frame times and state (node/node_status.hpp),
+// and where locked nodes keep their common grid (node/locked_grid.hpp).
 inline constexpr std::string_view kNodeStatusPool = "node-status";
+inline constexpr std::string_view kNodeGridPool = "node-grid";
 
 bool pattern_matches(std::string_view pattern, std::string_view pool_name);
 
@@ -30,8 +32,8 @@ struct RoleRights {
 
 class AccessRights {
  public:
-  // node: read everything, write (and so create) the node-status pool; writer and
-  // admin: read, write and allocate everything.
+  // node: read everything, write (and so create) the node-status and node-grid
+  // pools; writer and admin: read, write and allocate everything.
   static AccessRights defaults();
 
   explicit AccessRights(std::map<std::string, RoleRights, std::less<>> roles);

@@ -4,102 +4,131 @@
 
 #include <vector>
 
+#include "protocol/error.hpp"
+
 namespace aquapool::node {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kSec = 1'000 * kMs;
-const GridRule kRule{16'666'667, 50 * kMs, 300 * kMs, 3 * kSec};
+const std::int64_t kBase = 16'666'667;
+GridRule rule() {
+  GridRule r;
+  r.base_period_ns = kBase;
+  r.budget_ns = 50 * kMs;
+  return r;
+}
 
-NodeStatus locked(std::uint32_t multiple, std::int64_t written_at) {
-  NodeStatus s;
-  s.sync = SyncMode::Locked;
-  s.grid_multiple = multiple;
-  s.written_at_ns = written_at;
+SlotStatus locked(std::uint32_t slot, std::uint32_t multiple, std::int64_t written_at, std::uint32_t lag = 1) {
+  SlotStatus s;
+  s.slot = slot;
+  s.status.sync = SyncMode::Locked;
+  s.status.grid_multiple = multiple;
+  s.status.lag_multiple = lag;
+  s.status.written_at_ns = written_at;
   return s;
 }
 
 TEST(LockedGridTest, TheSlowestLiveLockedNodeSetsTheGrid) {
+  const std::int64_t now = 100 * kSec;
+  SlotStatus stopped = locked(3, 5, now);
+  stopped.status.stopped = true;
+  SlotStatus free_node = locked(4, 4, now);
+  free_node.status.sync = SyncMode::Free;
   struct Case {
     const char* name;
-    std::vector<NodeStatus> statuses;
-    std::uint32_t multiple;
+    std::vector<SlotStatus> statuses;
+    Grid grid;
   };
-  const std::int64_t c = 100 * kSec;
-  NodeStatus stopped = locked(5, c);
-  stopped.stopped = true;
-  NodeStatus free_node = locked(4, c);
-  free_node.sync = SyncMode::Free;
   const Case cases[] = {
-      {"no node", {}, 1},
-      {"largest wins", {locked(1, c), locked(3, c), locked(2, c)}, 3},
-      {"a node silent for longer than 3 s is dead", {locked(1, c), locked(6, c - 4 * kSec)}, 1},
-      {"a node that stopped is gone", {locked(2, c), stopped}, 2},
-      {"free and barrier nodes do not share the grid", {locked(2, c), free_node}, 2},
+      {"no node", {}, {1, 1}},
+      {"largest of each wins", {locked(0, 1, now, 4), locked(1, 3, now), locked(2, 2, now, 2)}, {3, 4}},
+      {"a node silent for longer than 3 s is dead", {locked(0, 1, now), locked(1, 6, now - 4 * kSec)}, {1, 1}},
+      {"a node that stopped is gone", {locked(0, 2, now), stopped}, {2, 1}},
+      {"free and barrier nodes do not share the grid", {locked(0, 2, now), free_node}, {2, 1}},
   };
-  for (const auto& k : cases) {
-    const auto d = decide_grid(kRule, k.statuses, c);
-    EXPECT_EQ(d.multiple, k.multiple) << k.name;
-    EXPECT_EQ(d.period_ns, k.multiple * kRule.base_period_ns) << k.name;
-    EXPECT_EQ(d.switch_at_ns % d.period_ns, 0) << k.name << ": the switch is a slot of the new grid";
-    EXPECT_GE(d.switch_at_ns, c + kRule.switch_delay_ns) << k.name;
-    EXPECT_LT(d.switch_at_ns, c + kRule.switch_delay_ns + d.period_ns) << k.name;
+  for (const auto& c : cases) EXPECT_EQ(needed_grid(rule(), c.statuses, now), c.grid) << c.name;
+}
+
+TEST(LockedGridTest, TheBudgetLeavesHalfOfDOrTheUpdateLagAfterADrawOnePeriodAhead) {
+  EXPECT_EQ(decision_of(rule(), {1, 1}).budget_ns, 50 * kMs);
+  EXPECT_EQ(decision_of(rule(), {4, 1}).budget_ns, 4 * kBase + 25 * kMs);
+  EXPECT_EQ(decision_of(rule(), {2, 3}).budget_ns, 2 * kBase + 3 * kBase) << "a lag longer than D/2";
+}
+
+TEST(LockedGridTest, OnlyTheLowestLiveSlotPlansAndOnlyForAChange) {
+  const std::int64_t now = 50 * kSec;
+  const std::vector<SlotStatus> statuses{locked(5, 1, now), locked(2, 3, now), locked(0, 9, now - 10 * kSec)};
+  EXPECT_FALSE(replan(rule(), statuses, std::nullopt, now, 5)) << "slot 5 does not lead while slot 2 lives";
+  const auto plan = replan(rule(), statuses, std::nullopt, now, 2);
+  ASSERT_TRUE(plan) << "slot 0 is dead, so slot 2 leads";
+  EXPECT_EQ(plan->now, (Grid{1, 1}));
+  EXPECT_EQ(plan->next, (Grid{3, 1}));
+  EXPECT_EQ(plan->planned_by, 2u);
+  EXPECT_EQ(plan->switch_at_ns % (3 * kBase), 0) << "the switch is a slot of the new grid";
+  EXPECT_GE(plan->switch_at_ns, now + rule().min_switch_delay_ns);
+  EXPECT_FALSE(replan(rule(), statuses, plan, now + 5 * kSec, 2)) << "the plan already leads there";
+}
+
+TEST(LockedGridTest, APlanWaitsForTheLastSwitchToStandAndReachesTheSlowestNodeFirst) {
+  const std::int64_t now = 50 * kSec;
+  GridPlan current{{1, 1}, {3, 1}, now + 200 * kMs, 0};
+  std::vector<SlotStatus> statuses{locked(0, 2, now, 1)};
+  statuses[0].status.update_lag_max_ns = 400 * kMs;
+  EXPECT_FALSE(replan(rule(), statuses, current, now, 0)) << "the switch to 3 has not happened yet";
+  EXPECT_FALSE(replan(rule(), statuses, current, now + 1100 * kMs, 0)) << "nor stood for a second";
+  const std::int64_t later = now + 1300 * kMs;
+  const auto plan = replan(rule(), statuses, current, later, 0);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->now, (Grid{3, 1})) << "the grid in force is the last plan's next";
+  EXPECT_EQ(plan->next, (Grid{2, 1}));
+  EXPECT_GE(plan->switch_at_ns, later + 2 * 400 * kMs) << "twice the longest update lag ahead";
+}
+
+TEST(LockedGridTest, SlotsFollowThePlanAndSwitchAtItsSlot) {
+  LockedGrid grid(rule());
+  EXPECT_EQ(grid.next_slot(10 * kBase + 1).time_ns, 11 * kBase) << "before any plan: the display's grid";
+  const std::int64_t switch_at = 3000 * kBase;  // a multiple of 3 periods
+  grid.on_plan({{1, 1}, {3, 1}, switch_at, 0});
+  EXPECT_EQ(grid.next_slot(switch_at - 5 * kBase + 1).time_ns, switch_at - 4 * kBase);
+  EXPECT_EQ(grid.next_slot(switch_at - kBase + 1).time_ns, switch_at);
+  EXPECT_EQ(grid.next_slot(switch_at - kBase + 1).grid.grid.multiple, 3u);
+  EXPECT_EQ(grid.next_slot(switch_at + 1).time_ns, switch_at + 3 * kBase);
+}
+
+TEST(LockedGridTest, ANodeThatMissedAPlanAgreesFromNowOnWithOneThatSawEvery) {
+  // Plans are replaced only after their switch stood: the newest alone gives every
+  // slot from now on, so a node that missed the middle one (a coalesced update)
+  // holds the same slots as one that saw all three.
+  LockedGrid every(rule()), missed(rule());
+  const GridPlan first{{1, 1}, {2, 1}, 600 * kBase, 0};
+  const GridPlan second{{2, 1}, {4, 1}, 1200 * kBase, 0};
+  const GridPlan third{{4, 1}, {3, 2}, 1800 * kBase, 0};
+  every.on_plan(first);
+  every.on_plan(second);
+  every.on_plan(third);
+  missed.on_plan(first);
+  missed.on_plan(third);
+  for (std::int64_t t = 1300 * kBase; t < 2500 * kBase; t += 3 * kMs) {
+    ASSERT_EQ(every.next_slot(t).time_ns, missed.next_slot(t).time_ns) << t;
+    ASSERT_EQ(every.next_slot(t).grid, missed.next_slot(t).grid) << t;
   }
 }
 
-TEST(LockedGridTest, TheBudgetGrowsSoADrawOnePeriodAheadLeavesHalfOfDForTheState) {
-  EXPECT_EQ(decide_grid(kRule, {}, 0).budget_ns, 50 * kMs);
-  const std::vector<NodeStatus> slow{locked(4, 0)};
-  const auto d = decide_grid(kRule, slow, 0);
-  EXPECT_EQ(d.budget_ns, d.period_ns + 25 * kMs);
-}
-
-TEST(LockedGridTest, SlotsFollowTheGridInForceAndSwitchAtTheAgreedSlot) {
-  LockedGrid grid(kRule);
-  const std::int64_t base = kRule.base_period_ns;
-  EXPECT_EQ(grid.next_slot(10 * base + 1).time_ns, 11 * base);
-  const std::int64_t c = 1000 * base;
-  const std::vector<NodeStatus> slow{locked(3, c)};
-  grid.on_status(slow, c);
-  const auto switch_at = decide_grid(kRule, slow, c).switch_at_ns;
-  // Before the switch the old grid's slots, from it on the new grid's.
-  EXPECT_EQ(grid.next_slot(c + base / 2).time_ns, c + base);
-  EXPECT_EQ(grid.next_slot(switch_at - base + 1).time_ns, switch_at);
-  EXPECT_EQ(grid.next_slot(switch_at + 1).time_ns, switch_at + 3 * base);
-  EXPECT_EQ(grid.next_slot(switch_at + 1).grid.multiple, 3u);
-}
-
-TEST(LockedGridTest, TwoNodesFedTheSameVersionsHoldTheSameSlotsAcrossSwitches) {
-  // One node saw an early version the other missed (it subscribed later), and one
-  // saw a version twice (a replay after a reconnect).
-  LockedGrid a(kRule), b(kRule);
-  const std::int64_t base = kRule.base_period_ns;
-  std::int64_t c = 5000 * base;
-  const std::vector<NodeStatus> one{locked(1, c)};
-  a.on_status(one, c);
-  for (int step = 0; step < 6; ++step) {
-    c += 700 * kMs;
-    const std::vector<NodeStatus> statuses{locked(step % 2 == 0 ? 2u : 4u, c), locked(1, c)};
-    a.on_status(statuses, c);
-    b.on_status(statuses, c);
-    if (step == 3) b.on_status(statuses, c);  // a replay changes nothing
+TEST(LockedGridTest, APlanRoundTripsAndAMalformedOneNamesTheField) {
+  const GridPlan plan{{2, 3}, {4, 1}, 123456789012345, 7};
+  EXPECT_EQ(decode_grid_plan(encode_grid_plan(plan)), plan);
+  EXPECT_EQ(decode_grid_plan(protocol::Bytes(64)), std::nullopt);
+  auto bad = encode_grid_plan(plan);
+  bad[8] = std::byte{0};  // next.multiple
+  try {
+    decode_grid_plan(bad);
+    ADD_FAILURE() << "accepted a grid of 0 periods";
+  } catch (const protocol::ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("node-grid next.multiple: 0 is not within 1..600"), std::string::npos)
+        << e.what();
   }
-  for (std::int64_t t = c - 3 * kSec; t < c + 2 * kSec; t += 3 * kMs) {
-    const auto sa = a.next_slot(t), sb = b.next_slot(t);
-    ASSERT_EQ(sa.time_ns, sb.time_ns) << "at " << t;
-    ASSERT_EQ(sa.grid, sb.grid) << "at " << t;
-  }
-}
-
-TEST(LockedGridTest, AStatusThatChangesNothingAddsNoSwitch) {
-  LockedGrid grid(kRule);
-  const std::int64_t base = kRule.base_period_ns;
-  const std::vector<NodeStatus> same{locked(1, 0)};
-  for (int i = 0; i < 10; ++i) grid.on_status(same, i * kSec);
-  for (std::int64_t t = 0; t < 12 * kSec; t += 7 * kMs) {
-    ASSERT_EQ(grid.next_slot(t).grid.multiple, 1u);
-    ASSERT_EQ(grid.next_slot(t).time_ns % base, 0);
-  }
+  EXPECT_THROW(decode_grid_plan(protocol::Bytes(63)), protocol::ProtocolError);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ TEST(NodeStatusTest, RoundTripsEveryField) {
   s.sync = SyncMode::Barrier;
   s.grid_multiple = 3;
   s.stopped = true;
+  s.update_lag_max_ns = 42'000'000;
+  s.lag_multiple = 4;
   const auto bytes = encode_node_status(s);
   ASSERT_EQ(bytes.size(), kNodeStatusElementSize);
   EXPECT_EQ(decode_node_status(bytes), s);
@@ -43,6 +45,7 @@ TEST(NodeStatusTest, MalformedElementsNameTheField) {
       {"sync", 44, 7, "node-status sync: 7 is no sync mode"},
       {"stopped", 45, 2, "node-status stopped: expected 0 or 1"},
       {"grid_multiple", 46, 0, "node-status grid_multiple: 0"},
+      {"lag_multiple", 58, 0, "node-status lag_multiple: 0"},
   };
   for (const auto& c : cases) {
     auto bytes = valid;

@@ -57,7 +57,7 @@ TEST(FreeSchedulerTest, ANodeThatFellBehindTakesUpThePaceWithoutABurst) {
 
 struct LockedFixture {
   FakeFrameClock clock{123 * kMs};  // the server clock is 123 ms ahead of this host's
-  LockedGrid grid{GridRule{kPeriod, 50 * kMs}};
+  LockedGrid grid{GridRule{kPeriod, 50 * kMs, 500 * kMs, 3'000 * kMs, 1'000 * kMs}};
   LockedScheduler scheduler{clock, grid};
 };
 
@@ -104,27 +104,26 @@ TEST(LockedSchedulerTest, AFrameThatMissesItsSlotIsFollowedByTheNextSlotItCanMak
   EXPECT_GE(next.present_server_ns, f.clock.server_now_ns());
 }
 
-TEST(LockedSchedulerTest, NodesWithDifferentLeadsPresentAtTheSameSlotsAcrossAGridChange) {
-  // Two nodes, one drawing in 2 ms and one in 30 ms, on grids fed the same status
-  // versions: the slow node's status moves both to a grid of three periods.
+TEST(LockedSchedulerTest, AFastAndASlowNodePresentAtTheSameSlotsAcrossAGridChange) {
+  // Two nodes, one drawing in 2 ms and one in 30 ms, holding the same plan: the slow
+  // node's needs move both to a grid of three periods.
   FakeFrameClock clock_a, clock_b;
-  LockedGrid grid_a{GridRule{kPeriod, 50 * kMs}}, grid_b{GridRule{kPeriod, 50 * kMs}};
+  GridRule rule;
+  rule.base_period_ns = kPeriod;
+  LockedGrid grid_a{rule}, grid_b{rule};
   LockedScheduler a(clock_a, grid_a), b(clock_b, grid_b);
-  NodeStatus slow;
-  slow.sync = SyncMode::Locked;
-  slow.grid_multiple = 3;
-  slow.written_at_ns = clock_a.server_now_ns();
-  const std::vector<NodeStatus> statuses{slow};
-  grid_a.on_status(statuses, slow.written_at_ns);
-  grid_b.on_status(statuses, slow.written_at_ns);
+  const std::int64_t switch_at = (clock_a.server_now_ns() + 300 * kMs) / (3 * kPeriod) * (3 * kPeriod);
+  const GridPlan plan{{1, 1}, {3, 1}, switch_at, 0};
+  grid_a.on_plan(plan);
+  grid_b.on_plan(plan);
 
   std::vector<std::int64_t> slots_a, slots_b;
   const auto run = [](FakeFrameClock& clock, LockedScheduler& s, std::int64_t draw, std::vector<std::int64_t>& slots) {
     while (clock.server_now_ns() < 2'000 * kMs) {
-      const auto plan = s.begin_frame();
+      const auto p = s.begin_frame();
       clock.advance(draw);
-      clock.sleep_until_local(s.end_frame(plan, draw));
-      slots.push_back(plan.present_server_ns);
+      clock.sleep_until_local(s.end_frame(p, draw));
+      slots.push_back(p.present_server_ns);
     }
   };
   run(clock_a, a, 2 * kMs, slots_a);
@@ -132,10 +131,9 @@ TEST(LockedSchedulerTest, NodesWithDifferentLeadsPresentAtTheSameSlotsAcrossAGri
   // Before the switch the slow node is late (it asked for the wider grid for that
   // reason), and the switch slot itself it may still miss, busy with a frame of the
   // old grid; from the next one on both present at exactly the same slots.
-  const auto d = decide_grid(GridRule{kPeriod, 50 * kMs}, statuses, slow.written_at_ns);
   std::vector<std::int64_t> after_a, after_b;
-  for (auto t : slots_a) if (t > d.switch_at_ns) after_a.push_back(t);
-  for (auto t : slots_b) if (t > d.switch_at_ns) after_b.push_back(t);
+  for (auto t : slots_a) if (t > switch_at) after_a.push_back(t);
+  for (auto t : slots_b) if (t > switch_at) after_b.push_back(t);
   ASSERT_GT(after_a.size(), 10u);
   EXPECT_EQ(after_a, after_b);
   for (std::size_t i = 1; i < after_a.size(); ++i) EXPECT_EQ(after_a[i] - after_a[i - 1], 3 * kPeriod);

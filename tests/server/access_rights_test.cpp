@@ -38,6 +38,7 @@ TEST(AccessRightsTest, DefaultRolesReadEverythingAndOnlyWritersWrite) {
   // Its own status pool is the one a node writes, and creates when first there.
   EXPECT_TRUE(node->can_write("node-status"));
   EXPECT_TRUE(node->can_allocate("node-status"));
+  EXPECT_TRUE(node->can_write("node-grid"));
   EXPECT_FALSE(node->allocate);
   for (const char* role : {"writer", "admin"}) {
     const RoleRights* r = rights.find(role);
