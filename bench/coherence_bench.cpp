@@ -72,6 +72,7 @@ void add_row(Table& table, const Row& r) {
                  std::to_string(s.steps_by_pixels.size() > 1 ? s.steps_by_pixels[1] : 0), std::to_string(two_plus),
                  share(s.classifier_agrees, s.grabs), fixed(s.commit_to_present_ms.p50, 1),
                  fixed(s.commit_to_present_ms.p99, 1), s.grid_hz > 0 ? fixed(s.grid_hz, 1) : "-",
+                 s.budget_ms > 0 ? fixed(s.budget_ms, 1) : "-",
                  fixed(s.min_node_fps, 1), std::to_string(s.missing)});
 }
 
@@ -220,7 +221,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
             << "\n";
   Table table({"test", "mode", "rate_hz", "objects", "grabs", "out_of_sync", "out_of_sync_min", "out_of_sync_max",
                "runs", "model_expected", "paper", "1_step", "2+_steps", "version_agree_%", "latency_p50_ms",
-               "latency_p99_ms", "grid_hz", "min_node_fps", "missing"});
+               "latency_p99_ms", "grid_hz", "locked_d_ms", "min_node_fps", "missing"});
   for (std::size_t i = 0; i < specs.size(); ++i) {
     std::cerr << "[" << i + 1 << "/" << specs.size() << "] Test " << rows[i].test << ", " << rows[i].mode << ", "
               << rows[i].rate << " Hz, " << rows[i].objects << " objects ..." << std::flush;

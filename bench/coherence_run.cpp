@@ -231,7 +231,7 @@ RunResult run_coherence(const RunSpec& spec) {
   const auto instants = stratified_instants(protocol::steady_now_ns(), period_ns, spec.grabs, spec.seed);
   const double frame_ns = 1e9 / spec.fps;
   std::vector<std::vector<double>> phases(spec.nodes);  // each node's present phase against node 0's
-  std::vector<double> grid_periods;
+  std::vector<double> grid_periods, budgets;
   std::ofstream disagreements(spec.work_dir / "out-of-sync-grabs.txt");
   for (const std::int64_t instant : instants) {
     sleep_until_ns(instant + kCaptureMarginNs);
@@ -253,6 +253,7 @@ RunResult run_coherence(const RunSpec& spec) {
       phases[i].push_back(static_cast<double>(frames[i].info.present_time_ns - frames[0].info.present_time_ns));
     }
     if (frames[0].info.grid_period_ns > 0) grid_periods.push_back(static_cast<double>(frames[0].info.grid_period_ns));
+    if (frames[0].info.budget_ns > 0) budgets.push_back(static_cast<double>(frames[0].info.budget_ns) / 1e6);
     const render::Image reference = to_image(frames[0]);
     std::size_t worst_pixels = 0, worst_pixel_steps = 0, worst_version_steps = 0;
     for (std::uint32_t i = 1; i < spec.nodes; ++i) {
@@ -282,6 +283,7 @@ RunResult run_coherence(const RunSpec& spec) {
   }
   std::sort(result.pixel_differences.rbegin(), result.pixel_differences.rend());
   if (spec.mode == node::SyncMode::Locked && !grid_periods.empty()) result.grid_hz = 1e9 / summarize(grid_periods).p50;
+  if (!budgets.empty()) result.budget_ms = summarize(budgets).p50;
   if (spec.mode == node::SyncMode::Free) {
     std::vector<double> node_phases;
     for (const auto& p : phases) node_phases.push_back(circular_mean(p, frame_ns));

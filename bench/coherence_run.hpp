@@ -49,6 +49,7 @@ struct RunResult {
   double min_node_fps = 0;                    // the slowest node's presented frame rate
   std::uint32_t missing = 0;                  // grabs where a node's tap had no frame for the instant
   double grid_hz = 0;                         // locked: the grid the grabbed frames lay on (0: not locked)
+  double budget_ms = 0;                       // locked: the median D the grabbed frames drew with
   double model_expected = 0;                  // free: out-of-sync grabs the δ/P model predicts from the phases
 };
 

@@ -29,6 +29,7 @@ struct FramePlan {
   // Server clock: when the frame is due, known before drawing (locked), else 0.
   std::int64_t present_server_ns = 0;
   std::int64_t grid_period_ns = 0;  // the grid or pace the frame is on (0: none)
+  std::int64_t budget_ns = 0;       // locked: the D of the grid in force
   // Local clock: when the frame was due to start drawing. A node's frame time runs
   // from here, so a wake-up that came late on a busy host counts against it.
   std::int64_t start_local_ns = 0;

@@ -13,7 +13,7 @@ namespace aquapool::node {
 namespace {
 
 constexpr std::uint32_t kTapMagic = 0x50415451;  // "QTAP"
-constexpr std::uint32_t kTapVersion = 3;  // 3: FrameInfo has the draw end and the grid period
+constexpr std::uint32_t kTapVersion = 3;  // 3: FrameInfo has the draw end, the grid period and locked D
 
 struct TapHeader {
   std::uint32_t magic;

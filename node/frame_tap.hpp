@@ -27,6 +27,7 @@ struct FrameInfo {
   std::array<float, 3> eye{};         // the first channel's eye (its midpoint when head-tracked)
   std::int64_t drawn_at_ns = 0;       // CLOCK_MONOTONIC when its drawing ended
   std::int64_t grid_period_ns = 0;    // the pace or grid it was scheduled on (0: none)
+  std::int64_t budget_ns = 0;         // locked: the D it drew with (0: other modes)
 };
 
 struct TappedFrame {

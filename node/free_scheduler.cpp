@@ -16,7 +16,11 @@ FramePlan FreeScheduler::begin_frame() {
   clock_.sleep_until_local(next_local_ns_);
   const std::int64_t start = next_local_ns_;
   next_local_ns_ += period_ns_;
-  return {frame_++, {StatePick::Rule::Newest}, 0, period_ns_, start};
+  FramePlan plan;
+  plan.frame = frame_++;
+  plan.grid_period_ns = period_ns_;
+  plan.start_local_ns = start;
+  return plan;
 }
 
 std::int64_t FreeScheduler::end_frame(const FramePlan&, std::int64_t) { return 0; }

@@ -26,6 +26,7 @@ FramePlan LockedScheduler::begin_frame() {
   plan.pick = {StatePick::Rule::StampedBefore, slot.time_ns - slot.grid.budget_ns, 0};
   plan.present_server_ns = slot.time_ns;
   plan.grid_period_ns = slot.grid.period_ns;
+  plan.budget_ns = slot.grid.budget_ns;
   return plan;
 }
 

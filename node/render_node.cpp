@@ -325,6 +325,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     info.present_time_ns = std::max(scheduled, now);
     info.drawn_at_ns = drawn_at;
     info.grid_period_ns = plan.grid_period_ns;
+    info.budget_ns = plan.budget_ns;
     info.version = drawn ? drawn->version : 0;
     info.tick = input.tick;
     info.commit_time_ns = drawn ? drawn->commit_time_ns : 0;
