@@ -33,7 +33,7 @@ int run(int argc, char** argv) {
   CLI::App app{"aquapoold: the aquapool virtual-shared-memory pool server"};
   ServerOptions options;
   std::string config_file, token_file, port_file, metrics_port_file, log_level = "info", fsync = "everysec";
-  std::uint32_t handshake_ms = 5000, write_ms = 10000, idle_ms = 30000, barrier_ms = 1000, present_lead_ms = 0;
+  std::uint32_t handshake_ms = 5000, write_ms = 10000, idle_ms = 30000, barrier_ms = 1000, present_lead_ms = 5;
   std::uint32_t fsync_interval_ms = 1000;
   std::optional<std::uint16_t> metrics_port;
   app.add_option("--listen", options.listen_address, "address to listen on")->capture_default_str();

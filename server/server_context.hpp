@@ -38,7 +38,7 @@ struct ServerOptions {
   std::chrono::milliseconds write_timeout{10000};
   std::chrono::milliseconds idle_timeout{30000};
   std::chrono::milliseconds barrier_timeout{1000};
-  std::chrono::milliseconds barrier_present_lead{0};  // release time → present_at
+  std::chrono::milliseconds barrier_present_lead{5};  // release time → present_at: time for a release to reach every member
   std::size_t max_connections = 256;
   std::size_t max_pools_per_client = 64;  // pools one client name may allocate
   std::string journal_dir;                // empty: no persistence
