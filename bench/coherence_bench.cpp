@@ -86,8 +86,8 @@ void add_point(Series& s, double x, const Row& r) {
 }
 
 void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out, std::uint32_t grabs) {
-  const std::string per = " per " + std::to_string(grabs) + " (median, bars: min-max of the repeats)";
-  const std::string of = "out-of-sync grabs of " + std::to_string(grabs);
+  const std::string per = " per " + std::to_string(grabs);
+  const std::string of = "out-of-sync grabs of " + std::to_string(grabs) + " (median; bars: min-max of the runs)";
   // Every cell by mode as bars: the quick run's one cell, and an overview of any run.
   {
     std::vector<Series> series;

@@ -38,6 +38,16 @@ void BarrierView::gone(const std::string& member) {
   if (const auto found = members_.find(member); found != members_.end()) found->second.state = State::Gone;
 }
 
+bool BarrierView::lapse_if_behind(const std::string& member, std::uint64_t frame) {
+  const auto found = members_.find(member);
+  if (found == members_.end() || member == self_ || found->second.state != State::Live ||
+      found->second.latest >= frame) {
+    return false;
+  }
+  lapse(found->second, frame);
+  return true;
+}
+
 std::optional<BarrierDecision> BarrierView::decide(std::uint64_t frame) const {
   std::uint64_t ahead = frame;
   bool waiting = false;

@@ -66,6 +66,10 @@ class BarrierView {
   void arrival(const BarrierArrivalSample& sample);
   // The member's participant left the domain (no live writer for its arrivals).
   void gone(const std::string& member);
+  // The member fell silent (no heartbeat): if it is live and has not arrived at
+  // `frame`, it is lapsed as a timeout would lapse it — not waited for until it
+  // arrives again. Returns whether it was.
+  bool lapse_if_behind(const std::string& member, std::uint64_t frame);
 
   // Whether this member's arrival at `frame` (already fed in) is released.
   std::optional<BarrierDecision> decide(std::uint64_t frame) const;

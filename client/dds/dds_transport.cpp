@@ -638,7 +638,7 @@ class DdsTransport::Participant {
       }
     }
     for (;;) {
-      dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(50));
+      dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(dds::SyncChannels::kHeartbeatEvery.count()));
       std::vector<Delivery> deliveries;
       {
         std::lock_guard lock(mutex_);

@@ -67,6 +67,9 @@ SyncChannels::SyncChannels(dds_entity_t participant, dds_entity_t waitset, const
       open_topic(participant, waitset, &aquapool_dds_BarrierArrival_desc, "aquapool_barrier_arrival",
                  sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kArrivalDepth), writer_qos,
                  kArrivalReaderDepth);
+  std::tie(heartbeat_reader_, heartbeat_writer_) =
+      open_topic(participant, waitset, &aquapool_dds_Heartbeat_desc, "aquapool_heartbeat",
+                 sync_qos(request_timeout, DDS_DURABILITY_VOLATILE, 1), writer_qos, 1);
   std::tie(candidate_reader_, candidate_writer_) =
       open_topic(participant, waitset, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
                  sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, 1), writer_qos, 1);
@@ -96,11 +99,42 @@ void SyncChannels::close() {
 }
 
 void SyncChannels::poll() {
+  beat();
+  take_heartbeats();
   take_arrivals();
   take_candidates();
   answer_requests();
   take_replies();
   changed_.notify_all();
+}
+
+void SyncChannels::beat() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_beat_ < kHeartbeatEvery) return;
+  last_beat_ = now;
+  aquapool_dds_Heartbeat sample{};
+  sample.member = self_.data();
+  check_write(dds_write(heartbeat_writer_, &sample), "writing a heartbeat");
+}
+
+void SyncChannels::take_heartbeats() {
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  take_samples<aquapool_dds_Heartbeat>(heartbeat_reader_, [&](const aquapool_dds_Heartbeat& sample,
+                                                               const dds_sample_info_t& info) {
+    if (!info.valid_data) return;
+    heard_[sample.member] = now;
+  });
+}
+
+void SyncChannels::lapse_silent(BarrierView& view, const std::string& group, std::uint64_t frame) {
+  const auto now = std::chrono::steady_clock::now();
+  for (const auto& [member, heard] : heard_) {
+    if (now - heard < kSilentAfter || !view.lapse_if_behind(member, frame)) continue;
+    spdlog::warn("DDS: barrier '{}' frame {}: member {} silent for {} ms, no longer waited for until it arrives again",
+                 group, frame, member,
+                 std::chrono::duration_cast<std::chrono::milliseconds>(now - heard).count());
+  }
 }
 
 void SyncChannels::take_arrivals() {
@@ -260,7 +294,11 @@ std::optional<protocol::BarrierRelease> SyncChannels::barrier(const protocol::Ba
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   lock.lock();
   std::optional<BarrierDecision> decision;
-  changed_.wait_until(lock, deadline, [&] { return closed_ || (decision = view.decide(arrive.frame)).has_value(); });
+  changed_.wait_until(lock, deadline, [&] {
+    if (closed_) return true;
+    lapse_silent(view, arrive.group, arrive.frame);
+    return (decision = view.decide(arrive.frame)).has_value();
+  });
   if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport closed during barrier '" + arrive.group + "'");
   if (!decision) {
     decision = view.expire(arrive.frame);

@@ -33,6 +33,12 @@ namespace aquapool::client::dds {
 
 class SyncChannels {
  public:
+  // How often poll() must run: each run says this member is alive when due.
+  static constexpr std::chrono::milliseconds kHeartbeatEvery{20};
+  // A member silent this long is not waited for at a barrier (lapsed, re-admitted
+  // when it arrives again): it was killed, or its host is too busy to say otherwise.
+  static constexpr std::chrono::milliseconds kSilentAfter{150};
+
   // `writer_qos` carries this participant's credentials; readers and writers are
   // created in `participant` and the readers attached to `waitset`.
   SyncChannels(dds_entity_t participant, dds_entity_t waitset, const dds_qos_t* writer_qos, std::string self,
@@ -53,6 +59,10 @@ class SyncChannels {
   std::string reference() const;
 
  private:
+  void beat();
+  void take_heartbeats();
+  // Lapses the members of `view` that fell silent before arriving at `frame`.
+  void lapse_silent(BarrierView& view, const std::string& group, std::uint64_t frame);
   void take_arrivals();
   void take_candidates();
   void answer_requests();
@@ -64,6 +74,8 @@ class SyncChannels {
   std::function<void(const std::string&)> on_reference_;
   dds_entity_t arrival_reader_ = 0;
   dds_entity_t arrival_writer_ = 0;
+  dds_entity_t heartbeat_reader_ = 0;
+  dds_entity_t heartbeat_writer_ = 0;
   dds_entity_t candidate_reader_ = 0;
   dds_entity_t candidate_writer_ = 0;
   dds_entity_t request_reader_ = 0;
@@ -76,6 +88,8 @@ class SyncChannels {
   bool closed_ = false;
   std::map<std::string, BarrierView> groups_;
   std::map<std::string, BarrierDecision> last_release_;  // per group, for the next arrival
+  std::map<std::string, std::chrono::steady_clock::time_point> heard_;  // each member's newest heartbeat
+  std::chrono::steady_clock::time_point last_beat_{};
   std::set<std::string> candidates_;  // participants alive that offer a clock, this one included
   std::string announced_reference_;
   std::uint64_t next_sequence_ = 0;

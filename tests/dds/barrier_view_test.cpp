@@ -167,6 +167,29 @@ TEST(BarrierViewTest, MembersThatNeverJoinedAreNotWaitedForAfterATimeout) {
   EXPECT_TRUE(view.decide(1));
 }
 
+TEST(BarrierViewTest, ASilentMemberThatHasNotArrivedIsLapsedAndReadmittedWhenItArrives) {
+  BarrierView view("a");
+  for (const char* m : {"a", "b", "c"}) view.arrival(at(m, 1));
+  view.arrival(at("a", 2));
+  view.arrival(at("b", 2));
+  EXPECT_FALSE(view.decide(2));
+  EXPECT_FALSE(view.lapse_if_behind("b", 2)) << "b has arrived at 2: silence does not lapse it";
+  EXPECT_FALSE(view.lapse_if_behind("a", 2)) << "never this member itself";
+  EXPECT_FALSE(view.lapse_if_behind("z", 2)) << "nor one never seen";
+  EXPECT_TRUE(view.lapse_if_behind("c", 2));
+  const auto release = view.decide(2);
+  ASSERT_TRUE(release) << "the killed member is not waited for";
+  EXPECT_EQ(release->members, 2u);
+  EXPECT_FALSE(release->timed_out);
+  ASSERT_EQ(view.lapsed().size(), 1u);
+  EXPECT_EQ(view.lapsed()[0], (BarrierLapse{"c", 2}));
+  view.arrival(at("c", 3));  // it was only busy: its next arrival re-admits it
+  view.arrival(at("a", 3));
+  view.arrival(at("b", 3));
+  ASSERT_TRUE(view.decide(3));
+  EXPECT_EQ(view.decide(3)->members, 3u);
+}
+
 TEST(BarrierViewTest, ASingleMemberGroupReleasesAtOnce) {
   BarrierView view("a");
   view.arrival(at("a", 0, 3, 1));

@@ -260,6 +260,25 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
   EXPECT_GT(expect_nobody_released_before_all_arrived({&a, &b, &restarted}, rejoined), 0u);
 }
 
+TEST(DdsSyncIntegrationTest, AKilledMemberFallsSilentAndIsNotWaitedForLongBeforeTheTimeout) {
+  // A timeout far longer than this test waits, and a wait shorter than Cyclone's
+  // participant lease (10 s): only the heartbeat's silence can let the others past
+  // the frame the kill interrupted.
+  constexpr int kTimeoutMs = 60'000;
+  Member a(barrier_args(0, 0, kTimeoutMs));
+  Member b(barrier_args(1, 0, kTimeoutMs));
+  Member c(barrier_args(2, 0, kTimeoutMs));
+  ASSERT_TRUE(wait_for([&] { return a.newest_release() >= 20 && b.newest_release() >= 20; }, 120s));
+  c.kill_now();
+  const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
+  ASSERT_TRUE(wait_for([&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 20; }, 5s))
+      << "the others stopped at " << a.newest_release() << " and " << b.newest_release();
+  for (const auto* member : {&a, &b}) {
+    const auto releases = member->releases();
+    EXPECT_EQ(releases.back().members, 2u) << member->guid() << ": the killed member is still counted";
+  }
+}
+
 TEST(DdsSyncIntegrationTest, TheLowestGuidIsTheClockAndItsLeavingHandsOver) {
   std::vector<std::unique_ptr<Member>> members;
   for (int i = 0; i < 3; ++i) members.push_back(std::make_unique<Member>(std::vector<std::string>{"clock", "--interval-ms", "20"}));
