@@ -56,6 +56,6 @@ mkdir -p "$out/scenes"
 
 echo
 echo "Frames of each display: $out/cluster/*.png"
-echo "Coherence table, CSV and plots: $out/coherence-quick/"
+echo "Coherence table and CSV: $out/coherence-quick/, out of sync per mode: $out/coherence-quick/out-of-sync-by-mode.png"
 echo "Head-tracking tables, CSV and plots: $out/tracking/"
 echo "Scene frames: $out/scenes/"

@@ -29,7 +29,7 @@ for entry in "$@"; do
   [ "$entry" != "$name" ] && role=${entry#*:}
   case "$role" in
     writer|admin) publish='<topic>aquapool_*</topic>' ;;
-    node) publish='<topic>aquapool_barrier_arrival</topic><topic>aquapool_clock_*</topic>' ;;
+    node) publish='<topic>aquapool_barrier_arrival</topic><topic>aquapool_heartbeat</topic><topic>aquapool_clock_*</topic>' ;;
     *) echo "$0: unknown role '$role' for $name (node, writer, admin)" >&2; exit 2 ;;
   esac
   openssl ecparam -name prime256v1 -genkey -noout -out "$dir/$name-key.pem"

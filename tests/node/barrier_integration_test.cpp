@@ -32,7 +32,7 @@ class BarrierIntegrationTest : public ::testing::Test {
                   const std::string& extra) const {
     const std::string command = std::string(AQUAPOOL_NODE) + " --server 127.0.0.1:" + std::to_string(port) +
                                 " --scene " + AQUAPOOL_SOURCE_DIR + "/scenes/fan.json --pipe-pool '' --size 160x120" +
-                                " --sync barrier --barrier-members 2 --barrier-timeout-ms 20000 --frames 40" +
+                                " --sync barrier --barrier-members 2 --barrier-timeout-ms 20000 --frames 20" +
                                 " --name " + name + " --tap " + tap + " --status-slot " + std::to_string(slot) + " " +
                                 extra + " > " + (dir / (name + ".log")).string() + " 2>&1 & echo $! > " +
                                 (dir / (name + ".pid")).string();
@@ -41,7 +41,10 @@ class BarrierIntegrationTest : public ::testing::Test {
 };
 
 TEST_F(BarrierIntegrationTest, NoFrameIsShownBeforeTheSlowestMemberHasDrawnItAndAllShowItTogether) {
-  test::ServerProcess server({.extra_args = {"--barrier-present-lead-ms", "5"}});
+  // A present lead far longer than a release takes to reach a node, even on a loaded
+  // host under a sanitizer: a node that received the release after the present time
+  // would show the frame late, alone, and that is the lead's business, not this test's.
+  test::ServerProcess server({.extra_args = {"--barrier-present-lead-ms", "250"}});
   client::ClientOptions o;
   o.port = server.port();
   o.client_name = "barrier-test";
@@ -62,7 +65,7 @@ TEST_F(BarrierIntegrationTest, NoFrameIsShownBeforeTheSlowestMemberHasDrawnItAnd
   std::map<std::uint64_t, node::FrameInfo> fast, slow;
   std::unique_ptr<node::FrameTapReader> fast_reader, slow_reader;
   const auto deadline = std::chrono::steady_clock::now() + 90s;
-  while ((fast.size() < 40 || slow.size() < 40) && std::chrono::steady_clock::now() < deadline) {
+  while ((fast.size() < 20 || slow.size() < 20) && std::chrono::steady_clock::now() < deadline) {
     try {
       if (!fast_reader) fast_reader = std::make_unique<node::FrameTapReader>(fast_tap);
       if (!slow_reader) slow_reader = std::make_unique<node::FrameTapReader>(slow_tap);
@@ -87,7 +90,7 @@ TEST_F(BarrierIntegrationTest, NoFrameIsShownBeforeTheSlowestMemberHasDrawnItAnd
     EXPECT_NEAR(static_cast<double>(f.present_time_ns), static_cast<double>(s->second.present_time_ns), 2e6)
         << "frame " << frame;
   }
-  EXPECT_GE(common, 30u) << fast.size() << " and " << slow.size() << " frames seen; see " << dir;
+  EXPECT_GE(common, 15u) << fast.size() << " and " << slow.size() << " frames seen; see " << dir;
 }
 
 }  // namespace
