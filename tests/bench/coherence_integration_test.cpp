@@ -41,8 +41,10 @@ TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree
     EXPECT_LE(std::stoi(row.at("out_of_sync")), std::stoi(row.at("out_of_sync_max"))) << row.at("mode");
     // Locked mode says which grid its frames lay on: a whole number of display periods.
     if (row.at("mode") == "locked") {
-      const double periods = 60.0 / std::stod(row.at("grid_hz"));
-      EXPECT_NEAR(periods, std::round(periods), 0.01) << row.at("grid_hz");
+      const double grid_hz = std::stod(row.at("grid_hz"));  // printed to 0.1 Hz
+      const double periods = std::round(60.0 / grid_hz);
+      EXPECT_GE(periods, 1.0) << row.at("grid_hz");
+      EXPECT_NEAR(grid_hz, 60.0 / periods, 0.051) << row.at("grid_hz");
     }
     // Pixel counts and tap versions are two independent readings of the same grabs.
     EXPECT_GE(std::stod(row.at("version_agree_%")), 90.0) << row.at("mode");
