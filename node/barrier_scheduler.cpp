@@ -35,7 +35,7 @@ FramePlan BarrierScheduler::begin_frame() {
   return plan;
 }
 
-std::int64_t BarrierScheduler::end_frame(const FramePlan& plan, std::int64_t) {
+std::int64_t BarrierScheduler::end_frame(const FramePlan& plan) {
   frame_ = plan.frame + 1;
   const auto release = meet_({swap_group(settings_.group), plan.frame, 0, settings_.members}, settings_.timeout);
   if (!release) {

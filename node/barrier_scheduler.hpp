@@ -39,7 +39,7 @@ class BarrierScheduler : public FrameScheduler {
   BarrierScheduler(FrameClock& clock, const StateHistory* history, MeetBarrier meet, BarrierSettings settings);
 
   FramePlan begin_frame() override;
-  std::int64_t end_frame(const FramePlan& plan, std::int64_t draw_ns) override;
+  std::int64_t end_frame(const FramePlan& plan) override;
 
   static std::string swap_group(const std::string& group) { return group + "-swap"; }
 

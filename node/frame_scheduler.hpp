@@ -40,9 +40,8 @@ class FrameScheduler {
   virtual ~FrameScheduler() = default;
   // Waits until the next frame may be drawn, and says what it draws.
   virtual FramePlan begin_frame() = 0;
-  // The frame was drawn in `draw_ns` (and is ready now). Returns the local time at
-  // which it is shown, 0 for "as soon as it is ready"; may wait first (barrier).
-  virtual std::int64_t end_frame(const FramePlan& plan, std::int64_t draw_ns) = 0;
+  // The frame is drawn and ready now. Returns the local time at which it is shown, 0 for "as soon as it is ready"; may wait first (barrier).
+  virtual std::int64_t end_frame(const FramePlan& plan) = 0;
 };
 
 }  // namespace aquapool::node

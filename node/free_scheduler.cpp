@@ -23,6 +23,6 @@ FramePlan FreeScheduler::begin_frame() {
   return plan;
 }
 
-std::int64_t FreeScheduler::end_frame(const FramePlan&, std::int64_t) { return 0; }
+std::int64_t FreeScheduler::end_frame(const FramePlan&) { return 0; }
 
 }  // namespace aquapool::node

@@ -13,7 +13,7 @@ class FreeScheduler : public FrameScheduler {
   FreeScheduler(FrameClock& clock, std::int64_t period_ns, std::int64_t phase_ns);
 
   FramePlan begin_frame() override;
-  std::int64_t end_frame(const FramePlan& plan, std::int64_t draw_ns) override;
+  std::int64_t end_frame(const FramePlan& plan) override;
 
  private:
   FrameClock& clock_;

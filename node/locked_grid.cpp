@@ -38,11 +38,7 @@ protocol::Bytes encode_grid_plan(const GridPlan& p) {
 }
 
 std::optional<GridPlan> decode_grid_plan(std::span<const std::byte> bytes) {
-  if (bytes.size() != kGridPlanSize) {
-    throw ProtocolError(ErrorCode::WrongElementSize,
-                        "a node-grid element is 64 bytes, got " + std::to_string(bytes.size()));
-  }
-  if (std::all_of(bytes.begin(), bytes.end(), [](std::byte b) { return b == std::byte{0}; })) return std::nullopt;
+  if (unwritten_element(bytes, kGridPlanSize, "node-grid")) return std::nullopt;
   protocol::ByteReader r(bytes);
   GridPlan p;
   p.now.multiple = r.integer<std::uint32_t>("now.multiple");

@@ -30,7 +30,7 @@ FramePlan LockedScheduler::begin_frame() {
   return plan;
 }
 
-std::int64_t LockedScheduler::end_frame(const FramePlan& plan, std::int64_t) {
+std::int64_t LockedScheduler::end_frame(const FramePlan& plan) {
   return clock_.to_local(plan.present_server_ns);
 }
 

@@ -16,7 +16,7 @@ class LockedScheduler : public FrameScheduler {
   LockedScheduler(FrameClock& clock, const LockedGrid& grid);
 
   FramePlan begin_frame() override;
-  std::int64_t end_frame(const FramePlan& plan, std::int64_t draw_ns) override;
+  std::int64_t end_frame(const FramePlan& plan) override;
 
  private:
   FrameClock& clock_;

@@ -10,6 +10,14 @@ namespace aquapool::node {
 using protocol::ErrorCode;
 using protocol::ProtocolError;
 
+bool unwritten_element(std::span<const std::byte> bytes, std::uint32_t size, std::string_view what) {
+  if (bytes.size() != size) {
+    throw ProtocolError(ErrorCode::WrongElementSize, "a " + std::string(what) + " element is " + std::to_string(size) +
+                                                         " bytes, got " + std::to_string(bytes.size()));
+  }
+  return std::all_of(bytes.begin(), bytes.end(), [](std::byte b) { return b == std::byte{0}; });
+}
+
 protocol::Bytes encode_node_status(const NodeStatus& s) {
   protocol::Bytes out;
   protocol::ByteWriter w(out);
@@ -29,12 +37,7 @@ protocol::Bytes encode_node_status(const NodeStatus& s) {
 }
 
 std::optional<NodeStatus> decode_node_status(std::span<const std::byte> bytes) {
-  if (bytes.size() != kNodeStatusElementSize) {
-    throw ProtocolError(ErrorCode::WrongElementSize, "a node-status element is " +
-                                                         std::to_string(kNodeStatusElementSize) + " bytes, got " +
-                                                         std::to_string(bytes.size()));
-  }
-  if (std::all_of(bytes.begin(), bytes.end(), [](std::byte b) { return b == std::byte{0}; })) return std::nullopt;
+  if (unwritten_element(bytes, kNodeStatusElementSize, "node-status")) return std::nullopt;
   protocol::ByteReader r(bytes);
   NodeStatus s;
   s.written_at_ns = r.integer<std::int64_t>("written_at_ns");

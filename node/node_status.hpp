@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string_view>
 
 #include "node/sync_mode.hpp"
 #include "protocol/access_rights.hpp"
@@ -37,6 +38,11 @@ struct NodeStatus {
 
   bool operator==(const NodeStatus&) const = default;
 };
+
+// Whether a node-owned element of `size` bytes (a status, the grid plan) was never
+// written: all zero. Throws protocol::ProtocolError(WrongElementSize) naming `what`
+// for an element of another size.
+bool unwritten_element(std::span<const std::byte> bytes, std::uint32_t size, std::string_view what);
 
 protocol::Bytes encode_node_status(const NodeStatus& status);
 // nullopt for an element that was never written (all zero); throws

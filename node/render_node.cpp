@@ -12,7 +12,7 @@
 
 #include "node/barrier_scheduler.hpp"
 #include "node/frame_tap.hpp"
-#include "node/frame_times.hpp"
+#include "node/duration_window.hpp"
 #include "node/grid_keeper.hpp"
 #include "node/free_scheduler.hpp"
 #include "node/locked_grid.hpp"
@@ -139,7 +139,7 @@ class UpdateLag {
 
  private:
   mutable std::mutex mutex_;
-  FrameTimes window_;
+  DurationWindow window_;
 };
 
 // The steady clock and the Client's estimate of the server's.
@@ -226,7 +226,8 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
                                                                          const protocol::Update& update) {
       h->push(version_of(state));
       if (primary_pool && update.commits > 0 && state.present_at_ns() != 0) {
-        lag->add(client.server_now_ns(), client.server_now_ns() - state.present_at_ns());
+        const std::int64_t now = client.server_now_ns();
+        lag->add(now, now - state.present_at_ns());
       }
     });
   }
@@ -244,7 +245,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
 
   const auto period_ns = static_cast<std::int64_t>(1e9 / o.fps);
   SteadyFrameClock clock(client);
-  FrameTimes frame_times;  // from when each frame was due to start to its draw's end
+  DurationWindow frame_times;  // from when each frame was due to start to its draw's end
   std::shared_ptr<LockedGrid> grid;
   if (o.sync == SyncMode::Locked) {
     const auto budget_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(o.latency_budget).count();
@@ -312,7 +313,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     // A frame ready before its scheduled present is shown exactly then, as a display
     // swaps on its vertical blank whenever this process wakes up; a late one is shown
     // when it is ready (a missed swap). Without a schedule a frame is shown when drawn.
-    const std::int64_t scheduled = scheduler->end_frame(plan, last_draw_ns);
+    const std::int64_t scheduled = scheduler->end_frame(plan);
     const std::int64_t now = local_now_ns();
     if (scheduled != 0 && now > scheduled) {
       ++status.missed_presents;

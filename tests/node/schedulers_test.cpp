@@ -40,7 +40,7 @@ TEST(FreeSchedulerTest, StartsAtItsPhaseAndPacesToThePeriod) {
     EXPECT_EQ(clock.local_now_ns(), t0 + 5 * kMs + i * kPeriod);
     EXPECT_EQ(plan.pick.rule, StatePick::Rule::Newest);
     clock.advance(3 * kMs);
-    EXPECT_EQ(s.end_frame(plan, 3 * kMs), 0) << "shown when drawn";
+    EXPECT_EQ(s.end_frame(plan), 0) << "shown when drawn";
   }
 }
 
@@ -73,7 +73,7 @@ TEST(LockedSchedulerTest, FramesLieOnTheGridAndDrawTheStateStampedBeforeTheBudge
     EXPECT_GE(f.clock.server_now_ns(), plan.present_server_ns - kPeriod) << "at most a period ahead";
     EXPECT_LT(f.clock.server_now_ns(), plan.present_server_ns) << "drawing starts before the slot";
     f.clock.advance(4 * kMs);
-    const auto present = f.scheduler.end_frame(plan, 4 * kMs);
+    const auto present = f.scheduler.end_frame(plan);
     EXPECT_EQ(present, plan.present_server_ns - 123 * kMs) << "the slot in this host's time";
     f.clock.sleep_until_local(present);
     previous = plan.present_server_ns;
@@ -89,7 +89,7 @@ TEST(LockedSchedulerTest, DrawingStartsAPeriodAheadOfTheNextSlotNotYetPassed) {
     EXPECT_GT(plan.present_server_ns, asked_at);
     EXPECT_LE(plan.present_server_ns - asked_at, kPeriod + kMs) << "the next slot, not a later one";
     EXPECT_EQ(f.clock.server_now_ns(), std::max(asked_at, plan.present_server_ns - kPeriod));
-    f.clock.sleep_until_local(f.scheduler.end_frame(plan, 0));
+    f.clock.sleep_until_local(f.scheduler.end_frame(plan));
   }
 }
 
@@ -97,7 +97,7 @@ TEST(LockedSchedulerTest, AFrameThatMissesItsSlotIsFollowedByTheNextSlotItCanMak
   LockedFixture f;
   auto plan = f.scheduler.begin_frame();
   f.clock.advance(2 * kPeriod + 3 * kMs);  // a draw far longer than the grid holds
-  const auto late = f.scheduler.end_frame(plan, 2 * kPeriod);
+  const auto late = f.scheduler.end_frame(plan);
   EXPECT_LT(late, f.clock.local_now_ns()) << "its present time has passed: a missed present";
   const auto next = f.scheduler.begin_frame();
   EXPECT_EQ(next.present_server_ns % kPeriod, 0) << "back on the grid, never off it";
@@ -122,7 +122,7 @@ TEST(LockedSchedulerTest, AFastAndASlowNodePresentAtTheSameSlotsAcrossAGridChang
     while (clock.server_now_ns() < 2'000 * kMs) {
       const auto p = s.begin_frame();
       clock.advance(draw);
-      clock.sleep_until_local(s.end_frame(p, draw));
+      clock.sleep_until_local(s.end_frame(p));
       slots.push_back(p.present_server_ns);
     }
   };
@@ -206,7 +206,7 @@ std::vector<Shown> run_member(BarrierHub& hub, server::MemberId id, std::uint32_
       break;
     }
     const std::int64_t drawn_at = clock.local_now_ns();
-    const auto present = s.end_frame(plan, 0);
+    const auto present = s.end_frame(plan);
     shown.push_back({plan.frame, drawn ? drawn->version : 0, drawn_at, std::max(present, clock.local_now_ns())});
     clock.sleep_until_local(present);
   }

@@ -1,4 +1,4 @@
-#include "node/frame_times.hpp"
+#include "node/duration_window.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,24 +6,24 @@
 
 namespace aquapool::node {
 
-void FrameTimes::add(std::int64_t end_ns, std::int64_t draw_ns) {
-  samples_.push_back({end_ns, draw_ns});
+void DurationWindow::add(std::int64_t end_ns, std::int64_t duration_ns) {
+  samples_.push_back({end_ns, duration_ns});
   while (!samples_.empty() && samples_.front().end_ns <= end_ns - window_ns_) samples_.pop_front();
 }
 
-std::int64_t FrameTimes::p95_ns() const {
+std::int64_t DurationWindow::p95_ns() const {
   if (samples_.empty()) return 0;
   std::vector<std::int64_t> draws;
   draws.reserve(samples_.size());
-  for (const auto& s : samples_) draws.push_back(s.draw_ns);
+  for (const auto& s : samples_) draws.push_back(s.duration_ns);
   const auto rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(draws.size()))) - 1;
   std::nth_element(draws.begin(), draws.begin() + static_cast<std::ptrdiff_t>(rank), draws.end());
   return draws[rank];
 }
 
-std::int64_t FrameTimes::max_ns() const {
+std::int64_t DurationWindow::max_ns() const {
   std::int64_t longest = 0;
-  for (const auto& s : samples_) longest = std::max(longest, s.draw_ns);
+  for (const auto& s : samples_) longest = std::max(longest, s.duration_ns);
   return longest;
 }
 

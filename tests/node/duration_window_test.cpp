@@ -1,4 +1,4 @@
-#include "node/frame_times.hpp"
+#include "node/duration_window.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@ namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
-TEST(FrameTimesTest, P95IsOfTheLastSecondOnly) {
-  FrameTimes t;
+TEST(DurationWindowTest, P95IsOfTheLastSecondOnly) {
+  DurationWindow t;
   EXPECT_EQ(t.p95_ns(), 0);
   for (int i = 0; i < 100; ++i) t.add(i * 10 * kMs, (i == 50 ? 90 : 10) * kMs);
   EXPECT_EQ(t.p95_ns(), 10 * kMs) << "one slow frame in a hundred is under the p95";
@@ -19,7 +19,7 @@ TEST(FrameTimesTest, P95IsOfTheLastSecondOnly) {
   EXPECT_EQ(t.p95_ns(), 4 * kMs) << "frames older than a second are forgotten";
 }
 
-TEST(FrameTimesTest, NeededMultipleGrowsAtOnceAndShrinksWithHysteresis) {
+TEST(DurationWindowTest, NeededMultipleGrowsAtOnceAndShrinksWithHysteresis) {
   const std::int64_t base = 16'666'667;
   struct Case {
     double p95_ms;

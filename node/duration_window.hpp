@@ -8,20 +8,20 @@
 
 namespace aquapool::node {
 
-class FrameTimes {
+class DurationWindow {
  public:
-  explicit FrameTimes(std::int64_t window_ns = 1'000'000'000) : window_ns_(window_ns) {}
+  explicit DurationWindow(std::int64_t window_ns = 1'000'000'000) : window_ns_(window_ns) {}
 
-  // A frame that took `draw_ns`, finished at `end_ns` (any one clock).
-  void add(std::int64_t end_ns, std::int64_t draw_ns);
-  // The 95th percentile (nearest rank) of the draws in the window; 0 before any.
+  // Something that took `duration_ns` and ended at `end_ns` (any one clock).
+  void add(std::int64_t end_ns, std::int64_t duration_ns);
+  // The 95th percentile (nearest rank) of the durations in the window; 0 before any.
   std::int64_t p95_ns() const;
   // The longest in the window; 0 before any.
   std::int64_t max_ns() const;
 
  private:
   struct Sample {
-    std::int64_t end_ns, draw_ns;
+    std::int64_t end_ns, duration_ns;
   };
   std::int64_t window_ns_;
   std::deque<Sample> samples_;
