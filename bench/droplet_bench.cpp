@@ -183,7 +183,7 @@ int run_droplet_bench(const DropletBenchOptions& o) {
     physics.footprint = k.footprint;
     const BumpMap bumps = k.resolution == full
                               ? *full_bumps
-                              : BumpMap::from_texture(texture, k.resolution, built.bump_height_m(), plane.size_m);
+                              : BumpMap::from_luminance(render::texture_luminance(texture), k.resolution, built.bump_height_m(), plane.size_m);
     Cell c;
     for (int i = 0; i < 3; ++i) c.us_per_step[i] = median_step_us(bumps, plane, physics, kCounts[i], o);
     const Paths paths = trace(bumps, plane, physics, o);

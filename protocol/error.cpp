@@ -16,7 +16,6 @@ std::string_view error_code_name(ErrorCode code) {
     case ErrorCode::PermissionDenied: return "permission_denied";
     case ErrorCode::UnknownPool: return "unknown_pool";
     case ErrorCode::PoolExists: return "pool_exists";
-    case ErrorCode::KindMismatch: return "kind_mismatch";
     case ErrorCode::IndexOutOfRange: return "index_out_of_range";
     case ErrorCode::WrongElementSize: return "wrong_element_size";
     case ErrorCode::InvalidArgument: return "invalid_argument";

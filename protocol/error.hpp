@@ -24,7 +24,6 @@ enum class ErrorCode : std::uint16_t {
   PermissionDenied = 22,
   UnknownPool = 23,
   PoolExists = 24,
-  KindMismatch = 25,
   IndexOutOfRange = 26,
   WrongElementSize = 27,
   InvalidArgument = 28,

@@ -10,23 +10,6 @@ namespace aquapool::render::droplet {
 
 namespace {
 
-// Rec. 709 luma weights: the brightness a person sees, so bright stones are high.
-float luminance(Rgba p) {
-  return (0.2126f * static_cast<float>(p.r) + 0.7152f * static_cast<float>(p.g) + 0.0722f * static_cast<float>(p.b)) /
-         255.0f;
-}
-
-// The luminance of `texture` with row 0 at the bottom, as floats.
-std::vector<float> bottom_up_luminance(const Image& texture) {
-  std::vector<float> lum(std::size_t{texture.width()} * texture.height());
-  for (std::uint32_t y = 0; y < texture.height(); ++y) {
-    for (std::uint32_t x = 0; x < texture.width(); ++x) {
-      lum[std::size_t{texture.height() - 1 - y} * texture.width() + x] = luminance(texture.at(x, y));
-    }
-  }
-  return lum;
-}
-
 // Destination texel (x, y) of a dw × dh resampling of the sw × sh source.
 float resample_value(const std::vector<float>& src, std::uint32_t sw, std::uint32_t sh, std::uint32_t dw,
                      std::uint32_t dh, std::uint32_t x, std::uint32_t y) {
@@ -85,22 +68,25 @@ BumpMap::BumpMap(std::uint32_t width, std::uint32_t height, std::vector<float> h
   }
 }
 
-BumpMap BumpMap::from_texture(const Image& texture, std::uint32_t resolution, double bump_height_m,
-                              Eigen::Vector2d size_m) {
-  if (texture.empty()) throw SceneError("bump map: the texture is empty");
+BumpMap BumpMap::from_luminance(const Luminance& luminance, std::uint32_t resolution, double bump_height_m,
+                                Eigen::Vector2d size_m) {
+  if (luminance.width == 0 || luminance.height == 0) throw SceneError("bump map: the texture is empty");
+  if (luminance.values.size() != std::size_t{luminance.width} * luminance.height) {
+    throw SceneError("bump map: " + std::to_string(luminance.values.size()) + " luminance values for a " +
+                     std::to_string(luminance.width) + " x " + std::to_string(luminance.height) + " texture");
+  }
   if (resolution < 2) throw SceneError("bump map: resolution must be >= 2, got " + std::to_string(resolution));
   if (!std::isfinite(bump_height_m) || bump_height_m < 0) {
     throw SceneError("bump map: bump height must be finite and >= 0");
   }
   const std::uint32_t w = resolution;
   const auto h = std::max<std::uint32_t>(
-      2, static_cast<std::uint32_t>(std::lround(static_cast<double>(resolution) * texture.height() / texture.width())));
-  const std::vector<float> lum = bottom_up_luminance(texture);
+      2, static_cast<std::uint32_t>(std::lround(static_cast<double>(resolution) * luminance.height / luminance.width)));
   std::vector<float> heights(std::size_t{w} * h);
   for (std::uint32_t y = 0; y < h; ++y) {
     for (std::uint32_t x = 0; x < w; ++x) {
       heights[std::size_t{y} * w + x] =
-          static_cast<float>(bump_height_m) * resample_value(lum, texture.width(), texture.height(), w, h, x, y);
+          static_cast<float>(bump_height_m) * resample_value(luminance.values, luminance.width, luminance.height, w, h, x, y);
     }
   }
   return BumpMap(w, h, std::move(heights), size_m);

@@ -8,15 +8,23 @@
 // of the map is the bottom row (t = 0), as in a GL texture. Normals are in the plane's
 // own frame: x along the plane's right, y along its up (towards the top edge), z along
 // its normal N'. Outside the map, sampling clamps to the border texels.
+//
+// The core takes luminance, not an image: reading and decoding a texture is the
+// renderer's business (render/image.hpp's `luminance_bottom_up`), so this folder needs
+// nothing but Eigen.
 
 #include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "render/image.hpp"
-
 namespace aquapool::render::droplet {
+
+// A texture's brightness in [0, 1], row 0 at the bottom (t = 0), width × height values.
+struct Luminance {
+  std::uint32_t width = 0, height = 0;
+  std::vector<float> values;
+};
 
 class BumpMap {
  public:
@@ -25,11 +33,11 @@ class BumpMap {
   // that is not finite and positive, or a height count that does not match.
   BumpMap(std::uint32_t width, std::uint32_t height, std::vector<float> heights_m, Eigen::Vector2d size_m);
 
-  // The luminance of `texture` (top row first, as read from a file), resampled to
-  // `resolution` texels across (rows in proportion, at least 2 each way: area average
-  // when shrinking, bilinear when growing), times bump_height_m. Throws SceneError.
-  static BumpMap from_texture(const Image& texture, std::uint32_t resolution, double bump_height_m,
-                              Eigen::Vector2d size_m);
+  // `luminance` resampled to `resolution` texels across (rows in proportion, at least 2
+  // each way: area average when shrinking, bilinear when growing), times
+  // bump_height_m. Throws SceneError for an empty or inconsistent luminance.
+  static BumpMap from_luminance(const Luminance& luminance, std::uint32_t resolution, double bump_height_m,
+                                Eigen::Vector2d size_m);
 
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }

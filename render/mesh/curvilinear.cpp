@@ -62,8 +62,10 @@ TriangleMesh subdivide_curvilinear(const TriangleMesh& mesh, std::uint32_t level
                     std::to_string(kMaxMeshTriangles));
   }
   TriangleMesh out;
-  // Vertices on a shared edge are computed once per (ordered) edge and reused, so the
-  // refined mesh stays watertight and indexed.
+  // Each edge's midpoint (the quadratic's control point) is computed once and shared by
+  // both triangles on that edge, so they bend it alike and their points along it agree
+  // up to rounding. Each triangle still emits its own copies of those points: the
+  // output shares no vertices between triangles, and is closed only to rounding.
   std::map<std::pair<std::uint32_t, std::uint32_t>, Eigen::Vector3d> midpoints;
   const auto midpoint = [&](std::uint32_t i, std::uint32_t j) {
     const auto key = std::minmax(i, j);

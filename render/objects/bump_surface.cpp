@@ -94,6 +94,19 @@ Eigen::Vector3d array_vector(const std::array<double, 3>& a) { return {a[0], a[1
 
 }  // namespace
 
+droplet::Luminance texture_luminance(const Image& texture) {
+  droplet::Luminance out{texture.width(), texture.height(), std::vector<float>(std::size_t{texture.width()} * texture.height())};
+  for (std::uint32_t y = 0; y < texture.height(); ++y) {
+    for (std::uint32_t x = 0; x < texture.width(); ++x) {
+      const Rgba p = texture.at(x, y);
+      out.values[std::size_t{texture.height() - 1 - y} * texture.width() + x] =
+          (0.2126f * static_cast<float>(p.r) + 0.7152f * static_cast<float>(p.g) + 0.0722f * static_cast<float>(p.b)) /
+          255.0f;
+    }
+  }
+  return out;
+}
+
 struct BumpSurface::GlState {
   GLuint program = 0, color = 0, normals = 0, wet = 0;
   std::vector<std::uint8_t> wetness;  // the wet map's bytes for the frame being drawn
@@ -202,7 +215,7 @@ std::unique_ptr<SceneObject> make_bump_surface(const ObjectSpec& spec, const Sce
   const std::uint32_t resolution = params.integer("resolution", 2, 4096, texture.width());
   params.finish({"type"});
   auto bumps = std::make_shared<const droplet::BumpMap>(
-      droplet::BumpMap::from_texture(texture, resolution, bump_height, size));
+      droplet::BumpMap::from_luminance(texture_luminance(texture), resolution, bump_height, size));
   return std::make_unique<BumpSurface>(id, std::move(texture), std::move(bumps),
                                        droplet::PlaneFrame::tilted(center, size, tilt), look);
 }

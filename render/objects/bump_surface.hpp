@@ -23,6 +23,10 @@ namespace aquapool::render {
 
 inline constexpr std::string_view kBumpSurfaceType = "bump_surface";
 
+// The texture's Rec. 709 luma (the brightness a person sees, so bright stones are
+// high), bottom row first: what droplet::BumpMap::from_luminance takes.
+droplet::Luminance texture_luminance(const Image& texture);
+
 struct SurfaceLook {
   Eigen::Vector3d light_direction{-0.35, 0.75, 0.55};  // world, towards the light
   double ambient = 0.3, diffuse = 0.8;

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "render/error.hpp"
+#include "render/image.hpp"
+#include "render/objects/bump_surface.hpp"
 
 namespace aquapool::render::droplet {
 namespace {
@@ -28,7 +30,7 @@ TEST(BumpMapTest, ramp_gives_the_normal_of_its_slope_everywhere_borders_included
 TEST(BumpMapTest, texture_luminance_becomes_height_with_the_top_row_at_the_top) {
   Image texture(4, 4, Rgba{0, 0, 0, 255});
   for (std::uint32_t x = 0; x < 4; ++x) texture.set(x, 0, Rgba{255, 255, 255, 255});  // image's top row white
-  const BumpMap map = BumpMap::from_texture(texture, 4, 0.01, {1, 1});
+  const BumpMap map = BumpMap::from_luminance(texture_luminance(texture), 4, 0.01, {1, 1});
   EXPECT_FLOAT_EQ(map.height_at(0, 3), 0.01f);  // map row 3 is the plane's top
   EXPECT_FLOAT_EQ(map.height_at(0, 0), 0.0f);
   // The top is high, so the normal there leans down the plane (−y).
@@ -40,7 +42,7 @@ TEST(BumpMapTest, resampling_keeps_the_mean_height) {
   for (std::uint32_t y = 0; y < 32; ++y)
     for (std::uint32_t x = 0; x < 64; ++x) texture.set(x, y, (x + y) % 2 ? Rgba{255, 255, 255, 255} : Rgba{0, 0, 0, 255});
   for (std::uint32_t resolution : {16u, 64u, 128u}) {
-    const BumpMap map = BumpMap::from_texture(texture, resolution, 1.0, {2, 1});
+    const BumpMap map = BumpMap::from_luminance(texture_luminance(texture), resolution, 1.0, {2, 1});
     EXPECT_EQ(map.width(), resolution);
     EXPECT_EQ(map.height(), resolution / 2);
     double sum = 0;
@@ -69,9 +71,10 @@ TEST(BumpMapTest, rejects_impossible_maps_with_a_clear_error) {
   EXPECT_THROW(BumpMap(4, 4, std::vector<float>(15), {1, 1}), SceneError);
   EXPECT_THROW(BumpMap(2, 2, std::vector<float>(4), {0, 1}), SceneError);
   EXPECT_THROW(BumpMap(2, 2, std::vector<float>{0, 1, std::nanf(""), 0}, {1, 1}), SceneError);
-  EXPECT_THROW(BumpMap::from_texture(Image{}, 16, 0.01, {1, 1}), SceneError);
+  EXPECT_THROW(BumpMap::from_luminance(texture_luminance(Image{}), 16, 0.01, {1, 1}), SceneError);
+  EXPECT_THROW(BumpMap::from_luminance(Luminance{2, 2, std::vector<float>(3)}, 16, 0.01, {1, 1}), SceneError);
   try {
-    (void)BumpMap::from_texture(Image(4, 4), 1, 0.01, {1, 1});
+    (void)BumpMap::from_luminance(texture_luminance(Image(4, 4)), 1, 0.01, {1, 1});
     ADD_FAILURE() << "resolution 1 accepted";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("resolution must be >= 2, got 1"), std::string::npos) << e.what();
