@@ -28,11 +28,16 @@ client::ClientOptions writer_options(std::uint16_t port) {
   return o;
 }
 
-std::uint64_t stat(client::Client& client, const std::string& name) {
+double stat(client::Client& client, const std::string& name) {
   for (const auto& e : client.stats()) {
     if (e.name == name) return e.value;
   }
   return 0;
+}
+
+// Counters and byte gauges are whole numbers, exact in a double up to 2^53.
+std::uint64_t count(client::Client& client, const std::string& name) {
+  return static_cast<std::uint64_t>(stat(client, name));
 }
 
 ServerSpec journaled_server(const std::string& policy, const std::string& dir) {
@@ -62,7 +67,7 @@ PolicyResult measure_policy(const std::string& policy, const JournalBenchOptions
   PolicyResult result;
   result.latency_us.reserve(options.commits);
   for (std::uint32_t i = 0; i < options.warmup_commits; ++i) writer.write_element(pool, 0, pools::encode_floats(values));
-  const auto fsyncs_before = stat(writer, "aquapool_journal_fsyncs_total");
+  const auto fsyncs_before = count(writer, "aquapool_journal_fsyncs_total");
   const auto start = Clock::now();
   for (std::uint32_t i = 0; i < options.commits; ++i) {
     values[0] = static_cast<float>(i);
@@ -72,8 +77,8 @@ PolicyResult measure_policy(const std::string& policy, const JournalBenchOptions
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result.commits_per_second = seconds > 0 ? options.commits / seconds : 0;
-  result.fsyncs = stat(writer, "aquapool_journal_fsyncs_total") - fsyncs_before;
-  result.journal_bytes = stat(writer, "aquapool_journal_size_bytes");
+  result.fsyncs = count(writer, "aquapool_journal_fsyncs_total") - fsyncs_before;
+  result.journal_bytes = count(writer, "aquapool_journal_size_bytes");
   std::filesystem::remove_all(dir);
   return result;
 }
@@ -104,9 +109,9 @@ RestoreResult measure_restore(std::uint32_t commits, const JournalBenchOptions& 
   ServerUnderTest server(journaled_server("never", dir));
   result.time_to_port_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   client::Client reader(writer_options(server.port()));
-  result.restore_ms = static_cast<double>(stat(reader, "aquapool_restore_microseconds")) / 1000.0;
-  if (stat(reader, "aquapool_restored_commits") != commits) {
-    throw std::runtime_error("restore replayed " + std::to_string(stat(reader, "aquapool_restored_commits")) +
+  result.restore_ms = stat(reader, "aquapool_restore_seconds") * 1e3;
+  if (count(reader, "aquapool_restored_commits") != commits) {
+    throw std::runtime_error("restore replayed " + std::to_string(count(reader, "aquapool_restored_commits")) +
                              " commits, not " + std::to_string(commits));
   }
   return result;

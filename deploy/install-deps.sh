@@ -14,7 +14,7 @@ packages=(
   gnuplot-nox iproute2 procps ccache
   cyclonedds-dev cyclonedds-tools
   redis-server libhiredis-dev libzmq3-dev
-  openssl
+  openssl prometheus
 )
 
 missing=()
@@ -36,18 +36,21 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}"
-# aquapool-bench compare starts its own redis-server on an ephemeral port; the system
-# service the package starts would only sit on port 6379. Only a service this script
-# just installed is stopped: a Redis the host already ran is left alone. A host
-# without systemd as init (every container) has unit files that `systemctl
-# is-enabled` reads but no manager to act on them, so systemctl is used only where
-# systemd runs, and the SysV script (invoke-rc.d) otherwise; neither failing stops the install.
-if [[ " ${missing[*]} " == *" redis-server "* ]]; then
+# Two packages come with a service nothing here wants running: aquapool-bench compare
+# starts its own redis-server on an ephemeral port (the system one would only sit on
+# port 6379), and prometheus is installed for its linter, promtool, alone. Only a
+# service this script just installed is stopped: one the host already ran is left
+# alone. A host without systemd as init (every container) has unit files that
+# `systemctl is-enabled` reads but no manager to act on them, so systemctl is used
+# only where systemd runs, and the SysV script (invoke-rc.d) otherwise; neither
+# failing stops the install.
+for service in redis-server prometheus; do
+  [[ " ${missing[*]} " == *" $service "* ]] || continue
   if [ -d /run/systemd/system ] && command -v systemctl >/dev/null 2>&1; then
-    systemctl disable --now redis-server >/dev/null 2>&1 ||
-      echo "install-deps: could not stop the redis-server service (left running)" >&2
+    systemctl disable --now "$service" >/dev/null 2>&1 ||
+      echo "install-deps: could not stop the $service service (left running)" >&2
   elif command -v invoke-rc.d >/dev/null 2>&1; then
-    invoke-rc.d redis-server stop >/dev/null 2>&1 || true
+    invoke-rc.d "$service" stop >/dev/null 2>&1 || true
   fi
-fi
+done
 echo "install-deps: ${#missing[@]} packages installed"

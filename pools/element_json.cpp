@@ -1,7 +1,11 @@
 #include "pools/element_json.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <type_traits>
+
+#include "pools/element_fields.hpp"
 
 namespace aquapool::pools {
 namespace {
@@ -22,21 +26,13 @@ float to_float(const json& j, const std::string& field) {
 }
 
 template <std::size_t N>
-void read(const json& j, const char* field, std::array<float, N>& out) {
-  if (!j.contains(field)) return;
-  const json& v = j.at(field);
+void read_floats(const json& v, const std::string& field, std::array<float, N>& out) {
   if (!v.is_array() || v.size() != N) bad_field(field, "must be an array of " + std::to_string(N) + " numbers");
   for (std::size_t i = 0; i < N; ++i) out[i] = to_float(v[i], field);
 }
 
-void read(const json& j, const char* field, float& out) {
-  if (j.contains(field)) out = to_float(j.at(field), field);
-}
-
 template <typename Int>
-void read_int(const json& j, const char* field, Int& out) {
-  if (!j.contains(field)) return;
-  const json& v = j.at(field);
+void read_int(const json& v, const std::string& field, Int& out) {
   if (!v.is_number_integer()) bad_field(field, "must be an integer, got " + v.dump());
   // Compare in the widest types so that -1 never becomes 4294967295.
   const bool fits = v.is_number_unsigned()
@@ -51,33 +47,114 @@ void require_object(const json& j, std::string_view kind) {
   if (!j.is_object()) throw ProtocolError(ErrorCode::InvalidArgument, std::string(kind) + " element must be a JSON object");
 }
 
+// The JSON form of each kind of field (pools/element_fields.hpp). `at` is the path of
+// the enclosing object ("channels[0]."), so an error names the field in full.
+template <typename T, typename M>
+void put(json& out, const T& e, const fields::Plain<T, M>& f) {
+  out[std::string(f.name)] = e.*f.member;
+}
+template <typename T, typename M>
+void get(const json& j, T& e, const fields::Plain<T, M>& f, const std::string& at) {
+  const std::string name = at + std::string(f.name);
+  if (!j.contains(f.name)) return;
+  const json& v = j.at(f.name);
+  if constexpr (std::is_same_v<M, float>) {
+    e.*f.member = to_float(v, name);
+  } else if constexpr (std::is_integral_v<M>) {
+    read_int(v, name, e.*f.member);
+  } else {
+    read_floats(v, name, e.*f.member);
+  }
+}
+
+template <typename T>
+void put(json& out, const T& e, const fields::EyeOf<T>& f) {
+  out[std::string(f.name)] = std::string(fields::kEyeNames[static_cast<std::size_t>(e.*f.member)]);
+}
+template <typename T>
+void get(const json& j, T& e, const fields::EyeOf<T>& f, const std::string& at) {
+  if (!j.contains(f.name)) return;
+  const json& eye = j.at(f.name);
+  for (std::size_t i = 0; i < fields::kEyeNames.size(); ++i) {
+    if (eye.is_string() && eye.get<std::string>() == fields::kEyeNames[i]) {
+      e.*f.member = static_cast<Eye>(i);
+      return;
+    }
+  }
+  bad_field(at + std::string(f.name), "must be \"mono\", \"left\" or \"right\", got " + eye.dump());
+}
+
+template <typename T>
+void put(json& out, const T& e, const fields::Viewport<T>& f) {
+  out[std::string(f.name)] = {e.*f.x, e.*f.y, e.*f.width, e.*f.height};
+}
+template <typename T>
+void get(const json& j, T& e, const fields::Viewport<T>& f, const std::string& at) {
+  if (!j.contains(f.name)) return;
+  const std::string name = at + std::string(f.name);
+  const json& v = j.at(f.name);
+  if (!v.is_array() || v.size() != 4) bad_field(name, "must be [x, y, width, height]");
+  for (const auto& n : v) {
+    if (!n.is_number_unsigned()) bad_field(name, "must hold non-negative integers");
+  }
+  std::size_t i = 0;
+  for (auto member : {f.x, f.y, f.width, f.height}) read_int(v[i++], name, e.*member);
+}
+
+// Declared ahead: put_fields and get_fields reach them for a Counted field.
+template <typename T, typename Item, std::size_t N>
+void put(json& out, const T& e, const fields::Counted<T, Item, N>& f);
+template <typename T, typename Item, std::size_t N>
+void get(const json& j, T& e, const fields::Counted<T, Item, N>& f, const std::string& at);
+
+template <typename T>
+json put_fields(const T& e) {
+  json out = json::object();
+  fields::for_each_field<T>([&](const auto& f) { put(out, e, f); });
+  return out;
+}
+template <typename T>
+void get_fields(const json& j, T& e, const std::string& at) {
+  fields::for_each_field<T>([&](const auto& f) { get(j, e, f, at); });
+}
+
+template <typename T, typename Item, std::size_t N>
+void put(json& out, const T& e, const fields::Counted<T, Item, N>& f) {
+  json items = json::array();
+  for (std::uint32_t i = 0; i < e.*f.count; ++i) items.push_back(put_fields((e.*f.items)[i]));
+  out[std::string(f.name)] = std::move(items);
+}
+template <typename T, typename Item, std::size_t N>
+void get(const json& j, T& e, const fields::Counted<T, Item, N>& f, const std::string& at) {
+  if (!j.contains(f.name)) return;
+  const std::string name = at + std::string(f.name);
+  const json& items = j.at(f.name);
+  if (!items.is_array() || items.size() > N) {
+    bad_field(name, "must be an array of at most " + std::to_string(N) + " " + std::string(f.name));
+  }
+  e.*f.count = static_cast<std::uint32_t>(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string item_at = name + "[" + std::to_string(i) + "]";
+    if (!items[i].is_object()) bad_field(item_at, "must be an object");
+    get_fields(items[i], (e.*f.items)[i], item_at + ".");
+  }
+}
+
+template <typename T>
+Bytes from_json_over(const json& j, std::span<const std::byte> base, T (*decode)(std::span<const std::byte>)) {
+  require_object(j, fields::Description<T>::kName);
+  T e = decode(base);
+  get_fields(j, e, "");
+  return encode(e);
+}
+
 }  // namespace
 
 json element_to_json(PoolKind kind, std::span<const std::byte> bytes) {
   switch (kind) {
-    case PoolKind::Projector: {
-      const auto e = decode_projector(bytes);
-      return {{"eye", e.eye},         {"lower_left", e.lower_left},   {"lower_right", e.lower_right},
-              {"upper_left", e.upper_left}, {"near", e.near_plane}, {"far", e.far_plane},
-              {"eye_separation", e.eye_separation}, {"sensor", e.sensor}, {"head_to_eye", e.head_to_eye}};
-    }
-    case PoolKind::Pipe: {
-      const auto e = decode_pipe(bytes);
-      json channels = json::array();
-      for (std::uint32_t i = 0; i < e.channel_count; ++i) {
-        const auto& c = e.channels[i];
-        static constexpr const char* eyes[] = {"mono", "left", "right"};
-        channels.push_back({{"viewport", {c.x, c.y, c.width, c.height}},
-                            {"eye", eyes[static_cast<int>(c.eye)]},
-                            {"projector", c.projector}});
-      }
-      return {{"width", e.width}, {"height", e.height}, {"channels", channels}};
-    }
-    case PoolKind::Sensor: {
-      const auto e = decode_sensor(bytes);
-      return {{"id", e.id},           {"buttons", e.buttons},         {"timestamp_ns", e.timestamp_ns},
-              {"position", e.position}, {"orientation", e.orientation}, {"valuators", e.valuators}};
-    }
+    case PoolKind::Projector: return put_fields(decode_projector(bytes));
+    case PoolKind::Pipe: return put_fields(decode_pipe(bytes));
+    case PoolKind::Sensor: return put_fields(decode_sensor(bytes));
     case PoolKind::Data: return decode_floats(bytes);
   }
   return nullptr;
@@ -85,70 +162,9 @@ json element_to_json(PoolKind kind, std::span<const std::byte> bytes) {
 
 Bytes element_from_json(PoolKind kind, const json& j, std::span<const std::byte> base) {
   switch (kind) {
-    case PoolKind::Projector: {
-      require_object(j, "projector");
-      auto e = decode_projector(base);
-      read(j, "eye", e.eye);
-      read(j, "lower_left", e.lower_left);
-      read(j, "lower_right", e.lower_right);
-      read(j, "upper_left", e.upper_left);
-      read(j, "near", e.near_plane);
-      read(j, "far", e.far_plane);
-      read(j, "eye_separation", e.eye_separation);
-      read_int(j, "sensor", e.sensor);
-      read(j, "head_to_eye", e.head_to_eye);
-      return encode(e);
-    }
-    case PoolKind::Pipe: {
-      require_object(j, "pipe");
-      auto e = decode_pipe(base);
-      read_int(j, "width", e.width);
-      read_int(j, "height", e.height);
-      if (j.contains("channels")) {
-        const json& channels = j.at("channels");
-        if (!channels.is_array() || channels.size() > kMaxChannels) {
-          bad_field("channels", "must be an array of at most " + std::to_string(kMaxChannels) + " channels");
-        }
-        e.channel_count = static_cast<std::uint32_t>(channels.size());
-        for (std::size_t i = 0; i < channels.size(); ++i) {
-          const json& c = channels[i];
-          const std::string at = "channels[" + std::to_string(i) + "]";
-          if (!c.is_object()) bad_field(at, "must be an object");
-          auto& out = e.channels[i];
-          if (c.contains("viewport")) {
-            const json& v = c.at("viewport");
-            if (!v.is_array() || v.size() != 4) bad_field(at + ".viewport", "must be [x, y, width, height]");
-            for (const auto& n : v) {
-              if (!n.is_number_unsigned()) bad_field(at + ".viewport", "must hold non-negative integers");
-            }
-            out.x = v[0].get<std::uint32_t>();
-            out.y = v[1].get<std::uint32_t>();
-            out.width = v[2].get<std::uint32_t>();
-            out.height = v[3].get<std::uint32_t>();
-          }
-          if (c.contains("eye")) {
-            const json& eye = c.at("eye");
-            if (eye == "mono") out.eye = Eye::Mono;
-            else if (eye == "left") out.eye = Eye::Left;
-            else if (eye == "right") out.eye = Eye::Right;
-            else bad_field(at + ".eye", "must be \"mono\", \"left\" or \"right\", got " + eye.dump());
-          }
-          read_int(c, "projector", out.projector);
-        }
-      }
-      return encode(e);
-    }
-    case PoolKind::Sensor: {
-      require_object(j, "sensor");
-      auto e = decode_sensor(base);
-      read_int(j, "id", e.id);
-      read_int(j, "buttons", e.buttons);
-      read_int(j, "timestamp_ns", e.timestamp_ns);
-      read(j, "position", e.position);
-      read(j, "orientation", e.orientation);
-      read(j, "valuators", e.valuators);
-      return encode(e);
-    }
+    case PoolKind::Projector: return from_json_over(j, base, &decode_projector);
+    case PoolKind::Pipe: return from_json_over(j, base, &decode_pipe);
+    case PoolKind::Sensor: return from_json_over(j, base, &decode_sensor);
     case PoolKind::Data: {
       if (!j.is_array()) throw ProtocolError(ErrorCode::InvalidArgument, "data element must be a JSON array of numbers");
       if (j.size() * 4 != base.size()) {

@@ -1,5 +1,9 @@
 #include "pools/elements.hpp"
 
+#include <initializer_list>
+#include <type_traits>
+
+#include "pools/element_fields.hpp"
 #include "protocol/byte_io.hpp"
 
 namespace aquapool::pools {
@@ -10,16 +14,6 @@ using protocol::ByteWriter;
 using protocol::ErrorCode;
 using protocol::ProtocolError;
 
-template <std::size_t N>
-void put(ByteWriter& w, const std::array<float, N>& values) {
-  for (float v : values) w.f32(v);
-}
-
-template <std::size_t N>
-void get(ByteReader& r, std::array<float, N>& values, std::string_view field) {
-  for (float& v : values) v = r.f32(field);
-}
-
 void require_size(std::span<const std::byte> bytes, std::uint32_t expected, std::string_view kind) {
   if (bytes.size() != expected) {
     throw ProtocolError(ErrorCode::WrongElementSize, std::string(kind) + " element is " +
@@ -28,7 +22,100 @@ void require_size(std::span<const std::byte> bytes, std::uint32_t expected, std:
   }
 }
 
-void pad_to(Bytes& out, std::uint32_t size) { out.resize(size, std::byte{0}); }
+// The binary form of each kind of field (pools/element_fields.hpp).
+template <typename T, typename M>
+void put(ByteWriter& w, const T& e, const fields::Plain<T, M>& f) {
+  if constexpr (std::is_same_v<M, float>) {
+    w.f32(e.*f.member);
+  } else if constexpr (std::is_integral_v<M>) {
+    w.integer(e.*f.member);
+  } else {
+    for (float v : e.*f.member) w.f32(v);
+  }
+}
+template <typename T, typename M>
+void get(ByteReader& r, T& e, const fields::Plain<T, M>& f) {
+  if constexpr (std::is_same_v<M, float>) {
+    e.*f.member = r.f32(f.name);
+  } else if constexpr (std::is_integral_v<M>) {
+    e.*f.member = r.integer<M>(f.name);
+  } else {
+    for (float& v : e.*f.member) v = r.f32(f.name);
+  }
+}
+
+template <typename T>
+void put(ByteWriter& w, const T& e, const fields::EyeOf<T>& f) {
+  w.integer(static_cast<std::uint32_t>(e.*f.member));
+}
+template <typename T>
+void get(ByteReader& r, T& e, const fields::EyeOf<T>& f) {
+  const auto eye = r.integer<std::uint32_t>(f.name);
+  if (eye >= fields::kEyeNames.size()) {
+    throw ProtocolError(ErrorCode::InvalidArgument, std::string(fields::Description<T>::kName) + " eye " +
+                                                        std::to_string(eye) + " is not 0.." +
+                                                        std::to_string(fields::kEyeNames.size() - 1));
+  }
+  e.*f.member = static_cast<Eye>(eye);
+}
+
+template <typename T>
+void put(ByteWriter& w, const T& e, const fields::Viewport<T>& f) {
+  for (auto member : {f.x, f.y, f.width, f.height}) w.integer(e.*member);
+}
+template <typename T>
+void get(ByteReader& r, T& e, const fields::Viewport<T>& f) {
+  for (auto member : {f.x, f.y, f.width, f.height}) e.*member = r.integer<std::uint32_t>(f.name);
+}
+
+// Declared ahead: put_fields and get_fields reach them for a Counted field.
+template <typename T, typename Item, std::size_t N>
+void put(ByteWriter& w, const T& e, const fields::Counted<T, Item, N>& f);
+template <typename T, typename Item, std::size_t N>
+void get(ByteReader& r, T& e, const fields::Counted<T, Item, N>& f);
+
+template <typename T>
+void put_fields(ByteWriter& w, const T& e) {
+  fields::for_each_field<T>([&](const auto& f) { put(w, e, f); });
+}
+template <typename T>
+void get_fields(ByteReader& r, T& e) {
+  fields::for_each_field<T>([&](const auto& f) { get(r, e, f); });
+}
+
+template <typename T, typename Item, std::size_t N>
+void put(ByteWriter& w, const T& e, const fields::Counted<T, Item, N>& f) {
+  w.integer(e.*f.count);
+  for (const Item& item : e.*f.items) put_fields(w, item);
+}
+template <typename T, typename Item, std::size_t N>
+void get(ByteReader& r, T& e, const fields::Counted<T, Item, N>& f) {
+  e.*f.count = r.integer<std::uint32_t>(f.name);
+  if (e.*f.count > N) {
+    throw ProtocolError(ErrorCode::InvalidArgument, std::string(fields::Description<T>::kName) + " element has " +
+                                                        std::to_string(e.*f.count) + " " + std::string(f.name) +
+                                                        ", at most " + std::to_string(N));
+  }
+  for (Item& item : e.*f.items) get_fields(r, item);
+}
+
+template <typename T>
+Bytes encode_described(const T& e) {
+  Bytes out;
+  ByteWriter w(out);
+  put_fields(w, e);
+  out.resize(fields::Description<T>::kSize, std::byte{0});  // the layout's reserved tail
+  return out;
+}
+
+template <typename T>
+T decode_described(std::span<const std::byte> bytes) {
+  require_size(bytes, fields::Description<T>::kSize, fields::Description<T>::kName);
+  ByteReader r(bytes);
+  T e;
+  get_fields(r, e);
+  return e;
+}
 
 }  // namespace
 
@@ -59,105 +146,12 @@ std::optional<PoolKind> kind_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-Bytes encode(const ProjectorElement& e) {
-  Bytes out;
-  ByteWriter w(out);
-  put(w, e.eye);
-  put(w, e.lower_left);
-  put(w, e.lower_right);
-  put(w, e.upper_left);
-  w.f32(e.near_plane);
-  w.f32(e.far_plane);
-  w.f32(e.eye_separation);
-  w.integer(e.sensor);
-  put(w, e.head_to_eye);
-  pad_to(out, kProjectorElementSize);
-  return out;
-}
-
-ProjectorElement decode_projector(std::span<const std::byte> bytes) {
-  require_size(bytes, kProjectorElementSize, "projector");
-  ByteReader r(bytes);
-  ProjectorElement e;
-  get(r, e.eye, "eye");
-  get(r, e.lower_left, "lower_left");
-  get(r, e.lower_right, "lower_right");
-  get(r, e.upper_left, "upper_left");
-  e.near_plane = r.f32("near");
-  e.far_plane = r.f32("far");
-  e.eye_separation = r.f32("eye_separation");
-  e.sensor = r.integer<std::int32_t>("sensor");
-  get(r, e.head_to_eye, "head_to_eye");
-  return e;
-}
-
-Bytes encode(const PipeElement& e) {
-  Bytes out;
-  ByteWriter w(out);
-  w.integer(e.width);
-  w.integer(e.height);
-  w.integer(e.channel_count);
-  for (const auto& c : e.channels) {
-    w.integer(c.x);
-    w.integer(c.y);
-    w.integer(c.width);
-    w.integer(c.height);
-    w.integer(static_cast<std::uint32_t>(c.eye));
-    w.integer(c.projector);
-  }
-  pad_to(out, kPipeElementSize);
-  return out;
-}
-
-PipeElement decode_pipe(std::span<const std::byte> bytes) {
-  require_size(bytes, kPipeElementSize, "pipe");
-  ByteReader r(bytes);
-  PipeElement e;
-  e.width = r.integer<std::uint32_t>("width");
-  e.height = r.integer<std::uint32_t>("height");
-  e.channel_count = r.integer<std::uint32_t>("channel_count");
-  if (e.channel_count > kMaxChannels) {
-    throw ProtocolError(ErrorCode::InvalidArgument, "pipe element has " + std::to_string(e.channel_count) +
-                                                        " channels, at most " + std::to_string(kMaxChannels));
-  }
-  for (auto& c : e.channels) {
-    c.x = r.integer<std::uint32_t>("x");
-    c.y = r.integer<std::uint32_t>("y");
-    c.width = r.integer<std::uint32_t>("width");
-    c.height = r.integer<std::uint32_t>("height");
-    const auto eye = r.integer<std::uint32_t>("eye");
-    if (eye > 2) throw ProtocolError(ErrorCode::InvalidArgument, "channel eye " + std::to_string(eye) + " is not 0..2");
-    c.eye = static_cast<Eye>(eye);
-    c.projector = r.integer<std::uint32_t>("projector");
-  }
-  return e;
-}
-
-Bytes encode(const SensorElement& e) {
-  Bytes out;
-  ByteWriter w(out);
-  w.integer(e.id);
-  w.integer(e.buttons);
-  w.integer(e.timestamp_ns);
-  put(w, e.position);
-  put(w, e.orientation);
-  put(w, e.valuators);
-  pad_to(out, kSensorElementSize);
-  return out;
-}
-
-SensorElement decode_sensor(std::span<const std::byte> bytes) {
-  require_size(bytes, kSensorElementSize, "sensor");
-  ByteReader r(bytes);
-  SensorElement e;
-  e.id = r.integer<std::uint32_t>("id");
-  e.buttons = r.integer<std::uint32_t>("buttons");
-  e.timestamp_ns = r.integer<std::int64_t>("timestamp");
-  get(r, e.position, "position");
-  get(r, e.orientation, "orientation");
-  get(r, e.valuators, "valuators");
-  return e;
-}
+Bytes encode(const ProjectorElement& e) { return encode_described(e); }
+Bytes encode(const PipeElement& e) { return encode_described(e); }
+Bytes encode(const SensorElement& e) { return encode_described(e); }
+ProjectorElement decode_projector(std::span<const std::byte> bytes) { return decode_described<ProjectorElement>(bytes); }
+PipeElement decode_pipe(std::span<const std::byte> bytes) { return decode_described<PipeElement>(bytes); }
+SensorElement decode_sensor(std::span<const std::byte> bytes) { return decode_described<SensorElement>(bytes); }
 
 Bytes encode_floats(std::span<const float> values) {
   Bytes out;

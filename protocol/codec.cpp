@@ -108,7 +108,7 @@ void put(ByteWriter& w, const Stats& m) {
   w.integer(static_cast<std::uint32_t>(m.entries.size()));
   for (const auto& e : m.entries) {
     w.string(e.name);
-    w.integer(e.value);
+    w.f64(e.value);
   }
 }
 void put(ByteWriter& w, const Resume& m) {
@@ -230,11 +230,11 @@ void get(ByteReader&, Ack&) {}
 void get(ByteReader&, Bye&) {}
 void get(ByteReader&, StatsRequest&) {}
 void get(ByteReader& r, Stats& m) {
-  const auto n = r.count("stats count", 10);  // u16 name length, u64 value
+  const auto n = r.count("stats count", 10);  // u16 name length, f64 value
   m.entries.resize(n);
   for (auto& e : m.entries) {
     e.name = r.string("stats name", kMaxNameLength);
-    e.value = r.integer<std::uint64_t>("stats value");
+    e.value = r.f64("stats value");
   }
 }
 void get(ByteReader& r, Resume& m) {
@@ -254,7 +254,7 @@ void get(ByteReader& r, Resumed& m) {
 template <std::size_t I = 0>
 bool make_message(std::uint16_t type, Message& out) {
   if constexpr (I < std::variant_size_v<Message>) {
-    if (type == I + 1) {
+    if (type == static_cast<std::uint16_t>(std::variant_alternative_t<I, Message>::kType)) {
       out.emplace<I>();
       return true;
     }
@@ -294,37 +294,17 @@ bool magic_prefix_matches(std::span<const std::byte> input) {
 
 }  // namespace
 
-MessageType type_of(const Message& message) { return static_cast<MessageType>(message.index() + 1); }
+MessageType type_of(const Message& message) {
+  return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::kType; }, message);
+}
 
 std::string_view message_type_name(MessageType type) {
-  switch (type) {
-    case MessageType::Challenge: return "Challenge";
-    case MessageType::Handshake: return "Handshake";
-    case MessageType::Welcome: return "Welcome";
-    case MessageType::Allocate: return "Allocate";
-    case MessageType::Attach: return "Attach";
-    case MessageType::PoolInfo: return "PoolInfo";
-    case MessageType::ListPools: return "ListPools";
-    case MessageType::PoolList: return "PoolList";
-    case MessageType::Subscribe: return "Subscribe";
-    case MessageType::Unsubscribe: return "Unsubscribe";
-    case MessageType::WriteBatch: return "WriteBatch";
-    case MessageType::WriteAck: return "WriteAck";
-    case MessageType::Update: return "Update";
-    case MessageType::Snapshot: return "Snapshot";
-    case MessageType::ClockPing: return "ClockPing";
-    case MessageType::ClockPong: return "ClockPong";
-    case MessageType::BarrierArrive: return "BarrierArrive";
-    case MessageType::BarrierRelease: return "BarrierRelease";
-    case MessageType::Error: return "Error";
-    case MessageType::Ack: return "Ack";
-    case MessageType::Bye: return "Bye";
-    case MessageType::StatsRequest: return "StatsRequest";
-    case MessageType::Stats: return "Stats";
-    case MessageType::Resume: return "Resume";
-    case MessageType::Resumed: return "Resumed";
-  }
-  return "Unknown";
+  std::string_view name = "Unknown";
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((std::variant_alternative_t<I, Message>::kType == type ? (name = std::variant_alternative_t<I, Message>::kName, 0) : 0),
+     ...);
+  }(std::make_index_sequence<std::variant_size_v<Message>>{});
+  return name;
 }
 
 void encode(const Envelope& envelope, std::vector<std::byte>& out) {

@@ -27,11 +27,10 @@ void Journal::restore(PoolRegistry& pools) {
   restore_journal(pools);
   pools_ = &pools;
   metrics_.restored_pools = pools.list().size();
-  metrics_.restore_us = static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - started).count());
+  metrics_.restore_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   metrics_.journal_size_bytes = file_->size();
   spdlog::info("journal {}: restored {} pools ({} commits replayed) in {:.1f} ms; fsync {}", directory_.string(),
-               metrics_.restored_pools, metrics_.restored_commits, static_cast<double>(metrics_.restore_us) / 1000.0,
+               metrics_.restored_pools, metrics_.restored_commits, metrics_.restore_seconds * 1e3,
                options_.fsync == FsyncPolicy::Always        ? "always"
                : options_.fsync == FsyncPolicy::EverySecond ? "every " + std::to_string(options_.fsync_interval.count()) + " ms"
                                                            : "never");

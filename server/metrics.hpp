@@ -44,14 +44,14 @@ struct Metrics {
   std::uint64_t journal_torn_bytes_dropped = 0;
   std::uint64_t restored_pools = 0;
   std::uint64_t restored_commits = 0;  // journal commits replayed on top of the snapshot
-  std::uint64_t restore_us = 0;
+  double restore_seconds = 0;
 
   void count_error(protocol::ErrorCode code) { ++errors_sent[code]; }
   void count_breach(std::string_view limit) { ++limit_breaches[std::string(limit)]; }
 
   struct Sample {
     std::string name;    // Prometheus style: aquapool_commits_total, aquapool_errors_total{code="..."}
-    std::uint64_t value = 0;
+    double value = 0;  // in the metric's base unit, as Prometheus wants: seconds, bytes
     bool counter = true;  // false: a gauge
     std::string help;
   };

@@ -6,6 +6,7 @@
 #include <boost/asio/write.hpp>
 #include <istream>
 #include <memory>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 namespace aquapool::server {
@@ -88,7 +89,7 @@ std::string prometheus_text(const std::vector<Metrics::Sample>& samples) {
       text += "# HELP " + base + " " + sample.help + "\n# TYPE " + base + (sample.counter ? " counter\n" : " gauge\n");
       previous = base;
     }
-    text += sample.name + " " + std::to_string(sample.value) + "\n";
+    text += fmt::format("{} {}\n", sample.name, sample.value);
   }
   return text;
 }

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # deploy/install-deps.sh on a host without systemd as init (a container), with
 # stand-ins for dpkg-query, apt-get, systemctl and invoke-rc.d on PATH:
-#   dpkg-query   says redis-server is missing, every other package installed;
+#   dpkg-query   says redis-server and prometheus are missing (the two packages
+#                that come with a service), every other package installed;
 #   apt-get      records what it was asked to install and succeeds;
 #   systemctl    answers is-enabled (it only reads unit files) and fails every
 #                other verb as systemd does when it is not PID 1;
 #   invoke-rc.d  records the SysV call.
-# The script must install, leave the service alone through systemctl, and exit 0.
+# The script must install, leave the services alone through systemctl, and exit 0.
 set -euo pipefail
 script=${1:?usage: install_deps_container_test.sh PATH/TO/install-deps.sh}
 work=$(mktemp -d)
@@ -16,7 +17,7 @@ mkdir "$work/bin"
 cat > "$work/bin/dpkg-query" <<'STUB'
 #!/bin/sh
 for last; do :; done
-[ "$last" = redis-server ] && exit 1
+case "$last" in redis-server|prometheus) exit 1 ;; esac
 printf 'install ok installed'
 STUB
 cat > "$work/bin/apt-get" <<STUB
@@ -46,10 +47,14 @@ if ! PATH="$work/bin:$PATH" bash "$script" > "$work/out" 2>&1; then
   cat "$work/out" >&2
   fail "install-deps.sh exited non-zero on a host without systemd"
 fi
-grep -q '^apt-get install .*redis-server' "$work/calls" || fail "redis-server was not installed"
+for package in redis-server prometheus; do
+  grep -q "^apt-get install .*$package" "$work/calls" || fail "$package was not installed"
+done
 if [ ! -d /run/systemd/system ]; then
   # This host is itself without systemd: the script must not have asked systemctl to act.
   ! grep -q '^systemctl disable' "$work/calls" || fail "systemctl disable was called on a host without systemd"
-  grep -q '^invoke-rc.d redis-server stop' "$work/calls" || fail "the SysV service was not stopped"
+  for service in redis-server prometheus; do
+    grep -q "^invoke-rc.d $service stop" "$work/calls" || fail "the SysV service $service was not stopped"
+  done
 fi
 echo "install-deps.sh on a host without systemd: ok"

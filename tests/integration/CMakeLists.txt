@@ -24,4 +24,12 @@ target_link_libraries(durability_integration_test
   PRIVATE aquapool_client aquapool_test_support GTest::gtest_main aquapool_warnings)
 target_compile_definitions(durability_integration_test PRIVATE AQUAPOOL_CTL_PATH="$<TARGET_FILE:aquapool-ctl>")
 add_dependencies(durability_integration_test aquapool-ctl aquapoold)
+# Prometheus's linter (Debian's prometheus package, which deploy/install-deps.sh installs)
+# checks the metrics endpoint's text.
+find_program(AQUAPOOL_PROMTOOL promtool)
+if(AQUAPOOL_PROMTOOL)
+  target_compile_definitions(durability_integration_test PRIVATE AQUAPOOL_PROMTOOL_PATH="${AQUAPOOL_PROMTOOL}")
+else()
+  message(STATUS "promtool not found: the metrics endpoint is not linted (install prometheus)")
+endif()
 gtest_discover_tests(durability_integration_test PROPERTIES LABELS "integration" TIMEOUT 300)

@@ -58,7 +58,7 @@ void write_file(const std::filesystem::path& path, const std::vector<std::byte>&
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
-std::uint64_t stat_value(Client& client, const std::string& name) {
+double stat_value(Client& client, const std::string& name) {
   for (const auto& entry : client.stats()) {
     if (entry.name == name) return entry.value;
   }

@@ -32,7 +32,7 @@ ClientOptions options_for(std::uint16_t port, const std::string& name) {
   return o;
 }
 
-std::uint64_t stat_value(Client& client, const std::string& name) {
+double stat_value(Client& client, const std::string& name) {
   for (const auto& entry : client.stats()) {
     if (entry.name == name) return entry.value;
   }
@@ -168,6 +168,31 @@ TEST_F(PrometheusIntegrationTest, AnswersOtherPathsAndGarbageWithoutCrashing) {
   EXPECT_EQ(get(std::string(8192, 'x')).rfind("HTTP/1.0 400", 0), 0u);
   EXPECT_EQ(get("GET /metrics HTTP/1.0\r\n\r\n").rfind("HTTP/1.0 200", 0), 0u);  // still serving
 }
+
+#ifdef AQUAPOOL_PROMTOOL_PATH
+// Prometheus's own linter on the endpoint's text, with every family present (an error
+// by code among them): names, types, HELP lines and base units (seconds, not
+// microseconds) as Prometheus wants them.
+TEST_F(PrometheusIntegrationTest, PassesPromtoolsCheck) {
+  {
+    Client client(options_for(server.port(), "writer"));
+    const auto pool = client.allocate("p", protocol::PoolKind::Data, 1, 4);
+    client.write_element(pool, 0, protocol::Bytes(4));
+    EXPECT_THROW(client.write_element(pool, 7, protocol::Bytes(4)), protocol::ProtocolError);
+  }
+  const auto response = get("GET /metrics HTTP/1.0\r\n\r\n");
+  const auto body = response.find("\r\n\r\n");
+  ASSERT_NE(body, std::string::npos) << response;
+  const auto text_file = std::filesystem::temp_directory_path() / ("aquapool-metrics-" + std::to_string(::getpid()) + ".txt");
+  std::ofstream(text_file) << response.substr(body + 4);
+  const auto run = test::run_command(std::string(AQUAPOOL_PROMTOOL_PATH) + " check metrics < " + text_file.string());
+  std::filesystem::remove(text_file);
+  EXPECT_NE(response.find("aquapool_errors_total{code=\"index_out_of_range\"} 1\n"), std::string::npos) << response;
+  EXPECT_NE(response.find("aquapool_restore_seconds "), std::string::npos) << response;
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output, "") << "promtool's findings:\n" << run.output;
+}
+#endif
 
 }  // namespace
 }  // namespace aquapool::client

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <string_view>
 
 #include "pools/crc32c.hpp"
@@ -47,6 +48,45 @@ TEST(Crc32cTest, MatchesTheCastagnoliCheckValue) {
   EXPECT_EQ(crc32c(bytes_of("")), 0u);
   const auto whole = bytes_of("hello, journal");
   EXPECT_EQ(crc32c(std::span(whole).subspan(5), crc32c(std::span(whole).first(5))), crc32c(whole));
+}
+
+// Pins docs/JOURNAL.md's layout, field by field, checksums included (computed for this
+// test by an independent CRC-32C), so a change to the format cannot pass unnoticed
+// and files written by an earlier aquapoold keep reading.
+TEST(JournalFormatTest, AJournalHasTheDocumentedBytes) {
+  const Bytes file = file_with(FileKind::Journal, {PoolCreated{info(1, "scene"), "ani"},
+                                                   CommitRecord{1, 1, 1000, -5, {{2, 1, bytes_of("ABCDEFGH")}}}});
+  const auto b = [](std::initializer_list<int> v) {
+    Bytes out;
+    for (int x : v) out.push_back(static_cast<std::byte>(x));
+    return out;
+  };
+  Bytes expected = bytes_of("AQPJRNL1");
+  for (const Bytes& part : {
+           b({26, 0, 0, 0}),              // length of the PoolCreated payload
+           b({0x52, 0xd3, 0x1f, 0x6b}),   // crc32c over length and payload
+           b({1}),                        // record type PoolCreated
+           b({1, 0, 0, 0}),               // pool id
+           b({5, 0}), bytes_of("scene"),  // name
+           b({4}),                        // kind: data
+           b({8, 0, 0, 0}),               // element size
+           b({4, 0, 0, 0}),               // element count
+           b({3, 0}), bytes_of("ani"),    // owner
+           b({53, 0, 0, 0}),              // length of the Commit payload
+           b({0xa9, 0xcd, 0x75, 0xef}),   // crc32c
+           b({2}),                        // record type Commit
+           b({1, 0, 0, 0}),               // pool id
+           b({1, 0, 0, 0, 0, 0, 0, 0}),   // version
+           b({0xe8, 3, 0, 0, 0, 0, 0, 0}),  // commit time ns: 1000
+           b({0xfb, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff}),  // present at ns: -5
+           b({1, 0, 0, 0}),               // one range
+           b({2, 0, 0, 0}),               // first element
+           b({1, 0, 0, 0}),               // element count
+           b({8, 0, 0, 0}), bytes_of("ABCDEFGH"),  // the elements' bytes
+       }) {
+    expected.insert(expected.end(), part.begin(), part.end());
+  }
+  EXPECT_EQ(file, expected);
 }
 
 TEST(JournalFormatTest, EveryRecordTypeRoundTrips) {

@@ -36,14 +36,6 @@ TEST(CodecRoundTripTest, EveryMessageTypeDecodesToWhatWasEncoded) {
   }
 }
 
-TEST(CodecRoundTripTest, WireTypeIsVariantIndexPlusOne) {
-  for (const auto& envelope : samples::all_messages()) {
-    const Bytes wire = encode(envelope);
-    const auto wire_type = std::to_integer<unsigned>(wire[6]) | std::to_integer<unsigned>(wire[7]) << 8;
-    EXPECT_EQ(wire_type, envelope.message.index() + 1) << message_type_name(type_of(envelope.message));
-  }
-}
-
 TEST(CodecRoundTripTest, EmptyContainersAndLongestNamesRoundTrip) {
   const std::string longest(kMaxNameLength, 'n');
   const std::vector<Envelope> cases = {
@@ -67,7 +59,7 @@ TEST(CodecRoundTripTest, EmptyContainersAndLongestNamesRoundTrip) {
 TEST(CodecRoundTripTest, SubscribeHasTheDocumentedBytes) {
   const Bytes wire = encode({0x0a0b0c0d, Subscribe{0x01020304}});
   const Bytes expected = bytes_of({'A', 'Q', 'P', 'L',    // magic
-                                   1, 0,                  // version
+                                   2, 0,                  // version
                                    9, 0,                  // type Subscribe
                                    0x0d, 0x0c, 0x0b, 0x0a,  // request id
                                    4, 0, 0, 0,            // payload length

@@ -12,7 +12,7 @@
 namespace aquapool::test {
 namespace {
 
-std::uint64_t stat_value(const protocol::Stats& stats, const std::string& name) {
+double stat_value(const protocol::Stats& stats, const std::string& name) {
   for (const auto& e : stats.entries) {
     if (e.name == name) return e.value;
   }
@@ -32,7 +32,7 @@ TEST(ReplyQueueIntegrationTest, AClientThatNeverReadsIsThrottledAndCounted) {
   RawClient observer(server.port());
   ASSERT_TRUE(std::holds_alternative<protocol::Welcome>(observer.handshake("", "observer", "node")));
   const auto deadline = std::chrono::steady_clock::now() + 10s;  // a hang guard only
-  std::uint64_t breaches = 0;
+  double breaches = 0;
   while (breaches == 0 && std::chrono::steady_clock::now() < deadline) {
     const auto stats = observer.call(protocol::StatsRequest{});
     ASSERT_TRUE(std::holds_alternative<protocol::Stats>(stats));
