@@ -32,3 +32,7 @@ gtest_discover_tests(dds_transport_test PROPERTIES LABELS "integration")
 add_executable(dds_sync_unit_test barrier_view_test.cpp writer_credentials_test.cpp)
 target_link_libraries(dds_sync_unit_test PRIVATE aquapool_client_dds GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(dds_sync_unit_test PROPERTIES LABELS "unit")
+
+add_executable(dds_wrapper_test ranked_mutex_test.cpp)
+target_link_libraries(dds_wrapper_test PRIVATE aquapool_client_dds GTest::gtest_main aquapool_warnings)
+gtest_discover_tests(dds_wrapper_test PROPERTIES LABELS "unit")
