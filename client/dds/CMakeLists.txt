@@ -7,8 +7,8 @@ target_link_libraries(aquapool_dds_types PRIVATE aquapool_dds_topics PUBLIC Cycl
 target_include_directories(aquapool_dds_types PUBLIC $<TARGET_PROPERTY:aquapool_dds_topics,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_library(aquapool_client_dds STATIC
-  barrier_view.cpp commit_assembler.cpp dds_transport.cpp ranked_mutex.cpp sync_channels.cpp writer_credentials.cpp
-  writer_rights.cpp)
+  barrier_view.cpp commit_assembler.cpp dds_call.cpp dds_entity.cpp dds_qos.cpp dds_transport.cpp dds_waitset.cpp
+  ranked_mutex.cpp sync_channels.cpp writer_credentials.cpp writer_rights.cpp)
 target_link_libraries(aquapool_client_dds
   PUBLIC aquapool_pools aquapool_protocol Threads::Threads
   PRIVATE aquapool_dds_types OpenSSL::Crypto spdlog::spdlog aquapool_warnings)

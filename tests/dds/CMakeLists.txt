@@ -33,6 +33,7 @@ add_executable(dds_sync_unit_test barrier_view_test.cpp writer_credentials_test.
 target_link_libraries(dds_sync_unit_test PRIVATE aquapool_client_dds GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(dds_sync_unit_test PROPERTIES LABELS "unit")
 
-add_executable(dds_wrapper_test ranked_mutex_test.cpp)
-target_link_libraries(dds_wrapper_test PRIVATE aquapool_client_dds GTest::gtest_main aquapool_warnings)
+add_executable(dds_wrapper_test dds_entity_test.cpp ranked_mutex_test.cpp)
+target_link_libraries(dds_wrapper_test PRIVATE aquapool_client_dds aquapool_dds_types GTest::gtest_main
+  aquapool_warnings)
 gtest_discover_tests(dds_wrapper_test PROPERTIES LABELS "unit")
