@@ -1,21 +1,21 @@
 #include "client/dds/dds_transport.hpp"
 
-#include <array>
-#include <atomic>
 #include <condition_variable>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <random>
-#include <sstream>
 #include <thread>
 
 #include <dds/dds.h>
 #include <spdlog/spdlog.h>
 
 #include "client/dds/commit_assembler.hpp"
+#include "client/dds/dds_call.hpp"
+#include "client/dds/dds_entity.hpp"
+#include "client/dds/dds_qos.hpp"
+#include "client/dds/dds_waitset.hpp"
+#include "client/dds/ranked_mutex.hpp"
 #include "client/dds/sync_channels.hpp"
 #include "client/dds/take_samples.hpp"
 #include "client/dds/writer_credentials.hpp"
@@ -33,21 +33,12 @@ using protocol::ProtocolError;
 
 namespace {
 
-std::string dds_error(const char* what, dds_return_t code) {
-  return std::string(what) + ": " + dds_strretcode(code);
-}
-
-dds_entity_t checked(dds_entity_t entity, const char* what) {
-  if (entity < 0) throw ProtocolError(ErrorCode::Internal, dds_error(what, entity));
-  return entity;
-}
-
 // Every topic has the same QoS on both sides, so writers and readers always match.
-dds_qos_t* pool_qos(const TransportOptions& options) {
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(options.request_timeout.count()));
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, static_cast<int32_t>(options.dds_history_depth));
+dds::Qos pool_qos(const TransportOptions& options) {
+  dds::Qos qos;
+  qos.reliable(options.request_timeout)
+      .durability(DDS_DURABILITY_TRANSIENT_LOCAL)
+      .keep_last(static_cast<int32_t>(options.dds_history_depth));
   return qos;
 }
 
@@ -56,18 +47,10 @@ std::uint64_t random_epoch() {
   return (std::uint64_t{device()} << 32) | device();
 }
 
-std::string read_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ProtocolError(ErrorCode::InvalidArgument, "cannot read the Cyclone DDS config '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // The samples of the pool topics that their writer's rights let through
 // (client/dds/writer_rights.hpp); `allowed` is asked with the sample and its info.
 template <typename Sample, typename Allowed, typename Each>
-void take_allowed(dds_entity_t reader, Allowed&& allowed, Each&& each) {
+void take_allowed(const dds::Entity& reader, Allowed&& allowed, Each&& each) {
   dds::take_samples<Sample>(reader, [&](const Sample& sample, const dds_sample_info_t& info) {
     if (info.valid_data && allowed(sample, info)) each(sample);
   });
@@ -77,60 +60,25 @@ void take_allowed(dds_entity_t reader, Allowed&& allowed, Each&& each) {
 
 std::string default_dds_config_path() { return AQUAPOOL_DDS_SOURCE_CONFIG; }
 
-namespace {
-
-// A domain is process-wide in Cyclone DDS and deleting it deletes every participant
-// in it, so transports of one process share it and the last one out deletes it.
-class DomainRegistry {
- public:
-  static DomainRegistry& instance() {
-    static DomainRegistry registry;
-    return registry;
-  }
-
-  void acquire(dds_domainid_t id, const std::string& config_path) {
-    std::lock_guard lock(mutex_);
-    auto& entry = domains_[id];
-    if (entry.users++ > 0) return;
-    const auto config = read_config(config_path);
-    entry.entity = dds_create_domain(id, config.c_str());
-    if (entry.entity < 0) {
-      const auto code = entry.entity;
-      domains_.erase(id);
-      throw ProtocolError(ErrorCode::InvalidArgument,
-                          dds_error(("Cyclone DDS rejected the config '" + config_path + "'").c_str(), code));
-    }
-  }
-
-  void release(dds_domainid_t id) {
-    std::lock_guard lock(mutex_);
-    const auto found = domains_.find(id);
-    if (found == domains_.end() || --found->second.users > 0) return;
-    dds_delete(found->second.entity);
-    domains_.erase(found);
-  }
-
- private:
-  struct Domain {
-    dds_entity_t entity = 0;
-    int users = 0;
-  };
-  std::mutex mutex_;
-  std::map<dds_domainid_t, Domain> domains_;
-};
-
-}  // namespace
-
 // One subscription: its own readers (so TRANSIENT_LOCAL replays the pool's current
 // state to it alone) and the assembler that turns their samples into commits.
 struct DdsSubscription {
   protocol::PoolInfo shape;
   SubscriptionHandlers handlers;
-  dds_entity_t element_reader = 0;
-  dds_entity_t marker_reader = 0;
+  dds::Entity element_reader;  // empty once the first snapshot is built (collect())
+  dds::Entity marker_reader;
   std::optional<dds::CommitAssembler> assembler;
   std::optional<std::uint64_t> writer_epoch;  // of the markers these readers took
   bool snapshot_delivered = false;
+};
+
+// The participant and its pool topics: made by connect(), let go by close(). Shared, so
+// that a call still using them as close() runs keeps them until it is done.
+struct PoolTopics {
+  dds::Entity participant;
+  dds::Entity shape;
+  dds::Entity marker;
+  std::map<protocol::PoolKind, dds::Entity> elements;
 };
 
 // What the event thread hands to handlers once the lock is released.
@@ -149,48 +97,39 @@ class DdsTransport::Participant {
   void connect() {
     std::lock_guard lock(mutex_);
     if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
-    if (participant_ > 0) return;
+    if (topics_) return;
     // As the server's handshake: an unknown role fails authentication.
     if (rights_table_.find(options_.role) == nullptr) {
       throw ProtocolError(ErrorCode::AuthFailed, "role '" + options_.role + "' is not known (DDS roles: node, writer, admin)");
     }
     const auto config_path = options_.dds_config.empty() ? default_dds_config_path() : options_.dds_config;
-    domain_id_ = static_cast<dds_domainid_t>(options_.dds_domain);
-    DomainRegistry::instance().acquire(domain_id_, config_path);
-    holds_domain_ = true;
-    participant_ = checked(dds_create_participant(domain_id_, nullptr, nullptr), "creating the DDS participant");
-    writer_rights_.emplace(participant_, options_.token, rights_table_);
-    dds_guid_t guid{};
-    dds_get_guid(participant_, &guid);
+    auto topics = std::make_shared<PoolTopics>();
+    topics->participant = dds::create_participant(static_cast<dds_domainid_t>(options_.dds_domain), config_path);
+    const auto& participant = topics->participant;
+    writer_rights_.emplace(participant, options_.token, rights_table_);
+    const auto guid = dds::guid_of(participant);
     dds::ParticipantGuid participant_guid{};
     std::copy(std::begin(guid.v), std::end(guid.v), participant_guid.begin());
     member_ = dds::guid_hex(participant_guid);
     credentials_ = dds::writer_credentials(options_.token, participant_guid, options_.client_name, options_.role);
-    dds_qos_t* qos = pool_qos(options_);
-    dds_qos_t* writer_qos = writer_qos_with_credentials();
-    shape_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_PoolShape_desc, "aquapool_pool_shape", qos, nullptr),
-                           "creating the pool shape topic");
-    marker_topic_ = checked(dds_create_topic(participant_, &aquapool_dds_CommitMarker_desc, "aquapool_commit_marker", qos, nullptr),
-                            "creating the commit marker topic");
+    const auto qos = pool_qos(options_);
+    topics->shape = dds::create_topic(participant, aquapool_dds_PoolShape_desc, "aquapool_pool_shape", qos.get());
+    topics->marker =
+        dds::create_topic(participant, aquapool_dds_CommitMarker_desc, "aquapool_commit_marker", qos.get());
     for (const auto kind : {protocol::PoolKind::Projector, protocol::PoolKind::Pipe, protocol::PoolKind::Sensor,
                             protocol::PoolKind::Data}) {
       const auto name = "aquapool_" + std::string(pools::kind_name(kind)) + "_element";
-      element_topics_[kind] =
-          checked(dds_create_topic(participant_, &aquapool_dds_ElementSample_desc, name.c_str(), qos, nullptr),
-                  "creating an element topic");
+      topics->elements[kind] = dds::create_topic(participant, aquapool_dds_ElementSample_desc, name, qos.get());
     }
     // The pool writers open with the first allocate or write (writer_of): a process
     // that only reads publishes nothing on the pool topics, which DDS Security's
     // permissions can then forbid it (deploy/dds-security/).
-    dds_delete_qos(qos);
-    waitset_ = checked(dds_create_waitset(participant_), "creating the waitset");
-    wake_ = checked(dds_create_guardcondition(participant_), "creating the guard condition");
-    dds_waitset_attach(waitset_, wake_, wake_);
-    sync_ = std::make_shared<dds::SyncChannels>(participant_, waitset_, writer_qos, member_, options_.request_timeout,
+    waitset_.emplace(participant);
+    sync_ = std::make_shared<dds::SyncChannels>(participant, *waitset_, credentials_, member_, options_.request_timeout,
                                                 *writer_rights_, [this](const std::string& reference) {
                                                   reference_changed(reference);
                                                 });
-    dds_delete_qos(writer_qos);
+    topics_ = std::move(topics);
     event_thread_ = std::thread([this] { event_loop(); });
   }
 
@@ -199,24 +138,31 @@ class DdsTransport::Participant {
       std::lock_guard lock(mutex_);
       if (closed_) return;
       closed_ = true;
-      if (wake_ > 0) dds_set_guardcondition(wake_, true);
+      if (waitset_) waitset_->wake();
     }
     if (sync_) sync_->close();
     snapshot_cv_.notify_all();
     if (event_thread_.joinable()) event_thread_.join();
     std::lock_guard lock(mutex_);
+    // Letting go of every entity deletes the participant, and the domain if it was the
+    // last in it; a call still under way that holds one (a write, a barrier) delays
+    // that until it lets go (client/dds/dds_entity.hpp).
+    for (const auto& [name, subscription] : subscriptions_) close_readers(*subscription);
     subscriptions_.clear();
     sync_.reset();
-    // Deleting the participant deletes every reader, writer, topic and condition in it.
-    if (participant_ > 0) dds_delete(participant_);
-    participant_ = 0;
-    if (holds_domain_) DomainRegistry::instance().release(domain_id_);
-    holds_domain_ = false;
+    {
+      std::lock_guard writers_lock(writers_mutex_);
+      writers_closed_ = true;
+      writers_.clear();
+    }
+    if (writer_rights_) writer_rights_->close();
+    waitset_.reset();
+    topics_.reset();
   }
 
   bool connected() const {
     std::lock_guard lock(mutex_);
-    return participant_ > 0 && !closed_;
+    return topics_ && !closed_;
   }
 
   void set_connection_handler(std::function<void(const ConnectionEvent&)> handler) {
@@ -233,10 +179,11 @@ class DdsTransport::Participant {
       throw ProtocolError(ErrorCode::PermissionDenied,
                           "role '" + options_.role + "' may not allocate pool '" + request.name + "'");
     }
+    const auto topics = connected_topics();
     // Opened before the discovery wait, so readers have matched them by the first write.
-    const auto shape_writer = writer_of(shape_topic_, "aquapool_pool_shape");
-    writer_of(marker_topic_, "aquapool_commit_marker");
-    writer_of(element_topics_.at(request.kind), "the element topic");
+    const auto shape_writer = writer_of(topics->shape, "aquapool_pool_shape");
+    writer_of(topics->marker, "aquapool_commit_marker");
+    writer_of(topics->elements.at(request.kind), "the element topic");
     // Without a server, "allocate an existing pool" means: whoever already publishes
     // its shape within the discovery wait owns it, and this is an attach.
     if (const auto existing = find_published(request.name, options_.dds_discovery_wait)) {
@@ -260,8 +207,8 @@ class DdsTransport::Participant {
     shape.kind = static_cast<uint8_t>(request.kind);
     shape.element_size = size;
     shape.element_count = request.element_count;
-    check_write(dds_write(shape_writer, &shape), "publishing the pool shape");
-    write_marker(request.name, 0, protocol::steady_now_ns(), 0, {}, {});
+    dds::write(*shape_writer, &shape, "publishing the pool shape");
+    write_marker(*topics, request.name, 0, protocol::steady_now_ns(), 0, {}, {});
     return remembered;
   }
 
@@ -297,7 +244,7 @@ class DdsTransport::Participant {
     }
     open_readers(*subscription);
     subscriptions_[pool] = subscription;
-    dds_set_guardcondition(wake_, true);
+    waitset_->wake();
     const bool whole = snapshot_cv_.wait_for(lock, options_.request_timeout,
                                              [&] { return closed_ || subscription->snapshot_delivered; });
     if (whole && subscription->snapshot_delivered) return;
@@ -333,7 +280,7 @@ class DdsTransport::Participant {
 
   protocol::WriteAck write(const std::string& pool, std::int64_t present_at_ns,
                            std::vector<protocol::ElementRange> ranges) {
-    if (!connected()) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
+    const auto topics = connected_topics();
     // Not mutex_: a reliable write may block on a slow reader, and the event thread
     // must keep draining this process's own readers meanwhile.
     std::unique_lock lock(write_mutex_);
@@ -355,7 +302,7 @@ class DdsTransport::Participant {
     const auto version = state.commit(ranges, commit_time, present_at_ns);  // validates the whole batch first
     std::vector<std::uint32_t> changed;
     protocol::Bytes values;
-    const auto element_writer = writer_of(element_topics_.at(state.info().kind), "the element topic");
+    const auto element_writer = writer_of(topics->elements.at(state.info().kind), "the element topic");
     aquapool_dds_ElementSample sample{};
     sample.pool = const_cast<char*>(pool.c_str());
     sample.version = version;
@@ -367,12 +314,12 @@ class DdsTransport::Participant {
         sample.bytes._length = state.element_size();
         sample.bytes._maximum = state.element_size();
         sample.bytes._release = false;
-        check_write(dds_write(element_writer, &sample), "writing an element");
+        dds::write(*element_writer, &sample, "writing an element");
         changed.push_back(sample.index);
       }
       values.insert(values.end(), range.bytes.begin(), range.bytes.end());
     }
-    write_marker(pool, version, commit_time, present_at_ns, changed, values);
+    write_marker(*topics, pool, version, commit_time, present_at_ns, changed, values);
     return {state.info().pool_id, version, commit_time};
   }
 
@@ -384,26 +331,29 @@ class DdsTransport::Participant {
   std::string member_;  // this participant's GUID in hex
   const std::uint64_t epoch_ = random_epoch();  // this run's, in every marker it writes
   std::shared_ptr<dds::SyncChannels> sync_;  // shared: a barrier() may still be waking up as close() ends
-  mutable std::mutex mutex_;
-  std::condition_variable snapshot_cv_;
+  // The lock order is mutex_, write_mutex_, writers_mutex_ (client/dds/ranked_mutex.hpp).
+  mutable dds::RankedMutex mutex_{dds::LockRank::TransportState};
+  std::condition_variable_any snapshot_cv_;
   bool closed_ = false;
-  dds_domainid_t domain_id_ = 0;
-  bool holds_domain_ = false;
-  dds_entity_t participant_ = 0;
-  dds_entity_t shape_topic_ = 0;
-  dds_entity_t marker_topic_ = 0;
-  std::map<protocol::PoolKind, dds_entity_t> element_topics_;
+  std::shared_ptr<const PoolTopics> topics_;  // guarded by mutex_
+  std::optional<dds::Waitset> waitset_;  // from connect() to close(); waited on by the event thread
   std::string credentials_;  // USER_DATA of every writer (client/dds/writer_credentials.hpp)
-  std::mutex writers_mutex_;
-  std::map<dds_entity_t, dds_entity_t> writers_;  // topic → this participant's writer
-  dds_entity_t waitset_ = 0;
-  dds_entity_t wake_ = 0;
+  dds::RankedMutex writers_mutex_{dds::LockRank::Writers};
+  bool writers_closed_ = false;
+  // Topic → this participant's writer; shared, so a write under way keeps its writer.
+  std::map<dds_entity_t, std::shared_ptr<const dds::Entity>> writers_;
   std::thread event_thread_;
   std::function<void(const ConnectionEvent&)> connection_handler_;
   std::map<std::string, protocol::PoolInfo> known_;  // attached or allocated here, by name
-  std::mutex write_mutex_;                          // guards written_ and the writes themselves
+  dds::RankedMutex write_mutex_{dds::LockRank::PoolWrites};  // guards written_ and the writes themselves
   std::map<std::string, pools::Pool> written_;       // this process's view as a writer
   std::map<std::string, std::shared_ptr<DdsSubscription>> subscriptions_;
+
+  std::shared_ptr<const PoolTopics> connected_topics() const {
+    std::lock_guard lock(mutex_);
+    if (closed_ || !topics_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
+    return topics_;
+  }
 
   // connect() refused roles that do not exist.
   std::shared_ptr<dds::SyncChannels> sync() const {
@@ -414,32 +364,26 @@ class DdsTransport::Participant {
 
   const protocol::RoleRights& own_rights() const { return *rights_table_.find(options_.role); }
 
-  // credentials_ is set once, in connect(), before any writer opens.
-  dds_qos_t* writer_qos_with_credentials() const {
-    dds_qos_t* qos = pool_qos(options_);
-    dds_qset_userdata(qos, credentials_.data(), credentials_.size());
-    return qos;
-  }
-
-  dds_entity_t writer_of(dds_entity_t topic, const char* topic_name) {
+  // Opens the topic's writer on first use; credentials_ is set, in connect(), before.
+  std::shared_ptr<const dds::Entity> writer_of(const dds::Entity& topic, const std::string& topic_name) {
     std::lock_guard lock(writers_mutex_);
-    if (const auto found = writers_.find(topic); found != writers_.end()) return found->second;
-    dds_qos_t* qos = writer_qos_with_credentials();
-    const auto writer = dds_create_writer(participant_, topic, qos, nullptr);
-    dds_delete_qos(qos);
-    if (writer == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) {
+    if (writers_closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
+    if (const auto found = writers_.find(topic.get()); found != writers_.end()) return found->second;
+    auto qos = pool_qos(options_);
+    qos.user_data(credentials_);
+    try {
+      auto writer = std::make_shared<const dds::Entity>(dds::create_writer(topic, qos.get()));
+      return writers_.emplace(topic.get(), std::move(writer)).first->second;
+    } catch (const dds::DdsError& error) {
+      if (error.retcode() != DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) throw;
       throw ProtocolError(ErrorCode::PermissionDenied,
-                          std::string("DDS Security's permissions do not let this participant publish ") + topic_name);
+                          "DDS Security's permissions do not let this participant publish " + topic_name);
     }
-    return writers_.emplace(topic, checked(writer, "creating a writer")).first->second;
   }
 
-  static void check_write(dds_return_t code, const char* what) {
-    if (code < 0) throw ProtocolError(ErrorCode::Timeout, dds_error(what, code));
-  }
-
-  void write_marker(const std::string& pool, std::uint64_t version, std::int64_t commit_time_ns,
-                    std::int64_t present_at_ns, std::vector<std::uint32_t> elements, protocol::Bytes values) {
+  void write_marker(const PoolTopics& topics, const std::string& pool, std::uint64_t version,
+                    std::int64_t commit_time_ns, std::int64_t present_at_ns, std::vector<std::uint32_t> elements,
+                    protocol::Bytes values) {
     aquapool_dds_CommitMarker marker{};
     marker.pool = const_cast<char*>(pool.c_str());
     marker.version = version;
@@ -454,7 +398,7 @@ class DdsTransport::Participant {
     marker.values._length = static_cast<uint32_t>(values.size());
     marker.values._maximum = marker.values._length;
     marker.values._release = false;
-    check_write(dds_write(writer_of(marker_topic_, "aquapool_commit_marker"), &marker), "writing a commit marker");
+    dds::write(*writer_of(topics.marker, "aquapool_commit_marker"), &marker, "writing a commit marker");
   }
 
   std::optional<protocol::PoolInfo> local_info(const std::string& pool) const {
@@ -485,15 +429,14 @@ class DdsTransport::Participant {
   // most `wait` and returning early once `wanted` is seen.
   std::map<std::string, protocol::PoolInfo> published(std::chrono::milliseconds wait,
                                                       const std::optional<std::string>& wanted) {
-    dds_entity_t shape_reader = 0;
-    dds_entity_t marker_reader = 0;
+    dds::Entity shape_reader;
+    dds::Entity marker_reader;
     {
       std::lock_guard lock(mutex_);
-      if (closed_ || participant_ <= 0) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
-      dds_qos_t* qos = pool_qos(options_);
-      shape_reader = checked(dds_create_reader(participant_, shape_topic_, qos, nullptr), "creating a shape reader");
-      marker_reader = checked(dds_create_reader(participant_, marker_topic_, qos, nullptr), "creating a marker reader");
-      dds_delete_qos(qos);
+      if (closed_ || !topics_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is not connected");
+      const auto qos = pool_qos(options_);
+      shape_reader = dds::create_reader(topics_->shape, qos.get());
+      marker_reader = dds::create_reader(topics_->marker, qos.get());
     }
     std::map<std::string, protocol::PoolInfo> shapes;
     std::map<std::string, std::uint64_t> versions;
@@ -523,14 +466,19 @@ class DdsTransport::Participant {
       });
       const bool seen = wanted && shapes.contains(*wanted) && versions.contains(*wanted);
       if (seen || std::chrono::steady_clock::now() >= deadline) break;
+      // The readers keep the participant alive: a close() must not wait out the search.
+      if (closing()) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport closed while looking for pools");
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    dds_delete(shape_reader);
-    dds_delete(marker_reader);
     for (auto& [name, info] : shapes) {
       if (const auto found = versions.find(name); found != versions.end()) info.version = found->second;
     }
     return shapes;
+  }
+
+  bool closing() const {
+    std::lock_guard lock(mutex_);
+    return closed_;
   }
 
   std::optional<protocol::PoolInfo> find_published(const std::string& pool, std::chrono::milliseconds wait) {
@@ -542,33 +490,21 @@ class DdsTransport::Participant {
 
   // Caller holds mutex_.
   void open_readers(DdsSubscription& subscription) {
-    dds_qos_t* qos = pool_qos(options_);
+    auto qos = pool_qos(options_);
     // A reader keeps more than the writer's durable depth so that a burst between two
     // takes does not overwrite samples the assembler still needs.
-    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, static_cast<int32_t>(options_.dds_history_depth * 64));
-    subscription.element_reader =
-        checked(dds_create_reader(participant_, element_topics_.at(subscription.shape.kind), qos, nullptr),
-                "creating an element reader");
-    subscription.marker_reader =
-        checked(dds_create_reader(participant_, marker_topic_, qos, nullptr), "creating a marker reader");
-    dds_delete_qos(qos);
-    for (const auto reader : {subscription.element_reader, subscription.marker_reader}) {
-      dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
-      dds_waitset_attach(waitset_, reader, reader);
-    }
+    qos.keep_last(static_cast<int32_t>(options_.dds_history_depth * 64));
+    subscription.element_reader = dds::create_reader(topics_->elements.at(subscription.shape.kind), qos.get());
+    subscription.marker_reader = dds::create_reader(topics_->marker, qos.get());
+    waitset_->watch(subscription.element_reader);
+    waitset_->watch(subscription.marker_reader);
     subscription.assembler.emplace(subscription.shape);
   }
 
-  void close_readers(DdsSubscription& subscription) {
-    close_reader(subscription.element_reader);
-    close_reader(subscription.marker_reader);
-  }
-
-  void close_reader(dds_entity_t& reader) {
-    if (reader == 0) return;
-    dds_waitset_detach(waitset_, reader);
-    dds_delete(reader);
-    reader = 0;
+  // Caller holds mutex_.
+  static void close_readers(DdsSubscription& subscription) {
+    subscription.element_reader.reset();
+    subscription.marker_reader.reset();
   }
 
   // Caller holds mutex_. Feeds one subscription's new samples to its assembler.
@@ -577,14 +513,11 @@ class DdsTransport::Participant {
     const auto& name = subscription->shape.name;
     // Another pool's samples are skipped silently; a writer not allowed to write this
     // one is named once (client/dds/writer_rights.hpp).
-    const auto from_writer_of = [&](dds_entity_t reader) {
-      return [&, reader](const auto& sample, const dds_sample_info_t& info) {
-        return name == sample.pool && writer_rights_->may_write(info.publication_handle, name);
-      };
+    const auto from_writer_of_pool = [&](const auto& sample, const dds_sample_info_t& info) {
+      return name == sample.pool && writer_rights_->may_write(info.publication_handle, name);
     };
-    // Zero once the first snapshot is built (below).
-    if (subscription->element_reader != 0) take_allowed<aquapool_dds_ElementSample>(
-        subscription->element_reader, from_writer_of(subscription->element_reader),
+    if (subscription->element_reader) take_allowed<aquapool_dds_ElementSample>(
+        subscription->element_reader, from_writer_of_pool,
         [&](const aquapool_dds_ElementSample& sample) {
           dds::ElementArrival element{sample.index, sample.version, {}};
           const auto* bytes = reinterpret_cast<const std::byte*>(sample.bytes._buffer);
@@ -596,7 +529,7 @@ class DdsTransport::Participant {
         });
     bool writer_restarted = false;
     take_allowed<aquapool_dds_CommitMarker>(
-        subscription->marker_reader, from_writer_of(subscription->marker_reader),
+        subscription->marker_reader, from_writer_of_pool,
         [&](const aquapool_dds_CommitMarker& sample) {
           if (!subscription->writer_epoch) subscription->writer_epoch = sample.epoch;
           if (sample.epoch != *subscription->writer_epoch) writer_restarted = true;
@@ -621,7 +554,7 @@ class DdsTransport::Participant {
     } else if (assembler.has_snapshot()) {
       // Markers carry every later commit whole: the element samples, sent to every
       // element reader, would only double each commit's traffic.
-      close_reader(subscription->element_reader);
+      subscription->element_reader.reset();
     }
     return delivery;
   }
@@ -638,12 +571,11 @@ class DdsTransport::Participant {
       }
     }
     for (;;) {
-      dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(dds::SyncChannels::kHeartbeatEvery.count()));
+      waitset_->wait(dds::SyncChannels::kHeartbeatEvery);
       std::vector<Delivery> deliveries;
       {
         std::lock_guard lock(mutex_);
         if (closed_) return;
-        dds_set_guardcondition(wake_, false);
         for (const auto& [name, subscription] : subscriptions_) deliveries.push_back(collect(subscription));
       }
       for (auto& delivery : deliveries) deliver(delivery);

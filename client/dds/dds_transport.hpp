@@ -4,7 +4,8 @@
 // commit markers), reliable, TRANSIENT_LOCAL and KEEP_LAST, so a late joiner gets
 // the current state from the writer itself. One event thread per transport takes
 // what the readers received, assembles whole commits (client/dds/commit_assembler.hpp)
-// and runs the subscription handlers. The C API stays inside the .cpp.
+// and runs the subscription handlers. The C API stays out of this header: the .cpp
+// reaches it through client/dds's wrapper (client/dds/dds_entity.hpp and its siblings).
 //
 // Swap barriers and the clock need no server either (client/dds/sync_channels.hpp):
 // every member decides its barrier releases itself, and the participant with the

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "client/dds/dds_call.hpp"
+#include "client/dds/dds_qos.hpp"
 #include "client/dds/take_samples.hpp"
 #include "protocol/steady_clock.hpp"
 #include "sync_topics.h"
@@ -22,72 +24,56 @@ constexpr int32_t kArrivalReaderDepth = 16;
 // One outstanding ping per requester: only the newest request and reply matter.
 constexpr int32_t kClockDepth = 1;
 
-dds_entity_t checked(dds_entity_t entity, const char* what) {
-  if (entity < 0) throw ProtocolError(ErrorCode::Internal, std::string(what) + ": " + dds_strretcode(entity));
-  return entity;
-}
-
-void check_write(dds_return_t code, const char* what) {
-  if (code < 0) throw ProtocolError(ErrorCode::Timeout, std::string(what) + ": " + dds_strretcode(code));
-}
-
-dds_qos_t* sync_qos(std::chrono::milliseconds timeout, dds_durability_kind_t durability, int32_t depth) {
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(timeout.count()));
-  dds_qset_durability(qos, durability);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
+Qos sync_qos(std::chrono::milliseconds timeout, dds_durability_kind_t durability, int32_t depth) {
+  Qos qos;
+  qos.reliable(timeout).durability(durability).keep_last(depth);
   return qos;
-}
-
-// A reader and a writer of one topic, the writer with this participant's credentials.
-std::pair<dds_entity_t, dds_entity_t> open_topic(dds_entity_t participant, dds_entity_t waitset,
-                                                 const dds_topic_descriptor_t* type, const char* name,
-                                                 dds_qos_t* qos, const dds_qos_t* writer_qos, int32_t reader_depth) {
-  const auto topic = checked(dds_create_topic(participant, type, name, qos, nullptr), name);
-  dds_qos_t* writer = dds_create_qos();
-  dds_copy_qos(writer, qos);
-  dds_merge_qos(writer, writer_qos);  // adds the credentials only: qos already set the rest
-  const auto writer_entity = checked(dds_create_writer(participant, topic, writer, nullptr), name);
-  dds_delete_qos(writer);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, reader_depth);
-  const auto reader = checked(dds_create_reader(participant, topic, qos, nullptr), name);
-  dds_delete_qos(qos);
-  dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
-  dds_waitset_attach(waitset, reader, reader);
-  return {reader, writer_entity};
 }
 
 }  // namespace
 
-SyncChannels::SyncChannels(dds_entity_t participant, dds_entity_t waitset, const dds_qos_t* writer_qos,
-                           std::string self, std::chrono::milliseconds request_timeout, WriterRights& rights,
+// A reader and a writer of one topic, the writer with this participant's credentials.
+SyncChannels::Channel SyncChannels::open_channel(const Entity& participant, Waitset& waitset,
+                                                 const dds_topic_descriptor_t& type, const char* name, Qos qos,
+                                                 std::string_view credentials, int32_t reader_depth) {
+  const auto topic = create_topic(participant, type, name, qos.get());
+  Qos writer_qos(qos);
+  writer_qos.user_data(credentials);
+  auto writer = create_writer(topic, writer_qos.get());
+  Channel channel{create_reader(topic, qos.keep_last(reader_depth).get()), std::move(writer)};
+  waitset.watch(channel.reader);
+  return channel;
+}
+
+SyncChannels::SyncChannels(const Entity& participant, Waitset& waitset, std::string_view credentials, std::string self,
+                           std::chrono::milliseconds request_timeout, WriterRights& rights,
                            std::function<void(const std::string&)> on_reference)
-    : self_(std::move(self)), request_timeout_(request_timeout), rights_(rights), on_reference_(std::move(on_reference)) {
-  std::tie(arrival_reader_, arrival_writer_) =
-      open_topic(participant, waitset, &aquapool_dds_BarrierArrival_desc, "aquapool_barrier_arrival",
-                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kArrivalDepth), writer_qos,
-                 kArrivalReaderDepth);
-  std::tie(heartbeat_reader_, heartbeat_writer_) =
-      open_topic(participant, waitset, &aquapool_dds_Heartbeat_desc, "aquapool_heartbeat",
-                 sync_qos(request_timeout, DDS_DURABILITY_VOLATILE, 1), writer_qos, 1);
-  std::tie(candidate_reader_, candidate_writer_) =
-      open_topic(participant, waitset, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
-                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, 1), writer_qos, 1);
-  // TRANSIENT_LOCAL although a ping is short-lived: a reference found through its
-  // candidate sample may not have matched this writer yet (nor its reply writer this
-  // reader); the newest request and reply then still arrive once they match, instead
-  // of the ping waiting out the whole timeout.
-  std::tie(request_reader_, request_writer_) =
-      open_topic(participant, waitset, &aquapool_dds_ClockRequest_desc, "aquapool_clock_request",
-                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kClockDepth), writer_qos, kClockDepth);
-  std::tie(reply_reader_, reply_writer_) =
-      open_topic(participant, waitset, &aquapool_dds_ClockReply_desc, "aquapool_clock_reply",
-                 sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kClockDepth), writer_qos, kClockDepth);
+    : self_(std::move(self)),
+      request_timeout_(request_timeout),
+      rights_(rights),
+      on_reference_(std::move(on_reference)),
+      arrival_(open_channel(participant, waitset, aquapool_dds_BarrierArrival_desc, "aquapool_barrier_arrival",
+                            sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kArrivalDepth), credentials,
+                            kArrivalReaderDepth)),
+      heartbeat_(open_channel(participant, waitset, aquapool_dds_Heartbeat_desc, "aquapool_heartbeat",
+                              sync_qos(request_timeout, DDS_DURABILITY_VOLATILE, 1), credentials, 1)),
+      candidate_(open_channel(participant, waitset, aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
+                              sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, 1), credentials, 1)),
+      // TRANSIENT_LOCAL although a ping is short-lived: a reference found through its
+      // candidate sample may not have matched this writer yet (nor its reply writer this
+      // reader); the newest request and reply then still arrive once they match, instead
+      // of the ping waiting out the whole timeout.
+      request_(open_channel(participant, waitset, aquapool_dds_ClockRequest_desc, "aquapool_clock_request",
+                            sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kClockDepth), credentials,
+                            kClockDepth)),
+      reply_(open_channel(participant, waitset, aquapool_dds_ClockReply_desc, "aquapool_clock_reply",
+                          sync_qos(request_timeout, DDS_DURABILITY_TRANSIENT_LOCAL, kClockDepth), credentials,
+                          kClockDepth)) {
   candidates_.insert(self_);
   announced_reference_ = self_;
   aquapool_dds_ClockCandidate candidate{};
   candidate.member = self_.data();
-  check_write(dds_write(candidate_writer_, &candidate), "offering this participant as a clock reference");
+  write(candidate_.writer, &candidate, "offering this participant as a clock reference");
 }
 
 void SyncChannels::close() {
@@ -114,13 +100,13 @@ void SyncChannels::beat() {
   last_beat_ = now;
   aquapool_dds_Heartbeat sample{};
   sample.member = self_.data();
-  check_write(dds_write(heartbeat_writer_, &sample), "writing a heartbeat");
+  write(heartbeat_.writer, &sample, "writing a heartbeat");
 }
 
 void SyncChannels::take_heartbeats() {
   std::lock_guard lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
-  take_samples<aquapool_dds_Heartbeat>(heartbeat_reader_, [&](const aquapool_dds_Heartbeat& sample,
+  take_samples<aquapool_dds_Heartbeat>(heartbeat_.reader, [&](const aquapool_dds_Heartbeat& sample,
                                                                const dds_sample_info_t& info) {
     if (!info.valid_data) return;
     heard_[sample.member] = now;
@@ -139,7 +125,7 @@ void SyncChannels::lapse_silent(BarrierView& view, const std::string& group, std
 
 void SyncChannels::take_arrivals() {
   std::lock_guard lock(mutex_);
-  take_samples<aquapool_dds_BarrierArrival>(arrival_reader_, [&](const aquapool_dds_BarrierArrival& sample,
+  take_samples<aquapool_dds_BarrierArrival>(arrival_.reader, [&](const aquapool_dds_BarrierArrival& sample,
                                                                  const dds_sample_info_t& info) {
     auto& view = groups_.try_emplace(sample.group, self_).first->second;
     if (!info.valid_data) {
@@ -162,7 +148,7 @@ void SyncChannels::take_arrivals() {
 
 void SyncChannels::take_candidates() {
   std::unique_lock lock(mutex_);
-  take_samples<aquapool_dds_ClockCandidate>(candidate_reader_, [&](const aquapool_dds_ClockCandidate& sample,
+  take_samples<aquapool_dds_ClockCandidate>(candidate_.reader, [&](const aquapool_dds_ClockCandidate& sample,
                                                                    const dds_sample_info_t& info) {
     if (sample.member == self_) return;
     if (!info.valid_data) {
@@ -185,7 +171,7 @@ void SyncChannels::take_candidates() {
 void SyncChannels::answer_requests() {
   std::vector<aquapool_dds_ClockReply> replies;
   std::vector<std::string> requesters;
-  take_samples<aquapool_dds_ClockRequest>(request_reader_, [&](const aquapool_dds_ClockRequest& sample,
+  take_samples<aquapool_dds_ClockRequest>(request_.reader, [&](const aquapool_dds_ClockRequest& sample,
                                                                const dds_sample_info_t& info) {
     if (!info.valid_data || sample.reference != self_) return;
     const auto received = protocol::steady_now_ns();
@@ -197,14 +183,18 @@ void SyncChannels::answer_requests() {
     replies[i].requester = requesters[i].data();
     replies[i].reference = self_.data();
     replies[i].t3 = protocol::steady_now_ns();
-    const auto code = dds_write(reply_writer_, &replies[i]);
-    if (code < 0) spdlog::warn("DDS: could not answer a clock request of {}: {}", requesters[i], dds_strretcode(code));
+    try {
+      write(reply_.writer, &replies[i], "answering a clock request of " + requesters[i]);
+    } catch (const DdsError& error) {
+      // The requester's ping then times out; the event thread must go on.
+      spdlog::warn("DDS: {}", error.what());
+    }
   }
 }
 
 void SyncChannels::take_replies() {
   std::lock_guard lock(mutex_);
-  take_samples<aquapool_dds_ClockReply>(reply_reader_, [&](const aquapool_dds_ClockReply& sample,
+  take_samples<aquapool_dds_ClockReply>(reply_.reader, [&](const aquapool_dds_ClockReply& sample,
                                                            const dds_sample_info_t& info) {
     if (!info.valid_data || sample.requester != self_) return;
     const auto t4 = protocol::steady_now_ns();
@@ -234,7 +224,7 @@ ClockSample SyncChannels::clock_ping() {
   request.reference = const_cast<char*>(reference.c_str());
   request.ping = sequence;
   request.t1 = protocol::steady_now_ns();
-  check_write(dds_write(request_writer_, &request), "sending a clock request");
+  write(request_.writer, &request, "sending a clock request");
   lock.lock();
   // A reference that leaves cleanly disposes of its candidate at once; its answer will
   // not come, so the ping ends then rather than at the timeout.
@@ -289,7 +279,7 @@ std::optional<protocol::BarrierRelease> SyncChannels::barrier(const protocol::Ba
     sample.released_version = mine.released->version;
     sample.released_members = mine.released->members;
   }
-  check_write(dds_write(arrival_writer_, &sample), "writing a barrier arrival");
+  write(arrival_.writer, &sample, "writing a barrier arrival");
 
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   lock.lock();

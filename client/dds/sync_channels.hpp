@@ -17,15 +17,17 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
-
-#include <dds/dds.h>
+#include <string_view>
 
 #include "client/clock_sync.hpp"
 #include "client/dds/barrier_view.hpp"
+#include "client/dds/dds_entity.hpp"
+#include "client/dds/dds_qos.hpp"
+#include "client/dds/dds_waitset.hpp"
+#include "client/dds/ranked_mutex.hpp"
 #include "client/dds/writer_rights.hpp"
 #include "protocol/messages.hpp"
 
@@ -39,9 +41,10 @@ class SyncChannels {
   // when it arrives again): it was killed, or its host is too busy to say otherwise.
   static constexpr std::chrono::milliseconds kSilentAfter{150};
 
-  // `writer_qos` carries this participant's credentials; readers and writers are
-  // created in `participant` and the readers attached to `waitset`.
-  SyncChannels(dds_entity_t participant, dds_entity_t waitset, const dds_qos_t* writer_qos, std::string self,
+  // Topics, readers and writers are made in `participant`, the writers with
+  // `credentials` as USER_DATA, and the readers watched by `waitset`. They keep the
+  // participant alive until this is destroyed (client/dds/dds_entity.hpp).
+  SyncChannels(const Entity& participant, Waitset& waitset, std::string_view credentials, std::string self,
                std::chrono::milliseconds request_timeout, WriterRights& rights,
                std::function<void(const std::string& reference)> on_reference);
   SyncChannels(const SyncChannels&) = delete;
@@ -50,7 +53,7 @@ class SyncChannels {
   // Takes what the readers hold: arrivals, candidates, clock requests (answered if
   // this participant is the reference) and replies.
   void poll();
-  // Wakes every waiter; later calls throw ShuttingDown. The entities die with the participant.
+  // Wakes every waiter; later calls throw ShuttingDown.
   void close();
 
   std::optional<protocol::BarrierRelease> barrier(const protocol::BarrierArrive& arrive,
@@ -72,19 +75,22 @@ class SyncChannels {
   std::chrono::milliseconds request_timeout_;
   WriterRights& rights_;
   std::function<void(const std::string&)> on_reference_;
-  dds_entity_t arrival_reader_ = 0;
-  dds_entity_t arrival_writer_ = 0;
-  dds_entity_t heartbeat_reader_ = 0;
-  dds_entity_t heartbeat_writer_ = 0;
-  dds_entity_t candidate_reader_ = 0;
-  dds_entity_t candidate_writer_ = 0;
-  dds_entity_t request_reader_ = 0;
-  dds_entity_t request_writer_ = 0;
-  dds_entity_t reply_reader_ = 0;
-  dds_entity_t reply_writer_ = 0;
+  // One topic's reader and writer; they keep the topic alive.
+  struct Channel {
+    Entity reader;
+    Entity writer;
+  };
+  static Channel open_channel(const Entity& participant, Waitset& waitset, const dds_topic_descriptor_t& type,
+                              const char* name, Qos qos, std::string_view credentials, std::int32_t reader_depth);
 
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
+  Channel arrival_;
+  Channel heartbeat_;
+  Channel candidate_;
+  Channel request_;
+  Channel reply_;
+
+  mutable RankedMutex mutex_{LockRank::SyncState};
+  std::condition_variable_any changed_;
   bool closed_ = false;
   std::map<std::string, BarrierView> groups_;
   std::map<std::string, BarrierDecision> last_release_;  // per group, for the next arrival

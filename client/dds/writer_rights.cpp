@@ -4,19 +4,20 @@
 
 #include <spdlog/spdlog.h>
 
+#include "client/dds/dds_qos.hpp"
 #include "client/dds/take_samples.hpp"
 #include "protocol/error.hpp"
 
 namespace aquapool::client::dds {
 
-WriterRights::WriterRights(dds_entity_t participant, std::string token, protocol::AccessRights rights)
-    : publications_(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr)),
-      token_(std::move(token)),
-      rights_(std::move(rights)) {
-  if (publications_ < 0) {
-    throw protocol::ProtocolError(protocol::ErrorCode::Internal, std::string("creating the DCPSPublication reader: ") +
-                                                                     dds_strretcode(publications_));
-  }
+WriterRights::WriterRights(const Entity& participant, std::string token, protocol::AccessRights rights)
+    : token_(std::move(token)),
+      rights_(std::move(rights)),
+      publications_(create_builtin_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION)) {}
+
+void WriterRights::close() {
+  std::lock_guard lock(mutex_);
+  publications_.reset();
 }
 
 bool WriterRights::may_write(dds_instance_handle_t publication, std::string_view pool) {
@@ -70,6 +71,7 @@ const WriterRights::Writer* WriterRights::writer(dds_instance_handle_t publicati
 }
 
 void WriterRights::learn_publications() {
+  if (!publications_) return;
   const auto now = std::chrono::steady_clock::now();
   take_samples<dds_builtintopic_endpoint_t>(publications_, [&](const dds_builtintopic_endpoint_t& endpoint,
                                                                const dds_sample_info_t& info) {
@@ -78,14 +80,8 @@ void WriterRights::learn_publications() {
       ParticipantGuid guid{};
       std::copy(std::begin(endpoint.participant_key.v), std::end(endpoint.participant_key.v), guid.begin());
       entry.participant = guid_hex(guid);
-      void* data = nullptr;
-      std::size_t size = 0;
-      std::string user_data;
-      if (endpoint.qos != nullptr && dds_qget_userdata(endpoint.qos, &data, &size) && data != nullptr) {
-        user_data.assign(static_cast<const char*>(data), size);
-        dds_free(data);
-      }
-      entry.identity = check_writer_credentials(token_, guid, user_data);
+      const auto user_data = endpoint.qos != nullptr ? user_data_of(*endpoint.qos) : std::nullopt;
+      entry.identity = check_writer_credentials(token_, guid, user_data.value_or(""));
       writers_.emplace(info.instance_handle, std::move(entry));
     }
     if (info.instance_state != DDS_IST_ALIVE) {

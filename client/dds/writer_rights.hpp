@@ -16,7 +16,6 @@
 
 #include <chrono>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -25,6 +24,8 @@
 
 #include <dds/dds.h>
 
+#include "client/dds/dds_entity.hpp"
+#include "client/dds/ranked_mutex.hpp"
 #include "client/dds/writer_credentials.hpp"
 #include "protocol/access_rights.hpp"
 
@@ -36,9 +37,8 @@ class WriterRights {
   // participant that is not stalled for longer.
   static constexpr std::chrono::seconds kRemembered{60};
 
-  // Opens the built-in publication reader on `participant`, which deletes it with
-  // itself.
-  WriterRights(dds_entity_t participant, std::string token, protocol::AccessRights rights);
+  // Opens the built-in publication reader on `participant`.
+  WriterRights(const Entity& participant, std::string token, protocol::AccessRights rights);
   WriterRights(const WriterRights&) = delete;
   WriterRights& operator=(const WriterRights&) = delete;
 
@@ -47,6 +47,9 @@ class WriterRights {
   bool may_allocate(dds_instance_handle_t publication, std::string_view pool);
   // For barrier arrivals and clock samples: any role, as on TCP, but the token proven.
   bool authenticated(dds_instance_handle_t publication, std::string_view what);
+  // Deletes the publication reader, so this no longer keeps the participant alive;
+  // later checks know only the writers learnt before.
+  void close();
 
  private:
   struct Writer {
@@ -62,10 +65,10 @@ class WriterRights {
   // Caller holds mutex_. Takes the publications announced or gone since the last call.
   void learn_publications();
 
-  dds_entity_t publications_ = 0;
   std::string token_;
   protocol::AccessRights rights_;
-  std::mutex mutex_;
+  RankedMutex mutex_{LockRank::WriterRights};
+  Entity publications_;  // guarded by mutex_, since close() may run beside a check
   std::map<dds_instance_handle_t, Writer> writers_;
   std::set<std::pair<dds_instance_handle_t, std::string>, std::less<>> warned_;  // writer, subject + reason
 };

@@ -17,6 +17,7 @@
 #include "client/dds/dds_qos.hpp"
 #include "client/dds/dds_transport.hpp"
 #include "client/dds/dds_waitset.hpp"
+#include "client/dds/take_samples.hpp"
 #include "sync_topics.h"
 
 namespace aquapool::client::dds {
@@ -55,6 +56,9 @@ TEST(DdsEntityTest, AFailingCallThrowsADdsErrorNamingTheCallAndTheTransportsCode
        "dds_create_guardcondition", ErrorCode::Internal},
       {"a write without a writer", [&] { write(none, nullptr, "writing nothing"); }, "dds_write", ErrorCode::Timeout},
       {"a GUID without an entity", [&] { guid_of(none); }, "dds_get_guid", ErrorCode::Internal},
+      {"a take without a reader",
+       [&] { take_samples<aquapool_dds_Heartbeat>(none, [](const auto&, const auto&) {}); }, "dds_take",
+       ErrorCode::Internal},
   };
   for (const auto& c : cases) {
     try {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "client/dds/dds_entity.hpp"
 #include "client/dds/dds_transport.hpp"
 #include "client/dds/writer_rights.hpp"
 #include "protocol/access_rights.hpp"
@@ -32,22 +33,21 @@ class WriterRightsTest : public ::testing::Test {
     domain_ = static_cast<dds_domainid_t>(options.dds_domain);
     opener_.emplace(options);  // opens the domain with the project's loopback config
     opener_->connect();
-    participant_ = dds_create_participant(domain_, nullptr, nullptr);
-    ASSERT_GT(participant_, 0);
+    participant_ = create_participant(domain_, default_dds_config_path());
     dds_qos_t* qos = dds_create_qos();
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
     dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 16);
-    const auto topic = dds_create_topic(participant_, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
+    const auto topic = dds_create_topic(participant_.get(), &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate",
                                         qos, nullptr);
-    reader_ = dds_create_reader(participant_, topic, qos, nullptr);
+    reader_ = dds_create_reader(participant_.get(), topic, qos, nullptr);
     dds_delete_qos(qos);
     ASSERT_GT(reader_, 0);
     rights_.emplace(participant_, kToken, protocol::AccessRights::defaults());
   }
   void TearDown() override {
     rights_.reset();
-    dds_delete(participant_);
+    participant_.reset();
   }
 
   // Whether this participant's rights let through the one sample a writer with
@@ -99,7 +99,7 @@ class WriterRightsTest : public ::testing::Test {
 
   dds_domainid_t domain_ = 0;
   std::optional<DdsTransport> opener_;
-  dds_entity_t participant_ = 0;
+  Entity participant_;
   dds_entity_t reader_ = 0;
 };
 
