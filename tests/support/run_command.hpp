@@ -4,12 +4,9 @@
 
 #include <string>
 
-namespace aquapool::test {
+#include "tests/support/process.hpp"
 
-struct RunResult {
-  int exit_code = 0;   // -signal if killed
-  std::string output;  // stdout and stderr together
-};
+namespace aquapool::test {
 
 // The exit status in a wait() status word, or -signal if the process was killed.
 int exit_code_of(int wait_status);
