@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "protocol/auth_proof.hpp"
+#include "tests/support/server_stats.hpp"
 
 namespace aquapool::test {
 
@@ -134,6 +135,13 @@ std::unique_ptr<RawClient> connect_as(std::uint16_t port, const std::string& tok
   const auto answer = client->handshake(token, name, role);
   if (!std::holds_alternative<protocol::Welcome>(answer)) throw std::runtime_error("handshake refused");
   return client;
+}
+
+std::uint64_t server_stat(RawClient& client, std::string_view name) {
+  const auto reply = client.call(protocol::StatsRequest{});
+  const auto* stats = std::get_if<protocol::Stats>(&reply);
+  if (stats == nullptr) throw std::runtime_error("the server did not answer the Stats request with its counters");
+  return stat_value(stats->entries, name);
 }
 
 }  // namespace aquapool::test

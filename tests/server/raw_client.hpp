@@ -10,6 +10,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <variant>
 
 #include "protocol/codec.hpp"
@@ -70,6 +71,10 @@ T RawClient::receive_as(std::chrono::milliseconds timeout) {
   throw std::runtime_error("unexpected message " +
                            std::string(protocol::message_type_name(protocol::type_of(envelope.message))));
 }
+
+// One of the server's counters (tests/support/server_stats.hpp), asked with a Stats
+// request on `client`'s connection; throws if the server answers with an error.
+std::uint64_t server_stat(RawClient& client, std::string_view name);
 
 // A client that has completed the handshake; throws if the server refused it.
 std::unique_ptr<RawClient> connect_as(std::uint16_t port, const std::string& token, const std::string& role,

@@ -4,20 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <thread>
-
-#include "raw_client.hpp"
+#include "tests/server/raw_client.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::test {
 namespace {
-
-std::uint64_t stat_value(const protocol::Stats& stats, const std::string& name) {
-  for (const auto& e : stats.entries) {
-    if (e.name == name) return e.value;
-  }
-  return 0;
-}
 
 TEST(ReplyQueueIntegrationTest, AClientThatNeverReadsIsThrottledAndCounted) {
   ServerProcess server;
@@ -31,15 +23,10 @@ TEST(ReplyQueueIntegrationTest, AClientThatNeverReadsIsThrottledAndCounted) {
 
   RawClient observer(server.port());
   ASSERT_TRUE(std::holds_alternative<protocol::Welcome>(observer.handshake("", "observer", "node")));
-  const auto deadline = std::chrono::steady_clock::now() + 10s;  // a hang guard only
-  std::uint64_t breaches = 0;
-  while (breaches == 0 && std::chrono::steady_clock::now() < deadline) {
-    const auto stats = observer.call(protocol::StatsRequest{});
-    ASSERT_TRUE(std::holds_alternative<protocol::Stats>(stats));
-    breaches = stat_value(std::get<protocol::Stats>(stats), "aquapool_limit_breaches_total{limit=\"reply_queue\"}");
-    if (breaches == 0) std::this_thread::sleep_for(20ms);
-  }
-  EXPECT_GE(breaches, 1u);  // once per stall; a stall may end and start again while the kernel buffers fill
+  // At least once: once per stall, and a stall may end and start again while the kernel buffers fill.
+  EXPECT_TRUE(eventually("a breach of the reply queue limit", [&] {
+    return server_stat(observer, "aquapool_limit_breaches_total{limit=\"reply_queue\"}") >= 1;
+  }, {.interval = 20ms}));
   // The observer was served throughout; the greedy client still gets every reply once it reads.
   for (std::uint32_t i = 0; i < 40; ++i) {
     const auto envelope = greedy.receive();

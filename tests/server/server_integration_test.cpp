@@ -8,6 +8,7 @@
 
 #include "protocol/auth_proof.hpp"
 #include "tests/server/raw_client.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::test {
@@ -74,7 +75,8 @@ TEST(ServerIntegrationTest, AWrongTokenIsRefusedBeforeAnyPoolOperation) {
   EXPECT_EQ(error_code(reply), ErrorCode::AuthFailed);
   client.send(2, protocol::ListPools{});
   EXPECT_TRUE(client.wait_closed());
-  EXPECT_NE(server.log().find("authentication failed"), std::string::npos);
+  auto observer = connect_as(server.port(), kToken, "node", "observer");
+  EXPECT_EQ(server_stat(*observer, "aquapool_auth_failures_total"), 1u);
 }
 
 TEST(ServerIntegrationTest, AnUnknownRoleIsRefusedNamingIt) {
@@ -298,14 +300,10 @@ TEST(ServerIntegrationTest, ASubscriberThatStopsReadingDelaysNobody) {
     disconnected = true;
   }
   if (disconnected) {
-    EXPECT_NE(server.log().find("slow subscriber disconnected"), std::string::npos) << server.log();
+    EXPECT_EQ(server_stat(*writer, "aquapool_slow_disconnects_total"), 1u);
   } else {
     EXPECT_LT(updates, kCommits);
   }
-}
-
-bool log_contains(const ServerProcess& server, const std::string& text) {
-  return server.log().find(text) != std::string::npos;
 }
 
 TEST(ServerIntegrationTest, AStuckSubscriberIsDisconnectedByTheWriteTimeout) {
@@ -316,15 +314,14 @@ TEST(ServerIntegrationTest, AStuckSubscriberIsDisconnectedByTheWriteTimeout) {
   auto stuck = connect_as(server.port(), "", "node", "stuck", 4096);
   stuck->send(1, protocol::Subscribe{info.pool_id});
 
-  // Commit until the server gives up on the stuck subscriber (a hang guard bounds it).
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  // Commit until the server gives up on the stuck subscriber.
   std::uint32_t commits = 0;
-  while (!log_contains(server, "slow subscriber disconnected") && std::chrono::steady_clock::now() < deadline) {
+  ASSERT_TRUE(eventually("the write timeout to disconnect a subscriber", [&] {
     writer->call(batch(info.pool_id, commits % 64, kElementSize, static_cast<std::byte>(commits)));
     ++commits;
-  }
-  ASSERT_TRUE(log_contains(server, "'stuck' as node): slow subscriber disconnected")) << server.log();
-  EXPECT_TRUE(stuck->wait_closed());
+    return server_stat(*writer, "aquapool_slow_disconnects_total") == 1;
+  }, {.time = 60s, .interval = 0ms}));
+  EXPECT_TRUE(stuck->wait_closed()) << "another connection than the stuck one was closed";
   // The writer is unaffected.
   EXPECT_TRUE(std::holds_alternative<protocol::WriteAck>(writer->call(batch(info.pool_id, 0, kElementSize, std::byte{1}))));
 }
@@ -342,14 +339,12 @@ TEST(ServerIntegrationTest, AClientThatNeverReadsItsRepliesCannotGrowTheServer) 
       // The server closed the connection: the point of the test.
     }
   });
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
   long peak_rss = 0;
-  while (!log_contains(server, "slow subscriber disconnected") && std::chrono::steady_clock::now() < deadline) {
+  EXPECT_TRUE(eventually("the write timeout to disconnect the greedy client", [&] {
     peak_rss = std::max(peak_rss, rss_mib(server.pid()));
-    std::this_thread::sleep_for(10ms);
-  }
+    return server_stat(*writer, "aquapool_slow_disconnects_total") == 1;
+  }, {.time = 60s, .interval = 10ms}));
   sender.join();
-  EXPECT_TRUE(log_contains(server, "slow subscriber disconnected")) << server.log();
   EXPECT_LT(peak_rss, 200);
   EXPECT_TRUE(std::holds_alternative<protocol::PoolList>(writer->call(protocol::ListPools{})));
 }
@@ -405,6 +400,7 @@ TEST(ServerIntegrationTest, SigtermStopsCleanlyWithExitZero) {
   allocate(*client, "scene", 1, 4);
   EXPECT_EQ(server.stop(), 0);
   EXPECT_TRUE(client->wait_closed());
+  // Its last words: no one is left to ask for the counters.
   EXPECT_NE(server.log().find("stopped: connections=1"), std::string::npos) << server.log();
 }
 
