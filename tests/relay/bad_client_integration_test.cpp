@@ -6,23 +6,21 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <thread>
 
 #include "bench/bad_clients.hpp"
 #include "client/client.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::bench {
 namespace {
 
 using namespace std::chrono_literals;
+using test::eventually;
 
 client::ClientOptions to(std::uint16_t port, const std::string& role) {
-  client::ClientOptions o;
-  o.port = port;
-  o.role = role;
-  o.client_name = "good-" + role;
-  return o;
+  return test::client_options(port, role, "good-" + role);
 }
 
 TEST(BadClientIntegrationTest, EveryBadConnectionIsClosedAndTheGoodClientIsServedThroughout) {
@@ -35,27 +33,35 @@ TEST(BadClientIntegrationTest, EveryBadConnectionIsClosedAndTheGoodClientIsServe
     seen = state.version();
   });
 
-  const std::vector<BadClientKind> kinds{BadClientKind::OversizedLength, BadClientKind::Garbage,
-                                         BadClientKind::SilentHandshake, BadClientKind::ConnectionFlood};
+  const std::vector<BadClientKind> closed_kinds{BadClientKind::OversizedLength, BadClientKind::Garbage,
+                                                BadClientKind::SilentHandshake};
+  std::vector<BadClientKind> kinds = closed_kinds;
+  kinds.push_back(BadClientKind::ConnectionFlood);
   BadClients bad(server.port(), kinds, 24);
+  // The good client writes while the bad ones run, until the server has answered
+  // every kind: a silent handshake once its timeout came round, the flood at the limit.
+  const auto every_kind_answered = [&] {
+    for (const auto kind : closed_kinds) {
+      if (bad.counts(kind).closed_by_server.load() == 0) return false;
+    }
+    return bad.counts(BadClientKind::ConnectionFlood).refused.load() > 0;
+  };
+  std::uint64_t writes = 0;
   std::uint64_t last = 0;
-  for (int i = 0; i < 200; ++i) {
-    last = writer.write_element(pool, 1, std::vector<std::byte>(16, std::byte{static_cast<unsigned char>(i)})).version;
-    std::this_thread::sleep_for(10ms);
-  }
-  std::this_thread::sleep_for(500ms);  // a silent handshake's timeout comes round at least once
+  const auto answered = eventually("the server to answer every kind of bad client while 50 writes go through", [&] {
+    last = writer.write_element(pool, 1, std::vector<std::byte>(16, std::byte{static_cast<unsigned char>(writes)})).version;
+    ++writes;
+    return writes >= 50 && every_kind_answered();
+  }, {.interval = 10ms});
   bad.stop();
 
-  EXPECT_EQ(last, 200u);
-  const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (seen.load() != last && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
-  EXPECT_EQ(seen.load(), last);
-  for (const auto kind : {BadClientKind::OversizedLength, BadClientKind::Garbage, BadClientKind::SilentHandshake}) {
+  EXPECT_TRUE(answered);
+  EXPECT_EQ(last, writes) << "a good write was lost";
+  EXPECT_TRUE(eventually("the subscriber holds the last write", [&] { return seen.load() == last; }));
+  for (const auto kind : closed_kinds) {
     SCOPED_TRACE(bad_client_name(kind));
-    EXPECT_GT(bad.counts(kind).closed_by_server.load(), 0u);
     EXPECT_EQ(bad.counts(kind).unanswered.load(), 0u) << "the server left a bad connection open";
   }
-  EXPECT_GT(bad.counts(BadClientKind::ConnectionFlood).refused.load(), 0u) << "the flood never hit the limit";
   EXPECT_TRUE(subscriber.connected());
   EXPECT_TRUE(writer.connected());
 }
