@@ -7,25 +7,19 @@
 #include <atomic>
 #include <cstring>
 #include <mutex>
-#include <thread>
 
 #include "client/client.hpp"
 #include "relay/relay.hpp"
 #include "server/change_history.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::relay {
 namespace {
 
-using namespace std::chrono_literals;
-using Clock = std::chrono::steady_clock;
-
 client::ClientOptions to(std::uint16_t port, const std::string& role) {
-  client::ClientOptions o;
-  o.port = port;
-  o.role = role;
-  o.client_name = "resume-" + role;
-  return o;
+  return test::client_options(port, role, "resume-" + role);
 }
 
 std::vector<std::byte> floats(float value) {
@@ -73,9 +67,8 @@ class ResumeIntegrationTest : public ::testing::Test {
     while_away(writer, pool);
     const auto final_version = writer.attach("resumed").info_at_attach().version;
     relay_.set_faults({});
-    const auto deadline = Clock::now() + 10s;
-    while (held.load() != final_version && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
-    EXPECT_EQ(held.load(), final_version);
+    EXPECT_TRUE(test::eventually("the subscriber holds the writer's final version",
+                                 [&] { return held.load() == final_version; }));
     std::lock_guard lock(seen.mutex);
     return seen.updates;
   }
