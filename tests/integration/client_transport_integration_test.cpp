@@ -17,6 +17,7 @@
 #include "client/client.hpp"
 #include "pools/elements.hpp"
 #include "tests/integration/commit_observer.hpp"
+#include "tests/support/client_options.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::client {
@@ -40,16 +41,8 @@ class ClientTransportIntegrationTest : public ::testing::TestWithParam<std::stri
   }
 
   ClientOptions options_for(const std::string& name, const std::string& role) const {
-    ClientOptions options;
-    options.transport = GetParam();
-    options.client_name = name;
-    options.role = role;
-    options.request_timeout = 5s;  // generous: ASan and a busy 2-core machine
-    options.connect_timeout = 5s;
-    if (server) options.port = server->port();
-    // Its own domain, so parallel test processes never share pools; a replay deep
-    // enough that an unpaced writer of these few commits never forces a re-read.
-    options.dds_domain = 1 + static_cast<std::uint32_t>(getpid()) % 200;
+    auto options = server ? test::client_options(server->port(), role, name) : test::dds_client_options(role, name);
+    // A replay deep enough that an unpaced writer of these few commits never forces a re-read.
     options.dds_history_depth = 128;
     return options;
   }
@@ -187,17 +180,26 @@ TEST_P(ClientTransportIntegrationTest, BadRequestsFailWithTheirCodeAndChangeNoth
 }
 
 TEST_P(ClientTransportIntegrationTest, ClockOffsetOnOneHostIsSmall) {
-  Client client(options_for("clock", "node"));
+  auto options = options_for("clock", "node");
+  options.clock_interval = std::chrono::hours(1);  // the constructor's burst only: the estimate holds still
+  Client client(options);
   const auto estimate = client.clock_estimate();
   ASSERT_GT(estimate.samples, 0u);
-  // One host, one CLOCK_MONOTONIC: the true offset is 0; the bound only excludes
-  // a wrong formula (which would be off by the whole round trip or worse).
-  EXPECT_LT(std::abs(estimate.offset_ns), 5'000'000) << "offset " << estimate.offset_ns << " ns";
+  // One host, one CLOCK_MONOTONIC: the true offset is 0, and the fastest exchange
+  // bounds the error by half its round trip. A wrong formula would be off by the
+  // whole round trip or worse.
   EXPECT_GE(estimate.rtt_ns, 0);
-  const auto local = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                         std::chrono::steady_clock::now().time_since_epoch())
-                         .count();
-  EXPECT_LT(std::abs(client.server_now_ns() - local), 50'000'000);
+  EXPECT_LE(std::abs(estimate.offset_ns), estimate.rtt_ns / 2 + 1) << "offset " << estimate.offset_ns << " ns";
+  // server_now_ns() is this host's clock moved by the estimate.
+  const auto local_ns = [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
+  const auto before = local_ns();
+  const auto server_now = client.server_now_ns();
+  const auto after = local_ns();
+  EXPECT_GE(server_now, before + estimate.offset_ns);
+  EXPECT_LE(server_now, after + estimate.offset_ns);
 }
 
 TEST_P(ClientTransportIntegrationTest, BarrierReleasesAllMembersTogether) {
