@@ -5,16 +5,16 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
-#include <thread>
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::client {
 namespace {
 
-using namespace std::chrono_literals;
 using test::ServerProcess;
 
 const std::string kToken = "ctl-secret";
@@ -31,14 +31,19 @@ class CtlIntegrationTest : public ::testing::Test {
 
   void SetUp() override { std::ofstream(token_file) << kToken << '\n'; }
 
-  test::RunResult ctl(const std::string& role, const std::string& arguments) {
-    return test::run_command(std::string(AQUAPOOL_CTL_PATH) + " --server 127.0.0.1:" + std::to_string(server.port()) +
-                             " --token-file " + token_file + " --role " + role + " " + arguments);
+  // aquapool-ctl as `role` with what follows on its command line.
+  std::vector<std::string> ctl_argv(const std::string& role, std::vector<std::string> arguments) const {
+    arguments.insert(arguments.begin(), {AQUAPOOL_CTL_PATH, "--server", "127.0.0.1:" + std::to_string(server.port()),
+                                         "--token-file", token_file, "--role", role});
+    return arguments;
+  }
+  test::RunResult ctl(const std::string& role, std::vector<std::string> arguments) const {
+    return test::run(ctl_argv(role, std::move(arguments)));
   }
 };
 
 TEST_F(CtlIntegrationTest, ListShowsDeclaredPools) {
-  const auto run = ctl("node", "list");
+  const auto run = ctl("node", {"list"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("heads"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("projector"), std::string::npos) << run.output;
@@ -46,13 +51,13 @@ TEST_F(CtlIntegrationTest, ListShowsDeclaredPools) {
 }
 
 TEST_F(CtlIntegrationTest, WriteMergesFieldsAndDumpShowsThem) {
-  const auto first = ctl("admin", "write heads 1 '{\"near\": 0.25}'");
+  const auto first = ctl("admin", {"write", "heads", "1", R"({"near": 0.25})"});
   ASSERT_EQ(first.exit_code, 0) << first.output;
   EXPECT_EQ(first.output, "version 1\n");
-  const auto second = ctl("admin", "write heads 1 '{\"eye\": [0, 1.5, 2]}'");
+  const auto second = ctl("admin", {"write", "heads", "1", R"({"eye": [0, 1.5, 2]})"});
   ASSERT_EQ(second.exit_code, 0) << second.output;
   EXPECT_EQ(second.output, "version 2\n");
-  const auto dump = ctl("node", "dump heads");
+  const auto dump = ctl("node", {"dump", "heads"});
   ASSERT_EQ(dump.exit_code, 0) << dump.output;
   const auto json = nlohmann::json::parse(dump.output);
   EXPECT_EQ(json["version"], 2);
@@ -64,48 +69,44 @@ TEST_F(CtlIntegrationTest, WriteMergesFieldsAndDumpShowsThem) {
 }
 
 TEST_F(CtlIntegrationTest, ErrorsNameTheServersCodeAndExitNonZero) {
-  const auto denied = ctl("node", "write blocks 0 '[1, 2]'");
+  const auto denied = ctl("node", {"write", "blocks", "0", "[1, 2]"});
   EXPECT_NE(denied.exit_code, 0);
   EXPECT_NE(denied.output.find("permission_denied"), std::string::npos) << denied.output;
-  const auto unknown = ctl("node", "dump nowhere");
+  const auto unknown = ctl("node", {"dump", "nowhere"});
   EXPECT_NE(unknown.exit_code, 0);
   EXPECT_NE(unknown.output.find("unknown_pool"), std::string::npos) << unknown.output;
 }
 
 TEST_F(CtlIntegrationTest, WatchPrintsUpdatesUntilTheCount) {
-  std::atomic<bool> watching{true};
-  std::thread writer([&] {
-    ClientOptions options;
-    options.port = server.port();
-    options.role = "admin";
-    options.token = kToken;
-    Client client(options);
-    const auto blocks = client.attach("blocks");
-    // Until the watcher has seen two updates; it may subscribe after any of these.
-    for (float v = 1; watching.load() && v < 10000; ++v) {
-      client.write_element(blocks, 2, pools::encode_floats(std::vector<float>{v, v}));
-      std::this_thread::sleep_for(20ms);
-    }
-  });
-  const auto run = ctl("node", "watch blocks --count 2 --seconds 30");
-  watching.store(false);
-  writer.join();
-  ASSERT_EQ(run.exit_code, 0) << run.output;
+  auto options = test::client_options(server.port(), "admin");
+  options.token = kToken;
+  Client client(options);
+  const auto blocks = client.attach("blocks");
+  test::Process watch({.argv = ctl_argv("node", {"watch", "blocks", "--count", "2", "--seconds", "30"})});
+  watch.wait_for_output("\"snapshot\"");
+  // One commit at a time, each after the watcher printed the last, so that none is
+  // coalesced into another. (The JSON's keys are sorted: "version" comes last.)
+  for (float v = 1; v <= 2; ++v) {
+    const auto version = client.write_element(blocks, 2, pools::encode_floats(std::vector<float>{v, v})).version;
+    watch.wait_for_output("\"version\":" + std::to_string(version) + "}");
+  }
+  ASSERT_EQ(watch.wait(), 0) << watch.output();
+  const auto output = watch.output();
   std::size_t updates = 0;
   std::size_t from = 0;
-  while (from < run.output.size()) {
-    const auto end = run.output.find('\n', from);
-    const auto text = run.output.substr(from, end - from);
-    from = end == std::string::npos ? run.output.size() : end + 1;
+  while (from < output.size()) {
+    const auto end = output.find('\n', from);
+    const auto text = output.substr(from, end - from);
+    from = end == std::string::npos ? output.size() : end + 1;
     if (text.empty() || text.front() != '{') continue;  // a log line on stderr
     const auto line = nlohmann::json::parse(text);
     if (line.contains("snapshot")) continue;
     ++updates;
-    EXPECT_GE(line["commits"].get<int>(), 1);
+    EXPECT_EQ(line["commits"].get<int>(), 1);
     EXPECT_EQ(line["ranges"][0]["first"], 2);
     EXPECT_TRUE(line.contains("latency_ms"));
   }
-  EXPECT_EQ(updates, 2u) << run.output;
+  EXPECT_EQ(updates, 2u) << output;
 }
 
 }  // namespace
