@@ -13,11 +13,14 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
 #include "tests/integration/commit_observer.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::client {
@@ -42,13 +45,8 @@ const std::string kConfig = R"({
 })";
 
 ClientOptions options_for(const ServerProcess& server, const std::string& name, const std::string& role) {
-  ClientOptions options;
-  options.port = server.port();
-  options.client_name = name;
-  options.role = role;
+  auto options = test::client_options(server.port(), role, name);
   options.token = kToken;
-  options.request_timeout = 5s;  // generous: ASan and a busy 2-core machine
-  options.connect_timeout = 5s;
   return options;
 }
 
@@ -192,18 +190,18 @@ TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
   }
 
   server.restart();
-  // The writer reconnects in the background; write until it is back (hang-guarded).
-  const auto deadline = std::chrono::steady_clock::now() + kHangGuard;
-  bool written = false;
-  while (!written && std::chrono::steady_clock::now() < deadline) {
+  // The writer reconnects in the background; write until it is back.
+  std::optional<ErrorCode> other_failure;
+  ASSERT_TRUE(test::eventually("a write to the restarted server", [&] {
     try {
       writer.write(scene, uniform_batch(3.0f));
-      written = true;
+      return true;
     } catch (const ProtocolError& e) {
-      ASSERT_EQ(e.code(), ErrorCode::Timeout) << e.what();
+      if (e.code() != ErrorCode::Timeout) other_failure = e.code();
+      return other_failure.has_value();
     }
-  }
-  ASSERT_TRUE(written);
+  }));
+  ASSERT_FALSE(other_failure) << "a write failed with " << protocol::error_code_name(*other_failure);
   ASSERT_TRUE(seen.wait_for_value(3.0f)) << "the subscription did not resume after the restart";
   EXPECT_EQ(seen.torn, 0u);
 
@@ -217,11 +215,7 @@ TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
              return e.state == ConnectionState::Connected && e.reconnected;
            });
   };
-  const auto event_deadline = std::chrono::steady_clock::now() + kHangGuard;
-  while (!reconnected_after_drop() && std::chrono::steady_clock::now() < event_deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  EXPECT_TRUE(reconnected_after_drop()) << "no Disconnected then Connected(reconnected) event";
+  EXPECT_TRUE(test::eventually("a Disconnected then a Connected(reconnected) event", reconnected_after_drop));
 }
 
 }  // namespace

@@ -13,10 +13,11 @@
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
+#include "tests/support/eventually.hpp"
 
 namespace aquapool::client::test_support {
 
-inline constexpr auto kHangGuard = std::chrono::seconds(30);
+using aquapool::test::kHangGuard;
 inline constexpr std::uint32_t kElements = 16;
 inline constexpr std::uint32_t kFloats = 8;
 

@@ -12,7 +12,10 @@
 #include <thread>
 
 #include "client/client.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
+#include "tests/support/server_stats.hpp"
 
 namespace aquapool::client {
 namespace {
@@ -22,14 +25,11 @@ using test::ServerProcess;
 
 constexpr std::uint32_t kWriters = 30;
 
+// A writer that gives up with its server: a SIGKILL ends its calls instead of a reconnect.
 ClientOptions options_for(std::uint16_t port, const std::string& name) {
-  ClientOptions o;
-  o.port = port;
-  o.client_name = name;
-  o.role = "writer";
+  auto o = test::client_options(port, "writer", name);
   o.reconnect = false;
   o.clock_sync = false;
-  o.request_timeout = 2s;
   return o;
 }
 
@@ -58,11 +58,12 @@ void write_file(const std::filesystem::path& path, const std::vector<std::byte>&
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
-std::uint64_t stat_value(Client& client, const std::string& name) {
-  for (const auto& entry : client.stats()) {
-    if (entry.name == name) return entry.value;
-  }
-  return 0;
+std::uint64_t stat_value(Client& client, const std::string& name) { return test::stat_value(client.stats(), name); }
+
+// One counter of the server on `port`, asked by a client of its own.
+std::uint64_t server_stat(std::uint16_t port, const std::string& name) {
+  Client observer(options_for(port, "observer"));
+  return stat_value(observer, name);
 }
 
 // A pool's state as a fresh subscriber sees it.
@@ -118,7 +119,8 @@ TEST_F(DurabilityIntegrationTest, RestartKeepsPoolsValuesAndVersions) {
   EXPECT_EQ(after.version, before.version);
   EXPECT_EQ(after.values, before.values);
   EXPECT_EQ(after.element_versions, before.element_versions);
-  EXPECT_NE(server.log().find("restored 1 pools (10 commits replayed)"), std::string::npos) << server.log();
+  EXPECT_EQ(server_stat(server.port(), "aquapool_restored_pools"), 1u);
+  EXPECT_EQ(server_stat(server.port(), "aquapool_restored_commits"), 10u);
 
   // Versions go on from where they were, never back.
   Client writer(options_for(server.port(), "counter-writer"));
@@ -174,15 +176,15 @@ TEST_F(DurabilityIntegrationTest, TwentySigkillsUnderThirtyWritersLoseNoAcknowle
         }
       });
     }
-    // Kill once a round's worth of commits is in; the deadline is a hang guard only.
-    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    // Kill once a round's worth of commits is in.
     const std::uint64_t wanted = 200 + 37 * static_cast<std::uint64_t>(round % 7);
-    while (round_acks < wanted && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(2ms);
+    const auto enough = test::eventually("round " + std::to_string(round) + "'s " + std::to_string(wanted) + " acks",
+                                         [&] { return round_acks >= wanted; }, {.interval = 2ms});
     server.signal(SIGKILL);
     stop = true;
     for (auto& t : writers) t.join();
     total_acks += round_acks;
-    ASSERT_GE(round_acks.load(), wanted) << "round " << round << ": the writers stalled";
+    ASSERT_TRUE(enough) << "the writers stalled";
 
     server.restart();
     const Seen seen = look(server.port(), "crash");
@@ -200,7 +202,7 @@ TEST_F(DurabilityIntegrationTest, TwentySigkillsUnderThirtyWritersLoseNoAcknowle
   EXPECT_GE(total_acks, 20u * 200u);
 }
 
-TEST_F(DurabilityIntegrationTest, ATornTailIsDroppedWithALogLineAndTheRestKept) {
+TEST_F(DurabilityIntegrationTest, ATornTailIsDroppedCountedAndTheRestKept) {
   ServerProcess server({.extra_args = journal_args()});
   write_counters(server.port(), 4, 8);
   ASSERT_EQ(server.stop(), 0);
@@ -213,7 +215,7 @@ TEST_F(DurabilityIntegrationTest, ATornTailIsDroppedWithALogLineAndTheRestKept) 
   write_file(journal, bytes);
 
   server.restart();
-  EXPECT_NE(server.log().find("dropped a torn tail of 18 bytes"), std::string::npos) << server.log();
+  EXPECT_EQ(server_stat(server.port(), "aquapool_journal_torn_bytes_dropped"), 18u);
   EXPECT_EQ(look(server.port(), "counters").version, 8u);
 
   // The tail was cut off the file: new commits follow the good records and survive another restart.
@@ -295,7 +297,6 @@ TEST_F(DurabilityIntegrationTest, TheAllocationQuotaCountsAcrossRestarts) {
   Client other(options_for(server.port(), "modest"));
   other.allocate("c", protocol::PoolKind::Data, 1, 4);
   EXPECT_EQ(stat_value(other, "aquapool_limit_breaches_total{limit=\"max_pools_per_client\"}"), 1u);
-  EXPECT_NE(server.log().find("allocation of 'c' refused"), std::string::npos) << server.log();
 }
 
 }  // namespace

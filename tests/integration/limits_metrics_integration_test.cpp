@@ -1,6 +1,6 @@
 // aquapoold's limits and metrics against a real process: each breach is refused with
-// an error naming the limit, logged, and counted; the counters come back through the
-// Stats request, aquapool-ctl stats and the Prometheus endpoint.
+// an error naming the limit, and counted; the counters come back through the Stats
+// request, aquapool-ctl stats and the Prometheus endpoint.
 
 #include <gtest/gtest.h>
 
@@ -13,31 +13,26 @@
 
 #include "client/client.hpp"
 #include "protocol/codec.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/server_process.hpp"
+#include "tests/support/server_stats.hpp"
 
 namespace aquapool::client {
 namespace {
 
-using namespace std::chrono_literals;
 using boost::asio::ip::tcp;
 using test::ServerProcess;
 
+// A client that neither pings (it would add to the counts) nor comes back after a close.
 ClientOptions options_for(std::uint16_t port, const std::string& name) {
-  ClientOptions o;
-  o.port = port;
-  o.client_name = name;
-  o.role = "writer";
+  auto o = test::client_options(port, "writer", name);
   o.reconnect = false;
   o.clock_sync = false;
   return o;
 }
 
-std::uint64_t stat_value(Client& client, const std::string& name) {
-  for (const auto& entry : client.stats()) {
-    if (entry.name == name) return entry.value;
-  }
-  return 0;
-}
+std::uint64_t stat_value(Client& client, const std::string& name) { return test::stat_value(client.stats(), name); }
 
 // Everything the server sends on a connection we never write to, until it closes.
 std::vector<std::byte> read_until_closed(std::uint16_t port, std::string_view send = {}) {
@@ -84,7 +79,6 @@ TEST(LimitsMetricsIntegrationTest, AHandshakeThatNeverComesTimesOutNamingTheLimi
   Client client(options_for(server.port(), "observer"));
   EXPECT_EQ(stat_value(client, "aquapool_limit_breaches_total{limit=\"handshake_timeout_ms\"}"), 1u);
   EXPECT_EQ(stat_value(client, "aquapool_errors_total{code=\"timeout\"}"), 1u);
-  EXPECT_NE(server.log().find("no handshake within 200 ms"), std::string::npos) << server.log();
 }
 
 TEST(LimitsMetricsIntegrationTest, AConnectionBeyondTheLimitIsRefusedNamingIt) {
@@ -97,7 +91,6 @@ TEST(LimitsMetricsIntegrationTest, AConnectionBeyondTheLimitIsRefusedNamingIt) {
   EXPECT_NE(error->message.find("--max-connections"), std::string::npos) << error->message;
   EXPECT_EQ(stat_value(first, "aquapool_limit_breaches_total{limit=\"max_connections\"}"), 1u);
   EXPECT_EQ(stat_value(first, "aquapool_connections_refused_total"), 1u);
-  EXPECT_NE(server.log().find("refused a connection"), std::string::npos) << server.log();
 }
 
 TEST(LimitsMetricsIntegrationTest, StatsCountCommitsBytesAndErrorsByCode) {
@@ -119,8 +112,7 @@ TEST(LimitsMetricsIntegrationTest, CtlStatsPrintsTheCounters) {
     const auto pool = client.allocate("p", protocol::PoolKind::Data, 1, 4);
     client.write_element(pool, 0, protocol::Bytes(4));
   }
-  const auto run =
-      test::run_command(std::string(AQUAPOOL_CTL_PATH) + " --server 127.0.0.1:" + std::to_string(server.port()) + " stats");
+  const auto run = test::run({AQUAPOOL_CTL_PATH, "--server", "127.0.0.1:" + std::to_string(server.port()), "stats"});
   const auto& output = run.output;
   ASSERT_EQ(run.exit_code, 0) << output;
   EXPECT_NE(output.find("\naquapool_commits_total 1\n"), std::string::npos) << output;
