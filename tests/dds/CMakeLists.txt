@@ -14,13 +14,9 @@ add_executable(aquapool-dds-sync-peer dds_sync_peer_main.cpp)
 target_link_libraries(aquapool-dds-sync-peer PRIVATE aquapool_client aquapool_client_dds CLI11::CLI11 spdlog::spdlog
   aquapool_warnings)
 
-add_library(aquapool_dds_peer_process STATIC peer_process.cpp)
-target_link_libraries(aquapool_dds_peer_process PUBLIC aquapool_warnings)
-target_include_directories(aquapool_dds_peer_process PUBLIC ${AQUAPOOL_SOURCE_ROOT})
-
 add_executable(dds_transport_test dds_transport_test.cpp dds_sync_test.cpp dds_rights_test.cpp dds_security_test.cpp
   writer_rights_test.cpp candidate_writer.cpp)
-target_link_libraries(dds_transport_test PRIVATE aquapool_client aquapool_client_dds aquapool_dds_peer_process
+target_link_libraries(dds_transport_test PRIVATE aquapool_client aquapool_client_dds aquapool_test_support
   aquapool_dds_types spdlog::spdlog GTest::gtest_main aquapool_warnings)
 target_compile_definitions(dds_transport_test PRIVATE
   AQUAPOOL_DDS_PEER="$<TARGET_FILE:aquapool-dds-peer>"

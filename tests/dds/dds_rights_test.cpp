@@ -7,7 +7,6 @@
 #include <mutex>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -17,23 +16,20 @@
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
-#include "tests/dds/peer_process.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::client {
 namespace {
 
 using namespace std::chrono_literals;
 
-std::uint32_t test_domain() { return 1 + static_cast<std::uint32_t>(getpid()) % 200; }
+using test::eventually;
 
 ClientOptions options_as(const std::string& role, const std::string& token) {
-  ClientOptions options;
-  options.transport = "dds";
-  options.dds_domain = test_domain();
-  options.request_timeout = 5000ms;
-  options.role = role;
+  auto options = test::dds_client_options(role, "rights-test-" + role);
   options.token = token;
-  options.client_name = "rights-test-" + role;
   return options;
 }
 
@@ -61,15 +57,6 @@ class CapturedWarnings {
   std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> sink_;
 };
 
-bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
-
 TEST(DdsRightsIntegrationTest, AWriterWithTheWrongTokenIsNeverAppliedAndIsNamed) {
   const std::string pool = "dds-rights." + std::to_string(getpid());
   CapturedWarnings warnings;
@@ -88,20 +75,24 @@ TEST(DdsRightsIntegrationTest, AWriterWithTheWrongTokenIsNeverAppliedAndIsNamed)
 
   // Same pool, same shape, role writer — but a token it guessed. Its commits carry
   // the values 1..5.
-  PeerProcess forger(AQUAPOOL_DDS_PEER, {"--pool", pool, "--domain", std::to_string(test_domain()), "--elements", "4",
-                                         "--floats", "4", "--commits", "5", "--go-now", "--token", "a-guess",
-                                         "--name", "forger"});
-  ASSERT_EQ(forger.line(), "allocated");
-  ASSERT_EQ(forger.line(), "wrote 5");
+  test::Process forger({.argv = {AQUAPOOL_DDS_PEER, "--pool", pool, "--domain", std::to_string(test::test_dds_domain()),
+                                 "--elements", "4", "--floats", "4", "--commits", "5", "--go-now", "--token",
+                                 "a-guess", "--name", "forger"},
+                        .split_stderr = true,
+                        .stdin_pipe = true});
+  ASSERT_EQ(forger.next_line(), "allocated");
+  ASSERT_EQ(forger.next_line(), "wrote 5");
   // A hang guard only: discovery of the new process now and then takes longer than the
   // first burst, and Cyclone's next participant announcement is 30 s later.
-  ASSERT_TRUE(wait_for([&] { return warnings.any_containing("'forger'", "does not match"); }, 45s))
+  // The warning is all there is to see: over DDS there are no server counters.
+  ASSERT_TRUE(eventually("a warning naming 'forger'",
+                         [&] { return warnings.any_containing("'forger'", "does not match"); }, {.time = 45s}))
       << "no warning named the unauthorised writer";
 
   // The authorised writer's commit still goes through, and is all the subscriber saw.
   writer.write(handle, {{0, 4, pools::encode_floats(std::vector<float>(16, 1000.0f))}});
   auto reader = subscriber.reader(subscribed);
-  ASSERT_TRUE(wait_for([&] { return reader.acquire().version() == 1; }, 10s));
+  ASSERT_TRUE(eventually("the subscriber holds the authorised commit", [&] { return reader.acquire().version() == 1; }));
   std::lock_guard lock(seen_mutex);
   EXPECT_EQ(seen, (std::set<float>{0.0f, 1000.0f})) << "the subscriber applied a forged commit";
 }

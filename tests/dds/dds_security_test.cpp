@@ -2,7 +2,6 @@
 // add"), with Cyclone's plugins from Debian: participants holding a certificate of
 // the set's CA see each other's pools; one without security is not let in.
 #include <chrono>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -11,12 +10,11 @@
 #include <unistd.h>
 
 #include "client/client.hpp"
-#include "tests/dds/peer_process.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::client {
 namespace {
-
-using namespace std::chrono_literals;
 
 // Its own domain: a process has one configuration per domain, and the other tests'
 // is the plain one.
@@ -30,13 +28,24 @@ class DdsSecurityIntegrationTest : public ::testing::Test {
     }
     dir_ = std::filesystem::temp_directory_path() / ("aquapool-dds-security." + std::to_string(getpid()));
     std::filesystem::remove_all(dir_);
-    const auto command = std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/dds-security/make-identities.sh " +
-                         dir_.string() + " writer:writer node:node > " + dir_.string() + ".log 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << "see " << dir_.string() << ".log";
+    const auto made = test::run({std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/dds-security/make-identities.sh",
+                                 dir_.string(), "writer:writer", "node:node"});
+    ASSERT_EQ(made.exit_code, 0) << made.output;
   }
-  void TearDown() override {
-    std::filesystem::remove_all(dir_);
-    std::filesystem::remove(dir_.string() + ".log");
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // A writer peer (dds_peer_main.cpp) in the secure domain.
+  static test::ProcessOptions peer(std::vector<std::string> args) {
+    args.insert(args.begin(), {AQUAPOOL_DDS_PEER, "--domain", std::to_string(secure_domain()), "--elements", "4",
+                               "--commits", "5", "--go-now"});
+    return {.argv = args, .split_stderr = true, .stdin_pipe = true};
+  }
+  // A node of the secure domain with the given identity.
+  ClientOptions node_options(const std::string& identity) const {
+    auto options = test::dds_client_options("node");
+    options.dds_domain = secure_domain();
+    options.dds_config = (dir_ / (identity + ".xml")).string();
+    return options;
   }
 
   std::filesystem::path dir_;
@@ -45,22 +54,14 @@ class DdsSecurityIntegrationTest : public ::testing::Test {
 TEST_F(DdsSecurityIntegrationTest, CertifiedParticipantsShareAPoolAndAnUncertifiedOneIsNotLetIn) {
   const auto secure_pool = "dds-secure." + std::to_string(getpid());
   const auto plain_pool = "dds-plain." + std::to_string(getpid());
-  PeerProcess certified(AQUAPOOL_DDS_PEER, {"--pool", secure_pool, "--domain", std::to_string(secure_domain()),
-                                            "--elements", "4", "--commits", "5", "--go-now", "--dds-config",
-                                            (dir_ / "writer.xml").string()});
-  ASSERT_EQ(certified.line(), "allocated");
-  ASSERT_EQ(certified.line(), "wrote 5");
-  PeerProcess uncertified(AQUAPOOL_DDS_PEER, {"--pool", plain_pool, "--domain", std::to_string(secure_domain()),
-                                              "--elements", "4", "--commits", "5", "--go-now"});
-  ASSERT_EQ(uncertified.line(), "allocated");
-  ASSERT_EQ(uncertified.line(), "wrote 5");
+  test::Process certified(peer({"--pool", secure_pool, "--dds-config", (dir_ / "writer.xml").string()}));
+  ASSERT_EQ(certified.next_line(), "allocated");
+  ASSERT_EQ(certified.next_line(), "wrote 5");
+  test::Process uncertified(peer({"--pool", plain_pool}));
+  ASSERT_EQ(uncertified.next_line(), "allocated");
+  ASSERT_EQ(uncertified.next_line(), "wrote 5");
 
-  ClientOptions options;
-  options.transport = "dds";
-  options.dds_domain = secure_domain();
-  options.dds_config = (dir_ / "node.xml").string();
-  options.request_timeout = 5000ms;  // the security handshake comes first
-  Client node(options);
+  Client node(node_options("node"));  // its request timeout covers the security handshake, which comes first
   const auto handle = node.attach(secure_pool);
   EXPECT_EQ(handle.info_at_attach().version, 5u);
   try {
@@ -74,10 +75,7 @@ TEST_F(DdsSecurityIntegrationTest, CertifiedParticipantsShareAPoolAndAnUncertifi
 TEST_F(DdsSecurityIntegrationTest, ANodeIdentityMayNotPublishAPoolWhateverRoleItClaims) {
   // The token check would let a process claiming role "writer" allocate; the node
   // certificate's permissions do not let it open the pool writers.
-  ClientOptions options;
-  options.transport = "dds";
-  options.dds_domain = secure_domain();
-  options.dds_config = (dir_ / "node.xml").string();
+  auto options = node_options("node");
   options.role = "writer";
   Client impostor(options);
   try {

@@ -21,14 +21,16 @@
 #include "client/dds/dds_transport.hpp"
 #include "protocol/steady_clock.hpp"
 #include "tests/dds/candidate_writer.hpp"
-#include "tests/dds/peer_process.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::client {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::uint32_t test_domain() { return 1 + static_cast<std::uint32_t>(getpid()) % 200; }
+using test::eventually;
+using test::test_dds_domain;
 
 struct Arrival {
   std::uint64_t frame = 0;
@@ -49,26 +51,31 @@ struct Sample {
   ClockSample clock;
 };
 
-// A member process whose lines a thread collects while the test waits.
+// A member process whose lines a thread collects while the test waits. It speaks on
+// stdout, logs on stderr, and exits when its stdin closes.
 class Member {
  public:
-  explicit Member(std::vector<std::string> args) : process_(AQUAPOOL_DDS_SYNC_PEER, with_domain(std::move(args))) {
-    std::istringstream first(process_.line());
+  explicit Member(std::vector<std::string> args)
+      : process_({.argv = with_domain(std::move(args)), .split_stderr = true, .stdin_pipe = true}) {
+    std::istringstream first(process_.next_line());
     std::string word;
     first >> word >> guid_;
     if (word != "member") throw std::runtime_error("the sync peer did not name itself");
     reader_ = std::thread([this] { collect(); });
   }
   ~Member() {
-    process_.finish();
+    finish();
     reader_.join();
   }
   Member(const Member&) = delete;
   Member& operator=(const Member&) = delete;
 
   const std::string& guid() const { return guid_; }
-  void kill_now() { process_.kill_now(); }
-  void finish() { process_.finish(); }
+  void kill_now() { process_.kill(); }
+  void finish() {
+    process_.close_input();
+    process_.wait(5s);
+  }
 
   std::vector<Arrival> arrivals() const {
     std::lock_guard lock(mutex_);
@@ -93,14 +100,14 @@ class Member {
 
  private:
   static std::vector<std::string> with_domain(std::vector<std::string> args) {
-    args.insert(args.begin(), {"--domain", std::to_string(test_domain())});
+    args.insert(args.begin(), {AQUAPOOL_DDS_SYNC_PEER, "--domain", std::to_string(test_dds_domain())});
     return args;
   }
 
   void collect() {
     try {
       for (;;) {
-        std::istringstream words(process_.line(600s));
+        std::istringstream words(process_.next_line({.time = 600s}));
         std::string kind;
         words >> kind;
         std::lock_guard lock(mutex_);
@@ -125,7 +132,7 @@ class Member {
     }
   }
 
-  PeerProcess process_;
+  test::Process process_;
   std::string guid_;
   std::thread reader_;
   mutable std::mutex mutex_;
@@ -134,15 +141,6 @@ class Member {
   std::vector<Sample> samples_;
   bool done_ = false;
 };
-
-bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
 
 // A clock candidate that never answers a ping offers member "0", below every GUID in
 // hex, with valid credentials, so that every transport takes it as the reference.
@@ -195,7 +193,8 @@ TEST(DdsSyncIntegrationTest, ThreeMembersStayInLockStepFor200Frames) {
   Member a(barrier_args(0, kFrames, 20000));
   Member b(barrier_args(1, kFrames, 20000));
   Member c(barrier_args(2, kFrames, 20000));
-  ASSERT_TRUE(wait_for([&] { return a.done() && b.done() && c.done(); }, 300s))
+  ASSERT_TRUE(eventually("all three members to finish 200 frames", [&] { return a.done() && b.done() && c.done(); },
+                         {.time = 300s}))
       << "reached frames " << a.newest_release() << ", " << b.newest_release() << ", " << c.newest_release();
 
   for (const auto* member : {&a, &b, &c}) {
@@ -217,12 +216,15 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
   Member a(barrier_args(0, 0, kTimeoutMs));
   Member b(barrier_args(1, 0, kTimeoutMs));
   auto c = std::make_unique<Member>(barrier_args(2, 0, kTimeoutMs));
-  ASSERT_TRUE(wait_for([&] { return a.newest_release() >= 30 && b.newest_release() >= 30; }, 120s));
+  ASSERT_TRUE(eventually("two members released for frame 30",
+                         [&] { return a.newest_release() >= 30 && b.newest_release() >= 30; }, {.time = 120s}));
 
   const auto killed_at = protocol::steady_now_ns();
   c->kill_now();
   const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
-  ASSERT_TRUE(wait_for([&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 30; }, 120s))
+  ASSERT_TRUE(eventually("the others 30 frames past the kill",
+                         [&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 30; },
+                         {.time = 120s}))
       << "the others stopped at " << a.newest_release() << " and " << b.newest_release();
   for (const auto* member : {&a, &b}) {
     int waited_out = 0;
@@ -249,7 +251,8 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
     };
     return three_after_restart(a) && three_after_restart(b) && three_after_restart(restarted);
   };
-  ASSERT_TRUE(wait_for(counted_by_all, 120s)) << "the restarted member was not re-admitted";
+  ASSERT_TRUE(eventually("20 releases counting all three after the restart", counted_by_all, {.time = 120s}))
+      << "the restarted member was not re-admitted";
   const auto first = restarted.releases().front();
   EXPECT_GE(first.frame + 1, frame_at_restart) << "the restarted member did not take up the group's numbering";
   // Lock-step again, from the first frame all three arrived at.
@@ -268,10 +271,14 @@ TEST(DdsSyncIntegrationTest, AKilledMemberFallsSilentAndIsNotWaitedForLongBefore
   Member a(barrier_args(0, 0, kTimeoutMs));
   Member b(barrier_args(1, 0, kTimeoutMs));
   Member c(barrier_args(2, 0, kTimeoutMs));
-  ASSERT_TRUE(wait_for([&] { return a.newest_release() >= 20 && b.newest_release() >= 20; }, 120s));
+  ASSERT_TRUE(eventually("two members released for frame 20",
+                         [&] { return a.newest_release() >= 20 && b.newest_release() >= 20; }, {.time = 120s}));
   c.kill_now();
   const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
-  ASSERT_TRUE(wait_for([&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 20; }, 5s))
+  // Well short of the lease and the timeout: only the heartbeat's silence can do it.
+  ASSERT_TRUE(eventually("the others 20 frames past the kill",
+                         [&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 20; },
+                         {.time = 5s}))
       << "the others stopped at " << a.newest_release() << " and " << b.newest_release();
   for (const auto* member : {&a, &b}) {
     const auto releases = member->releases();
@@ -293,7 +300,9 @@ TEST(DdsSyncIntegrationTest, TheLowestGuidIsTheClockAndItsLeavingHandsOver) {
              return s.reference == reference;
            })) >= n;
   };
-  ASSERT_TRUE(wait_for([&] { return measured_against(highest, lowest.guid(), 10) && measured_against(middle, lowest.guid(), 10); }, 60s))
+  ASSERT_TRUE(eventually("10 samples against the lowest GUID from each of the others", [&] {
+    return measured_against(highest, lowest.guid(), 10) && measured_against(middle, lowest.guid(), 10);
+  }, {.time = 60s}))
       << "the members did not agree on the lowest GUID as the reference";
   // One host, one steady clock: a reply is stamped after its request was sent and
   // before its answer arrived, so the offset lies within half the round trip, around 0.
@@ -315,14 +324,16 @@ TEST(DdsSyncIntegrationTest, TheLowestGuidIsTheClockAndItsLeavingHandsOver) {
   }
 
   lowest.finish();
-  ASSERT_TRUE(wait_for([&] { return measured_against(highest, middle.guid(), 10) && measured_against(middle, middle.guid(), 10); }, 60s))
+  ASSERT_TRUE(eventually("10 samples against the next lowest GUID", [&] {
+    return measured_against(highest, middle.guid(), 10) && measured_against(middle, middle.guid(), 10);
+  }, {.time = 60s}))
       << "the reference did not pass to the next lowest GUID";
   expect_one_time_base(highest, middle.guid());
 }
 
 TEST(DdsSyncIntegrationTest, ABadBarrierIsRefusedAsOnTcpAndASingleMemberIsReleasedAtOnce) {
   TransportOptions options;
-  options.dds_domain = test_domain();
+  options.dds_domain = test_dds_domain();
   DdsTransport transport(options);
   transport.connect();
   const struct {
@@ -348,13 +359,13 @@ TEST(DdsSyncIntegrationTest, ABadBarrierIsRefusedAsOnTcpAndASingleMemberIsReleas
 
 TEST(DdsSyncIntegrationTest, APingToAReferenceThatLeavesEndsWhenItLeavesNotAtItsTimeout) {
   TransportOptions options;
-  options.dds_domain = test_domain();
+  options.dds_domain = test_dds_domain();
   options.request_timeout = 60s;
   DdsTransport transport(options);
   transport.connect();
   const auto silent = silent_reference(options.dds_domain);
-  ASSERT_TRUE(wait_for([&] { return transport.clock_reference() == kSilentMember; }, 30s))
-      << "the silent candidate did not become the reference";
+  ASSERT_TRUE(eventually("the silent candidate becomes the reference",
+                         [&] { return transport.clock_reference() == kSilentMember; }));
 
   std::string error;
   std::thread pinging([&] {
@@ -379,14 +390,15 @@ TEST(DdsSyncIntegrationTest, APingToAReferenceThatLeavesEndsWhenItLeavesNotAtIts
 TEST(DdsSyncIntegrationTest, AClientClosesAtOnceWhileItsClockPingWaitsForAnAnswer) {
   ClientOptions options;
   options.transport = "dds";
-  options.dds_domain = test_domain();
+  options.dds_domain = test_dds_domain();
   options.request_timeout = 60s;
   options.clock_interval = 20ms;
   auto client = std::make_unique<Client>(options);
   DdsTransport observer(options);  // sees the reference the client's transport sees
   observer.connect();
   const auto silent = silent_reference(options.dds_domain);
-  ASSERT_TRUE(wait_for([&] { return observer.clock_reference() == kSilentMember; }, 30s));
+  ASSERT_TRUE(eventually("the silent candidate becomes the reference",
+                         [&] { return observer.clock_reference() == kSilentMember; }));
   std::this_thread::sleep_for(300ms);  // > 10 clock intervals: the client's ping to "0" is waiting
   const auto closing = std::chrono::steady_clock::now();
   client.reset();

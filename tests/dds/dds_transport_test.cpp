@@ -7,7 +7,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -15,39 +14,44 @@
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
-#include "tests/dds/peer_process.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::client {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Each test process takes its own domain, so parallel test runs never see each
-// other's pools.
-std::uint32_t test_domain() { return 1 + static_cast<std::uint32_t>(getpid()) % 200; }
+using test::eventually;
 
 std::string unique_pool(const std::string& stem) { return "dds-test." + stem + "." + std::to_string(getpid()); }
 
-// The writer peer (dds_peer_main.cpp).
-class Peer : public PeerProcess {
+// The writer peer (dds_peer_main.cpp), in this process's domain: it speaks on stdout
+// and logs on stderr, and exits when its stdin closes.
+class Peer : public test::Process {
  public:
-  explicit Peer(std::vector<std::string> args) : PeerProcess(AQUAPOOL_DDS_PEER, std::move(args)) {}
+  explicit Peer(std::vector<std::string> args)
+      : Process({.argv = with_peer(std::move(args)), .split_stderr = true, .stdin_pipe = true}) {}
+  // A clean exit, as a writer that is done: its participant says goodbye.
+  ~Peer() {
+    close_input();
+    wait(5s);
+  }
+  Peer(const Peer&) = delete;
+  Peer& operator=(const Peer&) = delete;
+
+ private:
+  static std::vector<std::string> with_peer(std::vector<std::string> args) {
+    args.insert(args.begin(), {AQUAPOOL_DDS_PEER, "--domain", std::to_string(test::test_dds_domain())});
+    return args;
+  }
 };
 
-ClientOptions dds_options() {
-  ClientOptions options;
-  options.transport = "dds";
-  options.dds_domain = test_domain();
-  options.request_timeout = 5000ms;
-  return options;
-}
+ClientOptions dds_options() { return test::dds_client_options("node"); }
 
 // Allocating and writing need a role that may (docs/DDS.md, "Rights").
-ClientOptions writer_options() {
-  auto options = dds_options();
-  options.role = "writer";
-  return options;
-}
+ClientOptions writer_options() { return test::dds_client_options("writer"); }
 
 // The one value every float of a whole commit holds, or nullopt for a mixed state.
 std::optional<float> uniform_value(const pools::Pool& state) {
@@ -59,24 +63,15 @@ std::optional<float> uniform_value(const pools::Pool& state) {
   return floats.front();
 }
 
-bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout = 10s) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
-
 // KEEP_LAST lets a fast writer overwrite samples a reader has not taken yet; the
 // transport then reads the pool afresh, so a subscriber may skip commits (as the TCP
 // server coalesces them) but never sees half of one or an older one.
 TEST(DdsTransport, SubscriberSeesOnlyWholeCommitsInOrder) {
   const auto pool = unique_pool("live");
   constexpr int kCommits = 300;
-  Peer peer({"--pool", pool, "--domain", std::to_string(test_domain()), "--elements", "200", "--commits",
+  Peer peer({"--pool", pool, "--elements", "200", "--commits",
              std::to_string(kCommits)});
-  ASSERT_EQ(peer.line(), "allocated");
+  ASSERT_EQ(peer.next_line(), "allocated");
 
   Client client(dds_options());
   const auto handle = client.attach(pool);
@@ -94,9 +89,9 @@ TEST(DdsTransport, SubscriberSeesOnlyWholeCommitsInOrder) {
     else if (static_cast<std::uint64_t>(*value) != state.version()) ++value_mismatches;
   });
   peer.say("go");
-  ASSERT_EQ(peer.line(), "wrote " + std::to_string(kCommits));
+  ASSERT_EQ(peer.next_line(), "wrote " + std::to_string(kCommits));
   auto reader = client.reader(handle);
-  ASSERT_TRUE(wait_for([&] { return reader.acquire().version() == kCommits; }))
+  ASSERT_TRUE(eventually("the subscriber reaches the last commit", [&] { return reader.acquire().version() == kCommits; }))
       << "the subscriber reached version " << reader.acquire().version();
 
   std::lock_guard lock(seen_mutex);
@@ -110,10 +105,10 @@ TEST(DdsTransport, SubscriberSeesOnlyWholeCommitsInOrder) {
 
 TEST(DdsTransport, LateJoinerGetsTheCurrentStateFromTheWriter) {
   const auto pool = unique_pool("late");
-  Peer peer({"--pool", pool, "--domain", std::to_string(test_domain()), "--elements", "50", "--commits", "40",
+  Peer peer({"--pool", pool, "--elements", "50", "--commits", "40",
              "--go-now"});
-  ASSERT_EQ(peer.line(), "allocated");
-  ASSERT_EQ(peer.line(), "wrote 40");
+  ASSERT_EQ(peer.next_line(), "allocated");
+  ASSERT_EQ(peer.next_line(), "wrote 40");
 
   Client client(dds_options());
   const auto handle = client.attach(pool);
@@ -134,26 +129,26 @@ TEST(DdsTransport, LateJoinerGetsTheCurrentStateFromTheWriter) {
 
 TEST(DdsTransport, ARestartedWritersCommitsAreTakenThoughItsVersionsStartAgain) {
   const auto pool = unique_pool("restart");
-  const std::vector<std::string> args{"--pool", pool, "--domain", std::to_string(test_domain()), "--elements", "10",
+  const std::vector<std::string> args{"--pool", pool, "--elements", "10",
                                       "--go-now"};
   auto first_run = args;
   first_run.insert(first_run.end(), {"--commits", "40"});
   auto first = std::make_unique<Peer>(first_run);
-  ASSERT_EQ(first->line(), "allocated");
-  ASSERT_EQ(first->line(), "wrote 40");
+  ASSERT_EQ(first->next_line(), "allocated");
+  ASSERT_EQ(first->next_line(), "wrote 40");
   Client client(dds_options());
   const auto handle = client.attach(pool);
   client.subscribe(handle);
   auto reader = client.reader(handle);
-  ASSERT_TRUE(wait_for([&] { return reader.acquire().version() == 40; }));
+  ASSERT_TRUE(eventually("the subscriber reaches version 40", [&] { return reader.acquire().version() == 40; }));
 
   first.reset();  // the writer exits; the subscriber keeps what it had
   auto second_run = args;
   second_run.insert(second_run.end(), {"--commits", "3"});
   Peer second(second_run);
-  ASSERT_EQ(second.line(), "allocated");
-  ASSERT_EQ(second.line(), "wrote 3");
-  ASSERT_TRUE(wait_for([&] { return uniform_value(reader.acquire()) == 3.0f; }))
+  ASSERT_EQ(second.next_line(), "allocated");
+  ASSERT_EQ(second.next_line(), "wrote 3");
+  ASSERT_TRUE(eventually("the subscriber takes the restarted writer's commit 3", [&] { return uniform_value(reader.acquire()) == 3.0f; }))
       << "the subscriber still holds version " << reader.acquire().version();
   EXPECT_EQ(reader.acquire().version(), 3u);
 }
@@ -180,7 +175,7 @@ TEST(DdsTransport, WriterInThisProcessReachesASubscriberInThePeerlessCase) {
                protocol::ProtocolError);
   const auto ack = writer.write_element(handle, 3, pools::encode_floats(two));
   EXPECT_EQ(ack.version, 1u);
-  ASSERT_TRUE(wait_for([&] { return reader.acquire().version() == 1; }));
+  ASSERT_TRUE(eventually("the reader sees the commit", [&] { return reader.acquire().version() == 1; }));
   float got[2];
   std::memcpy(got, reader.acquire().element(3).data(), sizeof got);
   EXPECT_EQ(got[0], 1.5f);
@@ -235,7 +230,7 @@ TEST(DdsTransport, OnlyThePoolsAllocatorWritesIt) {
     EXPECT_NE(std::string(error.what()).find("one writer"), std::string::npos) << error.what();
   }
   const auto ack = owner.write_element(owned, 1, pools::encode_floats(std::vector<float>{2.0f}));
-  ASSERT_TRUE(wait_for([&] { return seen.acquire().version() == ack.version; }));
+  ASSERT_TRUE(eventually("the second client sees the owner's commit", [&] { return seen.acquire().version() == ack.version; }));
   float value = 0;
   std::memcpy(&value, seen.acquire().element(0).data(), sizeof value);
   EXPECT_EQ(value, 0.0f) << "the refused write reached a reader";

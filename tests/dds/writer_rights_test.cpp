@@ -1,26 +1,22 @@
 // WriterRights against real Cyclone DDS participants of one process: a sample is
 // checked by the writer it came from even after that writer left, which is how a
 // barrier arrival of a member that was released and closed at once still counts.
-#include <chrono>
-#include <functional>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include <dds/dds.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "client/dds/dds_transport.hpp"
 #include "client/dds/writer_rights.hpp"
 #include "protocol/access_rights.hpp"
 #include "sync_topics.h"
 #include "tests/dds/candidate_writer.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
 
 namespace aquapool::client::dds {
 namespace {
-
-using namespace std::chrono_literals;
 
 constexpr const char* kToken = "shared-token";
 
@@ -28,7 +24,7 @@ class WriterRightsTest : public ::testing::Test {
  protected:
   void SetUp() override {
     TransportOptions options;
-    options.dds_domain = 1 + static_cast<std::uint32_t>(getpid()) % 200;
+    options.dds_domain = test::test_dds_domain();
     domain_ = static_cast<dds_domainid_t>(options.dds_domain);
     opener_.emplace(options);  // opens the domain with the project's loopback config
     opener_->connect();
@@ -57,8 +53,9 @@ class WriterRightsTest : public ::testing::Test {
     writer.offer(member);
     // The sample must be held before the writer leaves: a reader that matched later
     // would get nothing from a writer that is gone.
-    if (!wait_until([&] { return holds(member); })) {
-      ADD_FAILURE() << "the sample of " << member << " never reached the reader";
+    const auto held = test::eventually("the sample of " + member + " to reach the reader", [&] { return holds(member); });
+    if (!held) {
+      ADD_FAILURE() << held.message();
       return false;
     }
     writer.leave();
@@ -68,15 +65,6 @@ class WriterRightsTest : public ::testing::Test {
   std::optional<WriterRights> rights_;
 
  private:
-  static bool wait_until(const std::function<bool()>& done) {
-    const auto deadline = std::chrono::steady_clock::now() + 10s;
-    while (!done()) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(5ms);
-    }
-    return true;
-  }
-
   // Reads (without taking) or takes the reader's samples, looking for `member`'s.
   std::optional<dds_instance_handle_t> find(const std::string& member, bool take) {
     void* samples[16] = {};
