@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "client/dds/take_samples.hpp"
 #include "client/dds/writer_credentials.hpp"
 #include "sync_topics.h"
 
@@ -22,10 +23,17 @@ CandidateWriter::CandidateWriter(dds_domainid_t domain, const std::string& token
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
   const auto topic =
       dds_create_topic(participant_, &aquapool_dds_ClockCandidate_desc, "aquapool_clock_candidate", qos, nullptr);
+  // Transient-local, so that a ping written before this reader matched is still seen.
+  const auto requests =
+      dds_create_topic(participant_, &aquapool_dds_ClockRequest_desc, "aquapool_clock_request", qos, nullptr);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 16);
+  request_reader_ = dds_create_reader(participant_, requests, qos, nullptr);
   dds_qset_userdata(qos, credentials.data(), credentials.size());
   writer_ = dds_create_writer(participant_, topic, qos, nullptr);
   dds_delete_qos(qos);
-  if (topic < 0 || writer_ < 0) throw std::runtime_error("creating the candidate writer");
+  if (topic < 0 || writer_ < 0 || requests < 0 || request_reader_ < 0) {
+    throw std::runtime_error("creating the candidate writer");
+  }
 }
 
 CandidateWriter::~CandidateWriter() { leave(); }
@@ -34,6 +42,14 @@ void CandidateWriter::offer(const std::string& member) {
   aquapool_dds_ClockCandidate candidate{};
   candidate.member = const_cast<char*>(member.c_str());
   if (dds_write(writer_, &candidate) < 0) throw std::runtime_error("offering candidate " + member);
+}
+
+std::size_t CandidateWriter::pings_to(const std::string& member) {
+  take_samples<aquapool_dds_ClockRequest>(request_reader_, [&](const aquapool_dds_ClockRequest& sample,
+                                                                const dds_sample_info_t& info) {
+    if (info.valid_data) ++pings_[sample.reference];
+  });
+  return pings_[member];
 }
 
 void CandidateWriter::withdraw() {
@@ -45,6 +61,7 @@ void CandidateWriter::leave() {
   if (participant_ > 0) dds_delete(participant_);
   participant_ = 0;
   writer_ = 0;
+  request_reader_ = 0;
 }
 
 }  // namespace aquapool::client::dds

@@ -2,6 +2,7 @@
 // (dds_sync_peer_main.cpp) on loopback: lock-step, a killed member, a restarted one,
 // the clock reference and its hand-over, and pings to a reference that never answers.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -360,6 +361,7 @@ TEST(DdsSyncIntegrationTest, ABadBarrierIsRefusedAsOnTcpAndASingleMemberIsReleas
 TEST(DdsSyncIntegrationTest, APingToAReferenceThatLeavesEndsWhenItLeavesNotAtItsTimeout) {
   TransportOptions options;
   options.dds_domain = test_dds_domain();
+  // Had the ping waited for its timeout, it would fail with "no answer" instead.
   options.request_timeout = 60s;
   DdsTransport transport(options);
   transport.connect();
@@ -375,23 +377,22 @@ TEST(DdsSyncIntegrationTest, APingToAReferenceThatLeavesEndsWhenItLeavesNotAtIts
       error = e.what();
     }
   });
-  std::this_thread::sleep_for(300ms);  // the ping waits: nobody answers for "0"
-  const auto left = std::chrono::steady_clock::now();
+  const bool waiting = eventually("the ping reaches the silent reference",
+                                  [&] { return silent->pings_to(kSilentMember) > 0; });
+  EXPECT_TRUE(waiting);
   silent->withdraw();
   pinging.join();
-  const auto waited = std::chrono::steady_clock::now() - left;
   EXPECT_NE(error.find("left before it answered"), std::string::npos) << error;
-  EXPECT_LT(waited, options.request_timeout / 2) << "the ping waited for its timeout after the reference left";
   EXPECT_NE(transport.clock_reference(), kSilentMember);
 }
 
 // The clock thread of a Client pings on its own; destroying the Client must not wait
 // out a ping's request timeout (aquapool-bench compare's peers were killed for it).
 TEST(DdsSyncIntegrationTest, AClientClosesAtOnceWhileItsClockPingWaitsForAnAnswer) {
-  ClientOptions options;
-  options.transport = "dds";
-  options.dds_domain = test_dds_domain();
-  options.request_timeout = 60s;
+  auto options = test::dds_client_options("node");
+  // A timeout no test run outlasts: ~Client can return within the hang guard only by
+  // not waiting for its ping.
+  options.request_timeout = std::chrono::hours(1);
   options.clock_interval = 20ms;
   auto client = std::make_unique<Client>(options);
   DdsTransport observer(options);  // sees the reference the client's transport sees
@@ -399,11 +400,18 @@ TEST(DdsSyncIntegrationTest, AClientClosesAtOnceWhileItsClockPingWaitsForAnAnswe
   const auto silent = silent_reference(options.dds_domain);
   ASSERT_TRUE(eventually("the silent candidate becomes the reference",
                          [&] { return observer.clock_reference() == kSilentMember; }));
-  std::this_thread::sleep_for(300ms);  // > 10 clock intervals: the client's ping to "0" is waiting
-  const auto closing = std::chrono::steady_clock::now();
-  client.reset();
-  EXPECT_LT(std::chrono::steady_clock::now() - closing, options.request_timeout / 2)
+  ASSERT_TRUE(eventually("the client's clock ping reaches the silent reference",
+                         [&] { return silent->pings_to(kSilentMember) > 0; }));
+
+  std::atomic<bool> closed{false};
+  std::thread closing([&] {
+    client.reset();
+    closed = true;
+  });
+  EXPECT_TRUE(eventually("~Client to return while its ping waits", [&] { return closed.load(); }))
       << "~Client waited for its clock ping's timeout";
+  if (!closed) silent->withdraw();  // ends the ping, so that the thread can be joined
+  closing.join();
 }
 
 }  // namespace
