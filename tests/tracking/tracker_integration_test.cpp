@@ -9,29 +9,23 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <thread>
 
 #include "client/client.hpp"
 #include "node/frame_tap.hpp"
 #include "node/head_tracking.hpp"
 #include "pools/element_json.hpp"
+#include "tests/support/client_options.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::eventually;
 
 class TrackerIntegrationTest : public ::testing::Test {
  protected:
@@ -40,12 +34,7 @@ class TrackerIntegrationTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir); }
 
   static client::Client connect(std::uint16_t port, const std::string& role = "admin") {
-    client::ClientOptions o;
-    o.port = port;
-    o.client_name = "tracker-test";
-    o.role = role;
-    o.connect_timeout = o.request_timeout = 10s;  // hang guards: the machine may be loaded
-    return client::Client(o);
+    return client::Client(test::client_options(port, role, "tracker-test"));
   }
   static std::vector<pools::SensorElement> sensors(client::Client& c) {
     const auto pool = c.attach("sensors");
@@ -56,9 +45,8 @@ class TrackerIntegrationTest : public ::testing::Test {
     for (std::uint32_t i = 0; i < state.element_count(); ++i) out.push_back(pools::decode_sensor(state.element(i)));
     return out;
   }
-  // Runs a binary to its end; returns its exit code, output in `log`.
-  int run(const std::string& command, const std::filesystem::path& log) const {
-    return std::system((command + " > " + log.string() + " 2>&1").c_str());
+  static std::string server_address(const test::ServerProcess& server) {
+    return "127.0.0.1:" + std::to_string(server.port());
   }
 };
 
@@ -69,10 +57,10 @@ TEST_F(TrackerIntegrationTest, AReplayWritesTheRecordedPosesAndCountsMalformedLi
                                       "0.01,1,-0.4,1.7,0.2,0,0.70710678,0,0.70710678,2\n"
                                       "0.02,0,nan,1.6,0.5,0,0,0,1,0\n"
                                       "0.03,0,0.2,1.6,0.5,0,0,0,1,1\n";
-  const auto log = dir / "replay.log";
-  ASSERT_EQ(run(std::string(AQUAPOOL_TRACKER) + " --server 127.0.0.1:" + std::to_string(server.port()) +
-                    " --sensors 2 replay " + (dir / "track.csv").string(), log), 0) << read_file(log);
-  const std::string output = read_file(log);
+  const auto replay = test::run({AQUAPOOL_TRACKER, "--server", server_address(server), "--sensors", "2", "replay",
+                                 (dir / "track.csv").string()});
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const std::string& output = replay.output;
   EXPECT_NE(output.find("3 samples written, 1 malformed"), std::string::npos) << output;
   EXPECT_NE(output.find("track.csv:4: sensor position is not finite"), std::string::npos) << output;
 
@@ -89,34 +77,36 @@ TEST_F(TrackerIntegrationTest, AReplayWritesTheRecordedPosesAndCountsMalformedLi
 TEST_F(TrackerIntegrationTest, UdpDatagramsReachTheSensorPoolAndGarbageIsCounted) {
   test::ServerProcess server;
   const auto port_file = dir / "udp.port";
-  const auto log = dir / "udp.log";
-  int code = -1;
-  std::thread tracker([&] {
-    code = run(std::string(AQUAPOOL_TRACKER) + " --server 127.0.0.1:" + std::to_string(server.port()) +
-                   " --sensors 2 --seconds 3 udp --port 0 --port-file " + port_file.string(), log);
+  test::Process tracker({.argv = {AQUAPOOL_TRACKER, "--server", server_address(server), "--sensors", "2", "udp",
+                                  "--port", "0", "--port-file", port_file.string()}});
+  std::uint16_t port = 0;
+  tracker.wait_until("the tracker to bind its UDP port", [&] {
+    std::ifstream in(port_file);
+    return static_cast<bool>(in >> port);
   });
-  for (int i = 0; i < 200 && read_file(port_file).empty(); ++i) std::this_thread::sleep_for(10ms);
-  const std::string port_text = read_file(port_file);
-  ASSERT_FALSE(port_text.empty()) << "tracker never bound its port";
 
   const int fd = socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in to{};
   to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<std::uint16_t>(std::stoi(port_text)));
+  to.sin_port = htons(port);
   to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  for (const std::string& datagram : {std::string("7.5,1,1,2,3,0,0,0,1,0\n7.5,0,bad\n"), std::string(4000, '\xff'),
-                                     std::string("7.6,0,-1,0.5,2,0,0,0,0\n")}) {
+  // The one good sample comes last: once it is in the pool, the tracker has read the
+  // datagrams before it (one socket, in order, on one thread).
+  for (const std::string& datagram : {std::string(4000, '\xff'), std::string("7.6,0,-1,0.5,2,0,0,0,0\n"),
+                                     std::string("7.5,0,bad\n7.5,1,1,2,3,0,0,0,1,0\n")}) {
     sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
   }
   close(fd);
-  tracker.join();
-  ASSERT_EQ(code, 0) << read_file(log);
-  const std::string output = read_file(log);
-  EXPECT_NE(output.find("1 samples written, 3 malformed"), std::string::npos) << output;
   auto c = connect(server.port());
-  const auto s = sensors(c);
-  EXPECT_EQ(s.at(1).position, (pools::Vec3{1, 2, 3}));
-  EXPECT_EQ(s.at(0).timestamp_ns, 0);  // never written: every line for it was bad
+  const auto pool = c.attach("sensors");
+  c.subscribe(pool);
+  auto reader = c.reader(pool);
+  const auto sensor = [&](std::uint32_t i) { return pools::decode_sensor(reader.acquire().element(i)); };
+  ASSERT_TRUE(eventually("sensor 1 to hold the datagram's position",
+                         [&] { return sensor(1).position == pools::Vec3{1, 2, 3}; }));
+  ASSERT_EQ(tracker.stop(), 0) << tracker.output();  // SIGTERM: the tracker's way to end a UDP feed
+  EXPECT_NE(tracker.output().find("1 samples written, 3 malformed"), std::string::npos) << tracker.output();
+  EXPECT_EQ(sensor(0).timestamp_ns, 0);  // never written: every line for it was bad
 }
 
 TEST_F(TrackerIntegrationTest, ANodeWhoseSensorFallsSilentHoldsTheLastPoseAndSaysItIsStale) {
@@ -147,32 +137,29 @@ TEST_F(TrackerIntegrationTest, ANodeWhoseSensorFallsSilentHoldsTheLastPoseAndSay
   admin.write_element(admin.attach("sensors"), 0, pools::encode(head), head.timestamp_ns);
 
   const std::string tap = "aquapool-tracking-test-" + std::to_string(getpid());
-  const auto log = dir / "node.log";
-  int code = -1;
-  std::thread node([&] {
-    code = run(std::string(AQUAPOOL_NODE) + " --server 127.0.0.1:" + std::to_string(server.port()) +
-                   " --scene " + AQUAPOOL_SOURCE_DIR "/scenes/fan.json --fps 20 --seconds 4 --sensor-stale-ms 300 --tap " +
-                   tap, log);
-  });
+  test::Process node({.argv = {AQUAPOOL_NODE, "--server", server_address(server), "--scene",
+                               AQUAPOOL_SOURCE_DIR "/scenes/fan.json", "--fps", "20", "--sensor-stale-ms", "300",
+                               "--tap", tap}});
+  // A frame past 10 (500 ms at 20 fps, past the 300 ms a sensor may be silent), and
+  // the node's word that the sensor is stale: no counter says it.
   std::optional<node::FrameInfo> seen;
-  for (int i = 0; i < 1000 && !seen; ++i) {  // hang guard only: the loop ends at the first frame past 10
-    std::this_thread::sleep_for(10ms);
+  const auto stale_and_past_frame_10 = [&] {
     try {
       node::FrameTapReader reader(tap);
-      if (auto frame = reader.latest(); frame && frame->info.frame >= 10) seen = frame->info;  // past 300 ms silent
+      if (auto frame = reader.latest(); frame && frame->info.frame >= 10) seen = frame->info;
     } catch (const std::runtime_error&) {
       // not presenting yet
     }
-  }
-  node.join();
-  ASSERT_EQ(code, 0) << read_file(log);
-  ASSERT_TRUE(seen) << read_file(log);
+    return seen && node.output().find("sensor 0 is stale") != std::string::npos;
+  };
+  const auto stale = eventually("frame 10 and a stale sensor", stale_and_past_frame_10, {.interval = 10ms});
+  ASSERT_EQ(node.stop(), 0) << node.output();
+  ASSERT_TRUE(stale) << node.output();
   // The first channel's eye: the sensor's last pose plus head_to_eye, long after it stopped.
   EXPECT_NEAR(seen->eye[0], 0.3f, 1e-6f);
   EXPECT_NEAR(seen->eye[1], 0.3f, 1e-6f);
   EXPECT_NEAR(seen->eye[2], 1.5f, 1e-6f);
   EXPECT_EQ(seen->sensor_time_ns, head.timestamp_ns);
-  EXPECT_NE(read_file(log).find("sensor 0 is stale"), std::string::npos) << read_file(log);
 }
 
 TEST_F(TrackerIntegrationTest, AnUntrackedRoomDoesNotSubscribeToTheSensorPool) {
@@ -188,8 +175,7 @@ TEST_F(TrackerIntegrationTest, AnUntrackedRoomDoesNotSubscribeToTheSensorPool) {
   const std::vector<pools::ProjectorElement> bound{projector};
   node::HeadTracking tracked(c, {}, bound);
   EXPECT_TRUE(tracked.active());
-  for (int i = 0; i < 500 && !tracked.newest(); ++i) std::this_thread::sleep_for(10ms);  // hang guard
-  ASSERT_NE(tracked.newest(), nullptr);  // the subscription's snapshot
+  ASSERT_TRUE(eventually("the sensor subscription's snapshot", [&] { return tracked.newest() != nullptr; }));
   EXPECT_EQ(tracked.newest()->sensors.size(), 1u);
 }
 
