@@ -2,10 +2,11 @@ add_executable(bench_unit_test pixel_classifier_test.cpp compare_sampler_test.cp
 target_link_libraries(bench_unit_test PRIVATE aquapool_bench GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(bench_unit_test PROPERTIES LABELS "unit")
 
-# Tests that run the real aquapool-bench binary and read what it wrote (bench_output.hpp).
+# Tests that run the real aquapool-bench binary (tests/support/process.hpp) and read
+# what it wrote (bench_output.hpp).
 function(add_bench_run_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main aquapool_warnings)
+  target_link_libraries(${name} PRIVATE aquapool_test_support GTest::gtest_main aquapool_warnings)
   target_include_directories(${name} PRIVATE ${AQUAPOOL_SOURCE_ROOT})
   target_compile_definitions(${name} PRIVATE AQUAPOOL_BENCH="$<TARGET_FILE:aquapool-bench>")
   add_dependencies(${name} aquapool-bench)

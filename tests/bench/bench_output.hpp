@@ -1,8 +1,9 @@
 #pragma once
-// What a real aquapool-bench run wrote, for the integration tests that check it: a
-// file as text (its log), and the rows of a CSV, each as column name → cell (a
-// missing cell is empty).
+// What a real aquapool-bench run wrote, for the integration tests that check it: the
+// rows of a CSV, each as column name → cell (a missing cell is empty). A run is
+// started with test::run (tests/support/process.hpp) within kBenchRunBound.
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,12 +13,9 @@
 
 namespace aquapool::bench::test {
 
-inline std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+// Under the ctest TIMEOUT of these tests (240 s), so that a run that hangs is killed
+// and its output shown rather than the whole test cut off.
+inline constexpr std::chrono::seconds kBenchRunBound{230};
 
 inline std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
   auto split = [](const std::string& text) {

@@ -5,23 +5,25 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "tests/bench/bench_output.hpp"
+#include "tests/support/dds_domain.hpp"
+#include "tests/support/process.hpp"
 
 namespace {
 
-using aquapool::bench::test::read_text;
+using aquapool::bench::test::kBenchRunBound;
+using aquapool::test::read_text;
 
 TEST(ClusterDdsIntegrationTest, EveryDisplayShowsItsPipeFromPoolsTheBenchPublishes) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-cluster-dds-" + std::to_string(getpid()));
-  const auto log = out.string() + ".log";
-  const std::string command = std::string(AQUAPOOL_BENCH) + " cluster --transport dds --dds-domain " +
-                              std::to_string(1 + getpid() % 200) + " --seconds 3 --fps 10 --out " + out.string() +
-                              " > " + log + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(log);
-  EXPECT_NE(read_text(log).find("pools in DDS domain"), std::string::npos) << read_text(log);
+  const auto bench = aquapool::test::run({AQUAPOOL_BENCH, "cluster", "--transport", "dds", "--dds-domain",
+                                          std::to_string(aquapool::test::test_dds_domain()), "--seconds", "3", "--fps",
+                                          "10", "--out", out.string()},
+                                         kBenchRunBound);
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
+  EXPECT_NE(bench.output.find("pools in DDS domain"), std::string::npos) << bench.output;
   EXPECT_FALSE(std::filesystem::exists(out / "aquapoold.log")) << "a server was started";
 
   const std::vector<std::string> displays{"table", "corner-1", "corner-2", "corner-3", "corner-4"};
@@ -32,7 +34,6 @@ TEST(ClusterDdsIntegrationTest, EveryDisplayShowsItsPipeFromPoolsTheBenchPublish
     EXPECT_TRUE(std::filesystem::exists(out / (displays[i] + ".png"))) << displays[i];
   }
   std::filesystem::remove_all(out);
-  std::filesystem::remove(log);
 }
 
 }  // namespace

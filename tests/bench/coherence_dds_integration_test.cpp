@@ -6,29 +6,28 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 
 #include "tests/bench/bench_output.hpp"
+#include "tests/support/dds_domain.hpp"
+#include "tests/support/process.hpp"
 
 namespace {
 
+using aquapool::bench::test::kBenchRunBound;
 using aquapool::bench::test::read_csv;
-using aquapool::bench::test::read_text;
-
-// Its own domain, so parallel test processes never share pools.
-std::string test_domain() { return std::to_string(1 + getpid() % 200); }
 
 TEST(CoherenceDdsIntegrationTest, TestBRunsOverDdsWithoutAServerAndTestASaysWhyNot) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-coherence-dds-" + std::to_string(getpid()));
-  const auto log = out.string() + ".log";
-  const std::string command = std::string(AQUAPOOL_BENCH) + " coherence --transport dds --dds-domain " + test_domain() +
-                              " --tests A B --modes free locked --rates 30 --grabs 20 --repeats 1 --width 320 --height 240 --out " +
-                              out.string() + " > " + log + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << log;
+  const auto bench = aquapool::test::run(
+      {AQUAPOOL_BENCH, "coherence", "--transport", "dds", "--dds-domain", std::to_string(aquapool::test::test_dds_domain()),
+       "--tests", "A", "B", "--modes", "free", "locked", "--rates", "30", "--grabs", "20", "--repeats", "1", "--width",
+       "320", "--height", "240", "--out", out.string()},
+      kBenchRunBound);
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
 
-  const auto printed = read_text(log);
+  const auto& printed = bench.output;
   EXPECT_NE(printed.find("Test A places aquapoold on a remote host; over DDS there is none"), std::string::npos)
       << printed;
   EXPECT_NE(printed.find("Frame coherence over dds"), std::string::npos) << printed;
@@ -59,7 +58,6 @@ TEST(CoherenceDdsIntegrationTest, TestBRunsOverDdsWithoutAServerAndTestASaysWhyN
   }
   EXPECT_EQ(runs, 2u);
   std::filesystem::remove_all(out);
-  std::filesystem::remove(log);
 }
 
 }  // namespace

@@ -7,22 +7,23 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 
 #include "tests/bench/bench_output.hpp"
+#include "tests/support/process.hpp"
 
 namespace {
 
+using aquapool::bench::test::kBenchRunBound;
 using aquapool::bench::test::read_csv;
-using aquapool::bench::test::read_text;
 
 TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-coherence-" + std::to_string(getpid()));
-  const std::string command = std::string(AQUAPOOL_BENCH) + " coherence --tests B --rates 30 --grabs 20 --repeats 2 --width 320 --height 240 --out " +
-                              out.string() + " > " + (out.string() + ".log") + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << out.string() << ".log";
+  const auto bench = aquapool::test::run({AQUAPOOL_BENCH, "coherence", "--tests", "B", "--rates", "30", "--grabs", "20",
+                                         "--repeats", "2", "--width", "320", "--height", "240", "--out", out.string()},
+                                        kBenchRunBound);
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
 
   const auto rows = read_csv(out / "coherence.csv");
   ASSERT_EQ(rows.size(), 3u);
@@ -51,10 +52,8 @@ TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree
     EXPECT_GT(std::stod(row.at("min_node_fps")), 0.0) << row.at("mode");
   }
   EXPECT_EQ(modes, (std::vector<std::string>{"free", "locked", "barrier"}));
-  EXPECT_NE(read_text(out.string() + ".log").find("grab instants: one at random in each 50 ms slot, seed "),
-            std::string::npos);
+  EXPECT_NE(bench.output.find("grab instants: one at random in each 50 ms slot, seed "), std::string::npos);
   std::filesystem::remove_all(out);
-  std::filesystem::remove(out.string() + ".log");
 }
 
 }  // namespace

@@ -7,18 +7,20 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "tests/bench/bench_output.hpp"
+#include "tests/support/process.hpp"
 
 namespace {
 
 using aquapool::bench::test::read_csv;
+
+// Under this test's ctest TIMEOUT (300 s): a run that hangs is killed and shows its output.
+constexpr std::chrono::seconds kCompareRunBound{290};
 
 bool package_missing(const std::map<std::string, std::string>& row) {
   const auto& note = row.at("note");
@@ -29,9 +31,8 @@ const std::set<std::string> kSystems{"aquapool-tcp", "aquapool-dds", "redis", "z
 
 TEST(CompareIntegrationTest, QuickRunHasEveryRowOfEverySystem) {
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-compare-" + std::to_string(getpid()));
-  const std::string command = std::string(AQUAPOOL_BENCH) + " compare --quick --out " + out.string() + " > " +
-                              out.string() + ".log 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << out.string() << ".log";
+  const auto bench = aquapool::test::run({AQUAPOOL_BENCH, "compare", "--quick", "--out", out.string()}, kCompareRunBound);
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
 
   const auto fanout = read_csv(out / "compare_fanout.csv");
   ASSERT_EQ(fanout.size(), kSystems.size() * 2) << "--quick: 1 and 3 subscribers x 100 floats per system";
@@ -73,17 +74,12 @@ TEST(CompareIntegrationTest, QuickRunHasEveryRowOfEverySystem) {
   EXPECT_EQ(seen.size(), kSystems.size() * 2);
   EXPECT_TRUE(std::filesystem::exists(out / "compare_p99_100_floats.dat"));
   std::filesystem::remove_all(out);
-  std::filesystem::remove(out.string() + ".log");
 }
 
 TEST(CompareIntegrationTest, AnUnknownSystemIsRefusedByName) {
-  const auto log = std::filesystem::temp_directory_path() / ("aquapool-compare-bad-" + std::to_string(getpid()) + ".log");
-  const std::string command = std::string(AQUAPOOL_BENCH) + " compare --quick --systems mqtt > " + log.string() + " 2>&1";
-  EXPECT_NE(std::system(command.c_str()), 0);
-  std::stringstream text;
-  text << std::ifstream(log).rdbuf();
-  EXPECT_NE(text.str().find("mqtt"), std::string::npos) << text.str();
-  std::filesystem::remove(log);
+  const auto bench = aquapool::test::run({AQUAPOOL_BENCH, "compare", "--quick", "--systems", "mqtt"});
+  EXPECT_NE(bench.exit_code, 0);
+  EXPECT_NE(bench.output.find("mqtt"), std::string::npos) << bench.output;
 }
 
 }  // namespace

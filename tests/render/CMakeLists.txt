@@ -26,7 +26,7 @@ add_executable(render_gl_tests
   snow_gl_test.cpp
 )
 target_sources(render_gl_tests PRIVATE lit_gl_test.cpp)
-target_link_libraries(render_gl_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
+target_link_libraries(render_gl_tests PRIVATE aquapool_render aquapool_test_support GTest::gtest_main aquapool_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
   AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}"
   AQUAPOOL_RENDER_TOOL="$<TARGET_FILE:aquapool-render>"

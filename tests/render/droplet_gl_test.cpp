@@ -1,14 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <unistd.h>
 
 #include "render/error.hpp"
 #include "tests/render/gl_test_support.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::render {
 namespace {
@@ -51,14 +52,14 @@ TEST(DropletGLTest, two_nodes_at_the_same_tick_draw_identical_frames_however_the
 TEST(DropletGLTest, two_render_processes_at_one_tick_write_identical_frames_and_the_next_tick_differs) {
   std::filesystem::create_directories(test::kOutputDir);
   const auto stem = (test::kOutputDir / ("droplet_processes_" + std::to_string(::getpid()))).string();
-  const std::string command = std::string(AQUAPOOL_RENDER_TOOL) + " --scene " +
-                              (test::kSourceDir / "scenes" / "droplet.json").string() + " --size 320x240";
   const auto render = [&](int tick, const std::string& out) {
-    return std::system((command + " --tick " + std::to_string(tick) + " --out " + out).c_str());
+    return aquapool::test::run({AQUAPOOL_RENDER_TOOL, "--scene", (test::kSourceDir / "scenes" / "droplet.json").string(),
+                                "--size", "320x240", "--tick", std::to_string(tick), "--out", out});
   };
-  ASSERT_EQ(render(500, stem + "_a.png"), 0);
-  ASSERT_EQ(render(500, stem + "_b.png"), 0);
-  ASSERT_EQ(render(501, stem + "_c.png"), 0);
+  for (const auto& [tick, copy] : {std::pair{500, "_a.png"}, std::pair{500, "_b.png"}, std::pair{501, "_c.png"}}) {
+    const auto run = render(tick, stem + copy);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
   const Image a = read_png(stem + "_a.png");
   EXPECT_EQ(pixel_difference(a, read_png(stem + "_b.png")), 0u);
   EXPECT_GT(pixel_difference(a, read_png(stem + "_c.png")), 0u);  // the droplets moved

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -8,6 +7,7 @@
 
 #include "render/error.hpp"
 #include "tests/render/gl_test_support.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::render {
 namespace {
@@ -73,11 +73,12 @@ TEST(RenderGLTest, frames_are_bit_identical_across_processes) {
   std::filesystem::create_directories(test::kOutputDir);
   const auto stem = test::kOutputDir / ("two_processes_" + std::to_string(::getpid()));
   const std::string a = stem.string() + "_a.png", b = stem.string() + "_b.png";
-  const std::string command = std::string(AQUAPOOL_RENDER_TOOL) + " --scene " +
-                              (test::kSourceDir / "scenes" / "fans-200.json").string() +
-                              " --count 50 --size 400x300 --angle 12.25 40 77 --out ";
-  ASSERT_EQ(std::system((command + a).c_str()), 0);
-  ASSERT_EQ(std::system((command + b).c_str()), 0);
+  for (const auto& out : {a, b}) {
+    const auto run = aquapool::test::run({AQUAPOOL_RENDER_TOOL, "--scene",
+                                          (test::kSourceDir / "scenes" / "fans-200.json").string(), "--count", "50",
+                                          "--size", "400x300", "--angle", "12.25", "40", "77", "--out", out});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
   const std::string bytes_a = file_bytes(a);
   EXPECT_FALSE(bytes_a.empty());
   EXPECT_EQ(bytes_a, file_bytes(b));

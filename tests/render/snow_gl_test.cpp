@@ -6,7 +6,6 @@
 
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -17,6 +16,7 @@
 #include "render/scene_file.hpp"
 #include "render/view.hpp"
 #include "render/world.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::render {
 namespace {
@@ -69,10 +69,11 @@ TEST(SnowGLTest, separate_processes_at_one_tick_draw_the_same_snow) {
   const std::filesystem::path dir = AQUAPOOL_TEST_OUTPUT_DIR;
   std::filesystem::create_directories(dir);
   const std::string stem = (dir / ("snow_" + std::to_string(::getpid()))).string();
-  const std::string command = std::string(AQUAPOOL_RENDER_TOOL) + " --scene " + kSource +
-                              "/scenes/snow.json --tick 900 --size 160x120 --out ";
-  ASSERT_EQ(std::system((command + stem + "_a.png").c_str()), 0);
-  ASSERT_EQ(std::system((command + stem + "_b.png").c_str()), 0);
+  for (const auto* copy : {"_a.png", "_b.png"}) {
+    const auto run = aquapool::test::run({AQUAPOOL_RENDER_TOOL, "--scene", kSource + "/scenes/snow.json", "--tick",
+                                          "900", "--size", "160x120", "--out", stem + copy});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
   const Image a = read_png(stem + "_a.png");
   EXPECT_EQ(pixel_difference(a, read_png(stem + "_b.png")), 0u);
 
