@@ -1,7 +1,7 @@
 add_executable(node_test duration_window_test.cpp frame_tap_test.cpp state_history_test.cpp locked_grid_test.cpp
                node_status_test.cpp schedulers_test.cpp)
 # The barrier schedulers meet at the server's own BarrierBoard on a synthetic timeline.
-target_link_libraries(node_test PRIVATE aquapool_node aquapool_server GTest::gtest_main aquapool_warnings)
+target_link_libraries(node_test PRIVATE aquapool_node aquapool_server aquapool_test_support GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(node_test PROPERTIES LABELS "unit")
 
 # Real aquapoold and aquapool-node processes on 127.0.0.1.

@@ -4,8 +4,9 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <thread>
+
+#include "tests/support/eventually.hpp"
 
 namespace aquapool::node {
 namespace {
@@ -58,25 +59,30 @@ TEST(FrameTapTest, AReaderUnderAFastWriterNeverSeesATornFrame) {
   FrameTapWriter writer(unique_tap("torn"), 64, 64, 2);
   FrameTapReader reader(unique_tap("torn"));
   constexpr std::size_t kChecks = 200;
-  std::atomic<std::size_t> checked{0};
+  std::size_t checked = 0;
+  std::size_t torn = 0;
+  std::atomic<bool> reading{true};
   // The writer keeps overwriting both slots until the reader has checked enough
-  // frames (hang-guarded), so the two really race however the threads are scheduled.
+  // frames, so the two really race however the threads are scheduled.
   std::thread producer([&] {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    for (std::uint64_t f = 0; checked < kChecks && std::chrono::steady_clock::now() < deadline; ++f) {
+    for (std::uint64_t f = 0; reading; ++f) {
       writer.present({f, static_cast<std::int64_t>(f), f, f, 0}, solid(64, 64, static_cast<std::uint8_t>(f % 251)).data());
     }
   });
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (checked < kChecks && std::chrono::steady_clock::now() < deadline) {
+  const auto enough = test::eventually("the reader to check 200 frames", [&] {
     if (auto frame = reader.latest()) {
       const auto expected = static_cast<std::uint8_t>(frame->info.frame % 251);
-      for (auto byte : frame->rgba) ASSERT_EQ(byte, expected) << "frame " << frame->info.frame;
+      for (auto byte : frame->rgba) {
+        if (byte != expected) ++torn;
+      }
       ++checked;
     }
-  }
+    return checked >= kChecks;
+  }, {.interval = std::chrono::milliseconds(0)});
+  reading = false;
   producer.join();
-  EXPECT_EQ(checked, kChecks);
+  EXPECT_TRUE(enough);
+  EXPECT_EQ(torn, 0u) << "bytes of another frame in a frame";
 }
 
 TEST(FrameTapTest, OpeningAMissingTapNamesIt) {
