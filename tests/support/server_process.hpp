@@ -1,9 +1,9 @@
 #pragma once
-// A real aquapoold as a child process, for integration tests. It listens on
-// 127.0.0.1 on an ephemeral port (--port 0 --port-file), so tests never race for a
-// port; config and token go into a private temporary directory, and the server's
-// output goes to a log file there (log()). The destructor stops the server and
-// removes the directory; the child also dies with the test process (PDEATHSIG).
+// A real aquapoold as a child process (tests/support/process.hpp), for integration
+// tests. It listens on 127.0.0.1 on an ephemeral port (--port 0 --port-file), so tests
+// never race for a port; config and token go into a private temporary directory, and
+// the server's output goes to a log file there (log()). The destructor stops the
+// server and removes the directory.
 //
 //   aquapool::test::ServerProcess server({.config_json = R"({"pools": []})", .token = "s3cret"});
 //   connect_to(server.port());
@@ -13,12 +13,13 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <sys/types.h>
 
-#include "tests/support/run_command.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::test {
 
@@ -38,8 +39,8 @@ class ServerProcess {
   ServerProcess& operator=(const ServerProcess&) = delete;
 
   std::uint16_t port() const { return port_; }
-  pid_t pid() const { return pid_; }
-  bool running();
+  pid_t pid() const { return process_->pid(); }
+  bool running() { return process_->running(); }
 
   // Stops the server and starts a new one on the same port.
   void restart();
@@ -47,7 +48,7 @@ class ServerProcess {
   // was killed; stopping a stopped server returns the same status again.
   int stop(std::chrono::milliseconds grace = std::chrono::milliseconds(5000));
   // Sends a signal without waiting (e.g. SIGKILL to simulate a crash, SIGSTOP).
-  void signal(int signal_number) const;
+  void signal(int signal_number) { process_->signal(signal_number); }
 
   std::string log() const;
   const std::filesystem::path& directory() const { return directory_; }
@@ -60,8 +61,7 @@ class ServerProcess {
 
   ServerProcessOptions options_;
   std::filesystem::path directory_;
-  pid_t pid_ = -1;
-  int status_ = 0;
+  std::optional<Process> process_;  // the one running now, or the last one
   std::uint16_t port_ = 0;
 };
 
