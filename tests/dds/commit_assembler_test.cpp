@@ -23,7 +23,7 @@ MarkerArrival marker(std::uint64_t version, std::vector<std::uint32_t> elements,
   return {version, static_cast<std::int64_t>(version) * 10, 0, std::move(elements), std::move(values)};
 }
 
-TEST(CommitAssembler, WaitsForTheFirstMarkerBeforeAnySnapshot) {
+TEST(CommitAssemblerTest, WaitsForTheFirstMarkerBeforeAnySnapshot) {
   CommitAssembler assembler(shape(2));
   ASSERT_TRUE(assembler.add_element(element(0, 1, 5)));
   const auto out = assembler.drain();
@@ -31,7 +31,7 @@ TEST(CommitAssembler, WaitsForTheFirstMarkerBeforeAnySnapshot) {
   EXPECT_FALSE(assembler.has_snapshot());
 }
 
-TEST(CommitAssembler, EmptyFirstMarkerGivesAZeroSnapshot) {
+TEST(CommitAssemblerTest, EmptyFirstMarkerGivesAZeroSnapshot) {
   CommitAssembler assembler(shape(3));
   ASSERT_TRUE(assembler.add_marker(marker(0, {})));
   const auto out = assembler.drain();
@@ -41,7 +41,7 @@ TEST(CommitAssembler, EmptyFirstMarkerGivesAZeroSnapshot) {
   EXPECT_EQ(out.snapshot->data, protocol::Bytes(12, std::byte{0}));
 }
 
-TEST(CommitAssembler, LiveCommitsComeWholeFromTheirMarkersAlone) {
+TEST(CommitAssemblerTest, LiveCommitsComeWholeFromTheirMarkersAlone) {
   CommitAssembler assembler(shape(2));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
@@ -57,7 +57,7 @@ TEST(CommitAssembler, LiveCommitsComeWholeFromTheirMarkersAlone) {
   EXPECT_EQ(out.update->ranges[0].bytes, protocol::Bytes(8, std::byte{9}));
 }
 
-TEST(CommitAssembler, MarkersTakenTogetherBecomeOneUpdateOfTheNewestValues) {
+TEST(CommitAssemblerTest, MarkersTakenTogetherBecomeOneUpdateOfTheNewestValues) {
   CommitAssembler assembler(shape(4));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
@@ -77,7 +77,7 @@ TEST(CommitAssembler, MarkersTakenTogetherBecomeOneUpdateOfTheNewestValues) {
   EXPECT_FALSE(assembler.drain().update) << "nothing is applied twice";
 }
 
-TEST(CommitAssembler, ConsecutiveElementsBecomeOneRangeAndOthersTheirOwn) {
+TEST(CommitAssemblerTest, ConsecutiveElementsBecomeOneRangeAndOthersTheirOwn) {
   CommitAssembler assembler(shape(8));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
@@ -90,7 +90,7 @@ TEST(CommitAssembler, ConsecutiveElementsBecomeOneRangeAndOthersTheirOwn) {
   EXPECT_EQ(ranges[1], (protocol::ElementRange{5, 1, protocol::Bytes(4, std::byte{1})}));
 }
 
-TEST(CommitAssembler, LateJoinerRebuildsAtItsMarkerWithoutLaterElementsLeakingIn) {
+TEST(CommitAssemblerTest, LateJoinerRebuildsAtItsMarkerWithoutLaterElementsLeakingIn) {
   CommitAssembler assembler(shape(1));
   assembler.add_element(element(0, 1, 1));
   assembler.add_element(element(0, 2, 2));  // commit 2's element came before marker 2
@@ -105,7 +105,7 @@ TEST(CommitAssembler, LateJoinerRebuildsAtItsMarkerWithoutLaterElementsLeakingIn
   EXPECT_EQ(out.update->ranges[0].bytes, protocol::Bytes(4, std::byte{2}));
 }
 
-TEST(CommitAssembler, LateJoinerMidCommitRebuildsTheLastWholeCommit) {
+TEST(CommitAssemblerTest, LateJoinerMidCommitRebuildsTheLastWholeCommit) {
   CommitAssembler assembler(shape(2));
   // Replayed: commit 3 wrote both elements, commit 4 only element 0 so far.
   assembler.add_element(element(0, 3, 3));
@@ -123,7 +123,7 @@ TEST(CommitAssembler, LateJoinerMidCommitRebuildsTheLastWholeCommit) {
   EXPECT_EQ(out.update->ranges[0].bytes, protocol::Bytes(8, std::byte{4}));
 }
 
-TEST(CommitAssembler, LateJoinerWhoseHistoryStartsAfterTheMarkerWaitsForTheNext) {
+TEST(CommitAssemblerTest, LateJoinerWhoseHistoryStartsAfterTheMarkerWaitsForTheNext) {
   CommitAssembler assembler(shape(1));
   assembler.add_element(element(0, 6, 6));  // element 0's value at 5 has rolled out
   assembler.add_marker(marker(5, {}));
@@ -134,7 +134,7 @@ TEST(CommitAssembler, LateJoinerWhoseHistoryStartsAfterTheMarkerWaitsForTheNext)
   EXPECT_EQ(out.snapshot->pool.version, 6u);
 }
 
-TEST(CommitAssembler, OfTwoElementSamplesOfOneVersionTheLaterWins) {
+TEST(CommitAssemblerTest, OfTwoElementSamplesOfOneVersionTheLaterWins) {
   CommitAssembler assembler(shape(1));
   assembler.add_element(element(0, 1, 1));
   assembler.add_element(element(0, 1, 2));  // one batch wrote element 0 twice
@@ -144,7 +144,7 @@ TEST(CommitAssembler, OfTwoElementSamplesOfOneVersionTheLaterWins) {
   EXPECT_EQ(out.snapshot->data, protocol::Bytes(4, std::byte{2}));
 }
 
-TEST(CommitAssembler, MissingMarkerIsReportedLost) {
+TEST(CommitAssemblerTest, MissingMarkerIsReportedLost) {
   CommitAssembler assembler(shape(1));
   assembler.add_marker(marker(0, {}));
   assembler.drain();
@@ -152,7 +152,7 @@ TEST(CommitAssembler, MissingMarkerIsReportedLost) {
   EXPECT_TRUE(assembler.drain().lost);
 }
 
-TEST(CommitAssembler, RejectsSamplesThatDoNotFitTheShape) {
+TEST(CommitAssemblerTest, RejectsSamplesThatDoNotFitTheShape) {
   CommitAssembler assembler(shape(2));
   EXPECT_FALSE(assembler.add_element(element(2, 1, 1)));
   EXPECT_FALSE(assembler.add_element({0, 1, protocol::Bytes(3)}));
@@ -163,7 +163,7 @@ TEST(CommitAssembler, RejectsSamplesThatDoNotFitTheShape) {
   EXPECT_TRUE(assembler.add_marker(marker(0, {})));
 }
 
-TEST(CommitAssembler, DuplicateNamesApplyInWrittenOrderAndReplaysAreHarmless) {
+TEST(CommitAssemblerTest, DuplicateNamesApplyInWrittenOrderAndReplaysAreHarmless) {
   CommitAssembler assembler(shape(1));
   assembler.add_marker(marker(0, {}));
   assembler.drain();

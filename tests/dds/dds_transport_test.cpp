@@ -66,7 +66,7 @@ std::optional<float> uniform_value(const pools::Pool& state) {
 // KEEP_LAST lets a fast writer overwrite samples a reader has not taken yet; the
 // transport then reads the pool afresh, so a subscriber may skip commits (as the TCP
 // server coalesces them) but never sees half of one or an older one.
-TEST(DdsTransport, SubscriberSeesOnlyWholeCommitsInOrder) {
+TEST(DdsTransportIntegrationTest, SubscriberSeesOnlyWholeCommitsInOrder) {
   const auto pool = unique_pool("live");
   constexpr int kCommits = 300;
   Peer peer({"--pool", pool, "--elements", "200", "--commits",
@@ -103,7 +103,7 @@ TEST(DdsTransport, SubscriberSeesOnlyWholeCommitsInOrder) {
   EXPECT_EQ(uniform_value(reader.acquire()), static_cast<float>(kCommits));
 }
 
-TEST(DdsTransport, LateJoinerGetsTheCurrentStateFromTheWriter) {
+TEST(DdsTransportIntegrationTest, LateJoinerGetsTheCurrentStateFromTheWriter) {
   const auto pool = unique_pool("late");
   Peer peer({"--pool", pool, "--elements", "50", "--commits", "40",
              "--go-now"});
@@ -127,7 +127,7 @@ TEST(DdsTransport, LateJoinerGetsTheCurrentStateFromTheWriter) {
   EXPECT_EQ(uniform_value(reader.acquire()), 40.0f);
 }
 
-TEST(DdsTransport, ARestartedWritersCommitsAreTakenThoughItsVersionsStartAgain) {
+TEST(DdsTransportIntegrationTest, ARestartedWritersCommitsAreTakenThoughItsVersionsStartAgain) {
   const auto pool = unique_pool("restart");
   const std::vector<std::string> args{"--pool", pool, "--elements", "10",
                                       "--go-now"};
@@ -153,7 +153,7 @@ TEST(DdsTransport, ARestartedWritersCommitsAreTakenThoughItsVersionsStartAgain) 
   EXPECT_EQ(reader.acquire().version(), 3u);
 }
 
-TEST(DdsTransport, WriterInThisProcessReachesASubscriberInThePeerlessCase) {
+TEST(DdsTransportIntegrationTest, WriterInThisProcessReachesASubscriberInThePeerlessCase) {
   // Writer and reader in one process share the domain; the write path is checked here
   // and the bad batches are rejected before anything is published.
   Client writer(writer_options());
@@ -182,7 +182,7 @@ TEST(DdsTransport, WriterInThisProcessReachesASubscriberInThePeerlessCase) {
   EXPECT_EQ(got[1], 2.5f);
 }
 
-TEST(DdsTransport, UnknownPoolFailsWithItsName) {
+TEST(DdsTransportIntegrationTest, UnknownPoolFailsWithItsName) {
   auto options = dds_options();
   options.request_timeout = 300ms;
   Client client(options);
@@ -195,7 +195,7 @@ TEST(DdsTransport, UnknownPoolFailsWithItsName) {
   }
 }
 
-TEST(DdsTransport, AllocatingAPublishedPoolWithAnotherShapeIsRefused) {
+TEST(DdsTransportIntegrationTest, AllocatingAPublishedPoolWithAnotherShapeIsRefused) {
   Client first(writer_options());
   const auto pool = unique_pool("shape");
   first.allocate(pool, protocol::PoolKind::Data, 4, 8);
@@ -214,7 +214,7 @@ TEST(DdsTransport, AllocatingAPublishedPoolWithAnotherShapeIsRefused) {
 // Nothing serialises two writers' versions over DDS, so only the participant that
 // published a pool's shape writes it: a second one is refused before it publishes,
 // and the owner's commits go on reaching it.
-TEST(DdsTransport, OnlyThePoolsAllocatorWritesIt) {
+TEST(DdsTransportIntegrationTest, OnlyThePoolsAllocatorWritesIt) {
   Client owner(writer_options());
   const auto pool = unique_pool("one-writer");
   const auto owned = owner.allocate(pool, protocol::PoolKind::Data, 2, 4);
@@ -236,7 +236,7 @@ TEST(DdsTransport, OnlyThePoolsAllocatorWritesIt) {
   EXPECT_EQ(value, 0.0f) << "the refused write reached a reader";
 }
 
-TEST(DdsTransport, BrokenConfigIsNamed) {
+TEST(DdsTransportIntegrationTest, BrokenConfigIsNamed) {
   auto options = dds_options();
   options.dds_config = "/nonexistent/cyclone.xml";
   try {
@@ -247,7 +247,7 @@ TEST(DdsTransport, BrokenConfigIsNamed) {
   }
 }
 
-TEST(DdsTransport, StatsSayThereIsNoServer) {
+TEST(DdsTransportIntegrationTest, StatsSayThereIsNoServer) {
   Client client(dds_options());
   EXPECT_THROW(client.stats(), protocol::ProtocolError);
 }

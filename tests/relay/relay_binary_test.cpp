@@ -24,7 +24,7 @@ std::string write_script(const std::string& name, const std::string& text) {
   return path.string();
 }
 
-TEST(RelayBinaryTest, BadInputExitsOneNamingWhatWasWrong) {
+TEST(RelayBinaryIntegrationTest, BadInputExitsOneNamingWhatWasWrong) {
   const auto bad_script = write_script("bad.txt", "0 delay 10\n1000 dorp 0.5\n");
   const struct {
     std::vector<std::string> args;
@@ -43,7 +43,7 @@ TEST(RelayBinaryTest, BadInputExitsOneNamingWhatWasWrong) {
   std::filesystem::remove(bad_script);
 }
 
-TEST(RelayBinaryTest, RunsItsScriptAndStopsAfterSeconds) {
+TEST(RelayBinaryIntegrationTest, RunsItsScriptAndStopsAfterSeconds) {
   const auto script = write_script("good.txt", "0 delay 5 5\n100 cut\n200 clear\n");
   const auto outcome = run_relay({"--target", "127.0.0.1:9", "--script", script, "--seconds", "0.5"});
   EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
