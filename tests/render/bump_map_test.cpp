@@ -10,7 +10,7 @@
 namespace aquapool::render::droplet {
 namespace {
 
-TEST(BumpMapTest, ramp_gives_the_normal_of_its_slope_everywhere_borders_included) {
+TEST(BumpMapTest, RampGivesTheNormalOfItsSlopeEverywhereBordersIncluded) {
   // h = 0.01 x (metres, x in metres): slope 0.01 along the plane's right.
   const std::uint32_t w = 8, h = 4;
   const Eigen::Vector2d size(0.8, 0.4);  // 0.1 m texels
@@ -25,7 +25,7 @@ TEST(BumpMapTest, ramp_gives_the_normal_of_its_slope_everywhere_borders_included
   for (double s : {-1.0, 0.0, 0.5, 1.0, 2.0}) EXPECT_TRUE(map.normal(s, 0.5).isApprox(expected.cast<double>(), 1e-6));
 }
 
-TEST(BumpMapTest, texture_luminance_becomes_height_with_the_top_row_at_the_top) {
+TEST(BumpMapTest, TextureLuminanceBecomesHeightWithTheTopRowAtTheTop) {
   Image texture(4, 4, Rgba{0, 0, 0, 255});
   for (std::uint32_t x = 0; x < 4; ++x) texture.set(x, 0, Rgba{255, 255, 255, 255});  // image's top row white
   const BumpMap map = BumpMap::from_texture(texture, 4, 0.01, {1, 1});
@@ -35,7 +35,7 @@ TEST(BumpMapTest, texture_luminance_becomes_height_with_the_top_row_at_the_top) 
   EXPECT_LT(map.normal_at(1, 3).y(), 0.0f);
 }
 
-TEST(BumpMapTest, resampling_keeps_the_mean_height) {
+TEST(BumpMapTest, ResamplingKeepsTheMeanHeight) {
   Image texture(64, 32);
   for (std::uint32_t y = 0; y < 32; ++y)
     for (std::uint32_t x = 0; x < 64; ++x) texture.set(x, y, (x + y) % 2 ? Rgba{255, 255, 255, 255} : Rgba{0, 0, 0, 255});
@@ -50,7 +50,7 @@ TEST(BumpMapTest, resampling_keeps_the_mean_height) {
   }
 }
 
-TEST(BumpMapTest, footprint_average_weakens_the_bumps) {
+TEST(BumpMapTest, FootprintAverageWeakensTheBumps) {
   std::vector<float> heights;
   for (std::uint32_t y = 0; y < 64; ++y)
     for (std::uint32_t x = 0; x < 64; ++x) heights.push_back(0.002f * std::sin(static_cast<float>(x) * 0.8f));
@@ -64,7 +64,7 @@ TEST(BumpMapTest, footprint_average_weakens_the_bumps) {
   EXPECT_LT(averaged, 0.8 * single);
 }
 
-TEST(BumpMapTest, rejects_impossible_maps_with_a_clear_error) {
+TEST(BumpMapTest, RejectsImpossibleMapsWithAClearError) {
   EXPECT_THROW(BumpMap(1, 4, std::vector<float>(4), {1, 1}), SceneError);
   EXPECT_THROW(BumpMap(4, 4, std::vector<float>(15), {1, 1}), SceneError);
   EXPECT_THROW(BumpMap(2, 2, std::vector<float>(4), {0, 1}), SceneError);

@@ -41,7 +41,7 @@ const struct {
     {2.0f, 1.0f, 3.0f, -2.0f, 4, 1.0f},     // eye outside the window's extent
 };
 
-TEST(CameraTest, frustum_matches_the_closed_form) {
+TEST(CameraTest, FrustumMatchesTheClosedForm) {
   for (const auto& d : kWindows) {
     SCOPED_TRACE("eye (" + std::to_string(d.eye_x) + ", " + std::to_string(d.eye_y) + ", " + std::to_string(d.distance) + ")");
     const Camera c = make_camera(centred_screen(d.w, d.h, d.eye_x, d.eye_y, d.distance, d.near_plane), pools::Eye::Mono);
@@ -55,7 +55,7 @@ TEST(CameraTest, frustum_matches_the_closed_form) {
   }
 }
 
-TEST(CameraTest, centred_eye_gives_a_symmetric_frustum) {
+TEST(CameraTest, CentredEyeGivesASymmetricFrustum) {
   const Camera c = make_camera(centred_screen(1.0f, 0.75f, 0, 0, 2, 0.1f), pools::Eye::Mono);
   EXPECT_DOUBLE_EQ(c.frustum.left, -c.frustum.right);
   EXPECT_DOUBLE_EQ(c.frustum.bottom, -c.frustum.top);
@@ -63,7 +63,7 @@ TEST(CameraTest, centred_eye_gives_a_symmetric_frustum) {
   EXPECT_NEAR(c.frustum.top, 0.1 * 0.75 / 2, kTight);
 }
 
-TEST(CameraTest, screen_corners_project_to_the_corners_of_the_viewport) {
+TEST(CameraTest, ScreenCornersProjectToTheCornersOfTheViewport) {
   for (const auto& d : kWindows) {
     const pools::ProjectorElement p = centred_screen(d.w, d.h, d.eye_x, d.eye_y, d.distance, d.near_plane);
     const Camera c = make_camera(p, pools::Eye::Mono);
@@ -74,7 +74,7 @@ TEST(CameraTest, screen_corners_project_to_the_corners_of_the_viewport) {
   }
 }
 
-TEST(CameraTest, view_moves_the_eye_to_the_origin_and_the_screen_to_minus_distance) {
+TEST(CameraTest, ViewMovesTheEyeToTheOriginAndTheScreenToMinusDistance) {
   // A wall screen in the plane x = -2, facing +x (towards the eye); corners in
   // world units so that vr = -z, vu = +y, vn = +x.
   pools::ProjectorElement p;
@@ -93,7 +93,7 @@ TEST(CameraTest, view_moves_the_eye_to_the_origin_and_the_screen_to_minus_distan
   EXPECT_TRUE(transform(c.view, p.upper_left).isApprox(Eigen::Vector3d(-0.75, 1.0, -3), kTight));
 }
 
-TEST(CameraTest, stereo_eyes_differ_by_the_separation_along_screen_right) {
+TEST(CameraTest, StereoEyesDifferByTheSeparationAlongScreenRight) {
   pools::ProjectorElement p;
   p.lower_left = {-2, 0, 1};
   p.lower_right = {-2, 0, -1};
@@ -112,7 +112,7 @@ TEST(CameraTest, stereo_eyes_differ_by_the_separation_along_screen_right) {
   EXPECT_DOUBLE_EQ(left.frustum.top, right.frustum.top);
 }
 
-TEST(CameraTest, corners_off_perpendicular_within_tolerance_are_squared) {
+TEST(CameraTest, CornersOffPerpendicularWithinToleranceAreSquared) {
   pools::ProjectorElement p = centred_screen(1, 1, 0, 0, 2, 0.1f);
   p.upper_left[0] += 1e-4f;  // |cos| ≈ 5e-5, inside kMaxCornerCosine
   const Camera c = make_camera(p, pools::Eye::Mono);
@@ -161,7 +161,7 @@ const struct {
      "lies in the screen plane"},
 };
 
-TEST(CameraTest, rejects_projectors_that_give_no_camera) {
+TEST(CameraTest, RejectsProjectorsThatGiveNoCamera) {
   for (const auto& d : kRejected) {
     SCOPED_TRACE(d.name);
     pools::ProjectorElement p = centred_screen(1, 1, 0, 0, 2, 0.1f);

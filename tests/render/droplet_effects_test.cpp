@@ -58,7 +58,7 @@ std::string error_of(const json& j) {
   return "";
 }
 
-TEST(DropletEffectsTest, without_droplet_trails_no_gloss_map_is_allocated_nor_updated) {
+TEST(DropletEffectsTest, WithoutDropletTrailsNoGlossMapIsAllocatedNorUpdated) {
   Parts parts(scene_with_effects(json::parse(R"([{"type": "droplet_flow"}])")));
   for (std::uint64_t t = 0; t < 120; ++t) parts.flow().step({.tick = t, .data = {}});
   EXPECT_EQ(parts.flow().simulation().wet_map(), nullptr);
@@ -66,7 +66,7 @@ TEST(DropletEffectsTest, without_droplet_trails_no_gloss_map_is_allocated_nor_up
   EXPECT_GT(parts.flow().simulation().droplets().size(), 0u);
 }
 
-TEST(DropletEffectsTest, declared_trails_allocate_the_gloss_map_in_either_order) {
+TEST(DropletEffectsTest, DeclaredTrailsAllocateTheGlossMapInEitherOrder) {
   for (const char* effects : {R"([{"type": "droplet_flow"}, {"type": "droplet_trails"}])",
                               R"([{"type": "droplet_trails", "dry_ticks": 90}, {"type": "droplet_flow"}])"}) {
     Parts parts(scene_with_effects(json::parse(effects)));
@@ -79,12 +79,12 @@ TEST(DropletEffectsTest, declared_trails_allocate_the_gloss_map_in_either_order)
   }
 }
 
-TEST(DropletEffectsTest, the_tick_comes_from_the_droplet_pool) {
+TEST(DropletEffectsTest, TheTickComesFromTheDropletPool) {
   World world(load_scene(kSourceDir / "scenes" / "droplet.json"));
   EXPECT_EQ(world.data_pools(), std::vector<std::string>{"droplet"});
 }
 
-TEST(DropletEffectsTest, bad_parameters_are_rejected_naming_the_field) {
+TEST(DropletEffectsTest, BadParametersAreRejectedNamingTheField) {
   const struct {
     const char* where;  // "effects" or "objects"
     const char* key;
@@ -113,7 +113,7 @@ TEST(DropletEffectsTest, bad_parameters_are_rejected_naming_the_field) {
   }
 }
 
-TEST(DropletEffectsTest, a_corrupt_texture_is_a_clear_error) {
+TEST(DropletEffectsTest, ACorruptTextureIsAClearError) {
   const auto path = std::filesystem::temp_directory_path() / "aquapool-droplet-corrupt.jpg";
   std::ofstream(path) << "not a jpeg at all";
   json j = droplet_scene_json();
@@ -123,7 +123,7 @@ TEST(DropletEffectsTest, a_corrupt_texture_is_a_clear_error) {
   std::filesystem::remove(path);
 }
 
-TEST(DropletEffectsTest, trails_without_a_flow_and_a_flow_without_a_surface_are_errors) {
+TEST(DropletEffectsTest, TrailsWithoutAFlowAndAFlowWithoutASurfaceAreErrors) {
   json j = droplet_scene_json();
   j["effects"] = json::parse(R"([{"type": "droplet_trails"}])");
   EXPECT_NE(error_of(j).find("droplet_trails needs a droplet_flow"), std::string::npos) << error_of(j);

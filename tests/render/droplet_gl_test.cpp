@@ -34,7 +34,7 @@ Image render_scene(OffscreenContext& context, const json& j, std::uint64_t tick)
   return render_tick(context, world, tick);
 }
 
-TEST(DropletGLTest, two_nodes_at_the_same_tick_draw_identical_frames_however_they_got_there) {
+TEST(DropletGLTest, TwoNodesAtTheSameTickDrawIdenticalFramesHoweverTheyGotThere) {
   auto context = create_offscreen_context(kWidth, kHeight);
   World every(parse_scene(droplet_scene_json())), jumped(parse_scene(droplet_scene_json()));
   for (std::uint64_t t = 0; t < 240; t += 1) every.step({.tick = t, .data = {}});
@@ -49,7 +49,7 @@ TEST(DropletGLTest, two_nodes_at_the_same_tick_draw_identical_frames_however_the
   EXPECT_EQ(pixel_difference(a, render_tick(*other_context, third, 240)), 0u);
 }
 
-TEST(DropletGLTest, two_render_processes_at_one_tick_write_identical_frames_and_the_next_tick_differs) {
+TEST(DropletGLTest, TwoRenderProcessesAtOneTickWriteIdenticalFramesAndTheNextTickDiffers) {
   std::filesystem::create_directories(test::kOutputDir);
   const auto stem = (test::kOutputDir / ("droplet_processes_" + std::to_string(::getpid()))).string();
   const auto render = [&](int tick, const std::string& out) {
@@ -65,7 +65,7 @@ TEST(DropletGLTest, two_render_processes_at_one_tick_write_identical_frames_and_
   EXPECT_GT(pixel_difference(a, read_png(stem + "_c.png")), 0u);  // the droplets moved
 }
 
-TEST(DropletGLTest, droplets_trails_and_bumps_each_show_in_the_frame) {
+TEST(DropletGLTest, DropletsTrailsAndBumpsEachShowInTheFrame) {
   auto context = create_offscreen_context(kWidth, kHeight);
   const json full = droplet_scene_json();
   const Image frame = render_scene(*context, full, 240);

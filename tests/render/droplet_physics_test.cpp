@@ -34,7 +34,7 @@ double off_plane(const Droplet& d, const PlaneFrame& plane) { return std::abs((d
 
 Droplet at(const PlaneFrame& plane, double s, double t) { return {.position = plane.point(s, t)}; }
 
-TEST(DropletPhysicsTest, validate_rejects_bad_parameters_naming_the_field) {
+TEST(DropletPhysicsTest, ValidateRejectsBadParametersNamingTheField) {
   const struct {
     const char* field;
     void (*spoil)(DropletPhysics&);
@@ -65,7 +65,7 @@ TEST(DropletPhysicsTest, validate_rejects_bad_parameters_naming_the_field) {
   EXPECT_NO_THROW(DropletPhysics{}.validate("effects[0]"));
 }
 
-TEST(DropletPhysicsTest, tilted_frame_is_orthonormal_with_normal_towards_viewer) {
+TEST(DropletPhysicsTest, TiltedFrameIsOrthonormalWithNormalTowardsViewer) {
   for (double tilt : {0.0, 30.0, 75.0, 90.0}) {
     const PlaneFrame f = PlaneFrame::tilted({0, 0, 0}, {1.6, 1.2}, tilt);
     EXPECT_NEAR(f.right.dot(f.up), 0, 1e-15);
@@ -77,7 +77,7 @@ TEST(DropletPhysicsTest, tilted_frame_is_orthonormal_with_normal_towards_viewer)
   }
 }
 
-TEST(DropletPhysicsTest, on_a_flat_slope_a_droplet_runs_straight_down_up_to_max_speed) {
+TEST(DropletPhysicsTest, OnAFlatSlopeADropletRunsStraightDownUpToMaxSpeed) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 60);
   const BumpMap bumps = flat_map();
   DropletPhysics physics;
@@ -93,7 +93,7 @@ TEST(DropletPhysicsTest, on_a_flat_slope_a_droplet_runs_straight_down_up_to_max_
   EXPECT_NEAR(d.velocity.norm(), physics.max_speed, 1e-12);
 }
 
-TEST(DropletPhysicsTest, acceleration_follows_eq5_with_unit_direction) {
+TEST(DropletPhysicsTest, AccelerationFollowsEq5WithUnitDirection) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 90);  // a wall: dp = gravity
   DropletPhysics physics;
   physics.affinity = 0.25;
@@ -104,7 +104,7 @@ TEST(DropletPhysicsTest, acceleration_follows_eq5_with_unit_direction) {
   EXPECT_FALSE(r.bumpy);
 }
 
-TEST(DropletPhysicsTest, horizontal_plane_gives_no_nan_and_no_motion) {
+TEST(DropletPhysicsTest, HorizontalPlaneGivesNoNanAndNoMotion) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 0);  // f_ext ∥ N': T undefined
   const BumpMap bumps = flat_map();
   Droplet d = at(plane, 0.3, 0.6);
@@ -115,7 +115,7 @@ TEST(DropletPhysicsTest, horizontal_plane_gives_no_nan_and_no_motion) {
   EXPECT_EQ(d.velocity, Eigen::Vector3d::Zero());
 }
 
-TEST(DropletPhysicsTest, horizontal_bumpy_plane_stays_finite_and_on_the_plane) {
+TEST(DropletPhysicsTest, HorizontalBumpyPlaneStaysFiniteAndOnThePlane) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 0);
   const BumpMap bumps = bumpy_map();
   Droplet d = at(plane, 0.41, 0.57);
@@ -124,7 +124,7 @@ TEST(DropletPhysicsTest, horizontal_bumpy_plane_stays_finite_and_on_the_plane) {
   EXPECT_LT(off_plane(d, plane), 1e-12);
 }
 
-TEST(DropletPhysicsTest, bump_normal_along_gravity_gives_no_acceleration) {
+TEST(DropletPhysicsTest, BumpNormalAlongGravityGivesNoAcceleration) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 45);
   Droplet d = at(plane, 0.5, 0.5);
   const StepResult r = step_with_normal(d, Eigen::Vector3d(0, 1, 0), plane, DropletPhysics{}, 1.0 / 60);
@@ -133,7 +133,7 @@ TEST(DropletPhysicsTest, bump_normal_along_gravity_gives_no_acceleration) {
   EXPECT_EQ(d.velocity, Eigen::Vector3d::Zero());
 }
 
-TEST(DropletPhysicsTest, bump_normal_opposite_to_the_plane_normal_is_bumpy_and_slow) {
+TEST(DropletPhysicsTest, BumpNormalOppositeToThePlaneNormalIsBumpyAndSlow) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 70);
   DropletPhysics physics;
   Droplet d = at(plane, 0.5, 0.9);
@@ -147,7 +147,7 @@ TEST(DropletPhysicsTest, bump_normal_opposite_to_the_plane_normal_is_bumpy_and_s
   EXPECT_LT(off_plane(d, plane), 1e-12);
 }
 
-TEST(DropletPhysicsTest, huge_affinity_holds_the_droplet_still) {
+TEST(DropletPhysicsTest, HugeAffinityHoldsTheDropletStill) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 80);
   DropletPhysics physics;
   physics.affinity = 1e300;
@@ -159,7 +159,7 @@ TEST(DropletPhysicsTest, huge_affinity_holds_the_droplet_still) {
   EXPECT_EQ(d.position, start);
 }
 
-TEST(DropletPhysicsTest, droplets_at_borders_and_corners_stay_finite) {
+TEST(DropletPhysicsTest, DropletsAtBordersAndCornersStayFinite) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 75);
   const BumpMap bumps = bumpy_map();
   DropletPhysics physics;
@@ -174,7 +174,7 @@ TEST(DropletPhysicsTest, droplets_at_borders_and_corners_stay_finite) {
   }
 }
 
-TEST(DropletPhysicsTest, ten_thousand_droplets_for_ten_thousand_steps_stay_finite_and_on_the_plane) {
+TEST(DropletPhysicsTest, TenThousandDropletsForTenThousandStepsStayFiniteAndOnThePlane) {
   const PlaneFrame plane = PlaneFrame::tilted({0, 0, 0}, {1, 1}, 75);
   const BumpMap bumps = bumpy_map();
   DropletPhysics physics;

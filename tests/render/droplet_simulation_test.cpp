@@ -43,7 +43,7 @@ void expect_same(const DropletSimulation& a, const DropletSimulation& b) {
   }
 }
 
-TEST(DropletSimulationTest, late_joiner_and_tick_skipper_hold_the_droplets_of_one_that_saw_every_tick) {
+TEST(DropletSimulationTest, LateJoinerAndTickSkipperHoldTheDropletsOfOneThatSawEveryTick) {
   for (bool trails : {false, true}) {
     DropletSimulation every = simulation(trails), skipper = simulation(trails), late = simulation(trails);
     for (std::uint64_t t = 0; t <= 1500; ++t) every.advance_to(t);
@@ -56,14 +56,14 @@ TEST(DropletSimulationTest, late_joiner_and_tick_skipper_hold_the_droplets_of_on
   }
 }
 
-TEST(DropletSimulationTest, catching_up_simulates_at_most_the_window) {
+TEST(DropletSimulationTest, CatchingUpSimulatesAtMostTheWindow) {
   DropletSimulation sim = simulation(true);
   sim.advance_to(10'000'000);
   EXPECT_LE(sim.ticks_simulated(), 400u + 150u + 1u);
   EXPECT_GT(sim.droplets().size(), 0u);
 }
 
-TEST(DropletSimulationTest, a_tick_that_goes_back_starts_afresh) {
+TEST(DropletSimulationTest, ATickThatGoesBackStartsAfresh) {
   DropletSimulation back = simulation(true), fresh = simulation(true);
   back.advance_to(900);
   back.advance_to(300);
@@ -71,7 +71,7 @@ TEST(DropletSimulationTest, a_tick_that_goes_back_starts_afresh) {
   expect_same(back, fresh);
 }
 
-TEST(DropletSimulationTest, droplets_appear_at_the_rate_near_the_top_and_leave_at_the_edges) {
+TEST(DropletSimulationTest, DropletsAppearAtTheRateNearTheTopAndLeaveAtTheEdges) {
   Spawning spawning;
   spawning.rate_per_second = 60;
   spawning.lifetime_ticks = 1'000'000;
@@ -91,7 +91,7 @@ TEST(DropletSimulationTest, droplets_appear_at_the_rate_near_the_top_and_leave_a
   }
 }
 
-TEST(DropletSimulationTest, no_wet_map_exists_unless_trails_ask_for_one) {
+TEST(DropletSimulationTest, NoWetMapExistsUnlessTrailsAskForOne) {
   DropletSimulation sim = simulation(false);
   sim.advance_to(200);
   EXPECT_EQ(sim.wet_map(), nullptr);
@@ -103,7 +103,7 @@ TEST(DropletSimulationTest, no_wet_map_exists_unless_trails_ask_for_one) {
   EXPECT_GT(std::count_if(wet.begin(), wet.end(), [](std::uint8_t w) { return w > 0; }), 100);
 }
 
-TEST(DropletSimulationTest, different_seeds_give_different_droplets) {
+TEST(DropletSimulationTest, DifferentSeedsGiveDifferentDroplets) {
   Spawning a, b;
   b.seed = 2;
   DropletSimulation sa(bumps(), PlaneFrame::tilted({0, 0, 0}, {1.6, 1.2}, 75), DropletPhysics{}, a);

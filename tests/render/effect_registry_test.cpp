@@ -48,7 +48,7 @@ Scene scene_declaring(const json& effects, const EffectRegistry& registry) {
   return parse_scene(j, {}, registry);
 }
 
-TEST(EffectRegistryTest, undeclared_effect_is_never_constructed_nor_stepped) {
+TEST(EffectRegistryTest, UndeclaredEffectIsNeverConstructedNorStepped) {
   Counters counters;
   const EffectRegistry registry = registry_with_counter(counters);
   World world(scene_declaring(json::parse(R"([{"type": "fan_rotation"}])"), registry), registry);
@@ -59,7 +59,7 @@ TEST(EffectRegistryTest, undeclared_effect_is_never_constructed_nor_stepped) {
   EXPECT_EQ(counters.applied, 0);
 }
 
-TEST(EffectRegistryTest, declared_effect_is_constructed_once_and_stepped_every_frame) {
+TEST(EffectRegistryTest, DeclaredEffectIsConstructedOnceAndSteppedEveryFrame) {
   Counters counters;
   const EffectRegistry registry = registry_with_counter(counters);
   World world(scene_declaring(json::parse(R"([{"type": "counting"}])"), registry), registry);
@@ -72,7 +72,7 @@ TEST(EffectRegistryTest, declared_effect_is_constructed_once_and_stepped_every_f
   EXPECT_EQ(counters.applied, 10);
 }
 
-TEST(EffectRegistryTest, scene_without_effects_builds_none) {
+TEST(EffectRegistryTest, SceneWithoutEffectsBuildsNone) {
   Counters counters;
   const EffectRegistry registry = registry_with_counter(counters);
   World world(scene_declaring(json::array(), registry), registry);
@@ -82,7 +82,7 @@ TEST(EffectRegistryTest, scene_without_effects_builds_none) {
   EXPECT_EQ(world.state().fan_angle_deg, std::vector<double>{0.0});
 }
 
-TEST(EffectRegistryTest, builtin_registry_knows_fan_rotation) {
+TEST(EffectRegistryTest, BuiltinRegistryKnowsFanRotation) {
   // Other scenes register their own effects too; the list stays sorted for messages.
   const std::vector<std::string> types = builtin_effects().types();
   EXPECT_TRUE(std::is_sorted(types.begin(), types.end()));
@@ -91,7 +91,7 @@ TEST(EffectRegistryTest, builtin_registry_knows_fan_rotation) {
   EXPECT_FALSE(builtin_effects().contains("counting"));
 }
 
-TEST(EffectRegistryTest, type_registered_twice_is_refused) {
+TEST(EffectRegistryTest, TypeRegisteredTwiceIsRefused) {
   Counters counters;
   EffectRegistry registry = registry_with_counter(counters);
   try {
@@ -102,7 +102,7 @@ TEST(EffectRegistryTest, type_registered_twice_is_refused) {
   }
 }
 
-TEST(EffectRegistryTest, unknown_type_names_the_known_ones) {
+TEST(EffectRegistryTest, UnknownTypeNamesTheKnownOnes) {
   Counters counters;
   const EffectRegistry registry = registry_with_counter(counters);
   const EffectSpec spec{.type = "snowfall", .params = json::object(), .path = "effects[2]"};
@@ -161,7 +161,7 @@ struct ObjectFixture {
   }
 };
 
-TEST(ObjectRegistryTest, declared_objects_are_built_in_order_and_found_by_effects) {
+TEST(ObjectRegistryTest, DeclaredObjectsAreBuiltInOrderAndFoundByEffects) {
   ObjectFixture f;
   const World world(f.scene(json::parse(R"([{"type": "counting", "id": "street"}, {"type": "counting"}])"),
                             json::parse(R"([{"type": "object_finder"}])")),
@@ -172,14 +172,14 @@ TEST(ObjectRegistryTest, declared_objects_are_built_in_order_and_found_by_effect
   EXPECT_EQ(f.finder->found_ids, (std::vector<std::string>{"street", "counting1"}));
 }
 
-TEST(ObjectRegistryTest, undeclared_object_is_never_built) {
+TEST(ObjectRegistryTest, UndeclaredObjectIsNeverBuilt) {
   ObjectFixture f;
   const World world(f.scene(json::parse(R"([{"type": "fan"}])"), json::array()), f.effects, f.objects);
   EXPECT_EQ(world.object_count(), 0u);
   EXPECT_EQ(f.counters.constructed, 0);
 }
 
-TEST(ObjectRegistryTest, effect_missing_its_object_fails_at_connect) {
+TEST(ObjectRegistryTest, EffectMissingItsObjectFailsAtConnect) {
   ObjectFixture f;
   try {
     const World world(f.scene(json::parse(R"([{"type": "fan"}])"), json::parse(R"([{"type": "object_finder"}])")),
@@ -190,7 +190,7 @@ TEST(ObjectRegistryTest, effect_missing_its_object_fails_at_connect) {
   }
 }
 
-TEST(ObjectRegistryTest, object_ids_are_unique_across_fans_and_objects) {
+TEST(ObjectRegistryTest, ObjectIdsAreUniqueAcrossFansAndObjects) {
   ObjectFixture f;
   try {
     f.scene(json::parse(R"([{"type": "fan", "id": "a"}, {"type": "counting", "id": "a"}])"), json::array());

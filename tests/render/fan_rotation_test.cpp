@@ -27,13 +27,13 @@ SimulationInput angles(const char* pool, DataElements elements) {
   return input;
 }
 
-TEST(FanRotationTest, each_fan_reads_float_0_of_its_data_element) {
+TEST(FanRotationTest, EachFanReadsFloat0OfItsDataElement) {
   World world = three_fans();
   world.step(angles("fan", {{10, 99}, {20}, {30}, {40}, {50}, {60}}));
   EXPECT_EQ(world.state().fan_angle_deg, (std::vector<double>{10, 60, 30}));
 }
 
-TEST(FanRotationTest, reads_the_pool_the_scene_names) {
+TEST(FanRotationTest, ReadsThePoolTheSceneNames) {
   World world = three_fans(R"({"type": "fan_rotation", "pool": "rotors"})");
   world.step(angles("fan", {{1}, {2}, {3}, {4}, {5}, {6}}));
   EXPECT_EQ(world.state().fan_angle_deg, (std::vector<double>{0, 0, 0}));
@@ -41,7 +41,7 @@ TEST(FanRotationTest, reads_the_pool_the_scene_names) {
   EXPECT_EQ(world.state().fan_angle_deg, (std::vector<double>{1, 6, 3}));
 }
 
-TEST(FanRotationTest, missing_or_non_finite_values_keep_the_last_angle) {
+TEST(FanRotationTest, MissingOrNonFiniteValuesKeepTheLastAngle) {
   World world = three_fans();
   world.step(angles("fan", {{10}, {20}, {30}, {40}, {50}, {60}}));
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -51,7 +51,7 @@ TEST(FanRotationTest, missing_or_non_finite_values_keep_the_last_angle) {
   EXPECT_EQ(world.state().fan_angle_deg, (std::vector<double>{10, 60, 30}));
 }
 
-TEST(FanRotationTest, empty_pool_name_is_refused) {
+TEST(FanRotationTest, EmptyPoolNameIsRefused) {
   EXPECT_THROW(three_fans(R"({"type": "fan_rotation", "pool": ""})"), SceneError);
 }
 

@@ -14,7 +14,7 @@ namespace {
 // raising this number.
 constexpr std::size_t kAllowedDifferingPixels = 0;
 
-TEST(GoldenFanGLTest, fan_at_30_degrees_matches_the_golden_frame) {
+TEST(GoldenFanGLTest, FanAt30DegreesMatchesTheGoldenFrame) {
   const auto golden_path = test::kSourceDir / "tests" / "render" / "golden" / "fan_30deg_800x600.png";
   const Scene scene = load_scene(test::kSourceDir / "scenes" / "fan.json");
   auto context = create_offscreen_context(800, 600);

@@ -23,11 +23,11 @@ Image gradient(std::uint32_t w, std::uint32_t h) {
   return image;
 }
 
-TEST(ImageTest, identical_images_have_no_differing_pixels) {
+TEST(ImageTest, IdenticalImagesHaveNoDifferingPixels) {
   EXPECT_EQ(pixel_difference(gradient(13, 7), gradient(13, 7)), 0u);
 }
 
-TEST(ImageTest, counts_pixels_not_channels) {
+TEST(ImageTest, CountsPixelsNotChannels) {
   const Image a = gradient(13, 7);
   Image b = a;
   Rgba p = b.at(0, 0);
@@ -44,11 +44,11 @@ TEST(ImageTest, counts_pixels_not_channels) {
   EXPECT_EQ(pixel_difference(b, a), 3u);
 }
 
-TEST(ImageTest, counts_every_pixel_of_opposite_images) {
+TEST(ImageTest, CountsEveryPixelOfOppositeImages) {
   EXPECT_EQ(pixel_difference(Image(8, 4, {0, 0, 0, 255}), Image(8, 4, {255, 255, 255, 255})), 32u);
 }
 
-TEST(ImageTest, different_sizes_are_an_error) {
+TEST(ImageTest, DifferentSizesAreAnError) {
   try {
     pixel_difference(Image(4, 4), Image(4, 5));
     ADD_FAILURE() << "accepted";
@@ -58,7 +58,7 @@ TEST(ImageTest, different_sizes_are_an_error) {
   EXPECT_THROW(difference_image(Image(4, 4), Image(5, 4)), ImageError);
 }
 
-TEST(ImageTest, difference_image_marks_exactly_the_differing_pixels) {
+TEST(ImageTest, DifferenceImageMarksExactlyTheDifferingPixels) {
   const Image a = gradient(6, 5);
   Image b = a;
   b.set(2, 1, {1, 2, 3, 4});
@@ -76,7 +76,7 @@ TEST(ImageTest, difference_image_marks_exactly_the_differing_pixels) {
   EXPECT_EQ(diff.at(1, 1).g, a.at(1, 1).g / 4);
 }
 
-TEST(ImageTest, png_round_trip_keeps_every_byte_and_the_row_order) {
+TEST(ImageTest, PngRoundTripKeepsEveryByteAndTheRowOrder) {
   const Image a = gradient(17, 9);
   const auto path = std::filesystem::path(::testing::TempDir()) / ("image_" + std::to_string(::getpid()) + ".png");
   write_png(a, path);
@@ -88,7 +88,7 @@ TEST(ImageTest, png_round_trip_keeps_every_byte_and_the_row_order) {
   EXPECT_EQ(b.at(0, 8), a.at(0, 8));  // row 0 is the top row, in memory and in the file
 }
 
-TEST(ImageTest, io_errors_name_the_file) {
+TEST(ImageTest, IoErrorsNameTheFile) {
   try {
     read_png("/nonexistent/x.png");
     ADD_FAILURE() << "accepted";
@@ -99,7 +99,7 @@ TEST(ImageTest, io_errors_name_the_file) {
   EXPECT_THROW(write_png(Image(), "/tmp/empty.png"), ImageError);
 }
 
-TEST(ImageTest, pixel_access_outside_is_an_error) {
+TEST(ImageTest, PixelAccessOutsideIsAnError) {
   Image image(3, 2);
   EXPECT_THROW(image.at(3, 0), ImageError);
   EXPECT_THROW(image.set(0, 2, {}), ImageError);

@@ -43,7 +43,7 @@ std::string file_bytes(const std::filesystem::path& path) {
   return bytes;
 }
 
-TEST(RenderGLTest, fan_frame_shows_every_part_of_the_fan) {
+TEST(RenderGLTest, FanFrameShowsEveryPartOfTheFan) {
   auto context = create_offscreen_context(320, 240);
   const Image image = render_at(*context, fan_scene(), 30, 320, 240);
   ASSERT_EQ(image.width(), 320u);
@@ -58,7 +58,7 @@ TEST(RenderGLTest, fan_frame_shows_every_part_of_the_fan) {
   EXPECT_LT(pixels_of_color(image, fan_scene().background), total);
 }
 
-TEST(RenderGLTest, frames_are_bit_identical_across_contexts) {
+TEST(RenderGLTest, FramesAreBitIdenticalAcrossContexts) {
   auto first = create_offscreen_context(200, 150);
   const Image a = render_at(*first, fan_scene(), 42.5f, 200, 150);
   first.reset();
@@ -68,7 +68,7 @@ TEST(RenderGLTest, frames_are_bit_identical_across_contexts) {
   EXPECT_EQ(a.bytes(), b.bytes());
 }
 
-TEST(RenderGLTest, frames_are_bit_identical_across_processes) {
+TEST(RenderGLTest, FramesAreBitIdenticalAcrossProcesses) {
   // Two separate processes of aquapool-render, as two render nodes would be.
   std::filesystem::create_directories(test::kOutputDir);
   const auto stem = test::kOutputDir / ("two_processes_" + std::to_string(::getpid()));
@@ -98,7 +98,7 @@ TEST(RenderGLTest, frames_are_bit_identical_across_processes) {
   std::filesystem::remove(b);
 }
 
-TEST(RenderGLTest, larger_angle_steps_give_more_differing_pixels) {
+TEST(RenderGLTest, LargerAngleStepsGiveMoreDifferingPixels) {
   // What the coherence benchmark relies on: a frame behind by a larger angle differs
   // by more pixels, and the same angle differs by none.
   auto context = create_offscreen_context(400, 300);
@@ -120,7 +120,7 @@ Scene fan_at_depth(double z) {
   return scene;
 }
 
-TEST(RenderGLTest, stereo_left_and_right_differ_off_the_screen_plane) {
+TEST(RenderGLTest, StereoLeftAndRightDifferOffTheScreenPlane) {
   pools::ProjectorElement projector = projector_for_view(fan_scene().view, 200, 200);
   projector.eye_separation = 0.065f;
   auto context = create_offscreen_context(400, 200);
@@ -139,7 +139,7 @@ TEST(RenderGLTest, stereo_left_and_right_differ_off_the_screen_plane) {
   EXPECT_EQ(pixel_difference(left_only, left_near), 0u);
 }
 
-TEST(RenderGLTest, channel_viewports_count_rows_from_the_top) {
+TEST(RenderGLTest, ChannelViewportsCountRowsFromTheTop) {
   pools::PipeElement pipe = single_channel_pipe(200, 200);
   pipe.channels[0] = {.x = 0, .y = 0, .width = 200, .height = 100, .eye = pools::Eye::Mono, .projector = 0};
   const pools::ProjectorElement projector = projector_for_view(fan_scene().view, 200, 100);
@@ -151,7 +151,7 @@ TEST(RenderGLTest, channel_viewports_count_rows_from_the_top) {
   EXPECT_EQ(pixel_difference(crop(image, 0, 100, 200, 100), background), 0u);
 }
 
-TEST(RenderGLTest, pipes_that_do_not_fit_are_refused) {
+TEST(RenderGLTest, PipesThatDoNotFitAreRefused) {
   auto context = create_offscreen_context(100, 100);
   const pools::ProjectorElement projector = projector_for_view(fan_scene().view, 100, 100);
   const World world(fan_scene());

@@ -35,7 +35,7 @@ std::string error_of(const json& scene, const SceneOptions& options = {}) {
   return "(accepted)";
 }
 
-TEST(SceneFileTest, minimal_scene_gets_documented_defaults) {
+TEST(SceneFileTest, MinimalSceneGetsDocumentedDefaults) {
   const Scene s = parse_scene(minimal_scene());
   EXPECT_EQ(s.name, "t");
   EXPECT_EQ(s.units, "m");
@@ -52,7 +52,7 @@ TEST(SceneFileTest, minimal_scene_gets_documented_defaults) {
   EXPECT_EQ(s.effects[0].path, "effects[0]");
 }
 
-TEST(SceneFileTest, effects_are_optional) {
+TEST(SceneFileTest, EffectsAreOptional) {
   json j = minimal_scene();
   j.erase("effects");
   EXPECT_TRUE(parse_scene(j).effects.empty());
@@ -103,7 +103,7 @@ const struct {
     {"view_key", R"({"view": {"fov": 60}})", "view.fov: unknown key"},
 };
 
-TEST(SceneFileTest, invalid_scenes_name_the_json_path_and_the_problem) {
+TEST(SceneFileTest, InvalidScenesNameTheJsonPathAndTheProblem) {
   for (const auto& d : kInvalid) {
     SCOPED_TRACE(d.name);
     json j = minimal_scene();
@@ -113,11 +113,11 @@ TEST(SceneFileTest, invalid_scenes_name_the_json_path_and_the_problem) {
   }
 }
 
-TEST(SceneFileTest, scene_must_be_an_object) {
+TEST(SceneFileTest, SceneMustBeAnObject) {
   EXPECT_EQ(error_of(json::array()), "scene: must be an object, got []");
 }
 
-TEST(SceneFileTest, paper_fan_scene_loads) {
+TEST(SceneFileTest, PaperFanSceneLoads) {
   const Scene s = load_scene(kScenes / "fan.json");
   EXPECT_EQ(s.name, "fan");
   ASSERT_EQ(s.fans.size(), 1u);
@@ -126,7 +126,7 @@ TEST(SceneFileTest, paper_fan_scene_loads) {
   EXPECT_EQ(s.effects[0].type, "fan_rotation");
 }
 
-TEST(SceneFileTest, grid_count_override_keeps_every_fan_in_place) {
+TEST(SceneFileTest, GridCountOverrideKeepsEveryFanInPlace) {
   const Scene full = load_scene(kScenes / "fans-200.json");
   ASSERT_EQ(full.fans.size(), 200u);
   for (const std::uint32_t n : {1u, 20u, 50u, 100u, 150u, 180u, 200u}) {
@@ -141,7 +141,7 @@ TEST(SceneFileTest, grid_count_override_keeps_every_fan_in_place) {
   EXPECT_EQ(full.fans[17].id, "fans[17]");
 }
 
-TEST(SceneFileTest, grid_lays_out_rows_from_the_top_left) {
+TEST(SceneFileTest, GridLaysOutRowsFromTheTopLeft) {
   json j = minimal_scene();
   j["objects"] = json::parse(R"([{"type": "fan_grid", "count": 5, "columns": 2, "spacing": 0.5, "origin": [1, 2, 3]}])");
   const Scene s = parse_scene(j);
@@ -151,7 +151,7 @@ TEST(SceneFileTest, grid_lays_out_rows_from_the_top_left) {
   EXPECT_EQ(s.fans[4].position, (std::array<double, 3>{1, 1, 3}));
 }
 
-TEST(SceneFileTest, grid_count_override_needs_a_grid_and_a_valid_count) {
+TEST(SceneFileTest, GridCountOverrideNeedsAGridAndAValidCount) {
   EXPECT_NE(error_of(minimal_scene(), {.grid_count = 5}).find("SceneOptions.grid_count: scene \"t\" has no fan_grid"),
             std::string::npos);
   json j = minimal_scene();
@@ -175,7 +175,7 @@ class SceneFileOnDiskTest : public ::testing::Test {
   std::filesystem::path written_;
 };
 
-TEST_F(SceneFileOnDiskTest, file_errors_name_the_file) {
+TEST_F(SceneFileOnDiskTest, FileErrorsNameTheFile) {
   const auto bad_json = write("{\"name\": ");
   try {
     load_scene(bad_json);
@@ -193,7 +193,7 @@ TEST_F(SceneFileOnDiskTest, file_errors_name_the_file) {
   EXPECT_THROW(load_scene("/nonexistent/scene.json"), SceneError);
 }
 
-TEST(SceneFileTest, effect_parameters_are_checked_when_the_world_builds_them) {
+TEST(SceneFileTest, EffectParametersAreCheckedWhenTheWorldBuildsThem) {
   json j = minimal_scene();
   j["effects"] = json::parse(R"([{"type": "fan_rotation", "pool": 3}])");
   try {

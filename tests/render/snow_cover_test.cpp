@@ -23,7 +23,7 @@ CoverSettings settings(double cell, float max_depth = 1.0f, float edge = 0.1f) {
   return {.cell_size = cell, .max_depth = max_depth, .edge_max_depth = edge, .wall_factor = 2.0f};
 }
 
-TEST(SnowCoverTest, points_span_the_rectangle_and_nearest_finds_the_closest) {
+TEST(SnowCoverTest, PointsSpanTheRectangleAndNearestFindsTheClosest) {
   const SnowCover c(flat(2, 1), settings(0.5));
   EXPECT_EQ(c.columns(), 5u);
   EXPECT_EQ(c.rows(), 3u);
@@ -34,7 +34,7 @@ TEST(SnowCoverTest, points_span_the_rectangle_and_nearest_finds_the_closest) {
   EXPECT_FALSE(c.nearest(std::nan(""), 0.5).has_value());
 }
 
-TEST(SnowCoverTest, a_ridge_roof_has_its_ridge_on_a_row_of_points) {
+TEST(SnowCoverTest, ARidgeRoofHasItsRidgeOnARowOfPoints) {
   CoverSpec roof = flat(3, 3, 3.0);
   roof.ridge = Ridge::AlongX;
   roof.ridge_rise = 2;
@@ -45,7 +45,7 @@ TEST(SnowCoverTest, a_ridge_roof_has_its_ridge_on_a_row_of_points) {
   EXPECT_DOUBLE_EQ(c.ground(c.index(1, 4)), 3.0);
 }
 
-TEST(SnowCoverTest, edges_stop_at_their_maximum_and_the_interior_at_the_cover_maximum) {
+TEST(SnowCoverTest, EdgesStopAtTheirMaximumAndTheInteriorAtTheCoverMaximum) {
   SnowCover c(flat(2, 2), settings(0.5, 1.0f, 0.1f));
   for (int i = 0; i < 100; ++i) {
     c.deposit(c.index(0, 2), 0.05f);
@@ -55,7 +55,7 @@ TEST(SnowCoverTest, edges_stop_at_their_maximum_and_the_interior_at_the_cover_ma
   EXPECT_FLOAT_EQ(c.depth(c.index(2, 2)), 1.0f);
 }
 
-TEST(SnowCoverTest, snow_by_a_wall_grows_faster_and_is_not_held_down_as_an_edge) {
+TEST(SnowCoverTest, SnowByAWallGrowsFasterAndIsNotHeldDownAsAnEdge) {
   CoverSpec pavement = flat(2, 2);
   pavement.walls.push_back({.side = Side::MaxZ, .from = 0, .to = 1});
   SnowCover c(pavement, settings(0.5, 1.0f, 0.1f));
@@ -69,7 +69,7 @@ TEST(SnowCoverTest, snow_by_a_wall_grows_faster_and_is_not_held_down_as_an_edge)
   EXPECT_FLOAT_EQ(c.depth(c.index(1, 2)), 0.2f);
 }
 
-TEST(SnowCoverTest, bad_deposits_add_nothing_and_an_infinite_one_fills_to_the_limit) {
+TEST(SnowCoverTest, BadDepositsAddNothingAndAnInfiniteOneFillsToTheLimit) {
   SnowCover c(flat(2, 2), settings(0.5));
   const std::size_t p = c.index(2, 2);
   const std::uint64_t version = c.version();
@@ -85,7 +85,7 @@ TEST(SnowCoverTest, bad_deposits_add_nothing_and_an_infinite_one_fills_to_the_li
 // One cell hit a million times: each float add rounds to the depth's ulp, which costs
 // under 1% over the million (docs/SNOW.md) while the depth is below the cover's
 // maximum, and the depth stops at the maximum.
-TEST(SnowCoverTest, a_cell_hit_a_million_times_is_accurate_then_bounded) {
+TEST(SnowCoverTest, ACellHitAMillionTimesIsAccurateThenBounded) {
   SnowCover below(flat(2, 2), settings(0.5, 10.0f));
   SnowCover capped(flat(2, 2), settings(0.5, 1.0f));
   const std::size_t p = below.index(2, 2);
@@ -102,7 +102,7 @@ TEST(SnowCoverTest, a_cell_hit_a_million_times_is_accurate_then_bounded) {
   EXPECT_TRUE(std::isfinite(below.depth(p)));
 }
 
-TEST(SnowCoverTest, impossible_covers_are_refused_naming_the_problem) {
+TEST(SnowCoverTest, ImpossibleCoversAreRefusedNamingTheProblem) {
   const struct {
     const char* name;
     CoverSpec spec;
@@ -143,7 +143,7 @@ void expect_no_crack(const SnowField& f) {
   }
 }
 
-TEST(SnowFieldTest, the_road_rises_to_the_kerb_then_the_two_covers_join_without_a_crack) {
+TEST(SnowFieldTest, TheRoadRisesToTheKerbThenTheTwoCoversJoinWithoutACrack) {
   SnowField f = road_and_pavement();
   const std::size_t k = 3;
   const std::size_t road = f.kerb_low_point(0, k), pavement = f.kerb_high_point(0, k);
@@ -165,7 +165,7 @@ TEST(SnowFieldTest, the_road_rises_to_the_kerb_then_the_two_covers_join_without_
   expect_no_crack(f);
 }
 
-TEST(SnowFieldTest, both_kerb_sides_full_in_the_same_tick_join_to_the_higher_top) {
+TEST(SnowFieldTest, BothKerbSidesFullInTheSameTickJoinToTheHigherTop) {
   SnowField f = road_and_pavement(0.05f);
   for (std::size_t k = 0; k < f.kerb_length(0); ++k) {
     f.deposit({0, f.kerb_low_point(0, k)}, 1.0f);   // capped at the kerb height, 0.15
@@ -180,7 +180,7 @@ TEST(SnowFieldTest, both_kerb_sides_full_in_the_same_tick_join_to_the_higher_top
   expect_no_crack(f);
 }
 
-TEST(SnowFieldTest, a_kerb_between_mismatched_sides_is_refused) {
+TEST(SnowFieldTest, AKerbBetweenMismatchedSidesIsRefused) {
   std::vector<std::unique_ptr<SnowCover>> covers;
   covers.push_back(std::make_unique<SnowCover>(flat(2, 1), settings(0.25)));
   covers.push_back(std::make_unique<SnowCover>(flat(3, 1), settings(0.25)));

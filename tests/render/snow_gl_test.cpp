@@ -55,7 +55,7 @@ std::size_t white_pixels(const Image& image) {
   return count;
 }
 
-TEST(SnowGLTest, two_nodes_at_the_same_tick_draw_identical_frames) {
+TEST(SnowGLTest, TwoNodesAtTheSameTickDrawIdenticalFrames) {
   auto one = create_offscreen_context(kWidth, kHeight);
   const Image a = frame_at(*one, quick_snow(), 400);
   auto two = create_offscreen_context(kWidth, kHeight);
@@ -65,7 +65,7 @@ TEST(SnowGLTest, two_nodes_at_the_same_tick_draw_identical_frames) {
 
 // Two aquapool-render processes at one tick, as two render nodes would be, and this
 // process: the same snow, the same pixels.
-TEST(SnowGLTest, separate_processes_at_one_tick_draw_the_same_snow) {
+TEST(SnowGLTest, SeparateProcessesAtOneTickDrawTheSameSnow) {
   const std::filesystem::path dir = AQUAPOOL_TEST_OUTPUT_DIR;
   std::filesystem::create_directories(dir);
   const std::string stem = (dir / ("snow_" + std::to_string(::getpid()))).string();
@@ -86,7 +86,7 @@ TEST(SnowGLTest, separate_processes_at_one_tick_draw_the_same_snow) {
   std::filesystem::remove(stem + "_b.png");
 }
 
-TEST(SnowGLTest, the_street_fills_with_snow_as_ticks_pass) {
+TEST(SnowGLTest, TheStreetFillsWithSnowAsTicksPass) {
   auto context = create_offscreen_context(kWidth, kHeight);
   const std::size_t bare = white_pixels(frame_at(*context, quick_snow(), 0));
   const std::size_t early = white_pixels(frame_at(*context, quick_snow(), 300));
@@ -97,7 +97,7 @@ TEST(SnowGLTest, the_street_fills_with_snow_as_ticks_pass) {
   EXPECT_GT(late, kWidth * kHeight / 5);
 }
 
-TEST(SnowGLTest, a_preset_cover_draws_snow_without_snowfall) {
+TEST(SnowGLTest, APresetCoverDrawsSnowWithoutSnowfall) {
   auto context = create_offscreen_context(kWidth, kHeight);
   std::ifstream in(kSource + "/scenes/snow-preset.json");
   EXPECT_GT(white_pixels(frame_at(*context, nlohmann::json::parse(in), 0)), kWidth * kHeight / 4);

@@ -25,7 +25,7 @@ HeightGrid grid_of(std::uint32_t columns, std::uint32_t rows, double step, Heigh
   return g;
 }
 
-TEST(SnowTriangulationTest, every_quad_gives_two_upward_triangles_in_every_pattern) {
+TEST(SnowTriangulationTest, EveryQuadGivesTwoUpwardTrianglesInEveryPattern) {
   for (Pattern p : kPatterns) {
     const HeightGrid g = grid_of(7, 5, 1.0, [](double, double) { return 0.0; });
     const auto indices = triangulate(g.columns, g.rows, p);
@@ -39,7 +39,7 @@ TEST(SnowTriangulationTest, every_quad_gives_two_upward_triangles_in_every_patte
   }
 }
 
-TEST(SnowTriangulationTest, patterns_flip_diagonals_as_the_papers_figures) {
+TEST(SnowTriangulationTest, PatternsFlipDiagonalsAsThePapersFigures) {
   const struct {
     Pattern pattern;
     std::uint32_t row;
@@ -60,13 +60,13 @@ TEST(SnowTriangulationTest, patterns_flip_diagonals_as_the_papers_figures) {
   }
 }
 
-TEST(SnowTriangulationTest, a_line_of_points_has_no_triangles) {
+TEST(SnowTriangulationTest, ALineOfPointsHasNoTriangles) {
   EXPECT_TRUE(triangulate(1, 9, Pattern::Paper).empty());
   EXPECT_TRUE(triangulate(9, 1, Pattern::Paper).empty());
   EXPECT_EQ(triangulate(2, 2, Pattern::Paper).size(), 6u);
 }
 
-TEST(SnowNormalsTest, a_tilted_plane_gets_its_exact_normal_everywhere_by_every_method) {
+TEST(SnowNormalsTest, ATiltedPlaneGetsItsExactNormalEverywhereByEveryMethod) {
   const HeightGrid g = grid_of(6, 4, 0.5, [](double x, double z) { return 0.3 * x - 0.2 * z; });
   const Eigen::Vector3d exact = Eigen::Vector3d(-0.3, 1, 0.2).normalized();
   for (NormalMethod m : kMethods) {
@@ -79,7 +79,7 @@ TEST(SnowNormalsTest, a_tilted_plane_gets_its_exact_normal_everywhere_by_every_m
 // §3.2: "The normals will point straight upwards on the ridge with the more advanced
 // method ... with the method only considering three points, the normals at the ridge
 // will point in the same direction as the other normals on one roof side."
-TEST(SnowNormalsTest, at_the_ridge_paired_normals_point_up_and_single_ones_lean_to_one_side) {
+TEST(SnowNormalsTest, AtTheRidgePairedNormalsPointUpAndSingleOnesLeanToOneSide) {
   constexpr std::uint32_t kRows = 9;  // ridge at row 4, z = 2
   const HeightGrid roof = grid_of(5, kRows, 0.5, [](double, double z) { return 3 - std::abs(z - 2.0); });
   const auto paired = vertex_normals(roof, NormalMethod::Paired, Pattern::Paper);
@@ -94,7 +94,7 @@ TEST(SnowNormalsTest, at_the_ridge_paired_normals_point_up_and_single_ones_lean_
   }
 }
 
-TEST(SnowNormalsTest, degenerate_grids_give_finite_upward_unit_normals) {
+TEST(SnowNormalsTest, DegenerateGridsGiveFiniteUpwardUnitNormals) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const struct {
     const char* name;
@@ -120,7 +120,7 @@ TEST(SnowNormalsTest, degenerate_grids_give_finite_upward_unit_normals) {
   }
 }
 
-TEST(SnowNormalsTest, corners_of_a_two_by_two_grid_use_the_one_pair_they_have) {
+TEST(SnowNormalsTest, CornersOfATwoByTwoGridUseTheOnePairTheyHave) {
   // A saddle: each corner's single available pair gives the plane through its two
   // neighbours, so the four corners all differ.
   const HeightGrid g = grid_of(2, 2, 1.0, [](double x, double z) { return x * z; });
@@ -129,7 +129,7 @@ TEST(SnowNormalsTest, corners_of_a_two_by_two_grid_use_the_one_pair_they_have) {
   EXPECT_NEAR((n[3] - Eigen::Vector3f(-1, 1, -1).normalized()).norm(), 0, 1e-6);  // (1,1): left and up rise
 }
 
-TEST(SnowNormalsTest, names_round_trip_and_unknown_names_are_refused) {
+TEST(SnowNormalsTest, NamesRoundTripAndUnknownNamesAreRefused) {
   for (NormalMethod m : kMethods) EXPECT_EQ(parse_normal_method(normal_method_name(m)), m);
   for (Pattern p : kPatterns) EXPECT_EQ(parse_pattern(pattern_name(p)), p);
   EXPECT_FALSE(parse_normal_method("gouraud").has_value());

@@ -91,7 +91,7 @@ bool same_snow(const snow::SnowField& a, const snow::SnowField& b) {
   return true;
 }
 
-TEST(SnowSceneTest, a_node_that_jumps_to_tick_t_holds_the_snow_of_one_that_saw_every_tick) {
+TEST(SnowSceneTest, ANodeThatJumpsToTickTHoldsTheSnowOfOneThatSawEveryTick) {
   const json scene = street_scene(accumulation(), snowfall());
   SnowRig every(scene), late(scene), skipping(scene);
   for (std::uint64_t t = 0; t <= 600; ++t) every.step_to(t);
@@ -103,7 +103,7 @@ TEST(SnowSceneTest, a_node_that_jumps_to_tick_t_holds_the_snow_of_one_that_saw_e
   EXPECT_TRUE(same_snow(every.field(), skipping.field()));
 }
 
-TEST(SnowSceneTest, a_tick_that_goes_back_replays_from_the_start) {
+TEST(SnowSceneTest, ATickThatGoesBackReplaysFromTheStart) {
   const json scene = street_scene(accumulation(), snowfall());
   SnowRig back(scene), fresh(scene);
   back.step_to(500);
@@ -112,7 +112,7 @@ TEST(SnowSceneTest, a_tick_that_goes_back_replays_from_the_start) {
   EXPECT_TRUE(same_snow(back.field(), fresh.field()));
 }
 
-TEST(SnowSceneTest, another_seed_gives_other_snow) {
+TEST(SnowSceneTest, AnotherSeedGivesOtherSnow) {
   SnowRig one(street_scene(accumulation(), snowfall({{"seed", 1}})));
   SnowRig two(street_scene(accumulation(), snowfall({{"seed", 2}})));
   one.step_to(300);
@@ -120,7 +120,7 @@ TEST(SnowSceneTest, another_seed_gives_other_snow) {
   EXPECT_FALSE(same_snow(one.field(), two.field()));
 }
 
-TEST(SnowSceneTest, hard_cases_of_snowfall_stay_finite_non_negative_and_bounded) {
+TEST(SnowSceneTest, HardCasesOfSnowfallStayFiniteNonNegativeAndBounded) {
   const struct {
     const char* name;
     json snowfall;
@@ -142,7 +142,7 @@ TEST(SnowSceneTest, hard_cases_of_snowfall_stay_finite_non_negative_and_bounded)
   }
 }
 
-TEST(SnowSceneTest, flakes_that_miss_every_cover_leave_no_snow) {
+TEST(SnowSceneTest, FlakesThatMissEveryCoverLeaveNoSnow) {
   snow::FlakeSettings settings;
   settings.sky_min_x = 50;  // the street ends at x = 10
   settings.intensity_m_per_hour = 5;
@@ -158,7 +158,7 @@ TEST(SnowSceneTest, flakes_that_miss_every_cover_leave_no_snow) {
 // A flake lands on the nearest point, and an edge point is nearest to half a cell:
 // its deposits must count double, or every edge starves (and the road never reaches
 // the kerb).
-TEST(SnowSceneTest, edge_points_get_as_much_snow_as_interior_ones) {
+TEST(SnowSceneTest, EdgePointsGetAsMuchSnowAsInteriorOnes) {
   std::vector<std::unique_ptr<snow::SnowCover>> covers;
   snow::CoverSpec open_ground{.name = "open", .min_x = -4, .min_z = -4, .size_x = 8, .size_z = 8, .base_y = 0,
                               .ridge = snow::Ridge::None, .ridge_rise = 0, .opaque_depth = 0.05f, .walls = {}};
@@ -181,7 +181,7 @@ TEST(SnowSceneTest, edge_points_get_as_much_snow_as_interior_ones) {
   EXPECT_NEAR(edge / interior, 1.0, 0.15);
 }
 
-TEST(SnowSceneTest, a_preset_cover_builds_no_particle_system_and_holds_its_depth) {
+TEST(SnowSceneTest, APresetCoverBuildsNoParticleSystemAndHoldsItsDepth) {
   const int flake_systems = snow::FlakeSystem::live_count();
   World world(load_scene(kSource + "/scenes/snow-preset.json"));
   EXPECT_EQ(snow::FlakeSystem::live_count(), flake_systems);
@@ -194,7 +194,7 @@ TEST(SnowSceneTest, a_preset_cover_builds_no_particle_system_and_holds_its_depth
   EXPECT_FLOAT_EQ(road.depth(road.index(road.columns() / 2, 0)), 0.06f);  // edge maximum
 }
 
-TEST(SnowSceneTest, a_scene_without_snow_builds_nothing_of_it) {
+TEST(SnowSceneTest, ASceneWithoutSnowBuildsNothingOfIt) {
   const int covers = snow::SnowCover::live_count(), flake_systems = snow::FlakeSystem::live_count();
   World world(load_scene(kSource + "/scenes/fan.json"));
   world.step({.tick = 1, .data = {}});
@@ -206,7 +206,7 @@ TEST(SnowSceneTest, a_scene_without_snow_builds_nothing_of_it) {
   EXPECT_EQ(snowy.data_pools(), std::vector<std::string>{"snow"});
 }
 
-TEST(SnowSceneTest, bad_snow_scenes_are_refused_naming_the_field) {
+TEST(SnowSceneTest, BadSnowScenesAreRefusedNamingTheField) {
   const struct {
     const char* name;
     json scene;
