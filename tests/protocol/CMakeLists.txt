@@ -4,6 +4,7 @@ target_include_directories(aquapool_protocol_samples PUBLIC ${CMAKE_CURRENT_SOUR
 target_link_libraries(aquapool_protocol_samples PUBLIC aquapool_protocol PRIVATE aquapool_warnings)
 
 add_executable(protocol_test
+  access_rights_test.cpp
   round_trip_test.cpp
   stream_decode_test.cpp
   malformed_test.cpp

@@ -1,5 +1,4 @@
 add_executable(server_unit_tests
-  access_rights_test.cpp
   auth_proof_test.cpp
   barrier_test.cpp
   change_history_test.cpp
