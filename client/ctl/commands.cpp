@@ -1,5 +1,7 @@
 #include "client/ctl/commands.hpp"
 
+#include <fmt/format.h>
+
 #include <condition_variable>
 #include <iomanip>
 #include <mutex>
@@ -35,7 +37,8 @@ void list_pools(Client& client, std::ostream& out) {
 }
 
 void print_stats(Client& client, std::ostream& out) {
-  for (const auto& entry : client.stats()) out << entry.name << ' ' << entry.value << '\n';
+  // {} prints the shortest exact form: 1234567, not 1.23457e+06.
+  for (const auto& entry : client.stats()) out << fmt::format("{} {}\n", entry.name, entry.value);
 }
 
 void dump_pool(Client& client, const std::string& pool, std::ostream& out) {

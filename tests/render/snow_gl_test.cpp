@@ -6,7 +6,6 @@
 
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -17,6 +16,7 @@
 #include "render/scene_file.hpp"
 #include "render/view.hpp"
 #include "render/world.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::render {
 namespace {
@@ -55,7 +55,7 @@ std::size_t white_pixels(const Image& image) {
   return count;
 }
 
-TEST(SnowGLTest, two_nodes_at_the_same_tick_draw_identical_frames) {
+TEST(SnowGLTest, TwoNodesAtTheSameTickDrawIdenticalFrames) {
   auto one = create_offscreen_context(kWidth, kHeight);
   const Image a = frame_at(*one, quick_snow(), 400);
   auto two = create_offscreen_context(kWidth, kHeight);
@@ -65,14 +65,15 @@ TEST(SnowGLTest, two_nodes_at_the_same_tick_draw_identical_frames) {
 
 // Two aquapool-render processes at one tick, as two render nodes would be, and this
 // process: the same snow, the same pixels.
-TEST(SnowGLTest, separate_processes_at_one_tick_draw_the_same_snow) {
+TEST(SnowGLTest, SeparateProcessesAtOneTickDrawTheSameSnow) {
   const std::filesystem::path dir = AQUAPOOL_TEST_OUTPUT_DIR;
   std::filesystem::create_directories(dir);
   const std::string stem = (dir / ("snow_" + std::to_string(::getpid()))).string();
-  const std::string command = std::string(AQUAPOOL_RENDER_TOOL) + " --scene " + kSource +
-                              "/scenes/snow.json --tick 900 --size 160x120 --out ";
-  ASSERT_EQ(std::system((command + stem + "_a.png").c_str()), 0);
-  ASSERT_EQ(std::system((command + stem + "_b.png").c_str()), 0);
+  for (const auto* copy : {"_a.png", "_b.png"}) {
+    const auto run = aquapool::test::run({AQUAPOOL_RENDER_TOOL, "--scene", kSource + "/scenes/snow.json", "--tick",
+                                          "900", "--size", "160x120", "--out", stem + copy});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
   const Image a = read_png(stem + "_a.png");
   EXPECT_EQ(pixel_difference(a, read_png(stem + "_b.png")), 0u);
 
@@ -85,7 +86,7 @@ TEST(SnowGLTest, separate_processes_at_one_tick_draw_the_same_snow) {
   std::filesystem::remove(stem + "_b.png");
 }
 
-TEST(SnowGLTest, the_street_fills_with_snow_as_ticks_pass) {
+TEST(SnowGLTest, TheStreetFillsWithSnowAsTicksPass) {
   auto context = create_offscreen_context(kWidth, kHeight);
   const std::size_t bare = white_pixels(frame_at(*context, quick_snow(), 0));
   const std::size_t early = white_pixels(frame_at(*context, quick_snow(), 300));
@@ -96,7 +97,7 @@ TEST(SnowGLTest, the_street_fills_with_snow_as_ticks_pass) {
   EXPECT_GT(late, kWidth * kHeight / 5);
 }
 
-TEST(SnowGLTest, a_preset_cover_draws_snow_without_snowfall) {
+TEST(SnowGLTest, APresetCoverDrawsSnowWithoutSnowfall) {
   auto context = create_offscreen_context(kWidth, kHeight);
   std::ifstream in(kSource + "/scenes/snow-preset.json");
   EXPECT_GT(white_pixels(frame_at(*context, nlohmann::json::parse(in), 0)), kWidth * kHeight / 4);
