@@ -23,3 +23,7 @@ set_target_properties(aquapool-ctl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 add_executable(aquapool_client_example examples/mirror_pool.cpp)
 target_link_libraries(aquapool_client_example PRIVATE aquapool_client CLI11::CLI11 aquapool_warnings)
 set_target_properties(aquapool_client_example PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_executable(aquapool-animator animator/main.cpp)
+target_link_libraries(aquapool-animator PRIVATE aquapool_client CLI11::CLI11 spdlog::spdlog aquapool_warnings)
+set_target_properties(aquapool-animator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

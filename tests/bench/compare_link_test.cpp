@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "bench/compare_link.hpp"
+#include "bench/compare/link.hpp"
 
 namespace aquapool::bench {
 namespace {

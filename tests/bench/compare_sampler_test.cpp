@@ -11,9 +11,9 @@
 #include <set>
 #include <vector>
 
-#include "bench/compare_payload.hpp"
-#include "bench/compare_results.hpp"
-#include "bench/compare_sampler.hpp"
+#include "bench/compare/payload.hpp"
+#include "bench/compare/results.hpp"
+#include "bench/compare/sampler.hpp"
 
 namespace aquapool::bench {
 namespace {

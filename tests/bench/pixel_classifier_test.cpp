@@ -1,8 +1,8 @@
-#include "bench/pixel_classifier.hpp"
+#include "bench/coherence/pixel_classifier.hpp"
 
 #include <gtest/gtest.h>
 
-#include "bench/stats.hpp"
+#include "bench/harness/stats.hpp"
 
 namespace aquapool::bench {
 namespace {

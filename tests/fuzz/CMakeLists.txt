@@ -23,7 +23,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_test(NAME decoder_fuzz_corpus COMMAND decoder_fuzz -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/decoder)
   set_tests_properties(decoder_fuzz_corpus PROPERTIES LABELS "fuzz" TIMEOUT 120)
 
-  # The journal and snapshot reader, built the same way (bench/run_fuzzers.sh runs both for long).
+  # The journal and snapshot reader, built the same way (tests/fuzz/run_fuzzers.sh runs both for long).
   add_executable(journal_fuzz journal_fuzz.cpp
     ${AQUAPOOL_SOURCE_ROOT}/pools/journal_format.cpp
     ${AQUAPOOL_SOURCE_ROOT}/pools/crc32c.cpp

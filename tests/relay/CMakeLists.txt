@@ -11,7 +11,7 @@ add_executable(relay_integration_tests
   resume_integration_test.cpp
 )
 target_link_libraries(relay_integration_tests
-  PRIVATE aquapool_bench aquapool_relay aquapool_client aquapool_test_support GTest::gtest_main aquapool_warnings)
+  PRIVATE aquapool_bench_faults aquapool_relay aquapool_client aquapool_test_support GTest::gtest_main aquapool_warnings)
 target_compile_definitions(relay_integration_tests PRIVATE AQUAPOOL_RELAY_PATH="$<TARGET_FILE:aquapool-relay>")
 add_dependencies(relay_integration_tests aquapool-relay)
 gtest_discover_tests(relay_integration_tests PROPERTIES LABELS "integration" TIMEOUT 180)

@@ -8,7 +8,7 @@
 #include <atomic>
 #include <thread>
 
-#include "bench/bad_clients.hpp"
+#include "bench/faults/bad_clients.hpp"
 #include "client/client.hpp"
 #include "tests/support/server_process.hpp"
 

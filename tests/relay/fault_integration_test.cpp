@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/fault_run.hpp"
+#include "bench/faults/fault_run.hpp"
 #include "tests/support/server_process.hpp"
 
 namespace aquapool::bench {

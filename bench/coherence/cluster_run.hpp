@@ -1,0 +1,26 @@
+#pragma once
+// Starts a whole cluster from a cluster config (deploy/aqua-room.json): aquapoold with
+// the config's pools and roles, the display geometry written to the pipe and
+// projector pools, the animator, the head tracker when the config has a "tracking"
+// section (bench/harness/room.hpp), and one render node per display, each writing its frames. This is what an operator runs to bring a room up on one host.
+
+#include <filesystem>
+
+#include "client/transport_cli.hpp"
+
+namespace aquapool::bench {
+
+struct ClusterOptions {
+  std::filesystem::path config;
+  std::filesystem::path out_dir = "out/cluster";
+  double seconds = 4;      // how long the nodes run
+  double update_hz = 30;   // the animator's rate
+  double fps = 30;
+  client::TransportFlags transport;  // dds: no aquapoold; the bench holds the pipe and projector pools
+};
+
+// Returns 0 when every node ran and wrote frames; the last frame of each display is
+// copied to out_dir/<display>.png.
+int run_cluster(const ClusterOptions& options);
+
+}  // namespace aquapool::bench

@@ -1,0 +1,251 @@
+#include "bench/coherence/coherence_bench.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <random>
+
+#include "bench/coherence/run.hpp"
+#include "bench/harness/load_average.hpp"
+#include "bench/harness/plot.hpp"
+#include "bench/harness/remote_host.hpp"
+#include "bench/harness/table.hpp"
+
+namespace aquapool::bench {
+namespace {
+
+// What the paper reports (SIGRAD 2002, AQUA paper §3), for the side-by-side column.
+std::string paper_figure(const std::string& test, double rate, std::uint32_t objects) {
+  if (test == "S") return "-";
+  if (test == "A") {
+    if (rate == 10) return "1";
+    if (rate == 20) return "7";
+    if (rate == 30) return "6";
+    return "<=11";
+  }
+  if (test == "B") return rate == 10 ? "3" : "<A";
+  if (objects <= 100) return "1-4";
+  if (objects == 180) return "7";
+  if (objects == 200) return "~10";
+  return "-";  // the paper gives no figure for this count
+}
+
+constexpr std::uint32_t kScaleNodes = 30;
+
+struct Row {
+  std::string test, mode;
+  double rate = 0;
+  std::uint32_t objects = 1;
+  std::vector<RunResult> runs;
+  // The run whose out_of_sync is the median: its other figures stand for the cell.
+  const RunResult& median() const {
+    std::vector<std::size_t> order(runs.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return runs[a].out_of_sync < runs[b].out_of_sync; });
+    return runs[order[order.size() / 2]];
+  }
+  std::uint32_t fewest() const {
+    std::uint32_t n = runs.front().out_of_sync;
+    for (const auto& r : runs) n = std::min(n, r.out_of_sync);
+    return n;
+  }
+  std::uint32_t most() const {
+    std::uint32_t n = 0;
+    for (const auto& r : runs) n = std::max(n, r.out_of_sync);
+    return n;
+  }
+};
+
+std::string share(std::uint32_t part, std::uint32_t whole) {
+  return whole == 0 ? "-" : fixed(100.0 * part / whole, 0);
+}
+
+void add_row(Table& table, const Row& r) {
+  const auto& s = r.median();
+  std::uint32_t two_plus = 0;
+  for (std::size_t k = 2; k < s.steps_by_pixels.size(); ++k) two_plus += s.steps_by_pixels[k];
+  table.add_row({r.test, r.mode, fixed(r.rate, 0), std::to_string(r.objects), std::to_string(s.grabs),
+                 std::to_string(s.out_of_sync), std::to_string(r.fewest()), std::to_string(r.most()),
+                 std::to_string(r.runs.size()), r.mode == "free" ? fixed(s.model_expected, 1) : "-",
+                 paper_figure(r.test, r.rate, r.objects),
+                 std::to_string(s.steps_by_pixels.size() > 1 ? s.steps_by_pixels[1] : 0), std::to_string(two_plus),
+                 share(s.classifier_agrees, s.grabs), fixed(s.commit_to_present_ms.p50, 1),
+                 fixed(s.commit_to_present_ms.p99, 1), s.grid_hz > 0 ? fixed(s.grid_hz, 1) : "-",
+                 s.budget_ms > 0 ? fixed(s.budget_ms, 1) : "-",
+                 fixed(s.min_node_fps, 1), std::to_string(s.missing)});
+}
+
+Series spread_series(const std::string& title) { return Series{title, {}, {}}; }
+
+void add_point(Series& s, double x, const Row& r) {
+  s.x.push_back(x);
+  s.y.push_back(r.median().out_of_sync);
+  s.y_min.push_back(r.fewest());
+  s.y_max.push_back(r.most());
+}
+
+void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out, std::uint32_t grabs) {
+  const std::string per = " per " + std::to_string(grabs);
+  const std::string of = "out-of-sync grabs of " + std::to_string(grabs) + " (median; bars: min-max of the runs)";
+  // Every cell by mode as bars: the quick run's one cell, and an overview of any run.
+  {
+    std::vector<Series> series;
+    std::vector<std::pair<double, std::string>> tics;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto& r = rows[i];
+      auto s = spread_series(r.mode);
+      add_point(s, static_cast<double>(i), r);
+      series.push_back(s);
+      tics.emplace_back(static_cast<double>(i), r.test + " " + r.mode + " " +
+                                                    (r.test == "C" ? std::to_string(r.objects) + " obj"
+                                                                   : fixed(r.rate, 0) + " Hz"));
+    }
+    PlotSpec spec{"Out-of-sync grabs" + per, "cell", of, (out / "out-of-sync-by-mode.png").string()};
+    spec.bars = true;
+    spec.x_tics = tics;
+    if (rows.size() <= 24) plot_lines(spec, series);
+  }
+  for (const std::string test : {"A", "B"}) {
+    std::map<std::string, Series> by_mode;
+    for (const auto& r : rows) {
+      if (r.test != test) continue;
+      auto& s = by_mode[r.mode];
+      s.title = r.mode;
+      add_point(s, r.rate, r);
+    }
+    if (by_mode.empty()) continue;
+    std::vector<Series> series;
+    for (auto& [mode, s] : by_mode) series.push_back(s);
+    if (test == "A") series.push_back({"paper (Test A)", {10, 20, 30}, {1, 7, 6}});
+    if (test == "B") series.push_back({"paper (Test B)", {10}, {3}});
+    plot_lines({"Test " + test + ": out-of-sync grabs" + per + " against update rate", "update rate (Hz)", of, (out / ("test-" + test + "-out-of-sync.png")).string()},
+               series);
+  }
+  std::map<std::string, Series> by_mode;
+  for (const auto& r : rows) {
+    if (r.test != "C") continue;
+    auto& s = by_mode[r.mode];
+    s.title = r.mode;
+    add_point(s, r.objects, r);
+  }
+  if (!by_mode.empty()) {
+    std::vector<Series> series;
+    for (auto& [mode, s] : by_mode) series.push_back(s);
+    series.push_back({"paper (Test C)", {100, 180, 200}, {4, 7, 10}});
+    plot_lines({"Test C: out-of-sync grabs" + per + " against shared objects (10 Hz)", "shared objects", of, (out / "test-C-out-of-sync.png").string()},
+               series);
+  }
+  // The paper's Tables 1 and 2: differing pixels per grab, sorted, first 20, free mode.
+  for (const std::string test : {"A", "B"}) {
+    std::vector<Series> series;
+    for (const auto& r : rows) {
+      if (r.test != test || r.mode != "free") continue;
+      Series s{fixed(r.rate, 0) + " Hz", {}, {}};
+      const auto& median = r.median();
+      for (std::size_t i = 0; i < 20 && i < median.pixel_differences.size(); ++i) {
+        s.x.push_back(static_cast<double>(i + 1));
+        s.y.push_back(static_cast<double>(median.pixel_differences[i]));
+      }
+      series.push_back(s);
+    }
+    if (series.empty()) continue;
+    plot_lines({"Test " + test + " (free): differing pixels per grab, sorted descending", "rank",
+                "differing pixels", (out / ("test-" + test + "-sorted-differences.png")).string()},
+               series);
+  }
+}
+
+}  // namespace
+
+int run_coherence_bench(const CoherenceOptions& o) {
+  std::filesystem::create_directories(o.out_dir);
+  std::string no_netns_reason;
+  const bool netns = RemoteHost::available(no_netns_reason);
+
+  std::vector<RunSpec> specs;
+  std::vector<Row> rows;
+  for (const auto& test : o.tests) {
+    if (test != "A" && test != "B" && test != "C" && test != "S") {
+      throw std::invalid_argument("unknown test '" + test + "' (A, B, C or S)");
+    }
+    if ((test == "A" || test == "C") && o.transport.transport == "dds") {
+      std::cout << "Test " << test << " places aquapoold on a remote host; over DDS there is none, so it is skipped "
+                << "(aquapool-bench multihost runs nodes in namespaces over DDS)\n";
+      continue;
+    }
+    if ((test == "A" || test == "C") && !netns) {
+      std::cout << "Test " << test << " needs a remote host namespace and is skipped: " << no_netns_reason << "\n";
+      continue;
+    }
+    for (const auto& mode_name : o.modes) {
+      const auto mode = node::sync_mode_from_name(mode_name);
+      if (!mode) throw std::invalid_argument("unknown sync mode '" + mode_name + "'");
+      const std::vector<double> rates = test == "C" ? std::vector<double>{10} : test == "S" ? std::vector<double>{30} : o.rates;
+      // Test S: 625 data elements of 16 floats = 10,000 shared floats per commit.
+      const std::vector<std::uint32_t> objects =
+          test == "C" ? o.objects : test == "S" ? std::vector<std::uint32_t>{625} : std::vector<std::uint32_t>{1};
+      for (double rate : rates) {
+        for (std::uint32_t n : objects) {
+          RunSpec spec;
+          spec.mode = *mode;
+          spec.update_hz = rate;
+          spec.objects = n;
+          spec.remote_server = test == "A" || test == "C";
+          spec.nodes = test == "S" ? kScaleNodes : o.nodes;
+          spec.width = o.width;
+          spec.height = o.height;
+          if (test == "S") {
+            spec.width = 160;  // 30 small viewports: the cost is the fan-out, not the pixels
+            spec.height = 120;
+          }
+          spec.grabs = o.grabs;
+          spec.fps = o.fps;
+          spec.latency_budget_ms = o.latency_budget_ms;
+          spec.barrier_present_lead_ms = o.barrier_present_lead_ms.value_or(test == "S" ? 25 : 5);
+          spec.extra_draw_ms = o.extra_draw_ms;
+          spec.transport = o.transport;
+          spec.scene = test == "C" ? o.scene.parent_path() / "fans-200.json" : o.scene;
+          if (test == "C") spec.grid_count = n;
+          spec.work_dir = o.out_dir / "runs" / (test + "-" + mode_name + "-" + fixed(rate, 0) + "hz-" + std::to_string(n));
+          specs.push_back(spec);
+          rows.push_back({test, mode_name, rate, n, {}});
+        }
+      }
+    }
+  }
+
+  const std::uint64_t seed = o.seed ? *o.seed : std::random_device{}();
+  std::cout << "grab instants: one at random in each 50 ms slot, seed " << seed << " (--seed " << seed
+            << " repeats them); " << o.repeats << " run(s) a cell; 1-minute load before: " << load_average()
+            << "\n";
+  Table table({"test", "mode", "rate_hz", "objects", "grabs", "out_of_sync", "out_of_sync_min", "out_of_sync_max",
+               "runs", "model_expected", "paper", "1_step", "2+_steps", "version_agree_%", "latency_p50_ms",
+               "latency_p99_ms", "grid_hz", "locked_d_ms", "min_node_fps", "missing"});
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    std::cerr << "[" << i + 1 << "/" << specs.size() << "] Test " << rows[i].test << ", " << rows[i].mode << ", "
+              << rows[i].rate << " Hz, " << rows[i].objects << " objects ..." << std::flush;
+    for (std::uint32_t k = 0; k < o.repeats; ++k) {
+      RunSpec spec = specs[i];
+      spec.seed = seed + 1000 * i + k;
+      spec.work_dir = specs[i].work_dir / ("run-" + std::to_string(k));
+      rows[i].runs.push_back(run_coherence(spec));
+      std::cerr << " " << rows[i].runs.back().out_of_sync << std::flush;
+    }
+    std::cerr << " of " << rows[i].runs.back().grabs << " out of sync\n";
+    add_row(table, rows[i]);
+  }
+  std::cout << "\nFrame coherence over " << o.transport.transport << ": " << o.nodes << " nodes at " << o.width << "x" << o.height << ", " << o.fps << " fps, grabbed at 20 Hz; "
+            << "latency = commit to present of the grabbed frames; locked budget D = " << o.latency_budget_ms
+            << " ms; barrier present lead "
+            << (o.barrier_present_lead_ms ? std::to_string(*o.barrier_present_lead_ms) + " ms" : "5 ms (Test S 25 ms)")
+            << "; out_of_sync is the median of the runs; 1-minute load after: " << load_average()
+            << "\n";
+  table.print(std::cout);
+  table.write_csv((o.out_dir / "coherence.csv").string());
+  write_plots(rows, o.out_dir, o.grabs);
+  std::cout << "\nwrote " << (o.out_dir / "coherence.csv").string() << " and plots in " << o.out_dir.string() << "\n";
+  return 0;
+}
+
+}  // namespace aquapool::bench

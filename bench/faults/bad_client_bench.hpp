@@ -1,0 +1,21 @@
+#pragma once
+// `aquapool-bench badclients`: a well-behaved writer and subscriber measure
+// commit-to-callback latency on a live aquapoold, first alone (the baseline), then
+// while each kind of bad client (bench/faults/bad_clients.hpp) hammers the same server, and
+// with all of them at once. The claim under test: the good client's p99 stays within
+// 2× of its baseline, and every bad connection is closed (or refused) promptly.
+
+#include <string>
+
+namespace aquapool::bench {
+
+struct BadClientBenchOptions {
+  double seconds = 5;  // per condition
+  double rate_hz = 100;
+  std::string out_dir = "out/badclients";
+};
+
+// Prints the table and writes badclients.csv; returns 0.
+int run_bad_client_bench(const BadClientBenchOptions& options);
+
+}  // namespace aquapool::bench

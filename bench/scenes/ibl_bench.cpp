@@ -1,0 +1,183 @@
+#include "bench/scenes/ibl_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+#include "bench/harness/plot.hpp"
+#include "bench/harness/stats.hpp"
+#include "bench/harness/table.hpp"
+#include "render/ibl/irradiance.hpp"
+#include "render/ibl/latlong.hpp"
+#include "render/ibl/panorama.hpp"
+
+namespace aquapool::bench {
+
+namespace {
+
+using render::ibl::IrradianceMethod;
+using render::ibl::IrradianceSettings;
+using render::ibl::Panorama;
+
+const std::filesystem::path kBlenderWorlds = "/usr/share/blender/datafiles/studiolights/world";
+
+double luminance(const Panorama& map, std::uint32_t x, std::uint32_t y) {
+  return 0.2126 * map.at(x, y, 0) + 0.7152 * map.at(x, y, 1) + 0.0722 * map.at(x, y, 2);
+}
+
+struct Error {
+  double rms_percent = 0, max_percent = 0;
+};
+
+// Relative luminance error per normal; RMS weighted by each normal's solid angle.
+Error relative_error(const Panorama& map, const Panorama& reference) {
+  double sum = 0, weight = 0, worst = 0;
+  for (std::uint32_t y = 0; y < map.height; ++y) {
+    const double w = render::ibl::texel_solid_angle(y, map.width, map.height);
+    for (std::uint32_t x = 0; x < map.width; ++x) {
+      const double ref = luminance(reference, x, y);
+      if (!(ref > 0)) continue;
+      const double e = std::abs(luminance(map, x, y) - ref) / ref;
+      sum += w * e * e;
+      weight += w;
+      worst = std::max(worst, e);
+    }
+  }
+  return {100 * std::sqrt(sum / weight), 100 * worst};
+}
+
+struct Timed {
+  Panorama map;
+  double median_ms = 0;
+};
+
+// Repeats fast methods so that their median means something; the brute force once or
+// twice (it takes seconds).
+Timed timed_irradiance(const Panorama& radiance, const IrradianceSettings& settings) {
+  std::vector<double> ms;
+  Timed result;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  for (int run = 0; run < 15 && (run < 1 || std::chrono::steady_clock::now() < deadline); ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    result.map = render::ibl::compute_irradiance(radiance, settings);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  result.median_ms = summarize(ms).p50;
+  return result;
+}
+
+std::vector<IrradianceSettings> knobs(std::uint32_t width) {
+  std::vector<IrradianceSettings> all;
+  for (std::uint32_t factor : {2u, 4u, 8u, 16u}) all.push_back({IrradianceMethod::Downsampled, width, factor, 1, 1});
+  all.push_back({IrradianceMethod::Sh9, width, 1, 1, 1});
+  for (std::uint32_t n : {16u, 64u, 256u, 1024u}) all.push_back({IrradianceMethod::MonteCarlo, width, 1, n, 1});
+  return all;
+}
+
+std::string knob_label(const IrradianceSettings& s) {
+  switch (s.method) {
+    case IrradianceMethod::Downsampled: return "downsample " + std::to_string(s.downsample);
+    case IrradianceMethod::MonteCarlo: return std::to_string(s.samples) + " samples";
+    default: return "-";
+  }
+}
+
+}  // namespace
+
+int run_irradiance_command(const IrradianceCommandOptions& o) {
+  IrradianceSettings settings{render::ibl::parse_method(o.method), o.width, o.downsample, o.samples, o.seed};
+  render::ibl::SanitizeReport report;
+  const Panorama radiance = render::ibl::load_panorama(o.panorama, &report);
+  const auto start = std::chrono::steady_clock::now();
+  const Panorama map = render::ibl::compute_irradiance(radiance, settings);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  render::ibl::write_hdr(map, o.out);
+  std::cout << o.panorama.string() << " (" << radiance.width << "x" << radiance.height << ", " << report.total()
+            << " NaN/Inf/negative values replaced) -> " << o.out.string() << ": " << render::ibl::settings_key(settings)
+            << ", " << map.width << "x" << map.height << " in " << fixed(ms, 1) << " ms\n";
+  return 0;
+}
+
+void run_irradiance_accuracy(const IblBenchOptions& options) {
+  std::vector<std::filesystem::path> panoramas = options.panoramas;
+  if (panoramas.empty()) {
+    for (const char* name : {"city", "courtyard", "forest", "interior", "night", "studio", "sunrise", "sunset"}) {
+      panoramas.push_back(kBlenderWorlds / (std::string(name) + ".exr"));
+    }
+  }
+  Table table({"panorama", "input", "width", "method", "knob", "precompute_ms", "speedup_vs_brute", "rms_rel_err_%",
+               "max_rel_err_%"});
+  // For the plot: per (method, knob, width) the medians over panoramas.
+  std::map<std::string, std::vector<std::pair<double, double>>> cost_and_error;
+  std::map<std::string, std::string> series_of;
+  for (const auto& path : panoramas) {
+    const Panorama radiance = render::ibl::load_panorama(path);
+    const std::string input = std::to_string(radiance.width) + "x" + std::to_string(radiance.height);
+    for (std::uint32_t width : options.widths) {
+      const Timed reference = timed_irradiance(radiance, {IrradianceMethod::Brute, width, 1, 1, 1});
+      table.add_row({path.stem().string(), input, std::to_string(width), "brute", "-", fixed(reference.median_ms, 2),
+                     "1", "0", "0"});
+      for (const auto& settings : knobs(width)) {
+        if (settings.method == IrradianceMethod::Downsampled && radiance.height % settings.downsample != 0) continue;
+        const Timed t = timed_irradiance(radiance, settings);
+        const Error e = relative_error(t.map, reference.map);
+        const std::string method(render::ibl::method_name(settings.method));
+        table.add_row({path.stem().string(), input, std::to_string(width), method, knob_label(settings),
+                       fixed(t.median_ms, 3), fixed(reference.median_ms / t.median_ms, 0), fixed(e.rms_percent, 3),
+                       fixed(e.max_percent, 3)});
+        const std::string key = method + " " + knob_label(settings) + " w" + std::to_string(width);
+        cost_and_error[key].push_back({t.median_ms, e.rms_percent});
+        series_of[key] = method + " w" + std::to_string(width);
+      }
+      std::cerr << "  " << path.stem().string() << " w" << width << " done\n";
+    }
+  }
+  std::cout << "irradiance precompute: time and error against brute force at the same map width "
+               "(relative luminance error over the sphere of normals, RMS weighted by solid angle)\n";
+  table.print(std::cout);
+  table.write_csv((options.out_dir / "ibl_accuracy.csv").string());
+
+  std::map<std::string, Series> series;
+  for (const auto& [key, points] : cost_and_error) {
+    std::vector<double> ms, err;
+    for (const auto& [t, e] : points) {
+      ms.push_back(t);
+      err.push_back(e);
+    }
+    Series& s = series[series_of[key]];
+    s.title = series_of[key];
+    s.x.push_back(summarize(ms).p50);
+    s.y.push_back(summarize(err).p50);
+  }
+  std::vector<Series> lines;
+  for (auto& [name, s] : series) {
+    // One line per method, from its cheapest knob to its dearest.
+    std::vector<std::size_t> order(s.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
+    Series sorted{s.title, {}, {}};
+    for (std::size_t i : order) {
+      sorted.x.push_back(s.x[i]);
+      sorted.y.push_back(s.y[i]);
+    }
+    lines.push_back(sorted);
+  }
+  plot_lines({.title = "Irradiance map: precompute time against error (median over panoramas)",
+              .x_label = "precompute time, ms",
+              .y_label = "RMS relative error against brute force, %",
+              .path = (options.out_dir / "ibl_accuracy.png").string(),
+              .log_x = true,
+              .log_y = true},
+             lines);
+}
+
+int run_ibl_bench(const IblBenchOptions& options) {
+  std::filesystem::create_directories(options.out_dir);
+  if (!options.skip_accuracy) run_irradiance_accuracy(options);
+  if (!options.skip_frames) run_lit_frame_times(options);
+  return 0;
+}
+
+}  // namespace aquapool::bench

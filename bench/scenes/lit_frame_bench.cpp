@@ -1,0 +1,180 @@
+// The lit-object scene's frame time at 800×600 (per vertex, per pixel, default light)
+// and curvilinear subdivision level against the analytic torus and frame time; part of
+// aquapool-bench ibl (ibl_bench.hpp).
+
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/harness/plot.hpp"
+#include "bench/harness/stats.hpp"
+#include "bench/harness/table.hpp"
+#include "bench/scenes/ibl_bench.hpp"
+#include "render/gl_context.hpp"
+#include "render/mesh/curvilinear.hpp"
+#include "render/mesh/mesh_file.hpp"
+#include "render/mesh/torus.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_file.hpp"
+#include "render/view.hpp"
+#include "render/world.hpp"
+
+namespace aquapool::bench {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr std::uint32_t kWidth = 800, kHeight = 600;
+constexpr int kWarmupFrames = 3;
+
+double process_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
+// Median wall and process-CPU milliseconds (llvmpipe's rasterizer thread included) to
+// step and render one 800×600 frame with its pixels read back, as a node does; a new
+// tick every frame, so per-vertex colours are recomputed each time. On a shared machine
+// the CPU time is what the frame costs, the wall time what it got.
+struct FrameCost {
+  double wall_ms = 0, cpu_ms = 0;
+};
+
+FrameCost median_frame_ms(render::OffscreenContext& context, const json& scene, std::uint32_t frames) {
+  render::World world(render::parse_scene(scene));
+  const pools::ProjectorElement projector = render::projector_for_view(world.scene().view, kWidth, kHeight);
+  const pools::PipeElement pipe = render::single_channel_pipe(kWidth, kHeight);
+  std::vector<double> wall, cpu;
+  for (std::uint32_t f = 0; f < frames + kWarmupFrames; ++f) {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_ms();
+    world.step({.tick = f, .data = {}});
+    (void)render::render_frame(context, world, pipe, {&projector, 1});
+    if (f >= kWarmupFrames) {
+      wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      cpu.push_back(process_cpu_ms() - cpu_start);
+    }
+  }
+  return {summarize(wall).p50, summarize(cpu).p50};
+}
+
+json load_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  return json::parse(in);
+}
+
+// Largest and RMS distance from the analytic torus over the corners, edge midpoints
+// and centroid of every drawn triangle, in units of the minor radius.
+struct Deviation {
+  double max = 0, rms = 0;
+};
+
+Deviation torus_deviation(const render::mesh::TorusShape& shape, const render::mesh::TriangleMesh& mesh) {
+  double worst = 0, sum = 0;
+  std::size_t count = 0;
+  const auto visit = [&](const Eigen::Vector3d& p) {
+    const double d = render::mesh::torus_distance(shape, p) / shape.minor_radius;
+    worst = std::max(worst, d);
+    sum += d * d;
+    ++count;
+  };
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    Eigen::Vector3d corner[3];
+    for (int k = 0; k < 3; ++k) corner[k] = mesh.positions[mesh.indices[3 * t + static_cast<std::size_t>(k)]].cast<double>();
+    for (int k = 0; k < 3; ++k) {
+      visit(corner[k]);
+      visit((corner[k] + corner[(k + 1) % 3]) / 2);
+    }
+    visit((corner[0] + corner[1] + corner[2]) / 3);
+  }
+  return {worst, std::sqrt(sum / static_cast<double>(count))};
+}
+
+}  // namespace
+
+void run_lit_frame_times(const IblBenchOptions& options) {
+  auto context = render::create_offscreen_context(kWidth, kHeight);
+  const json lit = load_json(options.scene);
+
+  Table frames({"scene", "lighting", "triangles", "wall_ms_p50", "cpu_ms_p50", "fps_wall", "fps_cpu"});
+  const std::string triangles =
+      std::to_string(render::mesh::load_mesh(lit["objects"][0]["file"].get<std::string>()).triangle_count());
+  // The panorama background is a per-pixel shader over the whole frame; rows without it
+  // show what the lighting itself costs.
+  const struct {
+    const char* name;
+    const char* mode;  // nullptr: no image_based_lighting, the mesh's default light
+    const char* background;
+  } variants[] = {{"default light", nullptr, "none"},
+                  {"ibl per vertex", "per_vertex", "panorama"},
+                  {"ibl per pixel", "per_pixel", "panorama"},
+                  {"ibl per vertex, no background", "per_vertex", "none"},
+                  {"ibl per pixel, no background", "per_pixel", "none"}};
+  for (const auto& v : variants) {
+    json scene = lit;
+    json effects = json::array();
+    for (const auto& e : scene["effects"]) {
+      if (e["type"] != "image_based_lighting") {
+        effects.push_back(e);
+      } else if (v.mode) {
+        json ibl = e;
+        ibl["mode"] = v.mode;
+        ibl["background"] = v.background;
+        effects.push_back(ibl);
+      }
+    }
+    scene["effects"] = effects;
+    const FrameCost cost = median_frame_ms(*context, scene, options.frames);
+    frames.add_row({options.scene.stem().string(), v.name, triangles, fixed(cost.wall_ms, 2), fixed(cost.cpu_ms, 2),
+                    fixed(1000 / cost.wall_ms, 1), fixed(1000 / cost.cpu_ms, 1)});
+  }
+  std::cout << "\nlit-object frame time at " << kWidth << "x" << kHeight << ", llvmpipe, one render thread, "
+            << options.frames << " frames, a new tick each\n";
+  frames.print(std::cout);
+  frames.write_csv((options.out_dir / "ibl_frames.csv").string());
+
+  // Subdivision of the paper's torus: contour error against cost.
+  const render::mesh::TorusShape shape{0.7, 0.3, 16, 8};
+  const render::mesh::TriangleMesh coarse = render::mesh::make_torus(shape);
+  Table levels({"level", "triangles", "max_dev_%r", "rms_dev_%r", "subdivide_ms", "wall_ms_p50", "cpu_ms_p50"});
+  Series max_series{"max deviation, % of minor radius", {}, {}}, rms_series{"RMS deviation, % of minor radius", {}, {}};
+  Series frame_series{"frame CPU time, ms (800x600, per pixel)", {}, {}};
+  for (std::uint32_t level = 0; level <= 4; ++level) {
+    const auto start = std::chrono::steady_clock::now();
+    const render::mesh::TriangleMesh refined = render::mesh::subdivide_curvilinear(coarse, level);
+    const double subdivide_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const Deviation d = torus_deviation(shape, refined);
+    json scene = load_json(options.scene.parent_path() / "lit-torus.json");
+    for (auto& e : scene["effects"]) {
+      if (e["type"] == "curvilinear_smoothing") e["level"] = level;
+    }
+    const FrameCost cost = median_frame_ms(*context, scene, options.frames);
+    levels.add_row({std::to_string(level), std::to_string(refined.triangle_count()), fixed(100 * d.max, 3),
+                    fixed(100 * d.rms, 3), fixed(subdivide_ms, 2), fixed(cost.wall_ms, 2), fixed(cost.cpu_ms, 2)});
+    max_series.x.push_back(level);
+    max_series.y.push_back(100 * d.max);
+    rms_series.x.push_back(level);
+    rms_series.y.push_back(100 * d.rms);
+    frame_series.x.push_back(level);
+    frame_series.y.push_back(cost.cpu_ms);
+  }
+  std::cout << "\ncurvilinear subdivision of a " << shape.major_segments << "x" << shape.minor_segments
+            << " torus: distance from the analytic torus, and frame time (lit-torus scene)\n";
+  levels.print(std::cout);
+  levels.write_csv((options.out_dir / "ibl_subdivision.csv").string());
+  plot_lines({.title = "Curvilinear subdivision: torus deviation and frame time against level",
+              .x_label = "subdivision level (triangles x 4 per level)",
+              .y_label = "% of minor radius  /  ms",
+              .path = (options.out_dir / "ibl_subdivision.png").string(),
+              .log_y = true},
+             {max_series, rms_series, frame_series});
+}
+
+}  // namespace aquapool::bench
