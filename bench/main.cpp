@@ -27,8 +27,13 @@
 #include "client/transport_cli.hpp"
 
 int main(int argc, char** argv) {
-  using namespace aquapool::bench;
-  reap_children_on_signal();
+  using namespace aquapool::bench::coherence;
+  using namespace aquapool::bench::compare;
+  using namespace aquapool::bench::dds;
+  using namespace aquapool::bench::faults;
+  using namespace aquapool::bench::latency;
+  using namespace aquapool::bench::scenes;
+  aquapool::bench::harness::reap_children_on_signal();
   CLI::App app{"aquapool-bench: fan-out latency and frame-coherence benchmarks"};
   app.require_subcommand(1);
 

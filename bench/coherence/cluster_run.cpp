@@ -5,7 +5,11 @@
 #include "bench/harness/room.hpp"
 #include "bench/harness/table.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
+
+using harness::ChildProcess;
+using harness::Room;
+using harness::Table;
 
 int run_cluster(const ClusterOptions& o) {
   Room room({.config = o.config, .out_dir = o.out_dir, .update_hz = o.update_hz, .transport = o.transport});
@@ -49,4 +53,4 @@ int run_cluster(const ClusterOptions& o) {
   return failures == 0 ? 0 : 1;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

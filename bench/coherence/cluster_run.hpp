@@ -8,7 +8,7 @@
 
 #include "client/transport_cli.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
 
 struct ClusterOptions {
   std::filesystem::path config;
@@ -23,4 +23,4 @@ struct ClusterOptions {
 // copied to out_dir/<display>.png.
 int run_cluster(const ClusterOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

@@ -12,7 +12,16 @@
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/table.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
+
+using harness::PlotSpec;
+using harness::RemoteHost;
+using harness::Series;
+using harness::Table;
+using harness::fixed;
+using harness::load_average;
+using harness::plot_lines;
+
 namespace {
 
 // What the paper reports (SIGRAD 2002, AQUA paper §3), for the side-by-side column.
@@ -248,4 +257,4 @@ int run_coherence_bench(const CoherenceOptions& o) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

@@ -12,7 +12,7 @@
 
 #include "client/transport_cli.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
 
 struct CoherenceOptions {
   std::vector<std::string> tests{"A", "B", "C"};
@@ -37,4 +37,4 @@ struct CoherenceOptions {
 
 int run_coherence_bench(const CoherenceOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

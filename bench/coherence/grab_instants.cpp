@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
 
 std::vector<std::int64_t> stratified_instants(std::int64_t start_ns, std::int64_t slot_ns, std::uint32_t count,
                                               std::uint64_t seed) {
@@ -34,4 +34,4 @@ double free_mode_expected(const std::vector<double>& phases_ns, double frame_ns,
   return std::min(1.0, spread_sum / kSteps / update_ns);
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
 
 // `count` instants from `start_ns`, the k-th uniformly within [start + k·slot,
 // start + (k+1)·slot), from `seed` (the same seed gives the same instants).
@@ -23,4 +23,4 @@ std::vector<std::int64_t> stratified_instants(std::int64_t start_ns, std::int64_
 // of the spread of the nodes' next frames, divided by P. Returns a fraction (0…1).
 double free_mode_expected(const std::vector<double>& phases_ns, double frame_ns, double update_ns);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
 
 PixelClassifier::PixelClassifier(std::vector<double> step_counts) : step_counts_(std::move(step_counts)) {
   if (step_counts_.empty()) throw std::invalid_argument("pixel classifier needs at least one calibrated step");
@@ -22,4 +22,4 @@ std::size_t PixelClassifier::steps(std::size_t differing_pixels) const {
   return best + 1;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
 
 class PixelClassifier {
  public:
@@ -23,4 +23,4 @@ class PixelClassifier {
   std::vector<double> step_counts_;
 };
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

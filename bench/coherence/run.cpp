@@ -25,7 +25,16 @@
 #include "render/scene_file.hpp"
 #include "render/view.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
+
+using harness::ChildProcess;
+using harness::ChildSpec;
+using harness::RemoteHost;
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::executable_dir;
+using harness::summarize;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -304,4 +313,4 @@ RunResult run_coherence(const RunSpec& spec) {
   return result;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

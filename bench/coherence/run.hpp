@@ -15,7 +15,7 @@
 #include "client/transport_cli.hpp"
 #include "node/sync_mode.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::coherence {
 
 struct RunSpec {
   node::SyncMode mode = node::SyncMode::Free;
@@ -45,7 +45,7 @@ struct RunResult {
   std::vector<std::uint32_t> steps_by_version;// [k]: grabs k versions apart, from the taps
   std::uint32_t classifier_agrees = 0;        // grabs where both ways give the same k
   std::vector<std::size_t> pixel_differences; // per grab, sorted descending (the paper's tables)
-  Summary commit_to_present_ms;               // of every grabbed frame
+  harness::Summary commit_to_present_ms;               // of every grabbed frame
   double min_node_fps = 0;                    // the slowest node's presented frame rate
   std::uint32_t missing = 0;                  // grabs where a node's tap had no frame for the instant
   double grid_hz = 0;                         // locked: the grid the grabbed frames lay on (0: not locked)
@@ -57,4 +57,4 @@ struct RunResult {
 // std::invalid_argument for a remote server over DDS (there is no server).
 RunResult run_coherence(const RunSpec& spec);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::coherence

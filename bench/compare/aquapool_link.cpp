@@ -10,7 +10,12 @@
 #include "bench/harness/server_under_test.hpp"
 #include "client/client.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
+
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::bench_dds_domain;
+
 namespace {
 
 // address = "<port or domain>:<pool>"
@@ -102,4 +107,4 @@ std::unique_ptr<ReceivingSide> connect_aquapool_receiver(const LinkOptions& opti
   return std::make_unique<AquapoolReceivingSide>(options, transport, address, std::move(handler));
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -8,11 +8,11 @@
 
 #include "bench/compare/link.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 // transport: "tcp" (starts an aquapoold) or "dds" (no server; a domain of its own).
 std::unique_ptr<PublishingSide> start_aquapool_side(const LinkOptions& options, const std::string& transport);
 std::unique_ptr<ReceivingSide> connect_aquapool_receiver(const LinkOptions& options, const std::string& transport,
                                                          const std::string& address, PayloadHandler handler);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

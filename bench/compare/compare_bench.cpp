@@ -17,7 +17,17 @@
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
+
+using harness::PlotSpec;
+using harness::Series;
+using harness::Summary;
+using harness::Table;
+using harness::fixed;
+using harness::load_average;
+using harness::plot_lines;
+using harness::summarize;
+
 namespace {
 
 constexpr double kSampleHz = 20;  // the coherence bench's grab rate
@@ -256,4 +266,4 @@ int run_compare_bench(const CompareOptions& options) {
   return failed ? 1 : 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

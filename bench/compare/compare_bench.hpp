@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 struct CompareOptions {
   std::vector<std::string> systems{"aquapool-tcp", "aquapool-dds", "redis", "zeromq"};
@@ -46,4 +46,4 @@ CompareOptions quick_compare_options(CompareOptions options);
 // (the tables say which and why).
 int run_compare_bench(const CompareOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -10,7 +10,7 @@
 #include "bench/compare/baselines/zmq_link.hpp"
 #endif
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 const std::vector<std::string>& compare_systems() {
   static const std::vector<std::string> systems{"aquapool-tcp", "aquapool-dds", "redis", "zeromq"};
@@ -28,7 +28,7 @@ std::optional<std::string> system_unavailable(const std::string& system) {
   }
   if (system == "redis") {
 #ifdef AQUAPOOL_BENCH_WITH_REDIS
-    return redis_unavailable();
+    return baselines::redis_unavailable();
 #else
     return "not built: hiredis (libhiredis-dev) was not found";
 #endif
@@ -49,10 +49,10 @@ std::unique_ptr<PublishingSide> start_publishing_side(const LinkOptions& options
   if (options.system == "aquapool-tcp") return start_aquapool_side(options, "tcp");
   if (options.system == "aquapool-dds") return start_aquapool_side(options, "dds");
 #ifdef AQUAPOOL_BENCH_WITH_REDIS
-  if (options.system == "redis") return start_redis_side(options);
+  if (options.system == "redis") return baselines::start_redis_side(options);
 #endif
 #ifdef AQUAPOOL_BENCH_WITH_ZMQ
-  if (options.system == "zeromq") return start_zmq_side(options);
+  if (options.system == "zeromq") return baselines::start_zmq_side(options);
 #endif
   throw std::logic_error("no publishing side for " + options.system);
 }
@@ -63,12 +63,12 @@ std::unique_ptr<ReceivingSide> connect_receiver(const LinkOptions& options, cons
   if (options.system == "aquapool-tcp") return connect_aquapool_receiver(options, "tcp", address, std::move(handler));
   if (options.system == "aquapool-dds") return connect_aquapool_receiver(options, "dds", address, std::move(handler));
 #ifdef AQUAPOOL_BENCH_WITH_REDIS
-  if (options.system == "redis") return connect_redis_receiver(options, address, std::move(handler));
+  if (options.system == "redis") return baselines::connect_redis_receiver(options, address, std::move(handler));
 #endif
 #ifdef AQUAPOOL_BENCH_WITH_ZMQ
-  if (options.system == "zeromq") return connect_zmq_receiver(options, address, std::move(handler));
+  if (options.system == "zeromq") return baselines::connect_zmq_receiver(options, address, std::move(handler));
 #endif
   throw std::logic_error("no receiving side for " + options.system);
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

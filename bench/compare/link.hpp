@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 // The compared systems, in table order.
 const std::vector<std::string>& compare_systems();
@@ -66,4 +66,4 @@ class ReceivingSide {
 std::unique_ptr<ReceivingSide> connect_receiver(const LinkOptions& options, const std::string& address,
                                                 PayloadHandler handler);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

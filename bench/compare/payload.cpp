@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 void fill_payload(std::span<std::byte> payload, const PayloadHeader& header) {
   if (payload.size() < kPayloadHeaderBytes || payload.size() % sizeof(float) != 0) {
@@ -39,4 +39,4 @@ std::optional<PayloadHeader> read_payload_header(std::span<const std::byte> payl
   return header;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -10,7 +10,7 @@
 #include <optional>
 #include <span>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 enum class ComparePhase : std::uint32_t {
   WarmUp = 1,    // sent until every receiver has heard one; never measured
@@ -35,4 +35,4 @@ void fill_payload(std::span<std::byte> payload, const PayloadHeader& header);
 // of the three, or it carries no send time (a pool's all-zero initial state).
 std::optional<PayloadHeader> read_payload_header(std::span<const std::byte> payload);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

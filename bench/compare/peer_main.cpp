@@ -26,7 +26,8 @@
 
 namespace {
 
-using namespace aquapool::bench;
+using namespace aquapool::bench::compare;
+using aquapool::bench::harness::StopOnExit;
 
 struct PeerOptions {
   LinkOptions link;

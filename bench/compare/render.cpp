@@ -7,7 +7,12 @@
 #include "bench/harness/load_average.hpp"
 #include "bench/harness/table.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
+
+using harness::Table;
+using harness::fixed;
+using harness::load_average;
+
 namespace {
 
 // 201–229 are the fan-out rows' domains (compare_aquapool_link.cpp); one above them.
@@ -33,7 +38,7 @@ bool run_render_coherence(const CompareOptions& options) {
     for (const std::string system : {"aquapool-tcp", "aquapool-dds"}) {
       if (std::find(options.systems.begin(), options.systems.end(), system) == options.systems.end()) continue;
       std::cerr << "compare render coherence: " << system << ", " << mode_name << "\n";
-      RunSpec spec;
+      coherence::RunSpec spec;
       spec.mode = *node::sync_mode_from_name(mode_name);
       spec.update_hz = options.coherence_rate_hz;
       spec.nodes = options.render_nodes;
@@ -45,7 +50,7 @@ bool run_render_coherence(const CompareOptions& options) {
       spec.transport = transport_for(system, options);
       const auto load = load_average();
       try {
-        const auto r = run_coherence(spec);
+        const auto r = coherence::run_coherence(spec);
         table.add_row({system, mode_name, std::to_string(spec.nodes), fixed(spec.update_hz, 0), std::to_string(r.grabs),
                        std::to_string(r.out_of_sync), std::to_string(r.missing), fixed(r.commit_to_present_ms.p50, 1),
                        fixed(r.min_node_fps, 1), load, ""});
@@ -56,7 +61,7 @@ bool run_render_coherence(const CompareOptions& options) {
       }
     }
   }
-  const RunSpec defaults;
+  const coherence::RunSpec defaults;
   std::cout << "\ncoherence, Test B with render nodes (aquapool-node, OSMesa, fan scene, " << defaults.width << "x"
             << defaults.height << "), grabbed at " << fixed(defaults.grab_hz, 0) << " Hz; locked D = "
             << fixed(options.latency_budget_ms, 0) << " ms:\n";
@@ -65,4 +70,4 @@ bool run_render_coherence(const CompareOptions& options) {
   return !failed;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -6,11 +6,11 @@
 
 #include "bench/compare/compare_bench.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 // Runs free and locked (options.modes) for aquapool-tcp and aquapool-dds where they are
 // in options.systems; prints the table and writes compare_render_coherence.csv.
 // Returns false when a row failed (its note says why).
 bool run_render_coherence(const CompareOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

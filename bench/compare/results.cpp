@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 namespace {
 
 // First line: "<kind> <count> ignored <n> end <0|1>"; then one record per line.
@@ -95,4 +95,4 @@ DisplayResult read_display_result(const std::string& path) {
   return result;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 struct Delivery {
   std::uint64_t sequence = 0;
@@ -41,4 +41,4 @@ void write_display_result(const std::string& path, const DisplayResult& result);
 SubscriberResult read_subscriber_result(const std::string& path);
 DisplayResult read_display_result(const std::string& path);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -11,7 +11,12 @@
 #include "bench/harness/child_process.hpp"
 #include "protocol/steady_clock.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
+
+using harness::ChildProcess;
+using harness::ChildSpec;
+using harness::executable_dir;
+
 namespace {
 
 // Bounds of each step; none depends on the machine's speed for the result, only for
@@ -145,4 +150,4 @@ RunOutcome run_with_peers(const RunPlan& plan) {
   return outcome;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

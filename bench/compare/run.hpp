@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 struct RunPlan {
   std::string system;
@@ -39,4 +39,4 @@ struct RunOutcome {
 // that did not start, peers not ready in time, a peer that exited early and why).
 RunOutcome run_with_peers(const RunPlan& plan);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

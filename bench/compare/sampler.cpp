@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 SyncCount sample_displays(const std::vector<std::vector<ShownFrame>>& displays, const std::vector<std::int64_t>& instants) {
   if (displays.size() < 2) {
@@ -74,4 +74,4 @@ std::vector<double> shown_latencies_ms(const std::vector<std::vector<ShownFrame>
   return latencies;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -11,7 +11,7 @@
 
 #include "bench/compare/results.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 
 struct SyncCount {
   std::size_t samples = 0;      // instants where every display showed some state
@@ -39,4 +39,4 @@ std::vector<std::int64_t> jittered_instants(std::int64_t first_ns, std::int64_t 
 // frame that showed it, over all displays (frames showing nothing are skipped).
 std::vector<double> shown_latencies_ms(const std::vector<std::vector<ShownFrame>>& displays);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -19,7 +19,18 @@
 #include "client/client.hpp"
 #include "protocol/steady_clock.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::dds {
+
+using harness::Series;
+using harness::Table;
+using harness::bench_dds_domain;
+using harness::dds_transport_built;
+using harness::fixed;
+using harness::load_average;
+using harness::plot_lines;
+using harness::run_forked_members;
+using harness::summarize;
+
 namespace {
 
 constexpr std::uint32_t kFloatsPerElement = 4;
@@ -190,4 +201,4 @@ int run_dds_depth_bench(const DdsDepthOptions& options) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::dds

@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::dds {
 
 struct DdsDepthOptions {
   std::vector<std::uint32_t> depths = {1, 2, 4, 8, 16};
@@ -27,4 +27,4 @@ struct DdsDepthOptions {
 
 int run_dds_depth_bench(const DdsDepthOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::dds

@@ -20,7 +20,20 @@
 #include "client/transport.hpp"
 #include "protocol/steady_clock.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::dds {
+
+using harness::Series;
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::Table;
+using harness::bench_dds_domain;
+using harness::dds_transport_built;
+using harness::fixed;
+using harness::load_average;
+using harness::plot_lines;
+using harness::run_forked_members;
+using harness::summarize;
+
 namespace {
 
 constexpr std::uint32_t kWarmupFrames = 20;
@@ -242,4 +255,4 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::dds

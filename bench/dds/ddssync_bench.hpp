@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::dds {
 
 struct DdsSyncOptions {
   std::vector<std::uint32_t> members = {2, 4, 8};
@@ -24,4 +24,4 @@ struct DdsSyncOptions {
 
 int run_ddssync_bench(const DdsSyncOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::dds

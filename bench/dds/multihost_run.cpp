@@ -23,7 +23,20 @@
 #include "client/transport_cli.hpp"
 #include "node/frame_tap.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::dds {
+
+using harness::BridgedHosts;
+using harness::ChildProcess;
+using harness::ChildSpec;
+using harness::RemoteHost;
+using harness::Series;
+using harness::Table;
+using harness::executable_dir;
+using harness::fixed;
+using harness::plot_lines;
+using harness::reap_children_on_signal;
+using harness::summarize;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -348,4 +361,4 @@ int run_multihost(const MultihostOptions& o) {
   return failures == 0 ? 0 : 1;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::dds

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::dds {
 
 struct MultihostOptions {
   std::uint32_t nodes = 3;
@@ -36,4 +36,4 @@ inline constexpr int kMultihostSkipped = 77;
 // every exit path, SIGINT and SIGTERM included.
 int run_multihost(const MultihostOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::dds

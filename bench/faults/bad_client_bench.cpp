@@ -14,7 +14,16 @@
 #include "client/client.hpp"
 #include "protocol/steady_clock.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
+
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::Summary;
+using harness::Table;
+using harness::fixed;
+using harness::summarize;
+using harness::tcp_client_options;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -115,4 +124,4 @@ int run_bad_client_bench(const BadClientBenchOptions& options) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 
 struct BadClientBenchOptions {
   double seconds = 5;  // per condition
@@ -18,4 +18,4 @@ struct BadClientBenchOptions {
 // Prints the table and writes badclients.csv; returns 0.
 int run_bad_client_bench(const BadClientBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -15,7 +15,7 @@
 #include "protocol/codec.hpp"
 #include "protocol/messages.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -181,4 +181,4 @@ void BadClients::flood(BadClientCounts& counts) {
   for (const auto& h : held) ::close(h.fd);
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 
 enum class BadClientKind {
   OversizedLength,     // a header claiming a 4 GiB payload
@@ -52,4 +52,4 @@ class BadClients {
   std::vector<std::thread> threads_;
 };
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

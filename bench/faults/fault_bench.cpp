@@ -12,7 +12,16 @@
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
+
+using harness::RemoteHost;
+using harness::Series;
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::Table;
+using harness::fixed;
+using harness::plot_lines;
+using harness::summarize;
 
 int run_fault_bench(const FaultBenchOptions& options) {
   std::filesystem::create_directories(options.out_dir);
@@ -91,4 +100,4 @@ int run_fault_bench(const FaultBenchOptions& options) {
   return all_good ? 0 : 1;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 
 struct FaultBenchOptions {
   std::uint32_t repeats = 5;
@@ -23,4 +23,4 @@ struct FaultBenchOptions {
 // returns 0, or 1 when an acknowledged write was lost or a run did not converge.
 int run_fault_bench(const FaultBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

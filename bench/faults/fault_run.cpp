@@ -13,7 +13,11 @@
 #include "client/client.hpp"
 #include "relay/fault_script.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
+
+using harness::StopOnExit;
+using harness::tcp_client_options;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -189,4 +193,4 @@ FaultRunResult run_fault_scenario(const FaultRunOptions& options, const FaultSce
   return result;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -14,7 +14,7 @@
 
 #include "relay/relay.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 
 struct FaultScenario {
   std::string name;
@@ -59,4 +59,4 @@ struct FaultRunResult {
 // Throws std::runtime_error for a bad script or when the server cannot be reached.
 FaultRunResult run_fault_scenario(const FaultRunOptions& options, const FaultScenario& scenario);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -13,7 +13,17 @@
 #include "client/client.hpp"
 #include "pools/elements.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
+
+using harness::Series;
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::Table;
+using harness::fixed;
+using harness::percentile_sorted;
+using harness::plot_lines;
+using harness::summarize;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -168,4 +178,4 @@ int run_journal_bench(const JournalBenchOptions& options) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 
 struct JournalBenchOptions {
   std::vector<std::string> policies{"none", "never", "everysec", "always"};
@@ -24,4 +24,4 @@ struct JournalBenchOptions {
 // and their plots; returns 0.
 int run_journal_bench(const JournalBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

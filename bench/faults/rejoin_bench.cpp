@@ -21,7 +21,20 @@
 #include "node/frame_tap.hpp"
 #include "protocol/steady_clock.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
+
+using harness::ChildProcess;
+using harness::ChildSpec;
+using harness::Series;
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::StopOnExit;
+using harness::Table;
+using harness::executable_dir;
+using harness::fixed;
+using harness::plot_lines;
+using harness::summarize;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -215,4 +228,4 @@ int run_rejoin_bench(const RejoinOptions& options) {
   return all_in_step ? 0 : 1;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

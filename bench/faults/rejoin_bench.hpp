@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 
 struct RejoinOptions {
   std::uint32_t repeats = 3;
@@ -27,4 +27,4 @@ struct RejoinOptions {
 // intervals over time); returns 0, or 1 when a returning node never got in step.
 int run_rejoin_bench(const RejoinOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -18,7 +18,18 @@
 #include "client/client.hpp"
 #include "relay/relay.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
+
+using harness::Series;
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::StopOnExit;
+using harness::Table;
+using harness::fixed;
+using harness::plot_lines;
+using harness::summarize;
+using harness::tcp_client_options;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -151,4 +162,4 @@ int run_soak_bench(const SoakOptions& options) {
   return converged ? 0 : 1;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

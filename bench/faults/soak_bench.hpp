@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 
 struct SoakOptions {
   double seconds = 60;
@@ -23,4 +23,4 @@ struct SoakOptions {
 // or 1 when the replicas did not converge.
 int run_soak_bench(const SoakOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 namespace {
 
 void ip(const std::string& args) {
@@ -55,4 +55,4 @@ void BridgedHosts::tear_down() {
   delete_namespace(bridge_namespace_);
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 class BridgedHosts {
  public:
@@ -33,4 +33,4 @@ class BridgedHosts {
   void tear_down();
 };
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -17,7 +17,7 @@
 
 extern char** environ;
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 namespace {
 
 std::mutex live_mutex;
@@ -152,4 +152,4 @@ unsigned short wait_for_port_file(const std::string& path, std::chrono::millisec
   throw std::runtime_error("aquapoold did not write its port to " + path + " in time");
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -10,7 +10,7 @@
 
 #include <sys/types.h>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 struct ChildSpec {
   std::string program;
@@ -50,4 +50,4 @@ std::string executable_dir();
 // Polls `path` until it holds a port number (written by aquapoold --port-file).
 unsigned short wait_for_port_file(const std::string& path, std::chrono::milliseconds timeout);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

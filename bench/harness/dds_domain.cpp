@@ -7,7 +7,7 @@
 
 #include "client/transport.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 bool dds_transport_built(const std::string& bench) {
   try {
@@ -21,4 +21,4 @@ bool dds_transport_built(const std::string& bench) {
 
 std::uint32_t bench_dds_domain() { return 201 + static_cast<std::uint32_t>(getpid()) % 29; }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 // False, and says so on stderr naming `bench`, where the build has no Cyclone DDS;
 // checked before any fork, so no child fails for it.
@@ -15,4 +15,4 @@ bool dds_transport_built(const std::string& bench);
 // on this host never share a domain.
 std::uint32_t bench_dds_domain();
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

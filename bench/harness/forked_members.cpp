@@ -10,7 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 namespace {
 
 struct Member {
@@ -89,4 +89,4 @@ std::vector<std::vector<double>> run_forked_members(std::uint32_t count, const M
   return results;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

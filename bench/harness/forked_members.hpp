@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 // Runs in member `index` of the forked ones; what it returns goes back to the parent.
 using MemberJob = std::function<std::vector<double>(std::uint32_t index)>;
@@ -20,4 +20,4 @@ using MemberJob = std::function<std::vector<double>(std::uint32_t index)>;
 std::vector<std::vector<double>> run_forked_members(std::uint32_t count, const MemberJob& job,
                                                     std::chrono::seconds limit, const std::string& what);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

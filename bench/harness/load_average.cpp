@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 std::string load_average() {
   std::ifstream in("/proc/loadavg");
@@ -11,4 +11,4 @@ std::string load_average() {
   return one.empty() ? "?" : one;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

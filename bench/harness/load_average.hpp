@@ -3,9 +3,9 @@
 
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 // The 1-minute load average as /proc/loadavg writes it, or "?" where it cannot be read.
 std::string load_average();
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <iostream>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 namespace {
 
 // A gnuplot single-quoted string: only a quote itself needs escaping, by doubling.
@@ -70,4 +70,4 @@ bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
   return true;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 struct Series {
   std::string title;
@@ -25,4 +25,4 @@ struct PlotSpec {
 // and script are written either way.
 bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

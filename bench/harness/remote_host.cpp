@@ -5,7 +5,7 @@
 
 #include <unistd.h>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 namespace {
 
 void ip(const std::string& args) {
@@ -59,4 +59,4 @@ RemoteHost::~RemoteHost() {
   std::system(("ip netns del " + name_ + " 2>/dev/null").c_str());
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

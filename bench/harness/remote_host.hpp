@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 class RemoteHost {
  public:
@@ -34,4 +34,4 @@ class RemoteHost {
   std::string local_address_;
 };
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -6,7 +6,7 @@
 #include "client/client.hpp"
 #include "pools/element_json.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 namespace {
 
 using nlohmann::json;
@@ -123,4 +123,4 @@ ChildSpec Room::node_spec(std::size_t display, const std::vector<std::string>& e
   return n;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -21,7 +21,7 @@
 #include "client/client.hpp"
 #include "client/transport_cli.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 struct RoomSpec {
   std::filesystem::path config;
@@ -57,4 +57,4 @@ class Room {
   std::optional<ChildProcess> animator_, tracker_;
 };
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 namespace {
 
 std::string temporary_port_file() {
@@ -52,4 +52,4 @@ double ServerUnderTest::cpu_seconds() const {
   return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

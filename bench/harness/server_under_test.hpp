@@ -8,7 +8,7 @@
 
 #include "bench/harness/child_process.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 struct ServerSpec {
   std::string listen = "127.0.0.1";
@@ -35,4 +35,4 @@ class ServerUnderTest {
   std::uint16_t port_ = 0;
 };
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 double percentile_sorted(const std::vector<double>& sorted, double p) {
   if (sorted.empty()) return 0;
@@ -23,4 +23,4 @@ Summary summarize(std::vector<double> samples) {
   return s;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

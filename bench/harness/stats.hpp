@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 struct Summary {
   std::size_t count = 0;
@@ -16,4 +16,4 @@ struct Summary {
 Summary summarize(std::vector<double> samples);
 double percentile_sorted(const std::vector<double>& sorted, double p);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

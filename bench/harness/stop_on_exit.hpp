@@ -6,7 +6,7 @@
 #include <atomic>
 #include <thread>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 struct StopOnExit {
   std::atomic<bool>& running;
@@ -17,4 +17,4 @@ struct StopOnExit {
   }
 };
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 void Table::add_row(std::vector<std::string> cells) {
   if (cells.size() != columns_.size()) throw std::logic_error("table row has the wrong number of cells");
@@ -47,4 +47,4 @@ std::string fixed(double value, int decimals) {
   return s.str();
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 class Table {
  public:
@@ -22,4 +22,4 @@ class Table {
 
 std::string fixed(double value, int decimals);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

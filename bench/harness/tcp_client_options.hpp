@@ -8,7 +8,7 @@
 
 #include "client/client.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::harness {
 
 inline client::ClientOptions tcp_client_options(std::uint16_t port, std::string name, std::string role,
                                                 std::chrono::milliseconds request_timeout) {
@@ -20,4 +20,4 @@ inline client::ClientOptions tcp_client_options(std::uint16_t port, std::string 
   return o;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::harness

@@ -16,7 +16,16 @@
 #include "bench/harness/table.hpp"
 #include "client/client.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
+
+using harness::RemoteHost;
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::Summary;
+using harness::Table;
+using harness::fixed;
+using harness::summarize;
+
 namespace {
 
 struct ClockResult {
@@ -76,4 +85,4 @@ int run_clock_bench(const ClockBenchOptions& options) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

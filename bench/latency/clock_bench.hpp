@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
 
 struct ClockBenchOptions {
   double seconds = 10;
@@ -14,4 +14,4 @@ struct ClockBenchOptions {
 
 int run_clock_bench(const ClockBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

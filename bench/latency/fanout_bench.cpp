@@ -18,7 +18,15 @@
 #include "pools/elements.hpp"
 #include "protocol/steady_clock.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
+
+using harness::ServerSpec;
+using harness::ServerUnderTest;
+using harness::Summary;
+using harness::Table;
+using harness::fixed;
+using harness::summarize;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -160,4 +168,4 @@ int run_fanout_bench(const FanoutOptions& options) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

@@ -10,7 +10,7 @@
 
 #include "client/transport_cli.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
 
 struct FanoutOptions {
   std::vector<std::uint32_t> subscribers{1, 10, 30};
@@ -25,4 +25,4 @@ struct FanoutOptions {
 // Runs every configuration, prints the table and writes fanout.csv; returns 0.
 int run_fanout_bench(const FanoutOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

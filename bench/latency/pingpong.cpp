@@ -10,7 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
 namespace {
 
 class Socket {
@@ -95,4 +95,4 @@ std::vector<double> raw_tcp_pingpong(std::size_t rounds, std::size_t message_siz
   return rtt_us;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

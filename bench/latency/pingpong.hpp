@@ -6,10 +6,10 @@
 #include <cstddef>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
 
 // Round-trip times in microseconds for `rounds` exchanges of `message_size` bytes,
 // back to back (rate_hz 0) or one every 1/rate_hz seconds.
 std::vector<double> raw_tcp_pingpong(std::size_t rounds, std::size_t message_size, double rate_hz);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

@@ -21,7 +21,17 @@
 #include "tracking/prediction.hpp"
 #include "tracking/tracking_config.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
+
+using harness::ChildProcess;
+using harness::Room;
+using harness::Series;
+using harness::Summary;
+using harness::Table;
+using harness::fixed;
+using harness::plot_lines;
+using harness::summarize;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -290,4 +300,4 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

@@ -16,7 +16,7 @@
 
 #include "client/transport_cli.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::latency {
 
 struct TrackingBenchOptions {
   std::filesystem::path config;
@@ -35,4 +35,4 @@ struct TrackingBenchOptions {
 
 int run_tracking_bench(const TrackingBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::latency

@@ -26,7 +26,17 @@
 #include "render/view.hpp"
 #include "render/world.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::scenes {
+
+using harness::Series;
+using harness::Summary;
+using harness::Table;
+using harness::fixed;
+using harness::load_average;
+using harness::percentile_sorted;
+using harness::plot_lines;
+using harness::summarize;
+
 namespace {
 
 using namespace render::droplet;
@@ -277,4 +287,4 @@ int run_droplet_bench(const DropletBenchOptions& o) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::scenes

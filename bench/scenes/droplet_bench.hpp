@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace aquapool::bench {
+namespace aquapool::bench::scenes {
 
 struct DropletBenchOptions {
   std::string scene;                  // scenes/droplet.json
@@ -23,4 +23,4 @@ struct DropletBenchOptions {
 
 int run_droplet_bench(const DropletBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::scenes

@@ -13,7 +13,13 @@
 #include "render/ibl/latlong.hpp"
 #include "render/ibl/panorama.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::scenes {
+
+using harness::Series;
+using harness::Table;
+using harness::fixed;
+using harness::plot_lines;
+using harness::summarize;
 
 namespace {
 
@@ -180,4 +186,4 @@ int run_ibl_bench(const IblBenchOptions& options) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::scenes

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::scenes {
 
 struct IrradianceCommandOptions {
   std::filesystem::path panorama, out;
@@ -38,4 +38,4 @@ int run_ibl_bench(const IblBenchOptions& options);
 void run_irradiance_accuracy(const IblBenchOptions& options);
 void run_lit_frame_times(const IblBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::scenes

@@ -23,7 +23,13 @@
 #include "render/view.hpp"
 #include "render/world.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::scenes {
+
+using harness::Series;
+using harness::Table;
+using harness::fixed;
+using harness::plot_lines;
+using harness::summarize;
 
 namespace {
 
@@ -177,4 +183,4 @@ void run_lit_frame_times(const IblBenchOptions& options) {
              {max_series, rms_series, frame_series});
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::scenes

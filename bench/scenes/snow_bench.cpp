@@ -23,7 +23,13 @@
 #include "render/view.hpp"
 #include "render/world.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::scenes {
+
+using harness::Series;
+using harness::Table;
+using harness::fixed;
+using harness::plot_lines;
+using harness::summarize;
 
 namespace {
 
@@ -305,4 +311,4 @@ int run_snow_bench(const SnowBenchOptions& o) {
   return 0;
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::scenes

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace aquapool::bench {
+namespace aquapool::bench::scenes {
 
 struct SnowBenchOptions {
   std::vector<double> cells{0.5, 0.25, 0.1, 0.05};
@@ -24,4 +24,4 @@ struct SnowBenchOptions {
 
 int run_snow_bench(const SnowBenchOptions& options);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::scenes

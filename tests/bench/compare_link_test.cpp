@@ -8,7 +8,7 @@
 
 #include "bench/compare/link.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 namespace {
 
 void expect_refused(const std::string& system, const std::string& address, const std::string& named) {
@@ -54,4 +54,4 @@ TEST(CompareLinkTest, EveryCompiledSystemSaysWhetherItRuns) {
 }
 
 }  // namespace
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

@@ -15,7 +15,7 @@
 #include "bench/compare/results.hpp"
 #include "bench/compare/sampler.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
@@ -175,4 +175,4 @@ TEST_F(CompareResultsTest, MissingTruncatedAndMalformedFilesNameTheLine) {
 }
 
 }  // namespace
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

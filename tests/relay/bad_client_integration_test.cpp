@@ -12,7 +12,7 @@
 #include "client/client.hpp"
 #include "tests/support/server_process.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 namespace {
 
 using namespace std::chrono_literals;
@@ -61,4 +61,4 @@ TEST(BadClientIntegrationTest, EveryBadConnectionIsClosedAndTheGoodClientIsServe
 }
 
 }  // namespace
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

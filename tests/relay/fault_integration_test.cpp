@@ -9,7 +9,7 @@
 #include "bench/faults/fault_run.hpp"
 #include "tests/support/server_process.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 namespace {
 
 TEST(FaultIntegrationTest, EveryStandardFaultRecoversWithoutLosingAnAcknowledgedWrite) {
@@ -41,4 +41,4 @@ TEST(FaultIntegrationTest, ACutMakesEveryClientReconnect) {
 }
 
 }  // namespace
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults

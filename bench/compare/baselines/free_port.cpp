@@ -10,7 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare::baselines {
 
 std::uint16_t free_loopback_port() {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
@@ -28,4 +28,4 @@ std::uint16_t free_loopback_port() {
   return ntohs(address.sin_port);
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare::baselines

@@ -5,9 +5,9 @@
 
 #include <cstdint>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare::baselines {
 
 // Throws std::runtime_error when no socket can be bound.
 std::uint16_t free_loopback_port();
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare::baselines

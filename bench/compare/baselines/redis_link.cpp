@@ -12,7 +12,11 @@
 #include "bench/compare/baselines/free_port.hpp"
 #include "bench/harness/child_process.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare::baselines {
+
+using harness::ChildProcess;
+using harness::ChildSpec;
+
 namespace {
 
 constexpr const char* kChannel = "aquapool-compare";
@@ -178,4 +182,4 @@ std::unique_ptr<ReceivingSide> connect_redis_receiver(const LinkOptions& options
   return std::make_unique<RedisReceivingSide>(options, address, std::move(handler));
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare::baselines

@@ -10,7 +10,7 @@
 
 #include "bench/compare/link.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare::baselines {
 
 // Why the Redis rows cannot run on this host (redis-server not on PATH), or nullopt.
 std::optional<std::string> redis_unavailable();
@@ -18,4 +18,4 @@ std::unique_ptr<PublishingSide> start_redis_side(const LinkOptions& options);
 std::unique_ptr<ReceivingSide> connect_redis_receiver(const LinkOptions& options, const std::string& address,
                                                       PayloadHandler handler);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare::baselines

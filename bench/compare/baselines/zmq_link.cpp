@@ -5,7 +5,7 @@
 
 #include <zmq.h>
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare::baselines {
 namespace {
 
 std::runtime_error zmq_failure(const std::string& what) {
@@ -101,4 +101,4 @@ std::unique_ptr<ReceivingSide> connect_zmq_receiver(const LinkOptions&, const st
   return std::make_unique<ZmqReceivingSide>(address, std::move(handler));
 }
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare::baselines

@@ -8,10 +8,10 @@
 
 #include "bench/compare/link.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare::baselines {
 
 std::unique_ptr<PublishingSide> start_zmq_side(const LinkOptions& options);
 std::unique_ptr<ReceivingSide> connect_zmq_receiver(const LinkOptions& options, const std::string& address,
                                                     PayloadHandler handler);
 
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare::baselines
