@@ -8,19 +8,19 @@
 
 #include "bench/coherence/run.hpp"
 #include "bench/harness/load_average.hpp"
-#include "bench/harness/plot.hpp"
 #include "bench/harness/remote_host.hpp"
-#include "bench/harness/table.hpp"
+#include "bench/harness/report.hpp"
 
 namespace aquapool::bench::coherence {
 
 using harness::PlotSpec;
 using harness::RemoteHost;
+using harness::Report;
 using harness::Series;
 using harness::Table;
 using harness::fixed;
 using harness::load_average;
-using harness::plot_lines;
+using harness::text;
 
 namespace {
 
@@ -94,7 +94,7 @@ void add_point(Series& s, double x, const Row& r) {
   s.y_max.push_back(r.most());
 }
 
-void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out, std::uint32_t grabs) {
+void write_plots(const std::vector<Row>& rows, Report& report, std::uint32_t grabs) {
   const std::string per = " per " + std::to_string(grabs);
   const std::string of = "out-of-sync grabs of " + std::to_string(grabs) + " (median; bars: min-max of the runs)";
   // Every cell by mode as bars: the quick run's one cell, and an overview of any run.
@@ -110,10 +110,10 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out,
                                                     (r.test == "C" ? std::to_string(r.objects) + " obj"
                                                                    : fixed(r.rate, 0) + " Hz"));
     }
-    PlotSpec spec{"Out-of-sync grabs" + per, "cell", of, (out / "out-of-sync-by-mode.png").string()};
+    PlotSpec spec{"Out-of-sync grabs" + per, "cell", of};
     spec.bars = true;
     spec.x_tics = tics;
-    if (rows.size() <= 24) plot_lines(spec, series);
+    if (rows.size() <= 24) report.plot("out-of-sync-by-mode.png", spec, series);
   }
   for (const std::string test : {"A", "B"}) {
     std::map<std::string, Series> by_mode;
@@ -128,8 +128,8 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out,
     for (auto& [mode, s] : by_mode) series.push_back(s);
     if (test == "A") series.push_back({"paper (Test A)", {10, 20, 30}, {1, 7, 6}});
     if (test == "B") series.push_back({"paper (Test B)", {10}, {3}});
-    plot_lines({"Test " + test + ": out-of-sync grabs" + per + " against update rate", "update rate (Hz)", of, (out / ("test-" + test + "-out-of-sync.png")).string()},
-               series);
+    report.plot("test-" + test + "-out-of-sync.png",
+                {"Test " + test + ": out-of-sync grabs" + per + " against update rate", "update rate (Hz)", of}, series);
   }
   std::map<std::string, Series> by_mode;
   for (const auto& r : rows) {
@@ -142,8 +142,8 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out,
     std::vector<Series> series;
     for (auto& [mode, s] : by_mode) series.push_back(s);
     series.push_back({"paper (Test C)", {100, 180, 200}, {4, 7, 10}});
-    plot_lines({"Test C: out-of-sync grabs" + per + " against shared objects (10 Hz)", "shared objects", of, (out / "test-C-out-of-sync.png").string()},
-               series);
+    report.plot("test-C-out-of-sync.png",
+                {"Test C: out-of-sync grabs" + per + " against shared objects (10 Hz)", "shared objects", of}, series);
   }
   // The paper's Tables 1 and 2: differing pixels per grab, sorted, first 20, free mode.
   for (const std::string test : {"A", "B"}) {
@@ -159,16 +159,16 @@ void write_plots(const std::vector<Row>& rows, const std::filesystem::path& out,
       series.push_back(s);
     }
     if (series.empty()) continue;
-    plot_lines({"Test " + test + " (free): differing pixels per grab, sorted descending", "rank",
-                "differing pixels", (out / ("test-" + test + "-sorted-differences.png")).string()},
-               series);
+    report.plot("test-" + test + "-sorted-differences.png",
+                {"Test " + test + " (free): differing pixels per grab, sorted descending", "rank", "differing pixels"},
+                series);
   }
 }
 
 }  // namespace
 
 int run_coherence_bench(const CoherenceOptions& o) {
-  std::filesystem::create_directories(o.out_dir);
+  Report report(o.out_dir, std::cout);
   std::string no_netns_reason;
   const bool netns = RemoteHost::available(no_netns_reason);
 
@@ -244,16 +244,16 @@ int run_coherence_bench(const CoherenceOptions& o) {
     std::cerr << " of " << rows[i].runs.back().grabs << " out of sync\n";
     add_row(table, rows[i]);
   }
-  std::cout << "\nFrame coherence over " << o.transport.transport << ": " << o.nodes << " nodes at " << o.width << "x" << o.height << ", " << o.fps << " fps, grabbed at 20 Hz; "
-            << "latency = commit to present of the grabbed frames; locked budget D = " << o.latency_budget_ms
-            << " ms; barrier present lead "
-            << (o.barrier_present_lead_ms ? std::to_string(*o.barrier_present_lead_ms) + " ms" : "5 ms (Test S 25 ms)")
-            << "; out_of_sync is the median of the runs; 1-minute load after: " << load_average()
-            << "\n";
-  table.print(std::cout);
-  table.write_csv((o.out_dir / "coherence.csv").string());
-  write_plots(rows, o.out_dir, o.grabs);
-  std::cout << "\nwrote " << (o.out_dir / "coherence.csv").string() << " and plots in " << o.out_dir.string() << "\n";
+  report.table(text("Frame coherence over ", o.transport.transport, ": ", o.nodes, " nodes at ", o.width, "x",
+                    o.height, ", ", o.fps, " fps, grabbed at 20 Hz; latency = commit to present of the grabbed "
+                    "frames; locked budget D = ", o.latency_budget_ms, " ms; barrier present lead ",
+                    o.barrier_present_lead_ms ? std::to_string(*o.barrier_present_lead_ms) + " ms"
+                                              : "5 ms (Test S 25 ms)",
+                    "; out_of_sync is the median of the runs"),
+               table, "coherence.csv");
+  write_plots(rows, report, o.grabs);
+  report.print_written();
+
   return 0;
 }
 

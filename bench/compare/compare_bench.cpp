@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <set>
@@ -13,20 +12,20 @@
 #include "bench/compare/run.hpp"
 #include "bench/compare/sampler.hpp"
 #include "bench/harness/load_average.hpp"
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 
 namespace aquapool::bench::compare {
 
 using harness::PlotSpec;
+using harness::Report;
 using harness::Series;
 using harness::Summary;
 using harness::Table;
 using harness::fixed;
 using harness::load_average;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -63,7 +62,9 @@ FanoutRow run_fanout_row(const std::string& system, std::uint32_t floats, std::u
   plan.warmup_messages = options.warmup_messages;
   plan.measured_messages = static_cast<std::uint64_t>(std::llround(options.seconds * options.rate_hz));
   plan.dds_config = options.dds_config;
-  plan.work_dir = options.out_dir + "/work/fanout-" + system + "-" + std::to_string(floats) + "-" + std::to_string(subscribers);
+  plan.work_dir =
+      (options.out_dir / "work" / ("fanout-" + system + "-" + std::to_string(floats) + "-" + std::to_string(subscribers)))
+          .string();
   const auto outcome = run_with_peers(plan);
 
   row.sent = plan.measured_messages;
@@ -123,7 +124,7 @@ CoherenceRow run_coherence_row(const std::string& system, const std::string& mod
   plan.measured_messages =
       static_cast<std::uint64_t>(std::ceil((budget_s + window_s + 2 * kSettleSeconds) * options.coherence_rate_hz));
   plan.dds_config = options.dds_config;
-  plan.work_dir = options.out_dir + "/work/coherence-" + system + "-" + mode;
+  plan.work_dir = (options.out_dir / "work" / ("coherence-" + system + "-" + mode)).string();
   const auto outcome = run_with_peers(plan);
 
   std::vector<std::vector<ShownFrame>> displays;
@@ -143,7 +144,7 @@ CoherenceRow run_coherence_row(const std::string& system, const std::string& mod
   return row;
 }
 
-void plot_p99(const std::vector<FanoutRow>& rows, const CompareOptions& options) {
+void plot_p99(const std::vector<FanoutRow>& rows, const CompareOptions& options, Report& report) {
   for (const auto floats : options.floats) {
     std::vector<Series> series;
     for (const auto& system : options.systems) {
@@ -162,9 +163,8 @@ void plot_p99(const std::vector<FanoutRow>& rows, const CompareOptions& options)
                  " Hz, subscriber processes on one host";
     spec.x_label = "subscriber processes";
     spec.y_label = "p99 latency (us)";
-    spec.path = options.out_dir + "/compare_p99_" + std::to_string(floats) + "_floats.png";
     spec.log_y = true;
-    plot_lines(spec, series);
+    report.plot("compare_p99_" + std::to_string(floats) + "_floats.png", spec, series);
   }
 }
 
@@ -182,7 +182,7 @@ CompareOptions quick_compare_options(CompareOptions options) {
 
 int run_compare_bench(const CompareOptions& options) {
   for (const auto& system : options.systems) system_unavailable(system);  // rejects unknown names up front
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   std::cout << "compare: load average " << load_average() << " at start (2 shared cores; see each row's load_1m)\n";
   bool failed = false;
 
@@ -218,11 +218,10 @@ int run_compare_bench(const CompareOptions& options) {
                      ran ? fixed(r.mb_per_s, 3) : "-", ran ? fixed(r.publish_us.p50, 1) : "-",
                      ran ? fixed(r.publish_us.p99, 1) : "-", r.load, r.note});
     }
-    std::cout << "\nfan-out, publish to receive (CLOCK_MONOTONIC in the payload), " << fixed(options.rate_hz, 0)
-              << " Hz, " << options.seconds << " s per row, one writer, subscriber processes:\n";
-    table.print(std::cout);
-    table.write_csv(options.out_dir + "/compare_fanout.csv");
-    plot_p99(rows, options);
+    report.table(text("fan-out, publish to receive (CLOCK_MONOTONIC in the payload), ", fixed(options.rate_hz, 0),
+                      " Hz, ", options.seconds, " s per row, one writer, subscriber processes"),
+                 table, "compare_fanout.csv");
+    plot_p99(rows, options, report);
   }
 
   if (!options.skip_coherence) {
@@ -253,16 +252,15 @@ int run_compare_bench(const CompareOptions& options) {
                      ran ? std::to_string(r.count.missing) : "-", ran ? fixed(r.latency_ms.p50, 1) : "-",
                      ran ? fixed(r.latency_ms.p99, 1) : "-", ran ? fixed(r.min_display_fps, 1) : "-", r.load, r.note});
     }
-    std::cout << "\ncoherence, Test B at state level, no rendering: " << options.displays << " display processes at "
-              << fixed(options.display_fps, 0) << " fps, writer at " << fixed(options.coherence_rate_hz, 0)
-              << " Hz, sampled " << options.samples << " times at 20 Hz; locked D = " << fixed(options.latency_budget_ms, 0)
-              << " ms:\n";
-    table.print(std::cout);
-    table.write_csv(options.out_dir + "/compare_coherence.csv");
-    if (!options.skip_render && !run_render_coherence(options)) failed = true;
+    report.table(text("coherence, Test B at state level, no rendering: ", options.displays, " display processes at ",
+                      fixed(options.display_fps, 0), " fps, writer at ", fixed(options.coherence_rate_hz, 0),
+                      " Hz, sampled ", options.samples, " times at 20 Hz; locked D = ",
+                      fixed(options.latency_budget_ms, 0), " ms"),
+                 table, "compare_coherence.csv");
+    if (!options.skip_render && !run_render_coherence(options, report)) failed = true;
   }
-  std::cout << "\nwrote " << options.out_dir
-            << "/compare_fanout.csv, compare_coherence.csv, compare_render_coherence.csv and compare_p99_*.png\n";
+  report.print_written();
+
   return failed ? 1 : 0;
 }
 

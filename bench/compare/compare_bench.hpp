@@ -11,6 +11,8 @@
 // time, and children are reaped however the run ends.
 
 #include <cstdint>
+#include <filesystem>
+
 #include <string>
 #include <vector>
 
@@ -35,7 +37,7 @@ struct CompareOptions {
   std::uint32_t render_nodes = 2;    // Test B with aquapool-node, as in the paper
   bool skip_fanout = false, skip_coherence = false, skip_render = false;
   std::string dds_config;  // aquapool-dds rows: another Cyclone DDS XML (empty: deploy/cyclonedds-loopback.xml)
-  std::string out_dir = "out/compare";
+  std::filesystem::path out_dir = "out/compare";
 };
 
 // The --quick smoke run: the same rows at tiny counts.

@@ -5,13 +5,15 @@
 
 #include "bench/coherence/run.hpp"
 #include "bench/harness/load_average.hpp"
-#include "bench/harness/table.hpp"
+#include "bench/harness/report.hpp"
 
 namespace aquapool::bench::compare {
 
+using harness::Report;
 using harness::Table;
 using harness::fixed;
 using harness::load_average;
+using harness::text;
 
 namespace {
 
@@ -30,7 +32,7 @@ client::TransportFlags transport_for(const std::string& system, const CompareOpt
 
 }  // namespace
 
-bool run_render_coherence(const CompareOptions& options) {
+bool run_render_coherence(const CompareOptions& options, Report& report) {
   Table table({"system", "mode", "nodes", "rate_hz", "grabs", "out_of_sync", "missing", "commit_to_present_p50_ms",
                "min_node_fps", "load_1m", "note"});
   bool failed = false;
@@ -46,7 +48,7 @@ bool run_render_coherence(const CompareOptions& options) {
       spec.fps = options.display_fps;
       spec.latency_budget_ms = static_cast<int>(options.latency_budget_ms);
       spec.scene = std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json";
-      spec.work_dir = options.out_dir + "/work/render-" + system + "-" + mode_name;
+      spec.work_dir = options.out_dir / "work" / ("render-" + system + "-" + mode_name);
       spec.transport = transport_for(system, options);
       const auto load = load_average();
       try {
@@ -62,11 +64,11 @@ bool run_render_coherence(const CompareOptions& options) {
     }
   }
   const coherence::RunSpec defaults;
-  std::cout << "\ncoherence, Test B with render nodes (aquapool-node, OSMesa, fan scene, " << defaults.width << "x"
-            << defaults.height << "), grabbed at " << fixed(defaults.grab_hz, 0) << " Hz; locked D = "
-            << fixed(options.latency_budget_ms, 0) << " ms:\n";
-  table.print(std::cout);
-  table.write_csv(options.out_dir + "/compare_render_coherence.csv");
+  report.table(text("coherence, Test B with render nodes (aquapool-node, OSMesa, fan scene, ", defaults.width, "x",
+                    defaults.height, "), grabbed at ", fixed(defaults.grab_hz, 0), " Hz; locked D = ",
+                    fixed(options.latency_budget_ms, 0), " ms"),
+               table, "compare_render_coherence.csv");
+
   return !failed;
 }
 

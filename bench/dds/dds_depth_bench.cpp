@@ -13,21 +13,20 @@
 #include "bench/harness/dds_domain.hpp"
 #include "bench/harness/forked_members.hpp"
 #include "bench/harness/load_average.hpp"
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "client/client.hpp"
 #include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench::dds {
 
+using harness::Report;
 using harness::Series;
 using harness::Table;
 using harness::bench_dds_domain;
 using harness::dds_transport_built;
 using harness::fixed;
 using harness::load_average;
-using harness::plot_lines;
 using harness::run_forked_members;
 using harness::summarize;
 
@@ -132,7 +131,7 @@ std::vector<double> subscriber_member(const Run& run) {
 
 int run_dds_depth_bench(const DdsDepthOptions& options) {
   if (!dds_transport_built("ddsdepth")) return 1;
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   const auto domain = bench_dds_domain();
   std::cout << "DDS history depth: an unpaced writer process, " << options.commits << " commits of "
             << options.elements << " elements (" << options.elements * kFloatsPerElement * 4
@@ -177,23 +176,21 @@ int run_dds_depth_bench(const DdsDepthOptions& options) {
     lag.x.push_back(depth);
     lag.y.push_back(std::max(median(lags), 0.1));  // a log axis; the table has the value
   }
-  std::cout << "\nevery run (lag: from the writer's last ack to the subscriber holding that commit):\n";
-  runs.print(std::cout);
-  std::cout << "\nmedians per depth:\n";
-  medians.print(std::cout);
-  runs.write_csv((options.out_dir / "ddsdepth-runs.csv").string());
-  medians.write_csv((options.out_dir / "ddsdepth.csv").string());
+  report.table("every run (lag: from the writer's last ack to the subscriber holding that commit)", runs,
+               "ddsdepth-runs.csv");
+  report.table("medians per depth", medians, "ddsdepth.csv");
   // What depth buys (fewer re-reads of the pool) and how far behind the writer the
   // subscriber ends either way: two plots, two units.
-  plot_lines({"DDS history depth: how often a slow subscriber reads the pool afresh",
-              "dds_history_depth", "re-reads in a run of " + std::to_string(options.commits) + " commits",
-              (options.out_dir / "ddsdepth-rereads.png").string(), true, false},
-             {re_reads});
-  plot_lines({"DDS history depth: how far behind a slow subscriber ends",
-              "dds_history_depth", "lag behind the writer's last commit (ms)",
-              (options.out_dir / "ddsdepth-lag.png").string(), true, true},
-             {lag});
-  std::cout << "\nCSV, plot (.png, .dat, .gp) in " << options.out_dir.string() << "\n";
+  report.plot("ddsdepth-rereads.png",
+              {"DDS history depth: how often a slow subscriber reads the pool afresh", "dds_history_depth",
+               "re-reads in a run of " + std::to_string(options.commits) + " commits", true, false},
+              {re_reads});
+  report.plot("ddsdepth-lag.png",
+              {"DDS history depth: how far behind a slow subscriber ends", "dds_history_depth",
+               "lag behind the writer's last commit (ms)", true, true},
+              {lag});
+  report.print_written();
+
   if (wrong) {
     std::cerr << "ddsdepth: a subscriber saw half a commit or a version go back\n";
     return 1;

@@ -13,15 +13,15 @@
 #include "bench/harness/dds_domain.hpp"
 #include "bench/harness/forked_members.hpp"
 #include "bench/harness/load_average.hpp"
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "client/transport.hpp"
 #include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench::dds {
 
+using harness::Report;
 using harness::Series;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
@@ -30,7 +30,6 @@ using harness::bench_dds_domain;
 using harness::dds_transport_built;
 using harness::fixed;
 using harness::load_average;
-using harness::plot_lines;
 using harness::run_forked_members;
 using harness::summarize;
 
@@ -141,7 +140,7 @@ std::vector<double> run_members(PathJob job, const Path& path, std::uint32_t mem
 
 int run_ddssync_bench(const DdsSyncOptions& options) {
   if (!dds_transport_built("ddssync")) return 1;
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   const auto domain = bench_dds_domain();
   std::cout << "DDS barrier and clock without a server, loopback, domain " << domain << "; load at start "
             << load_average() << "\n";
@@ -176,12 +175,12 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
     tcp.options.client_name = "ddssync-bench";
     sweep(tcp, "tcp (aquapoold)", false);
   }
-  std::cout << "\nbarrier round (arrival to release, members arriving back to back), every member's rounds:\n";
-  barriers.print(std::cout);
-  barriers.write_csv((options.out_dir / "ddssync-barrier.csv").string());
-  plot_lines({"Swap barrier round time: DDS without a server vs aquapoold over TCP (loopback)", "members",
-              "round time (ms)", (options.out_dir / "ddssync-barrier.png").string()},
-             series);
+  report.table("barrier round (arrival to release, members arriving back to back), every member's rounds", barriers,
+               "ddssync-barrier.csv");
+  report.plot("ddssync-barrier.png",
+              {"Swap barrier round time: DDS without a server vs aquapoold over TCP (loopback)", "members",
+               "round time (ms)"},
+              series);
 
   // The barrier timeout is the knob: a short one costs a short stall when a member dies,
   // but releases rounds without a member that was only slow (they draw unsynchronised).
@@ -212,17 +211,18 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
     short_rounds.x.push_back(timeout_ms);
     short_rounds.y.push_back(short_percent);
   }
-  std::cout << "\nbarrier timeout over DDS, " << kSweepMembers << " members: rounds released without a member that "
-               "was only slow (no fault), and the survivors' longest round when one is killed:\n";
-  sweep_table.print(std::cout);
-  sweep_table.write_csv((options.out_dir / "ddssync-timeout.csv").string());
-  plot_lines({"DDS barrier timeout: longest round of the survivors when a member is killed", "timeout (ms)",
-              "stall (ms)", (options.out_dir / "ddssync-timeout-stall.png").string(), true, true},
-             {stall});
-  plot_lines({"DDS barrier timeout: rounds released without a member that was only slow", "timeout (ms)",
-              "rounds released short, no fault (%)", (options.out_dir / "ddssync-timeout-short.png").string(), true,
-              false},
-             {short_rounds});
+  report.table("barrier timeout over DDS, " + std::to_string(kSweepMembers) +
+                   " members: rounds released without a member that was only slow (no fault), and the survivors' "
+                   "longest round when one is killed",
+               sweep_table, "ddssync-timeout.csv");
+  report.plot("ddssync-timeout-stall.png",
+              {"DDS barrier timeout: longest round of the survivors when a member is killed", "timeout (ms)",
+               "stall (ms)", true, true},
+              {stall});
+  report.plot("ddssync-timeout-short.png",
+              {"DDS barrier timeout: rounds released without a member that was only slow", "timeout (ms)",
+               "rounds released short, no fault (%)", true, false},
+              {short_rounds});
 
   Table clock({"transport", "pings", "rtt_p50_us", "rtt_p99_us", "offset_error_p50_us", "offset_error_p99_us",
                "offset_error_max_us", "load_1min"});
@@ -247,11 +247,11 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
     tcp.options.client_name = "ddssync-bench";
     measure_clock(tcp, "tcp (aquapoold)");
   }
-  std::cout << "\nclock_ping, back to back, against the elected reference (dds: the other process) or the server "
-               "(tcp); true offset 0, so |offset| is the error:\n";
-  clock.print(std::cout);
-  clock.write_csv((options.out_dir / "ddssync-clock.csv").string());
-  std::cout << "\nCSV, plot (.png, .dat, .gp) in " << options.out_dir.string() << "\n";
+  report.table("clock_ping, back to back, against the elected reference (dds: the other process) or the server "
+               "(tcp); true offset 0, so |offset| is the error",
+               clock, "ddssync-clock.csv");
+  report.print_written();
+
   return 0;
 }
 

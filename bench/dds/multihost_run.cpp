@@ -16,10 +16,9 @@
 
 #include "bench/harness/bridged_hosts.hpp"
 #include "bench/harness/child_process.hpp"
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "client/transport_cli.hpp"
 #include "node/frame_tap.hpp"
 
@@ -29,13 +28,14 @@ using harness::BridgedHosts;
 using harness::ChildProcess;
 using harness::ChildSpec;
 using harness::RemoteHost;
+using harness::Report;
 using harness::Series;
 using harness::Table;
 using harness::executable_dir;
 using harness::fixed;
-using harness::plot_lines;
 using harness::reap_children_on_signal;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -315,6 +315,7 @@ int run_multihost(const MultihostOptions& o) {
             << " nodes in " << network.netns(1) << ".. on one bridge; DDS domain " << o.dds_domain
             << " with --dds-config lan; no aquapoold\n";
 
+  Report report(o.out_dir, std::cout);
   MultihostRun run(o, network);
   run.wait_until_all_draw();
   run.watch_for(1.0);
@@ -342,21 +343,22 @@ int run_multihost(const MultihostOptions& o) {
     run.watch_for(1.0);
   }
 
-  std::cout << "\nDDS multi-host, " << o.nodes << " nodes (" << o.sync << ", " << o.fps << " fps), animator at "
-            << o.update_hz << " Hz; rejoin = restart to a frame of the version current at the restart:\n";
-  table.print(std::cout);
+  report.table(text("DDS multi-host, ", o.nodes, " nodes (", o.sync, ", ", o.fps, " fps), animator at ", o.update_hz,
+                    " Hz; rejoin = restart to a frame of the version current at the restart"),
+               table, "multihost.csv");
   const auto rejoin = summarize(rejoin_ms);
   const auto miss = summarize(missed);
   std::cout << "rejoin median " << fixed(rejoin.p50, 0) << " ms (max " << fixed(rejoin.max, 0)
             << " ms); survivor frames missed per kill: median " << fixed(miss.p50, 0) << ", max " << fixed(miss.max, 0)
             << "\n";
-  table.write_csv((o.out_dir / "multihost.csv").string());
   // A lane per node, a point per fresh frame: a kill is a gap in one lane that lasts
   // until the restarted node draws again, while the other lanes go on.
-  plot_lines({"DDS multi-host (" + o.sync + "): frames each node presented; one node killed and restarted per cycle",
-              "seconds since the run began", "node", (o.out_dir / "multihost-frames.png").string()},
-             run.timelines());
-  std::cout << "wrote " << (o.out_dir / "multihost.csv").string() << " and multihost-frames.png\n";
+  report.plot("multihost-frames.png",
+              {"DDS multi-host (" + o.sync + "): frames each node presented; one node killed and restarted per cycle",
+               "seconds since the run began", "node"},
+              run.timelines());
+  report.print_written();
+
   if (failures > 0) std::cout << "multihost: FAILED (" << failures << " check(s)); logs in " << (o.out_dir / "logs").string() << "\n";
   return failures == 0 ? 0 : 1;
 }

@@ -1,27 +1,28 @@
 #include "bench/faults/bad_client_bench.hpp"
 
-#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <optional>
 #include <thread>
 
 #include "bench/faults/bad_clients.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "bench/harness/tcp_client_options.hpp"
 #include "client/client.hpp"
 #include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench::faults {
 
+using harness::Report;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
 using harness::Summary;
 using harness::Table;
 using harness::fixed;
 using harness::summarize;
+using harness::text;
 using harness::tcp_client_options;
 
 namespace {
@@ -69,7 +70,7 @@ class GoodClients {
 }  // namespace
 
 int run_bad_client_bench(const BadClientBenchOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   // Limits low enough that the flood and the silent handshakes reach them in seconds.
   ServerSpec spec;
   spec.extra_args = {"--max-connections", "64", "--handshake-timeout-ms", "1000"};
@@ -116,11 +117,11 @@ int run_bad_client_bench(const BadClientBenchOptions& options) {
                    std::to_string(closed), std::to_string(slowest), std::to_string(refused),
                    std::to_string(unanswered)});
   }
-  std::cout << "a well-behaved client's commit-to-callback latency at " << options.rate_hz
-            << " Hz while bad clients hammer the server (" << options.seconds << " s per row)\n";
-  table.print(std::cout);
-  table.write_csv(options.out_dir + "/badclients.csv");
-  std::cout << "\nwrote " << options.out_dir << "/badclients.csv\n";
+  report.table(text("a well-behaved client's commit-to-callback latency at ", options.rate_hz,
+                    " Hz while bad clients hammer the server (", options.seconds, " s per row)"),
+               table, "badclients.csv");
+  report.print_written();
+
   return 0;
 }
 

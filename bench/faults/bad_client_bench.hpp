@@ -5,6 +5,7 @@
 // with all of them at once. The claim under test: the good client's p99 stays within
 // 2× of its baseline, and every bad connection is closed (or refused) promptly.
 
+#include <filesystem>
 #include <string>
 
 namespace aquapool::bench::faults {
@@ -12,7 +13,7 @@ namespace aquapool::bench::faults {
 struct BadClientBenchOptions {
   double seconds = 5;  // per condition
   double rate_hz = 100;
-  std::string out_dir = "out/badclients";
+  std::filesystem::path out_dir = "out/badclients";
 };
 
 // Prints the table and writes badclients.csv; returns 0.

@@ -1,30 +1,29 @@
 #include "bench/faults/fault_bench.hpp"
 
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "bench/faults/fault_run.hpp"
-#include "bench/harness/plot.hpp"
 #include "bench/harness/remote_host.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 
 namespace aquapool::bench::faults {
 
 using harness::RemoteHost;
 using harness::Series;
+using harness::Report;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
 using harness::Table;
 using harness::fixed;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 
 int run_fault_bench(const FaultBenchOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   std::optional<RemoteHost> remote;
   ServerSpec spec;
   std::string token;
@@ -33,9 +32,9 @@ int run_fault_bench(const FaultBenchOptions& options) {
     spec.netns = remote->netns();
     spec.listen = remote->remote_address();
     token = "aqp-faults-bench-token";  // a server off loopback needs one; this one never leaves the veth
-    const auto token_file = options.out_dir + "/token";
+    const auto token_file = options.out_dir / "token";
     std::ofstream(token_file) << token << "\n";
-    spec.extra_args = {"--token-file", token_file};
+    spec.extra_args = {"--token-file", token_file.string()};
   }
   ServerUnderTest server(spec);
   Table summary({"scenario", "runs", "subscribers", "recovery_p50_ms", "recovery_max_ms", "within_1s_%", "acked",
@@ -87,16 +86,15 @@ int run_fault_bench(const FaultBenchOptions& options) {
     series.push_back(std::move(line));
   }
   if (options.netns) std::cout << "server in network namespace " << spec.netns << " at " << spec.listen << "\n";
-  std::cout << "network faults through aquapool-relay: writer at " << options.write_hz << " Hz and "
-            << options.subscribers << " subscribers behind the relay; recovery = fault end → every subscriber "
-            << "holds the server's version of that moment\n";
-  summary.print(std::cout);
-  summary.write_csv(options.out_dir + "/faults.csv");
-  runs.write_csv(options.out_dir + "/faults-runs.csv");
-  plot_lines({"Recovery after each network fault (slowest of the subscribers)", "run", "recovery (ms)",
-              options.out_dir + "/faults-recovery.png"},
-             series);
-  std::cout << "\nwrote " << options.out_dir << "/faults.csv, faults-runs.csv, faults-recovery.png\n";
+  report.table(text("network faults through aquapool-relay: writer at ", options.write_hz, " Hz and ",
+                    options.subscribers, " subscribers behind the relay; recovery = fault end → every subscriber ",
+                    "holds the server's version of that moment"),
+               summary, "faults.csv");
+  report.csv(runs, "faults-runs.csv");
+  report.plot("faults-recovery.png",
+              {"Recovery after each network fault (slowest of the subscribers)", "run", "recovery (ms)"}, series);
+  report.print_written();
+
   return all_good ? 0 : 1;
 }
 

@@ -5,6 +5,7 @@
 // version of that moment), lost acknowledged writes and convergence.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 namespace aquapool::bench::faults {
@@ -16,7 +17,7 @@ struct FaultBenchOptions {
   // Server in network namespace aqp-faults-s (10.204.0.1, a veth away), so the
   // relay's leg to it crosses namespaces; needs root.
   bool netns = false;
-  std::string out_dir = "out/faults";
+  std::filesystem::path out_dir = "out/faults";
 };
 
 // Prints the table, writes faults.csv, faults-runs.csv and faults-recovery.png;

@@ -6,23 +6,23 @@
 #include <filesystem>
 #include <iostream>
 
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "client/client.hpp"
 #include "pools/elements.hpp"
 
 namespace aquapool::bench::faults {
 
 using harness::Series;
+using harness::Report;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
 using harness::Table;
 using harness::fixed;
 using harness::percentile_sorted;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -63,7 +63,7 @@ struct PolicyResult {
 };
 
 PolicyResult measure_policy(const std::string& policy, const JournalBenchOptions& options) {
-  const std::string dir = options.work_dir + "/" + policy;
+  const std::string dir = (options.work_dir / policy).string();
   std::filesystem::remove_all(dir);
   ServerUnderTest server(journaled_server(policy, dir));
   client::Client writer(writer_options(server.port()));
@@ -95,7 +95,7 @@ struct RestoreResult {
 };
 
 RestoreResult measure_restore(std::uint32_t commits, const JournalBenchOptions& options) {
-  const std::string dir = options.work_dir + "/restore";
+  const std::string dir = (options.work_dir / "restore").string();
   std::filesystem::remove_all(dir);
   {
     ServerUnderTest server(journaled_server("never", dir));
@@ -125,7 +125,7 @@ RestoreResult measure_restore(std::uint32_t commits, const JournalBenchOptions& 
 }  // namespace
 
 int run_journal_bench(const JournalBenchOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   std::filesystem::create_directories(options.work_dir);
 
   Table latency({"fsync", "commits", "bytes_per_commit", "p50_us", "p99_us", "max_us", "commits_per_s",
@@ -150,12 +150,12 @@ int run_journal_bench(const JournalBenchOptions& options) {
     }
     cdf.push_back(std::move(series));
   }
-  std::cout << "commit latency of one synchronous writer per --fsync policy (none: no journal):\n";
-  latency.print(std::cout);
-  latency.write_csv(options.out_dir + "/journal.csv");
-  plot_lines({"Commit latency per fsync policy (one writer, " + std::to_string(options.floats * 4) + " B commits)",
-              "percentile", "latency (us)", options.out_dir + "/journal.png", false, true},
-             cdf);
+  report.table("commit latency of one synchronous writer per --fsync policy (none: no journal)", latency,
+               "journal.csv");
+  report.plot("journal.png",
+              {"Commit latency per fsync policy (one writer, " + std::to_string(options.floats * 4) + " B commits)",
+               "percentile", "latency (us)", false, true},
+              cdf);
 
   Table restore({"commits", "journal_mib", "restore_ms", "time_to_listen_ms", "ms_per_10k_commits"});
   Series restore_series{"restore, as the server timed it", {}, {}};
@@ -167,14 +167,13 @@ int run_journal_bench(const JournalBenchOptions& options) {
     restore_series.x.push_back(r.journal_mib);
     restore_series.y.push_back(r.restore_ms);
   }
-  std::filesystem::remove_all(options.work_dir + "/restore");
-  std::cout << "\nrestore time at start for journals of growing size (" << options.floats * 4 << " B commits):\n";
-  restore.print(std::cout);
-  restore.write_csv(options.out_dir + "/journal_restore.csv");
-  plot_lines({"Restore time vs journal size", "journal (MiB)", "restore (ms)",
-              options.out_dir + "/journal_restore.png", false, false},
-             {restore_series});
-  std::cout << "\nwrote " << options.out_dir << "/journal.csv, journal_restore.csv and their plots\n";
+  std::filesystem::remove_all(options.work_dir / "restore");
+  report.table(text("restore time at start for journals of growing size (", options.floats * 4, " B commits)"),
+               restore, "journal_restore.csv");
+  report.plot("journal_restore.png", {"Restore time vs journal size", "journal (MiB)", "restore (ms)", false, false},
+              {restore_series});
+  report.print_written();
+
   return 0;
 }
 

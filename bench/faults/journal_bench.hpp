@@ -5,6 +5,7 @@
 // which must be on the disk being measured (a tmpfs makes every fsync free).
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,8 @@ struct JournalBenchOptions {
   std::uint32_t warmup_commits = 100;
   std::uint32_t floats = 256;    // per commit: 1 KiB
   std::vector<std::uint32_t> restore_commits{10000, 40000, 100000};
-  std::string work_dir = "out/bench/journal-work";
-  std::string out_dir = "out/bench";
+  std::filesystem::path work_dir = "out/bench/journal-work";
+  std::filesystem::path out_dir = "out/bench";
 };
 
 // Runs both measurements, prints the tables, writes journal.csv, journal_restore.csv

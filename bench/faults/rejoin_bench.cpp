@@ -13,11 +13,10 @@
 #include <unistd.h>
 
 #include "bench/harness/child_process.hpp"
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/stop_on_exit.hpp"
-#include "bench/harness/table.hpp"
 #include "node/frame_tap.hpp"
 #include "protocol/steady_clock.hpp"
 
@@ -26,14 +25,15 @@ namespace aquapool::bench::faults {
 using harness::ChildProcess;
 using harness::ChildSpec;
 using harness::Series;
+using harness::Report;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
 using harness::StopOnExit;
 using harness::Table;
 using harness::executable_dir;
 using harness::fixed;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -178,7 +178,7 @@ RejoinResult run_once(const RejoinOptions& options, Loss loss, int run) {
 }  // namespace
 
 int run_rejoin_bench(const RejoinOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   Table table({"loss", "runs", "fps", "barrier_timeout_ms", "survivor_missed_at_loss", "survivor_missed_at_return",
                "first_frame_ms_p50", "in_step_after_frames_p50", "in_step_after_frames_max", "never_in_step"});
   bool all_in_step = true;
@@ -216,15 +216,15 @@ int run_rejoin_bench(const RejoinOptions& options) {
                    fixed(summarize(at_loss).p50, 0), fixed(summarize(at_return).p50, 0), fixed(summarize(first).p50, 0),
                    fixed(summarize(in_step).p50, 1), fixed(summarize(in_step).max, 1), std::to_string(never)});
   }
-  std::cout << "hot rejoin in barrier mode: 2 nodes at " << options.fps << " fps, one lost for " << options.away_seconds
-            << " s (medians over runs; 'missed' = frame slots the survivor did not present)\n";
-  table.print(std::cout);
-  table.write_csv(options.out_dir + "/rejoin.csv");
-  plot_lines({"Present intervals, one node lost and back (first run)", "time (s)",
-              "interval since the previous frame (ms)",
-              options.out_dir + "/rejoin-frames.png"},
-             plot);
-  std::cout << "\nwrote " << options.out_dir << "/rejoin.csv, rejoin-frames.png\n";
+  report.table(text("hot rejoin in barrier mode: 2 nodes at ", options.fps, " fps, one lost for ",
+                    options.away_seconds, " s (medians over runs; 'missed' = frame slots the survivor did not present)"),
+               table, "rejoin.csv");
+  report.plot("rejoin-frames.png",
+              {"Present intervals, one node lost and back (first run)", "time (s)",
+               "interval since the previous frame (ms)"},
+              plot);
+  report.print_written();
+
   return all_in_step ? 0 : 1;
 }
 

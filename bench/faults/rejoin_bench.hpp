@@ -20,7 +20,7 @@ struct RejoinOptions {
   std::uint32_t barrier_timeout_ms = 250;
   double away_seconds = 1.5;  // between the loss and the return
   std::filesystem::path scene;
-  std::string out_dir = "out/rejoin";
+  std::filesystem::path out_dir = "out/rejoin";
 };
 
 // Prints the table, writes rejoin.csv and rejoin-frames.png (the first run's present

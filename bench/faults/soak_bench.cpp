@@ -3,17 +3,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
 
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/stop_on_exit.hpp"
-#include "bench/harness/table.hpp"
 #include "bench/harness/tcp_client_options.hpp"
 #include "client/client.hpp"
 #include "relay/relay.hpp"
@@ -21,13 +19,14 @@
 namespace aquapool::bench::faults {
 
 using harness::Series;
+using harness::Report;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
 using harness::StopOnExit;
 using harness::Table;
 using harness::fixed;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 using harness::tcp_client_options;
 
 namespace {
@@ -59,7 +58,7 @@ double resident_mb(pid_t pid) {
 }  // namespace
 
 int run_soak_bench(const SoakOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   const auto script = options.script.empty() ? relay::parse_fault_script(kSoakMix, "built-in soak mix")
                                              : relay::load_fault_script(options.script);
   ServerUnderTest server(ServerSpec{});
@@ -148,17 +147,17 @@ int run_soak_bench(const SoakOptions& options) {
                  std::to_string(reconnects.load()), std::to_string(relay_stats.cuts), fixed(first.p50, 1),
                  fixed(last.p50, 1), fixed(first.p50 > 0 ? 100 * (last.p50 - first.p50) / first.p50 : 0, 1),
                  fixed(summarize(memory.y).max, 1), converged ? "yes" : "NO", fixed(converge_ms, 0)});
-  std::cout << "soak: " << options.subscribers << " subscribers x " << options.floats << " floats at "
-            << options.rate_hz << " Hz behind the relay's fault mix for " << options.seconds << " s\n";
-  table.print(std::cout);
-  table.write_csv(options.out_dir + "/soak.csv");
+  report.table(text("soak: ", options.subscribers, " subscribers x ", options.floats, " floats at ", options.rate_hz,
+                    " Hz behind the relay's fault mix for ", options.seconds, " s"),
+               table, "soak.csv");
   Table samples({"t_s", "server_rss_mb"});
   for (std::size_t i = 0; i < memory.x.size(); ++i) samples.add_row({fixed(memory.x[i], 1), fixed(memory.y[i], 2)});
-  samples.write_csv(options.out_dir + "/soak-memory.csv");
-  plot_lines({"aquapoold memory during the soak (faults looping every 10 s)", "time (s)", "resident memory (MB)",
-              options.out_dir + "/soak-memory.png"},
-             {memory});
-  std::cout << "\nwrote " << options.out_dir << "/soak.csv, soak-memory.csv, soak-memory.png\n";
+  report.csv(samples, "soak-memory.csv");
+  report.plot("soak-memory.png",
+              {"aquapoold memory during the soak (faults looping every 10 s)", "time (s)", "resident memory (MB)"},
+              {memory});
+  report.print_written();
+
   return converged ? 0 : 1;
 }
 

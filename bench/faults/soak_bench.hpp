@@ -6,6 +6,7 @@
 // converges to the server's final state.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 namespace aquapool::bench::faults {
@@ -16,7 +17,7 @@ struct SoakOptions {
   std::uint32_t floats = 10000;
   double rate_hz = 60;
   std::string script;  // fault script file; empty: the built-in mix (docs/FAULTS.md)
-  std::string out_dir = "out/soak";
+  std::filesystem::path out_dir = "out/soak";
 };
 
 // Prints the table, writes soak.csv, soak-memory.csv and soak-memory.png; returns 0,

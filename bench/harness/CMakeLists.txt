@@ -8,6 +8,7 @@ add_library(aquapool_bench_harness
   load_average.cpp
   plot.cpp
   remote_host.cpp
+  report.cpp
   room.cpp
   server_under_test.cpp
   stats.cpp

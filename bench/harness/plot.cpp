@@ -16,9 +16,9 @@ std::string quoted(const std::string& text) {
 
 }  // namespace
 
-bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
-  const std::string stem = spec.path.substr(0, spec.path.rfind('.'));
-  const std::string data = stem + ".dat", script = stem + ".gp";
+bool plot_lines(const PlotSpec& spec, const std::filesystem::path& png, const std::vector<Series>& series) {
+  const std::string data = std::filesystem::path(png).replace_extension(".dat").string();
+  const std::string script = std::filesystem::path(png).replace_extension(".gp").string();
   {
     std::ofstream out(data);
     for (const auto& s : series) {
@@ -35,7 +35,7 @@ bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series) {
   {
     std::ofstream out(script);
     out << "set terminal pngcairo size 900,560 noenhanced font 'Sans,11'\n"
-        << "set output " << quoted(spec.path) << "\n"
+        << "set output " << quoted(png.string()) << "\n"
         << "set title " << quoted(spec.title) << "\n"
         << "set xlabel " << quoted(spec.x_label) << "\nset ylabel " << quoted(spec.y_label) << "\n"
         << "set grid\nset key outside right top\n";

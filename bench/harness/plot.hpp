@@ -2,6 +2,7 @@
 // PNG plots through gnuplot (Debian's gnuplot-nox): the bench writes a data file and
 // a script beside the PNG, so anyone can restyle a plot without rerunning the bench.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -15,14 +16,14 @@ struct Series {
 
 struct PlotSpec {
   std::string title, x_label, y_label;
-  std::string path;  // the PNG; the .dat and .gp go beside it
   bool log_x = false, log_y = false;
   bool bars = false;  // boxes at each x instead of lines (a category per x)
   std::vector<std::pair<double, std::string>> x_tics{};  // named positions on x (categories)
 };
 
-// Returns false (and says why on stderr) when gnuplot is missing or fails; the data
-// and script are written either way.
-bool plot_lines(const PlotSpec& spec, const std::vector<Series>& series);
+// Draws `png`, with the data (.dat) and the script (.gp) beside it. Returns false (and
+// says why on stderr) when gnuplot is missing or fails; the data and script are
+// written either way.
+bool plot_lines(const PlotSpec& spec, const std::filesystem::path& png, const std::vector<Series>& series);
 
 }  // namespace aquapool::bench::harness

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "bench/harness/remote_host.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
@@ -19,12 +20,14 @@
 namespace aquapool::bench::latency {
 
 using harness::RemoteHost;
+using harness::Report;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
 using harness::Summary;
 using harness::Table;
 using harness::fixed;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -54,7 +57,7 @@ ClockResult measure(const std::string& host, std::uint16_t port, const std::stri
 }  // namespace
 
 int run_clock_bench(const ClockBenchOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
   Table table({"path", "samples", "error_p50_us", "error_p99_us", "error_max_us", "rtt_p50_us"});
   auto add = [&](const std::string& path, const ClockResult& r) {
     table.add_row({path, std::to_string(r.error_us.count), fixed(r.error_us.p50, 2), fixed(r.error_us.p99, 2),
@@ -78,10 +81,11 @@ int run_clock_bench(const ClockBenchOptions& options) {
   } else {
     std::cout << "veth path skipped: " << why << "\n";
   }
-  std::cout << "clock offset estimate against the true offset (0: one kernel clock), sampled every 100 ms for "
-            << options.seconds << " s:\n";
-  table.print(std::cout);
-  table.write_csv((options.out_dir / "clock.csv").string());
+  report.table(text("clock offset estimate against the true offset (0: one kernel clock), sampled every 100 ms for ",
+                    options.seconds, " s"),
+               table, "clock.csv");
+  report.print_written();
+
   return 0;
 }
 

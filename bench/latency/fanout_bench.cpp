@@ -3,13 +3,13 @@
 #include <atomic>
 #include <limits>
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 
+#include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
@@ -20,12 +20,15 @@
 
 namespace aquapool::bench::latency {
 
+using harness::Report;
 using harness::ServerSpec;
 using harness::ServerUnderTest;
 using harness::Summary;
 using harness::Table;
 using harness::fixed;
 using harness::summarize;
+using harness::text;
+
 
 namespace {
 
@@ -132,7 +135,7 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
 }  // namespace
 
 int run_fanout_bench(const FanoutOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  Report report(options.out_dir, std::cout);
 
   // Two floors: back to back (the CPUs stay awake) and paced like the commits (every
   // hop may wake an idle CPU, as aquapool's hops do at 60 Hz).
@@ -159,12 +162,11 @@ int run_fanout_bench(const FanoutOptions& options) {
                      r.all_final ? "yes" : "NO"});
     }
   }
-  std::cout << "fan-out latency over " << options.transport.transport << ", commit stamp to subscriber callback, " << options.rate_hz << " Hz, "
-            << options.seconds << " s per row:\n";
-  table.print(std::cout);
-  const auto csv = options.out_dir + "/fanout.csv";
-  table.write_csv(csv);
-  std::cout << "\nwrote " << csv << "\n";
+  report.table(text("fan-out latency over ", options.transport.transport, ", commit stamp to subscriber callback, ",
+                    options.rate_hz, " Hz, ", options.seconds, " s per row"),
+               table, "fanout.csv");
+  report.print_written();
+
   return 0;
 }
 

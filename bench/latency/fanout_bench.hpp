@@ -5,6 +5,7 @@
 // DDS there is no server: the writer stamps the commit and the CPU column is "-".
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ struct FanoutOptions {
   double rate_hz = 60;
   double seconds = 4;       // per configuration, after warm-up
   std::uint32_t warmup_commits = 20;
-  std::string out_dir = "out/bench";
+  std::filesystem::path out_dir = "out/bench";
   client::TransportFlags transport;
 };
 

@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/room.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
@@ -24,12 +24,12 @@
 namespace aquapool::bench::latency {
 
 using harness::ChildProcess;
+using harness::Report;
 using harness::Room;
 using harness::Series;
 using harness::Summary;
 using harness::Table;
 using harness::fixed;
-using harness::plot_lines;
 using harness::summarize;
 
 namespace {
@@ -231,7 +231,7 @@ pools::ProjectorElement first_bound_projector(const std::filesystem::path& confi
 }  // namespace
 
 int run_tracking_bench(const TrackingBenchOptions& o) {
-  std::filesystem::create_directories(o.out_dir);
+  Report report(o.out_dir, std::cout);
   const auto config = tracking::load_tracking_config(o.config);
   const std::string run_id = std::to_string(getpid());
 
@@ -256,15 +256,13 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
     cdf.push_back(std::move(s));
     modes.push_back(std::move(r));
   }
-  std::cout << "\n== motion to photon and the eyes of each user's displays (AQUA config, over " << o.transport.transport
-            << ") ==\n";
-  latency.print(std::cout);
-  latency.write_csv((o.out_dir / "tracking_latency.csv").string());
-  plot_lines({"Motion to photon per sync mode (AQUA room, " + fixed(config.rate_hz, 0) + " Hz walk, " + fixed(o.fps, 0) +
-                  " fps)",
-              "sample stamp to present of the first frame using it, ms", "fraction of samples",
-              (o.out_dir / "tracking_m2p.png").string()},
-             cdf);
+  report.table("motion to photon and the eyes of each user's displays (AQUA config, over " + o.transport.transport + ")",
+               latency, "tracking_latency.csv");
+  report.plot("tracking_m2p.png",
+              {"Motion to photon per sync mode (AQUA room, " + fixed(config.rate_hz, 0) + " Hz walk, " +
+                   fixed(o.fps, 0) + " fps)",
+               "sample stamp to present of the first frame using it, ms", "fraction of samples"},
+              cdf);
 
   const auto projector = first_bound_projector(o.config);
   Table prediction({"prediction", "horizon_ms", "horizon_from", "error_p50_mm", "error_p99_mm", "cost_ns"});
@@ -287,16 +285,15 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
       }
     }
   }
-  std::cout << "\n== prediction: eye error against the walk's true path (noise " << fixed(o.noise_mm, 1) << " mm, "
-            << fixed(config.rate_hz, 0) << " Hz) and cost ==\n";
-  prediction.print(std::cout);
-  prediction.write_csv((o.out_dir / "tracking_prediction.csv").string());
+  report.table("prediction: eye error against the walk's true path (noise " + fixed(o.noise_mm, 1) + " mm, " +
+                   fixed(config.rate_hz, 0) + " Hz) and cost",
+               prediction, "tracking_prediction.csv");
   std::vector<Series> series;
   for (auto& [name, s] : by_method) series.push_back(std::move(s));
-  plot_lines({"Eye-position error of head prediction (median)", "prediction horizon, ms", "eye error, mm",
-              (o.out_dir / "tracking_prediction.png").string()},
-             series);
-  std::cout << "\nCSV and plots: " << o.out_dir.string() << "/tracking_*.{csv,png}\n";
+  report.plot("tracking_prediction.png",
+              {"Eye-position error of head prediction (median)", "prediction horizon, ms", "eye error, mm"}, series);
+  report.print_written();
+
   return 0;
 }
 

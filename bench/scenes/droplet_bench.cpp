@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -12,9 +11,8 @@
 #include <vector>
 
 #include "bench/harness/load_average.hpp"
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "render/droplet/droplet_simulation.hpp"
 #include "render/effect_registry.hpp"
 #include "render/effects/droplet_flow.hpp"
@@ -28,14 +26,15 @@
 
 namespace aquapool::bench::scenes {
 
+using harness::Report;
 using harness::Series;
 using harness::Summary;
 using harness::Table;
 using harness::fixed;
 using harness::load_average;
 using harness::percentile_sorted;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -162,7 +161,7 @@ double meander_mm(const Paths& paths, const PlaneFrame& plane) {
 }  // namespace
 
 int run_droplet_bench(const DropletBenchOptions& o) {
-  std::filesystem::create_directories(o.out_dir);
+  Report report(o.out_dir, std::cout);
   const BuiltScene built(render::load_scene(o.scene));
   const render::Image& texture = built.surface->texture();
   const std::shared_ptr<const BumpMap>& full_bumps = built.surface->bumps();
@@ -205,13 +204,11 @@ int run_droplet_bench(const DropletBenchOptions& o) {
                    fixed(1000 * c.us_per_step[1] / kCounts[1], 1), fixed(c.deviation_p50_mm, 3),
                    fixed(c.deviation_p90_mm, 3), fixed(c.meander_mm, 2)});
   }
-  std::cout << "\naccuracy against time, " << o.paths << " paths of " << o.path_ticks
-            << " ticks against the paper's model at 64 sub-steps (reference meander "
-            << fixed(meander_mm(reference, plane), 2) << " mm); step time median of " << o.repeats
-            << " runs of " << o.timing_ticks << " ticks; load " << load_average() << ":\n";
-  table.print(std::cout);
-  const std::string csv = o.out_dir + "/droplet_accuracy.csv";
-  table.write_csv(csv);
+  report.table(text("accuracy against time, ", o.paths, " paths of ", o.path_ticks,
+                    " ticks against the paper's model at 64 sub-steps (reference meander ",
+                    fixed(meander_mm(reference, plane), 2), " mm); step time median of ", o.repeats, " runs of ",
+                    o.timing_ticks, " ticks"),
+               table, "droplet_accuracy.csv");
 
   std::vector<Series> series;
   for (const std::string knob : {"sub_steps", "footprint", "resolution"}) {
@@ -232,10 +229,11 @@ int run_droplet_bench(const DropletBenchOptions& o) {
     }
     series.push_back(std::move(sorted));
   }
-  plot_lines({.title = "droplet: path deviation vs step time (1,000 droplets)", .x_label = "us per step, 1,000 droplets",
-              .y_label = "median max path deviation, mm", .path = o.out_dir + "/droplet_accuracy.png", .log_x = true,
-              .log_y = true},
-             series);
+  report.plot("droplet_accuracy.png",
+              {.title = "droplet: path deviation vs step time (1,000 droplets)",
+               .x_label = "us per step, 1,000 droplets", .y_label = "median max path deviation, mm", .log_x = true,
+               .log_y = true},
+              series);
 
   // Frame rate of the scene itself: step + draw + read back, as a render node does.
   std::ifstream in(o.scene);
@@ -278,12 +276,10 @@ int run_droplet_bench(const DropletBenchOptions& o) {
   add_frame_row("surface only", surface_only);
   add_frame_row("+ droplets", no_trails);
   add_frame_row("+ droplets + trails (scene)", scene_json);
-  std::cout << "\nframes at " << o.width << "x" << o.height << ", llvmpipe LP_NUM_THREADS=" << std::getenv("LP_NUM_THREADS")
-            << ", load " << load_average() << ":\n";
-  frames.print(std::cout);
-  const std::string frames_csv = o.out_dir + "/droplet_frames.csv";
-  frames.write_csv(frames_csv);
-  std::cout << "\nwrote " << csv << ", " << frames_csv << ", " << o.out_dir << "/droplet_accuracy.png\n";
+  report.table(text("frames at ", o.width, "x", o.height, ", llvmpipe LP_NUM_THREADS=", std::getenv("LP_NUM_THREADS")),
+               frames, "droplet_frames.csv");
+  report.print_written();
+
   return 0;
 }
 

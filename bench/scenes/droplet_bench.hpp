@@ -6,13 +6,14 @@
 // frame rate of the scene at 800×600.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 namespace aquapool::bench::scenes {
 
 struct DropletBenchOptions {
   std::string scene;                  // scenes/droplet.json
-  std::string out_dir = "out/droplet";
+  std::filesystem::path out_dir = "out/droplet";
   std::uint32_t path_ticks = 300;     // length of the compared paths
   std::uint32_t paths = 200;          // droplets per path comparison
   std::uint32_t timing_ticks = 10;    // ticks per timed run

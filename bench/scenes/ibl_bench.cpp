@@ -6,19 +6,18 @@
 #include <iostream>
 #include <map>
 
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "render/ibl/irradiance.hpp"
 #include "render/ibl/latlong.hpp"
 #include "render/ibl/panorama.hpp"
 
 namespace aquapool::bench::scenes {
 
+using harness::Report;
 using harness::Series;
 using harness::Table;
 using harness::fixed;
-using harness::plot_lines;
 using harness::summarize;
 
 namespace {
@@ -106,7 +105,7 @@ int run_irradiance_command(const IrradianceCommandOptions& o) {
   return 0;
 }
 
-void run_irradiance_accuracy(const IblBenchOptions& options) {
+void run_irradiance_accuracy(const IblBenchOptions& options, Report& report) {
   std::vector<std::filesystem::path> panoramas = options.panoramas;
   if (panoramas.empty()) {
     for (const char* name : {"city", "courtyard", "forest", "interior", "night", "studio", "sunrise", "sunset"}) {
@@ -140,10 +139,9 @@ void run_irradiance_accuracy(const IblBenchOptions& options) {
       std::cerr << "  " << path.stem().string() << " w" << width << " done\n";
     }
   }
-  std::cout << "irradiance precompute: time and error against brute force at the same map width "
-               "(relative luminance error over the sphere of normals, RMS weighted by solid angle)\n";
-  table.print(std::cout);
-  table.write_csv((options.out_dir / "ibl_accuracy.csv").string());
+  report.table("irradiance precompute: time and error against brute force at the same map width "
+               "(relative luminance error over the sphere of normals, RMS weighted by solid angle)",
+               table, "ibl_accuracy.csv");
 
   std::map<std::string, Series> series;
   for (const auto& [key, points] : cost_and_error) {
@@ -170,19 +168,21 @@ void run_irradiance_accuracy(const IblBenchOptions& options) {
     }
     lines.push_back(sorted);
   }
-  plot_lines({.title = "Irradiance map: precompute time against error (median over panoramas)",
-              .x_label = "precompute time, ms",
-              .y_label = "RMS relative error against brute force, %",
-              .path = (options.out_dir / "ibl_accuracy.png").string(),
-              .log_x = true,
-              .log_y = true},
-             lines);
+  report.plot("ibl_accuracy.png",
+              {.title = "Irradiance map: precompute time against error (median over panoramas)",
+               .x_label = "precompute time, ms",
+               .y_label = "RMS relative error against brute force, %",
+               .log_x = true,
+               .log_y = true},
+              lines);
 }
 
 int run_ibl_bench(const IblBenchOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
-  if (!options.skip_accuracy) run_irradiance_accuracy(options);
-  if (!options.skip_frames) run_lit_frame_times(options);
+  Report report(options.out_dir, std::cout);
+  if (!options.skip_accuracy) run_irradiance_accuracy(options, report);
+  if (!options.skip_frames) run_lit_frame_times(options, report);
+  report.print_written();
+
   return 0;
 }
 

@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness/report.hpp"
+
+
 namespace aquapool::bench::scenes {
 
 struct IrradianceCommandOptions {
@@ -34,8 +37,8 @@ struct IblBenchOptions {
 
 int run_ibl_bench(const IblBenchOptions& options);
 
-// Parts of run_ibl_bench, each printing and writing its own table.
-void run_irradiance_accuracy(const IblBenchOptions& options);
-void run_lit_frame_times(const IblBenchOptions& options);
+// Parts of run_ibl_bench, each reporting its own tables and plots.
+void run_irradiance_accuracy(const IblBenchOptions& options, harness::Report& report);
+void run_lit_frame_times(const IblBenchOptions& options, harness::Report& report);
 
 }  // namespace aquapool::bench::scenes

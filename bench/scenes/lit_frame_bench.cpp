@@ -6,13 +6,11 @@
 #include <ctime>
 #include <cmath>
 #include <fstream>
-#include <iostream>
 
 #include <nlohmann/json.hpp>
 
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "bench/scenes/ibl_bench.hpp"
 #include "render/gl_context.hpp"
 #include "render/mesh/curvilinear.hpp"
@@ -25,11 +23,12 @@
 
 namespace aquapool::bench::scenes {
 
+using harness::Report;
 using harness::Series;
 using harness::Table;
 using harness::fixed;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -105,7 +104,7 @@ Deviation torus_deviation(const render::mesh::TorusShape& shape, const render::m
 
 }  // namespace
 
-void run_lit_frame_times(const IblBenchOptions& options) {
+void run_lit_frame_times(const IblBenchOptions& options, Report& report) {
   auto context = render::create_offscreen_context(kWidth, kHeight);
   const json lit = load_json(options.scene);
 
@@ -141,10 +140,9 @@ void run_lit_frame_times(const IblBenchOptions& options) {
     frames.add_row({options.scene.stem().string(), v.name, triangles, fixed(cost.wall_ms, 2), fixed(cost.cpu_ms, 2),
                     fixed(1000 / cost.wall_ms, 1), fixed(1000 / cost.cpu_ms, 1)});
   }
-  std::cout << "\nlit-object frame time at " << kWidth << "x" << kHeight << ", llvmpipe, one render thread, "
-            << options.frames << " frames, a new tick each\n";
-  frames.print(std::cout);
-  frames.write_csv((options.out_dir / "ibl_frames.csv").string());
+  report.table(text("lit-object frame time at ", kWidth, "x", kHeight, ", llvmpipe, one render thread, ",
+                    options.frames, " frames, a new tick each"),
+               frames, "ibl_frames.csv");
 
   // Subdivision of the paper's torus: contour error against cost.
   const render::mesh::TorusShape shape{0.7, 0.3, 16, 8};
@@ -171,16 +169,16 @@ void run_lit_frame_times(const IblBenchOptions& options) {
     frame_series.x.push_back(level);
     frame_series.y.push_back(cost.cpu_ms);
   }
-  std::cout << "\ncurvilinear subdivision of a " << shape.major_segments << "x" << shape.minor_segments
-            << " torus: distance from the analytic torus, and frame time (lit-torus scene)\n";
-  levels.print(std::cout);
-  levels.write_csv((options.out_dir / "ibl_subdivision.csv").string());
-  plot_lines({.title = "Curvilinear subdivision: torus deviation and frame time against level",
-              .x_label = "subdivision level (triangles x 4 per level)",
-              .y_label = "% of minor radius  /  ms",
-              .path = (options.out_dir / "ibl_subdivision.png").string(),
-              .log_y = true},
-             {max_series, rms_series, frame_series});
+  report.table(text("curvilinear subdivision of a ", shape.major_segments, "x", shape.minor_segments,
+                    " torus: distance from the analytic torus, and frame time (lit-torus scene)"),
+               levels, "ibl_subdivision.csv");
+  report.plot("ibl_subdivision.png",
+              {.title = "Curvilinear subdivision: torus deviation and frame time against level",
+               .x_label = "subdivision level (triangles x 4 per level)",
+               .y_label = "% of minor radius  /  ms",
+               .log_y = true},
+              {max_series, rms_series, frame_series});
+
 }
 
 }  // namespace aquapool::bench::scenes

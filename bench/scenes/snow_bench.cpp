@@ -11,9 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/harness/plot.hpp"
+#include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
-#include "bench/harness/table.hpp"
 #include "render/gl_context.hpp"
 #include "render/objects/street.hpp"
 #include "render/renderer.hpp"
@@ -25,11 +24,12 @@
 
 namespace aquapool::bench::scenes {
 
+using harness::Report;
 using harness::Series;
 using harness::Table;
 using harness::fixed;
-using harness::plot_lines;
 using harness::summarize;
+using harness::text;
 
 namespace {
 
@@ -188,7 +188,7 @@ double street_normals_ms(double cell, snow::NormalMethod method, std::size_t& po
   return summarize(samples).p50;
 }
 
-void accuracy_against_time(const SnowBenchOptions& o, const json& base, FrameTimer& timer) {
+void accuracy_against_time(const SnowBenchOptions& o, const json& base, FrameTimer& timer, Report& report) {
   Table table({"normals", "cell_m", "points", "normals_ms", "step_ms", "frame_ms", "frame_cpu_ms", "ridge_mean_deg", "ridge_max_deg",
                "bump_mean_deg", "bump_max_deg"});
   std::vector<Series> error_vs_time, error_vs_frame;
@@ -216,21 +216,22 @@ void accuracy_against_time(const SnowBenchOptions& o, const json& base, FrameTim
     error_vs_time.push_back(std::move(by_normals));
     error_vs_frame.push_back(std::move(by_frame));
   }
-  std::cout << "== snow: normal error against time, per method and cell size (" << o.width << "x" << o.height
-            << ", snow aged " << o.warm_tick << " ticks) ==\n";
-  table.print(std::cout);
-  table.write_csv((o.out_dir / "snow-accuracy.csv").string());
-  plot_lines({.title = "snow normals: error against time (one point per cell size)",
-              .x_label = "street normals, ms per update", .y_label = "mean angular error, deg (ridge and sine bump)",
-              .path = (o.out_dir / "snow-accuracy.png").string(), .log_x = true, .log_y = true},
-             error_vs_time);
-  plot_lines({.title = "snow: error against 800x600 frame time (one point per cell size)",
-              .x_label = "frame, CPU ms (median)", .y_label = "mean angular error, deg (ridge and sine bump)",
-              .path = (o.out_dir / "snow-accuracy-frame.png").string(), .log_x = true, .log_y = true},
-             error_vs_frame);
+  report.table(text("snow: normal error against time, per method and cell size (", o.width, "x", o.height,
+                    ", snow aged ", o.warm_tick, " ticks)"),
+               table, "snow-accuracy.csv");
+  report.plot("snow-accuracy.png",
+              {.title = "snow normals: error against time (one point per cell size)",
+               .x_label = "street normals, ms per update",
+               .y_label = "mean angular error, deg (ridge and sine bump)", .log_x = true, .log_y = true},
+              error_vs_time);
+  report.plot("snow-accuracy-frame.png",
+              {.title = "snow: error against 800x600 frame time (one point per cell size)",
+               .x_label = "frame, CPU ms (median)", .y_label = "mean angular error, deg (ridge and sine bump)",
+               .log_x = true, .log_y = true},
+              error_vs_frame);
 }
 
-void flakes_against_frame_time(const SnowBenchOptions& o, const json& base, FrameTimer& timer) {
+void flakes_against_frame_time(const SnowBenchOptions& o, const json& base, FrameTimer& timer, Report& report) {
   Table table({"flakes", "step_ms", "frame_ms", "fps", "frame_cpu_ms"});
   Series frame{"frame, wall clock (draw incl. cover rebuild)", {}, {}}, frame_cpu{"frame, CPU", {}, {}},
       step{"simulation step", {}, {}};
@@ -247,16 +248,15 @@ void flakes_against_frame_time(const SnowBenchOptions& o, const json& base, Fram
     step.x.push_back(flakes);
     step.y.push_back(t.step_ms);
   }
-  std::cout << "== snow: flake count against frame time ==\n";
-  table.print(std::cout);
-  table.write_csv((o.out_dir / "snow-flakes.csv").string());
-  plot_lines({.title = "snow: flakes against time per frame", .x_label = "flakes in the air", .y_label = "ms (median)",
-              .path = (o.out_dir / "snow-flakes.png").string(), .log_x = false, .log_y = false},
-             {frame, frame_cpu, step});
+  report.table("snow: flake count against frame time", table, "snow-flakes.csv");
+  report.plot("snow-flakes.png",
+              {.title = "snow: flakes against time per frame", .x_label = "flakes in the air",
+               .y_label = "ms (median)", .log_x = false, .log_y = false},
+              {frame, frame_cpu, step});
 }
 
 // The default scene, and what each of its parts adds to a frame.
-void frame_rate(const SnowBenchOptions& o, const json& base, FrameTimer& timer) {
+void frame_rate(const json& base, FrameTimer& timer, Report& report) {
   Table table({"drawn", "step_ms", "frame_ms", "fps", "frame_cpu_ms", "fps_by_cpu"});
   json street_only = base;
   street_only["effects"] = json::array();
@@ -270,13 +270,11 @@ void frame_rate(const SnowBenchOptions& o, const json& base, FrameTimer& timer) 
     table.add_row({name, fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(1000 / t.frame_ms, 1),
                    fixed(t.frame_cpu_ms, 2), fixed(1000 / t.frame_cpu_ms, 1)});
   }
-  std::cout << "== snow: frame rate of the default scene and where its time goes ==\n";
-  table.print(std::cout);
-  table.write_csv((o.out_dir / "snow-frame.csv").string());
+  report.table("snow: frame rate of the default scene and where its time goes", table, "snow-frame.csv");
 }
 
 // A cell hit a million times in float, against the exact sum, with no maximum in the way.
-void float_cell(const SnowBenchOptions& o) {
+void float_cell(Report& report) {
   Table table({"flake_depth_m", "hits", "exact_m", "float_m", "relative_error"});
   for (float flake : {1e-7f, 5e-6f, 1e-4f, 3.5e-3f}) {
     snow::CoverSpec cell;
@@ -291,23 +289,22 @@ void float_cell(const SnowBenchOptions& o) {
     const double got = cover.depth(cover.index(1, 1));
     table.add_row({fixed(flake, 7), std::to_string(kHits), fixed(exact, 4), fixed(got, 4), fixed(got / exact - 1, 5)});
   }
-  std::cout << "== snow: one cell hit a million times (float depth, no maximum) ==\n";
-  table.print(std::cout);
-  table.write_csv((o.out_dir / "snow-float.csv").string());
+  report.table("snow: one cell hit a million times (float depth, no maximum)", table, "snow-float.csv");
 }
 
 }  // namespace
 
 int run_snow_bench(const SnowBenchOptions& o) {
-  std::filesystem::create_directories(o.out_dir);
+  Report report(o.out_dir, std::cout);
   const json base = load_json(o.scene);
   auto context = render::create_offscreen_context(o.width, o.height);
   FrameTimer timer(o, *context);
-  frame_rate(o, base, timer);
-  flakes_against_frame_time(o, base, timer);
-  accuracy_against_time(o, base, timer);
-  float_cell(o);
-  std::cout << "CSV and plots in " << o.out_dir.string() << "\n";
+  frame_rate(base, timer, report);
+  flakes_against_frame_time(o, base, timer, report);
+  accuracy_against_time(o, base, timer, report);
+  float_cell(report);
+  report.print_written();
+
   return 0;
 }
 

@@ -1,4 +1,4 @@
-add_executable(bench_unit_test stats_test.cpp pixel_classifier_test.cpp compare_sampler_test.cpp compare_link_test.cpp)
+add_executable(bench_unit_test stats_test.cpp report_test.cpp pixel_classifier_test.cpp compare_sampler_test.cpp compare_link_test.cpp)
 target_link_libraries(bench_unit_test PRIVATE aquapool_bench_coherence aquapool_bench_compare GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(bench_unit_test PROPERTIES LABELS "unit")
 
