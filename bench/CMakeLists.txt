@@ -13,7 +13,6 @@ add_executable(aquapool-bench main.cpp)
 target_link_libraries(aquapool-bench PRIVATE
   aquapool_bench_latency aquapool_bench_coherence aquapool_bench_faults aquapool_bench_dds aquapool_bench_compare
   aquapool_bench_scenes CLI11::CLI11 aquapool_warnings)
-target_compile_definitions(aquapool-bench PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 set_target_properties(aquapool-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The bench starts these from its own directory.
 add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node aquapool-tracker aquapool-relay

@@ -1,9 +1,15 @@
 #include "bench/coherence/cluster_run.hpp"
 
 #include <iostream>
+#include <memory>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/room.hpp"
+#include "bench/harness/source_tree.hpp"
 #include "bench/harness/table.hpp"
+#include "client/transport_cli.hpp"
 
 namespace aquapool::bench::coherence {
 
@@ -51,6 +57,18 @@ int run_cluster(const ClusterOptions& o) {
   table.print(std::cout);
   if (failures > 0) std::cout << failures << " node(s) failed; their logs are in " << o.out_dir.string() << "\n";
   return failures == 0 ? 0 : 1;
+}
+
+harness::Command add_cluster_command(CLI::App& app) {
+  const auto options = std::make_shared<ClusterOptions>();
+  options->config = harness::source_path("deploy/aqua-room.json");
+  auto* command = app.add_subcommand("cluster", "start aquapoold, the animator and one node per display of a cluster config");
+  command->add_option("--config", options->config, "cluster config")->check(CLI::ExistingFile)->capture_default_str();
+  harness::add_seconds_option(*command, options->seconds, "how long the nodes run");
+  command->add_option("--fps", options->fps, "node refresh rate")->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "frames, logs and one PNG per display");
+  client::add_transport_choice(*command, options->transport);
+  return {command, [options] { return run_cluster(*options); }};
 }
 
 }  // namespace aquapool::bench::coherence

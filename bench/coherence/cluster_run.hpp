@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "bench/harness/command.hpp"
 #include "client/transport_cli.hpp"
 
 namespace aquapool::bench::coherence {
@@ -22,5 +23,8 @@ struct ClusterOptions {
 // Returns 0 when every node ran and wrote frames; the last frame of each display is
 // copied to out_dir/<display>.png.
 int run_cluster(const ClusterOptions& options);
+
+// `aquapool-bench cluster`: adds the subcommand and its options to `app`.
+harness::Command add_cluster_command(CLI::App& app);
 
 }  // namespace aquapool::bench::coherence

@@ -3,13 +3,19 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 
+#include <CLI/CLI.hpp>
+
 #include "bench/coherence/run.hpp"
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/load_average.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/report.hpp"
+#include "bench/harness/source_tree.hpp"
+#include "client/transport_cli.hpp"
 
 namespace aquapool::bench::coherence {
 
@@ -255,6 +261,52 @@ int run_coherence_bench(const CoherenceOptions& o) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_coherence_command(CLI::App& app) {
+  const auto options = std::make_shared<CoherenceOptions>();
+  const auto quick = std::make_shared<bool>(false);
+  options->scene = harness::source_path("scenes/fan.json");
+  auto* command = app.add_subcommand("coherence", "the AQUA paper's Tests A, B, C in every sync mode");
+  command->add_option("--tests", options->tests,
+                      "A (remote server), B (same host), C (object count), S (30 nodes, 10,000 floats)")
+      ->capture_default_str();
+  command->add_option("--modes", options->modes, "free, locked, barrier")->capture_default_str();
+  command->add_option("--rates", options->rates, "update rates of Tests A and B, Hz")->capture_default_str();
+  command->add_option("--objects", options->objects, "shared object counts of Test C")->capture_default_str();
+  command->add_option("--nodes", options->nodes, "render nodes")->check(CLI::Range(2u, 64u))
+      ->capture_default_str();
+  command->add_option("--grabs", options->grabs, "grabs per run (20 Hz)")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  command->add_option("--fps", options->fps, "node refresh rate")->capture_default_str();
+  command->add_option("--width", options->width, "node frame width")->check(CLI::Range(16u, 4096u))
+      ->capture_default_str();
+  command->add_option("--height", options->height, "node frame height")->check(CLI::Range(16u, 4096u))
+      ->capture_default_str();
+  command->add_option("--latency-budget-ms", options->latency_budget_ms, "locked mode's D")
+      ->capture_default_str();
+  command->add_option("--scene", options->scene, "scene of Tests A and B (Test C: fans-200.json beside it)")
+      ->check(CLI::ExistingFile)->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and plots go");
+  command->add_option("--repeats", options->repeats, "runs of each cell (median and spread); --quick: 1")
+      ->check(CLI::Range(1u, 100u))->capture_default_str();
+  command->add_option("--seed", options->seed, "seed of the grab instants (default: random, printed)");
+  command->add_option("--barrier-present-lead-ms", options->barrier_present_lead_ms,
+                      "barrier: a swap release is presented this long after it (default 5, Test S 25)")
+      ->check(CLI::Range(0, 1000));
+  command->add_option("--extra-draw-ms", options->extra_draw_ms, "the last node draws this much slower")
+      ->check(CLI::Range(0u, 1000u))->capture_default_str();
+  command->add_flag("--quick", *quick, "Test B at 30 Hz only, every mode, one run: the README's main job");
+  client::add_transport_choice(*command, options->transport);
+  return {command, [options, quick] {
+            CoherenceOptions run = *options;
+            if (*quick) {
+              run.tests = {"B"};
+              run.rates = {30};
+              run.repeats = 1;
+            }
+            return run_coherence_bench(run);
+          }};
 }
 
 }  // namespace aquapool::bench::coherence

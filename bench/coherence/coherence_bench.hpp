@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness/command.hpp"
 #include "client/transport_cli.hpp"
 
 namespace aquapool::bench::coherence {
@@ -36,5 +37,8 @@ struct CoherenceOptions {
 };
 
 int run_coherence_bench(const CoherenceOptions& options);
+
+// `aquapool-bench coherence`: adds the subcommand and its options to `app`.
+harness::Command add_coherence_command(CLI::App& app);
 
 }  // namespace aquapool::bench::coherence

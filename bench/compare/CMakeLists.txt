@@ -12,7 +12,6 @@ add_library(aquapool_bench_compare
 )
 target_link_libraries(aquapool_bench_compare PUBLIC aquapool_bench_harness
                       PRIVATE aquapool_bench_coherence aquapool_warnings)
-target_compile_definitions(aquapool_bench_compare PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 
 # The baselines, each only where its library was found.
 if(CycloneDDS_FOUND)

@@ -4,16 +4,21 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
+
+#include <CLI/CLI.hpp>
 
 #include "bench/compare/link.hpp"
 #include "bench/compare/render.hpp"
 #include "bench/compare/results.hpp"
 #include "bench/compare/run.hpp"
 #include "bench/compare/sampler.hpp"
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/load_average.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
+#include "client/transport_cli.hpp"
 
 namespace aquapool::bench::compare {
 
@@ -262,6 +267,44 @@ int run_compare_bench(const CompareOptions& options) {
   report.print_written();
 
   return failed ? 1 : 0;
+}
+
+harness::Command add_compare_command(CLI::App& app) {
+  const auto options = std::make_shared<CompareOptions>();
+  const auto quick = std::make_shared<bool>(false);
+  auto* command = app.add_subcommand("compare", "aquapool over TCP and DDS against Redis pub/sub and ZeroMQ");
+  command->add_option("--systems", options->systems, "aquapool-tcp, aquapool-dds, redis, zeromq")
+      ->check(CLI::IsMember({"aquapool-tcp", "aquapool-dds", "redis", "zeromq"}))->capture_default_str();
+  command->add_option("--subscribers", options->subscribers, "fan-out: subscriber processes")
+      ->check(CLI::Range(1u, 60u))->capture_default_str();
+  command->add_option("--floats", options->floats, "fan-out: floats per message")
+      ->check(CLI::Range(6u, 1000000u))->capture_default_str();
+  command->add_option("--rate", options->rate_hz, "fan-out: messages per second")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  harness::add_seconds_option(*command, options->seconds, "fan-out: measured seconds per row")
+      ->check(CLI::Range(0.1, 600.0));
+  command->add_option("--modes", options->modes, "coherence: free, locked")
+      ->check(CLI::IsMember({"free", "locked"}))->capture_default_str();
+  command->add_option("--displays", options->displays, "coherence: display processes")
+      ->check(CLI::Range(2u, 30u))->capture_default_str();
+  command->add_option("--samples", options->samples, "coherence: samples (state level) and grabs (render nodes) at 20 Hz")
+      ->check(CLI::Range(1u, 100000u))->capture_default_str();
+  command->add_option("--latency-budget-ms", options->latency_budget_ms, "coherence, locked: D")
+      ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
+  command->add_option("--dds-config", options->dds_config, "aquapool-dds: loopback (default) | lan | a Cyclone DDS XML file");
+  command->add_flag("--skip-fanout", options->skip_fanout, "coherence rows only");
+  command->add_flag("--skip-coherence", options->skip_coherence, "fan-out rows only");
+  command->add_flag("--skip-render", options->skip_render, "coherence at state level only, no render nodes");
+  command->add_option("--render-nodes", options->render_nodes, "coherence with render nodes: aquapool-node processes")
+      ->check(CLI::Range(2u, 8u))->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and plots go");
+  command->add_flag("--quick", *quick, "smoke run: 1 and 3 subscribers x 100 floats, 0.5 s, 10 samples");
+  return {command, [options, quick] {
+            CompareOptions run = *quick ? quick_compare_options(*options) : *options;
+            // The same names as every client's --dds-config (loopback, lan), or a file.
+            if (!run.dds_config.empty()) run.dds_config = client::resolve_dds_config(run.dds_config);
+            return run_compare_bench(run);
+          }};
 }
 
 }  // namespace aquapool::bench::compare

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::compare {
 
 struct CompareOptions {
@@ -47,5 +49,8 @@ CompareOptions quick_compare_options(CompareOptions options);
 // and one p99 plot per payload size to out_dir; returns 0, or 1 when a row failed
 // (the tables say which and why).
 int run_compare_bench(const CompareOptions& options);
+
+// `aquapool-bench compare`: adds the subcommand and its options to `app`.
+harness::Command add_compare_command(CLI::App& app);
 
 }  // namespace aquapool::bench::compare

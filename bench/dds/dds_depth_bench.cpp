@@ -4,12 +4,16 @@
 #include <atomic>
 #include <cstring>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/dds_domain.hpp"
 #include "bench/harness/forked_members.hpp"
 #include "bench/harness/load_average.hpp"
@@ -196,6 +200,23 @@ int run_dds_depth_bench(const DdsDepthOptions& options) {
     return 1;
   }
   return 0;
+}
+
+harness::Command add_ddsdepth_command(CLI::App& app) {
+  const auto options = std::make_shared<DdsDepthOptions>();
+  auto* command = app.add_subcommand("ddsdepth", "DDS history depth: an unpaced writer against a subscriber's re-reads");
+  command->add_option("--depths", options->depths, "dds_history_depth values")->check(CLI::Range(1u, 1024u))
+      ->capture_default_str();
+  command->add_option("--commits", options->commits, "commits per run")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  command->add_option("--elements", options->elements, "elements per commit (4 floats each)")
+      ->check(CLI::Range(1u, 4096u))->capture_default_str();
+  command->add_option("--subscriber-work-us", options->subscriber_work_us, "the subscriber's time per update")
+      ->check(CLI::Range(0u, 1000000u))->capture_default_str();
+  command->add_option("--repeats", options->repeats, "runs per depth")->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where the CSV and plot go");
+  return {command, [options] { return run_dds_depth_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::dds

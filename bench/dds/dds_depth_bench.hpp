@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::dds {
 
 struct DdsDepthOptions {
@@ -26,5 +28,8 @@ struct DdsDepthOptions {
 };
 
 int run_dds_depth_bench(const DdsDepthOptions& options);
+
+// `aquapool-bench ddsdepth`: adds the subcommand and its options to `app`.
+harness::Command add_ddsdepth_command(CLI::App& app);
 
 }  // namespace aquapool::bench::dds

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,9 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/dds_domain.hpp"
 #include "bench/harness/forked_members.hpp"
 #include "bench/harness/load_average.hpp"
@@ -253,6 +257,19 @@ int run_ddssync_bench(const DdsSyncOptions& options) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_ddssync_command(CLI::App& app) {
+  const auto options = std::make_shared<DdsSyncOptions>();
+  auto* command = app.add_subcommand("ddssync", "DDS barrier round time (2/4/8 members) and clock_ping, no server");
+  command->add_option("--members", options->members, "member counts")->check(CLI::Range(1u, 32u))->capture_default_str();
+  command->add_option("--frames", options->frames, "measured rounds per member count")->check(CLI::Range(1u, 5000u))
+      ->capture_default_str();
+  command->add_option("--pings", options->pings, "clock exchanges")->check(CLI::Range(1u, 100000u))->capture_default_str();
+  command->add_option("--timeouts-ms", options->timeouts_ms, "barrier timeouts to sweep")
+      ->check(CLI::Range(1u, 10000u))->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where the CSV and plot go");
+  return {command, [options] { return run_ddssync_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::dds

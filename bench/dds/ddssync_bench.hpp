@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::dds {
 
 struct DdsSyncOptions {
@@ -23,5 +25,8 @@ struct DdsSyncOptions {
 };
 
 int run_ddssync_bench(const DdsSyncOptions& options);
+
+// `aquapool-bench ddssync`: adds the subcommand and its options to `app`.
+harness::Command add_ddssync_command(CLI::App& app);
 
 }  // namespace aquapool::bench::dds

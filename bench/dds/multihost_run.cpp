@@ -14,10 +14,14 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 #include "bench/harness/bridged_hosts.hpp"
 #include "bench/harness/child_process.hpp"
-#include "bench/harness/report.hpp"
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/remote_host.hpp"
+#include "bench/harness/report.hpp"
+#include "bench/harness/source_tree.hpp"
 #include "bench/harness/stats.hpp"
 #include "client/transport_cli.hpp"
 #include "node/frame_tap.hpp"
@@ -361,6 +365,32 @@ int run_multihost(const MultihostOptions& o) {
 
   if (failures > 0) std::cout << "multihost: FAILED (" << failures << " check(s)); logs in " << (o.out_dir / "logs").string() << "\n";
   return failures == 0 ? 0 : 1;
+}
+
+harness::Command add_multihost_command(CLI::App& app) {
+  const auto options = std::make_shared<MultihostOptions>();
+  options->scene = harness::source_path("scenes/fan.json");
+  auto* command = app.add_subcommand(
+      "multihost", "DDS, no server: nodes in namespaces on a bridge; kill one, the others go on; restart it, it rejoins");
+  command->add_option("--nodes", options->nodes, "render nodes, one namespace each")->check(CLI::Range(2u, 16u))
+      ->capture_default_str();
+  command->add_option("--sync", options->sync, "free | locked | barrier")
+      ->check(CLI::IsMember({"free", "locked", "barrier"}))
+      ->capture_default_str();
+  command->add_option("--repeats", options->repeats, "kill-and-restart cycles")->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  command->add_option("--away", options->away_seconds, "seconds between the kill and the restart")
+      ->check(CLI::Range(0.1, 60.0))->capture_default_str();
+  command->add_option("--fps", options->fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  command->add_option("--rate", options->update_hz, "animator commits per second")->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  command->add_option("--rejoin-limit", options->rejoin_limit_seconds, "seconds a restarted node may take")
+      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  command->add_option("--dds-domain", options->dds_domain, "DDS domain inside the namespaces")
+      ->check(CLI::Range(0u, 230u))->capture_default_str();
+  command->add_option("--scene", options->scene, "scene the nodes draw")->check(CLI::ExistingFile)->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where the table, CSV, plot and logs go");
+  return {command, [options] { return run_multihost(*options); }};
 }
 
 }  // namespace aquapool::bench::dds

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::dds {
 
 struct MultihostOptions {
@@ -35,5 +37,8 @@ inline constexpr int kMultihostSkipped = 77;
 // kMultihostSkipped when namespaces cannot be made here. Namespaces are removed on
 // every exit path, SIGINT and SIGTERM included.
 int run_multihost(const MultihostOptions& options);
+
+// `aquapool-bench multihost`: adds the subcommand and its options to `app`.
+harness::Command add_multihost_command(CLI::App& app);
 
 }  // namespace aquapool::bench::dds

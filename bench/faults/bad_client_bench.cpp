@@ -1,11 +1,15 @@
 #include "bench/faults/bad_client_bench.hpp"
 
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+
 #include "bench/faults/bad_clients.hpp"
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
@@ -123,6 +127,17 @@ int run_bad_client_bench(const BadClientBenchOptions& options) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_badclients_command(CLI::App& app) {
+  const auto options = std::make_shared<BadClientBenchOptions>();
+  auto* command = app.add_subcommand("badclients", "a good client's latency while bad clients hammer the server");
+  harness::add_seconds_option(*command, options->seconds, "measured seconds per condition")
+      ->check(CLI::Range(0.5, 3600.0));
+  command->add_option("--rate", options->rate_hz, "good writer's commits per second")
+      ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where the CSV goes");
+  return {command, [options] { return run_bad_client_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::faults

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::faults {
 
 struct BadClientBenchOptions {
@@ -18,5 +20,8 @@ struct BadClientBenchOptions {
 
 // Prints the table and writes badclients.csv; returns 0.
 int run_bad_client_bench(const BadClientBenchOptions& options);
+
+// `aquapool-bench badclients`: adds the subcommand and its options to `app`.
+harness::Command add_badclients_command(CLI::App& app);
 
 }  // namespace aquapool::bench::faults

@@ -2,9 +2,13 @@
 
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 
+#include <CLI/CLI.hpp>
+
 #include "bench/faults/fault_run.hpp"
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
@@ -96,6 +100,20 @@ int run_fault_bench(const FaultBenchOptions& options) {
   report.print_written();
 
   return all_good ? 0 : 1;
+}
+
+harness::Command add_faults_command(CLI::App& app) {
+  const auto options = std::make_shared<FaultBenchOptions>();
+  auto* command = app.add_subcommand("faults", "recovery after network faults through aquapool-relay");
+  command->add_option("--repeats", options->repeats, "runs per scenario")->check(CLI::Range(1u, 1000u))
+      ->capture_default_str();
+  command->add_option("--subscribers", options->subscribers, "subscribers behind the relay")
+      ->check(CLI::Range(1u, 100u))->capture_default_str();
+  command->add_option("--rate", options->write_hz, "writer commits per second")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and the plot go");
+  command->add_flag("--netns", options->netns, "server in network namespace aqp-faults-s (10.204.0.1; needs root)");
+  return {command, [options] { return run_fault_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::faults

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::faults {
 
 struct FaultBenchOptions {
@@ -23,5 +25,8 @@ struct FaultBenchOptions {
 // Prints the table, writes faults.csv, faults-runs.csv and faults-recovery.png;
 // returns 0, or 1 when an acknowledged write was lost or a run did not converge.
 int run_fault_bench(const FaultBenchOptions& options);
+
+// `aquapool-bench faults`: adds the subcommand and its options to `app`.
+harness::Command add_faults_command(CLI::App& app);
 
 }  // namespace aquapool::bench::faults

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <stdexcept>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
@@ -175,6 +179,24 @@ int run_journal_bench(const JournalBenchOptions& options) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_journal_command(CLI::App& app) {
+  const auto options = std::make_shared<JournalBenchOptions>();
+  auto* command = app.add_subcommand("journal", "commit latency per --fsync policy, restore time per journal size");
+  command->add_option("--policies", options->policies, "none, never, everysec, always")
+      ->check(CLI::IsMember({"none", "never", "everysec", "always"}))
+      ->capture_default_str();
+  command->add_option("--commits", options->commits, "measured commits per policy")->check(CLI::Range(1u, 10000000u))
+      ->capture_default_str();
+  command->add_option("--floats", options->floats, "floats per commit")->check(CLI::Range(1u, 65536u))
+      ->capture_default_str();
+  command->add_option("--restore-commits", options->restore_commits, "journal sizes to restore, in commits")
+      ->capture_default_str();
+  command->add_option("--work-dir", options->work_dir, "where the journals go (a real disk, not tmpfs)")
+      ->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and plots go");
+  return {command, [options] { return run_journal_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::faults

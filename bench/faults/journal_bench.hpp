@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::faults {
 
 struct JournalBenchOptions {
@@ -24,5 +26,8 @@ struct JournalBenchOptions {
 // Runs both measurements, prints the tables, writes journal.csv, journal_restore.csv
 // and their plots; returns 0.
 int run_journal_bench(const JournalBenchOptions& options);
+
+// `aquapool-bench journal`: adds the subcommand and its options to `app`.
+harness::Command add_journal_command(CLI::App& app);
 
 }  // namespace aquapool::bench::faults

@@ -12,9 +12,13 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 #include "bench/harness/child_process.hpp"
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
+#include "bench/harness/source_tree.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/stop_on_exit.hpp"
 #include "node/frame_tap.hpp"
@@ -226,6 +230,21 @@ int run_rejoin_bench(const RejoinOptions& options) {
   report.print_written();
 
   return all_in_step ? 0 : 1;
+}
+
+harness::Command add_rejoin_command(CLI::App& app) {
+  const auto options = std::make_shared<RejoinOptions>();
+  options->scene = harness::source_path("scenes/fan.json");
+  auto* command = app.add_subcommand("rejoin", "barrier-mode frames lost when a node dies or hangs and returns");
+  command->add_option("--repeats", options->repeats, "runs per kind of loss")->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  command->add_option("--fps", options->fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  command->add_option("--barrier-timeout-ms", options->barrier_timeout_ms, "aquapoold --barrier-timeout")
+      ->check(CLI::Range(10u, 10000u))->capture_default_str();
+  command->add_option("--away", options->away_seconds, "seconds between loss and return")
+      ->check(CLI::Range(0.1, 60.0))->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where the CSV and plot go");
+  return {command, [options] { return run_rejoin_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::faults

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::faults {
 
 struct RejoinOptions {
@@ -26,5 +28,8 @@ struct RejoinOptions {
 // Prints the table, writes rejoin.csv and rejoin-frames.png (the first run's present
 // intervals over time); returns 0, or 1 when a returning node never got in step.
 int run_rejoin_bench(const RejoinOptions& options);
+
+// `aquapool-bench rejoin`: adds the subcommand and its options to `app`.
+harness::Command add_rejoin_command(CLI::App& app);
 
 }  // namespace aquapool::bench::faults

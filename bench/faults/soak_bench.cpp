@@ -8,6 +8,9 @@
 #include <memory>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
@@ -159,6 +162,22 @@ int run_soak_bench(const SoakOptions& options) {
   report.print_written();
 
   return converged ? 0 : 1;
+}
+
+harness::Command add_soak_command(CLI::App& app) {
+  const auto options = std::make_shared<SoakOptions>();
+  auto* command = app.add_subcommand("soak", "many subscribers behind a looping fault mix: memory flat, state converges");
+  harness::add_seconds_option(*command, options->seconds, "how long the faults run")->check(CLI::Range(1.0, 86400.0));
+  command->add_option("--subscribers", options->subscribers, "subscribers behind the relay")
+      ->check(CLI::Range(1u, 200u))->capture_default_str();
+  command->add_option("--floats", options->floats, "floats per commit")->check(CLI::Range(4u, 100000u))
+      ->capture_default_str();
+  command->add_option("--rate", options->rate_hz, "commits per second")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  command->add_option("--script", options->script, "fault script instead of the built-in mix")
+      ->check(CLI::ExistingFile);
+  harness::add_out_option(*command, options->out_dir, "where the table, CSV and plot go");
+  return {command, [options] { return run_soak_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::faults

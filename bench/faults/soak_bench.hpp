@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::faults {
 
 struct SoakOptions {
@@ -23,5 +25,8 @@ struct SoakOptions {
 // Prints the table, writes soak.csv, soak-memory.csv and soak-memory.png; returns 0,
 // or 1 when the replicas did not converge.
 int run_soak_bench(const SoakOptions& options);
+
+// `aquapool-bench soak`: adds the subcommand and its options to `app`.
+harness::Command add_soak_command(CLI::App& app);
 
 }  // namespace aquapool::bench::faults

@@ -1,8 +1,10 @@
 # What every bench shares: child processes, servers under test, network namespaces,
-# forked members, the room, statistics, tables and plots.
+# forked members, the room, statistics, the report step (tables, CSV, plots), the
+# options every bench shares and where the source tree's default inputs are.
 add_library(aquapool_bench_harness
   bridged_hosts.cpp
   child_process.cpp
+  common_options.cpp
   dds_domain.cpp
   forked_members.cpp
   load_average.cpp
@@ -11,8 +13,12 @@ add_library(aquapool_bench_harness
   report.cpp
   room.cpp
   server_under_test.cpp
+  source_tree.cpp
   stats.cpp
   table.cpp
 )
+# CLI11 is public: every bench adds its own subcommand (command.hpp).
 target_link_libraries(aquapool_bench_harness PUBLIC aquapool_client nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE aquapool_warnings)
+                      CLI11::CLI11 PRIVATE aquapool_warnings)
+
+target_compile_definitions(aquapool_bench_harness PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")

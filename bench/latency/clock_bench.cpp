@@ -4,12 +4,16 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <random>
 #include <thread>
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
@@ -87,6 +91,14 @@ int run_clock_bench(const ClockBenchOptions& options) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_clock_command(CLI::App& app) {
+  const auto options = std::make_shared<ClockBenchOptions>();
+  auto* command = app.add_subcommand("clock", "error of the client's server-clock estimate");
+  harness::add_seconds_option(*command, options->seconds, "how long to sample");
+  harness::add_out_option(*command, options->out_dir, "where clock.csv goes");
+  return {command, [options] { return run_clock_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::latency

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::latency {
 
 struct ClockBenchOptions {
@@ -13,5 +15,8 @@ struct ClockBenchOptions {
 };
 
 int run_clock_bench(const ClockBenchOptions& options);
+
+// `aquapool-bench clock`: adds the subcommand and its options to `app`.
+harness::Command add_clock_command(CLI::App& app);
 
 }  // namespace aquapool::bench::latency

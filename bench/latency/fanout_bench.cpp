@@ -9,12 +9,16 @@
 #include <optional>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
 #include "bench/latency/pingpong.hpp"
 #include "client/client.hpp"
+#include "client/transport_cli.hpp"
 #include "pools/elements.hpp"
 #include "protocol/steady_clock.hpp"
 
@@ -168,6 +172,18 @@ int run_fanout_bench(const FanoutOptions& options) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_fanout_command(CLI::App& app) {
+  const auto options = std::make_shared<FanoutOptions>();
+  auto* command = app.add_subcommand("fanout", "commit-to-callback latency for 1..30 subscribers");
+  command->add_option("--subscribers", options->subscribers, "subscriber counts")->capture_default_str();
+  command->add_option("--floats", options->floats, "floats per commit")->capture_default_str();
+  command->add_option("--rate", options->rate_hz, "commits per second")->capture_default_str();
+  harness::add_seconds_option(*command, options->seconds, "measured seconds per configuration");
+  harness::add_out_option(*command, options->out_dir, "where the CSV goes");
+  client::add_transport_choice(*command, options->transport);
+  return {command, [options] { return run_fanout_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::latency

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness/command.hpp"
 #include "client/transport_cli.hpp"
 
 namespace aquapool::bench::latency {
@@ -25,5 +26,8 @@ struct FanoutOptions {
 
 // Runs every configuration, prints the table and writes fanout.csv; returns 0.
 int run_fanout_bench(const FanoutOptions& options);
+
+// `aquapool-bench fanout`: adds the subcommand and its options to `app`.
+harness::Command add_fanout_command(CLI::App& app);
 
 }  // namespace aquapool::bench::latency

@@ -12,10 +12,15 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/room.hpp"
+#include "bench/harness/source_tree.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
+#include "client/transport_cli.hpp"
 #include "node/frame_tap.hpp"
 #include "tracking/pose.hpp"
 #include "tracking/prediction.hpp"
@@ -295,6 +300,26 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_tracking_command(CLI::App& app) {
+  const auto options = std::make_shared<TrackingBenchOptions>();
+  options->config = harness::source_path("deploy/aqua-room.json");
+  auto* command = app.add_subcommand("tracking", "head tracking: motion-to-photon per sync mode, prediction error and cost");
+  command->add_option("--config", options->config, "cluster config with a 'tracking' section")
+      ->check(CLI::ExistingFile)->capture_default_str();
+  command->add_option("--modes", options->modes, "free, locked, barrier")->capture_default_str();
+  harness::add_seconds_option(*command, options->seconds, "measured seconds per mode")->check(CLI::Range(2.0, 600.0));
+  command->add_option("--fps", options->fps, "node refresh rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  command->add_option("--node-prediction", options->node_prediction, "the nodes' --prediction")
+      ->check(CLI::IsMember({"none", "velocity", "acceleration"}))->capture_default_str();
+  command->add_option("--predictions", options->predictions, "predictors scored")->capture_default_str();
+  command->add_option("--horizons-ms", options->horizons_ms, "prediction horizons swept")->capture_default_str();
+  command->add_option("--noise-mm", options->noise_mm, "sensor noise of the scored walk")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and plots go");
+  client::add_transport_choice(*command, options->transport);
+  return {command, [options] { return run_tracking_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::latency

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness/command.hpp"
 #include "client/transport_cli.hpp"
 
 namespace aquapool::bench::latency {
@@ -34,5 +35,8 @@ struct TrackingBenchOptions {
 };
 
 int run_tracking_bench(const TrackingBenchOptions& options);
+
+// `aquapool-bench tracking`: adds the subcommand and its options to `app`.
+harness::Command add_tracking_command(CLI::App& app);
 
 }  // namespace aquapool::bench::latency

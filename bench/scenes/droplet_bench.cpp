@@ -10,8 +10,12 @@
 #include <numeric>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/load_average.hpp"
 #include "bench/harness/report.hpp"
+#include "bench/harness/source_tree.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/droplet/droplet_simulation.hpp"
 #include "render/effect_registry.hpp"
@@ -281,6 +285,23 @@ int run_droplet_bench(const DropletBenchOptions& o) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_droplet_command(CLI::App& app) {
+  const auto options = std::make_shared<DropletBenchOptions>();
+  options->scene = harness::source_path("scenes/droplet.json");
+  auto* command = app.add_subcommand("droplet", "droplet scene: accuracy knobs against step time, frame rate");
+  command->add_option("--scene", options->scene, "droplet scene")->check(CLI::ExistingFile)->capture_default_str();
+  command->add_option("--paths", options->paths, "droplets per path comparison")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  command->add_option("--path-ticks", options->path_ticks, "ticks per compared path")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  command->add_option("--repeats", options->repeats, "timed runs per cell")->check(CLI::Range(1u, 1000u))
+      ->capture_default_str();
+  command->add_option("--frames", options->frames, "frames per frame-rate row")->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and plots go");
+  return {command, [options] { return run_droplet_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::scenes

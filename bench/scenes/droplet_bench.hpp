@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::scenes {
 
 struct DropletBenchOptions {
@@ -23,5 +25,8 @@ struct DropletBenchOptions {
 };
 
 int run_droplet_bench(const DropletBenchOptions& options);
+
+// `aquapool-bench droplet`: adds the subcommand and its options to `app`.
+harness::Command add_droplet_command(CLI::App& app);
 
 }  // namespace aquapool::bench::scenes

@@ -5,8 +5,13 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <memory>
 
+#include <CLI/CLI.hpp>
+
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
+#include "bench/harness/source_tree.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/ibl/irradiance.hpp"
 #include "render/ibl/latlong.hpp"
@@ -184,6 +189,36 @@ int run_ibl_bench(const IblBenchOptions& options) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_irradiance_command(CLI::App& app) {
+  const auto options = std::make_shared<IrradianceCommandOptions>();
+  auto* command = app.add_subcommand("irradiance", "compute one irradiance map of a panorama, write it as .hdr");
+  command->add_option("--panorama", options->panorama, "lat-long .exr or .hdr")->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--method", options->method, "brute, downsampled, sh9, monte_carlo")->capture_default_str();
+  command->add_option("--width", options->width, "map width (height = width / 2)")->capture_default_str();
+  command->add_option("--downsample", options->downsample, "downsampled: box factor")->capture_default_str();
+  command->add_option("--samples", options->samples, "monte_carlo: samples per normal")->capture_default_str();
+  command->add_option("--seed", options->seed, "monte_carlo: seed")->capture_default_str();
+  command->add_option("--out", options->out, "the .hdr to write")->required();
+  return {command, [options] { return run_irradiance_command(*options); }};
+}
+
+harness::Command add_ibl_command(CLI::App& app) {
+  const auto options = std::make_shared<IblBenchOptions>();
+  options->scene = harness::source_path("scenes/lit-object.json");
+  auto* command = app.add_subcommand("ibl", "irradiance methods against brute force; lit-object frame times; subdivision");
+  command->add_option("--panoramas", options->panoramas, "panoramas (default: Blender's studio-light worlds)");
+  command->add_option("--widths", options->widths, "irradiance map widths")->capture_default_str();
+  command->add_option("--frames", options->frames, "measured frames per frame-time row")->check(CLI::Range(1u, 10000u))
+      ->capture_default_str();
+  command->add_option("--scene", options->scene, "lit-object scene (lit-torus.json beside it)")->check(CLI::ExistingFile)
+      ->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and plots go");
+  command->add_flag("--skip-accuracy", options->skip_accuracy, "frame times and subdivision only");
+  command->add_flag("--skip-frames", options->skip_frames, "irradiance accuracy only");
+  return {command, [options] { return run_ibl_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::scenes

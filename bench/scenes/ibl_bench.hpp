@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness/command.hpp"
 #include "bench/harness/report.hpp"
 
 
@@ -40,5 +41,11 @@ int run_ibl_bench(const IblBenchOptions& options);
 // Parts of run_ibl_bench, each reporting its own tables and plots.
 void run_irradiance_accuracy(const IblBenchOptions& options, harness::Report& report);
 void run_lit_frame_times(const IblBenchOptions& options, harness::Report& report);
+
+// `aquapool-bench irradiance`: adds the subcommand and its options to `app`.
+harness::Command add_irradiance_command(CLI::App& app);
+
+// `aquapool-bench ibl`: adds the subcommand and its options to `app`.
+harness::Command add_ibl_command(CLI::App& app);
 
 }  // namespace aquapool::bench::scenes

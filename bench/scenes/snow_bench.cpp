@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
+#include "bench/harness/source_tree.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/gl_context.hpp"
 #include "render/objects/street.hpp"
@@ -306,6 +310,23 @@ int run_snow_bench(const SnowBenchOptions& o) {
   report.print_written();
 
   return 0;
+}
+
+harness::Command add_snow_command(CLI::App& app) {
+  const auto options = std::make_shared<SnowBenchOptions>();
+  options->scene = harness::source_path("scenes/snow.json");
+  auto* command = app.add_subcommand("snow", "snow scene: normal error against time, flakes against frame time, frame rate");
+  command->add_option("--cells", options->cells, "cell sizes, m")->capture_default_str();
+  command->add_option("--flakes", options->flakes, "flake counts")->capture_default_str();
+  command->add_option("--frames", options->frames, "timed frames per setting")->check(CLI::Range(1u, 10000u))
+      ->capture_default_str();
+  command->add_option("--warm-tick", options->warm_tick, "tick the snow has reached when timing starts")
+      ->capture_default_str();
+  command->add_option("--width", options->width, "frame width")->check(CLI::Range(16u, 4096u))->capture_default_str();
+  command->add_option("--height", options->height, "frame height")->check(CLI::Range(16u, 4096u))->capture_default_str();
+  command->add_option("--scene", options->scene, "snow scene")->check(CLI::ExistingFile)->capture_default_str();
+  harness::add_out_option(*command, options->out_dir, "where tables, CSV and plots go");
+  return {command, [options] { return run_snow_bench(*options); }};
 }
 
 }  // namespace aquapool::bench::scenes

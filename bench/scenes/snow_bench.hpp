@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "bench/harness/command.hpp"
+
 namespace aquapool::bench::scenes {
 
 struct SnowBenchOptions {
@@ -23,5 +25,8 @@ struct SnowBenchOptions {
 };
 
 int run_snow_bench(const SnowBenchOptions& options);
+
+// `aquapool-bench snow`: adds the subcommand and its options to `app`.
+harness::Command add_snow_command(CLI::App& app);
 
 }  // namespace aquapool::bench::scenes
