@@ -10,7 +10,6 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 # The lit-object scene: HDR panoramas (OpenEXR; .hdr through stb) and meshes (assimp).
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)

@@ -327,15 +327,22 @@ std::string_view message_type_name(MessageType type) {
   return "Unknown";
 }
 
-void encode(const Envelope& envelope, std::vector<std::byte>& out) {
-  const std::size_t start = out.size();
+void encode_header(MessageType type, std::uint32_t request_id, std::uint32_t payload_length,
+                   std::vector<std::byte>& out) {
   ByteWriter w(out);
   w.integer(kMagic);
   w.integer(kProtocolVersion);
-  w.integer(static_cast<std::uint16_t>(type_of(envelope.message)));
-  w.integer(envelope.request_id);
-  w.integer(std::uint32_t{0});  // payload length, patched below
+  w.integer(static_cast<std::uint16_t>(type));
+  w.integer(request_id);
+  w.integer(payload_length);
+}
+
+void encode(const Envelope& envelope, std::vector<std::byte>& out) {
+  const std::size_t start = out.size();
+  encode_header(type_of(envelope.message), envelope.request_id, 0, out);  // payload length patched below
+  ByteWriter w(out);
   std::visit([&](const auto& m) { put(w, m); }, envelope.message);
+
   const auto payload = static_cast<std::uint32_t>(out.size() - start - kHeaderSize);
   for (std::size_t i = 0; i < 4; ++i) {
     out[start + 12 + i] = static_cast<std::byte>((payload >> (8 * i)) & 0xffu);

@@ -37,6 +37,14 @@ struct DecodeLimits {
 void encode(const Envelope& envelope, std::vector<std::byte>& out);
 Bytes encode(const Envelope& envelope);
 
+// Appends a frame header alone: `type`, `request_id` and a payload length of
+// `payload_length`, in this version's framing. encode() writes its headers with it; a
+// tool that tests a peer's framing (aquapool-bench badclients) sends one that announces
+// a payload it never sends.
+void encode_header(MessageType type, std::uint32_t request_id, std::uint32_t payload_length,
+                   std::vector<std::byte>& out);
+
+
 // Decodes the first message of `input`, a stream that may continue beyond it.
 DecodeResult decode(std::span<const std::byte> input, const DecodeLimits& limits = {});
 

@@ -267,7 +267,7 @@ harness::Command add_coherence_command(CLI::App& app) {
   const auto options = std::make_shared<CoherenceOptions>();
   const auto quick = std::make_shared<bool>(false);
   options->scene = harness::source_path("scenes/fan.json");
-  auto* command = app.add_subcommand("coherence", "the AQUA paper's Tests A, B, C in every sync mode");
+  auto* command = app.add_subcommand("coherence", "the AQUA paper's Tests A, B, C and a scale test S in every sync mode");
   command->add_option("--tests", options->tests,
                       "A (remote server), B (same host), C (object count), S (30 nodes, 10,000 floats)")
       ->capture_default_str();

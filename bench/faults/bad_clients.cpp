@@ -11,7 +11,6 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include "protocol/byte_io.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/messages.hpp"
 
@@ -58,16 +57,14 @@ bool wait_closed(int fd, std::chrono::milliseconds limit) {
   return false;
 }
 
+// A WriteBatch header that announces a 4 GiB payload: the server must refuse it on
+// the header, before it buffers anything.
 std::vector<std::byte> oversized_header() {
   std::vector<std::byte> out;
-  protocol::ByteWriter w(out);
-  w.integer(protocol::kMagic);
-  w.integer(protocol::kProtocolVersion);
-  w.integer(static_cast<std::uint16_t>(protocol::MessageType::WriteBatch));
-  w.integer(std::uint32_t{1});
-  w.integer(std::uint32_t{0xffffffffu});
+  protocol::encode_header(protocol::MessageType::WriteBatch, /*request_id=*/1, /*payload_length=*/0xffffffffu, out);
   return out;
 }
+
 
 }  // namespace
 
