@@ -173,7 +173,15 @@ void write_plots(const std::vector<Row>& rows, Report& report, std::uint32_t gra
 
 }  // namespace
 
+CoherenceOptions quick_coherence_options(CoherenceOptions options) {
+  options.tests = {"B"};
+  options.rates = {30};
+  options.repeats = 1;
+  return options;
+}
+
 int run_coherence_bench(const CoherenceOptions& o) {
+
   Report report(o.out_dir, std::cout);
   std::string no_netns_reason;
   const bool netns = RemoteHost::available(no_netns_reason);
@@ -298,15 +306,8 @@ harness::Command add_coherence_command(CLI::App& app) {
       ->check(CLI::Range(0u, 1000u))->capture_default_str();
   command->add_flag("--quick", *quick, "Test B at 30 Hz only, every mode, one run: the README's main job");
   client::add_transport_choice(*command, options->transport);
-  return {command, [options, quick] {
-            CoherenceOptions run = *options;
-            if (*quick) {
-              run.tests = {"B"};
-              run.rates = {30};
-              run.repeats = 1;
-            }
-            return run_coherence_bench(run);
-          }};
+  return {command,
+          [options, quick] { return run_coherence_bench(*quick ? quick_coherence_options(*options) : *options); }};
 }
 
 }  // namespace aquapool::bench::coherence

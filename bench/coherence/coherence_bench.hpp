@@ -36,7 +36,11 @@ struct CoherenceOptions {
   client::TransportFlags transport;  // dds: Tests B and S only (A and C place a server remotely)
 };
 
+// The --quick run, the README's main job: Test B at 30 Hz only, every mode, one run.
+CoherenceOptions quick_coherence_options(CoherenceOptions options);
+
 int run_coherence_bench(const CoherenceOptions& options);
+
 
 // `aquapool-bench coherence`: adds the subcommand and its options to `app`.
 harness::Command add_coherence_command(CLI::App& app);
