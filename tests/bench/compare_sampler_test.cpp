@@ -11,11 +11,11 @@
 #include <set>
 #include <vector>
 
-#include "bench/compare_payload.hpp"
-#include "bench/compare_results.hpp"
-#include "bench/compare_sampler.hpp"
+#include "bench/compare/payload.hpp"
+#include "bench/compare/results.hpp"
+#include "bench/compare/sampler.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::compare {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
@@ -175,4 +175,4 @@ TEST_F(CompareResultsTest, MissingTruncatedAndMalformedFilesNameTheLine) {
 }
 
 }  // namespace
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::compare

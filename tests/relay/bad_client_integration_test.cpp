@@ -7,13 +7,13 @@
 
 #include <atomic>
 
-#include "bench/bad_clients.hpp"
+#include "bench/faults/bad_clients.hpp"
 #include "client/client.hpp"
 #include "tests/support/client_options.hpp"
 #include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
 
-namespace aquapool::bench {
+namespace aquapool::bench::faults {
 namespace {
 
 using namespace std::chrono_literals;
@@ -67,4 +67,4 @@ TEST(BadClientIntegrationTest, EveryBadConnectionIsClosedAndTheGoodClientIsServe
 }
 
 }  // namespace
-}  // namespace aquapool::bench
+}  // namespace aquapool::bench::faults
