@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "tests/bench/bench_output.hpp"
+#include "tests/support/process.hpp"
 
 namespace aquapool::bench::harness {
 namespace {
@@ -53,15 +54,15 @@ TEST_F(ReportTest, ACsvOnlyTableIsNotPrinted) {
   Report report(dir_, printed);
   report.csv(two_rows(), "rows.csv");
   EXPECT_EQ(printed.str(), "");
-  EXPECT_EQ(test::read_text(dir_ / "rows.csv"), "name,value\na,1\nbb,22\n");
+  EXPECT_EQ(aquapool::test::read_text(dir_ / "rows.csv"), "name,value\na,1\nbb,22\n");
 }
 
 TEST_F(ReportTest, APlotLeavesItsDataAndScriptBesideThePng) {
   std::ostringstream printed;
   Report report(dir_, printed);
   report.plot("line.png", {"a line", "x", "y"}, {{"rising", {1, 2}, {3, 4}}});
-  EXPECT_EQ(test::read_text(dir_ / "line.dat"), "# rising\n1 3\n2 4\n\n\n");
-  EXPECT_NE(test::read_text(dir_ / "line.gp").find("set output '" + (dir_ / "line.png").string() + "'"),
+  EXPECT_EQ(aquapool::test::read_text(dir_ / "line.dat"), "# rising\n1 3\n2 4\n\n\n");
+  EXPECT_NE(aquapool::test::read_text(dir_ / "line.gp").find("set output '" + (dir_ / "line.png").string() + "'"),
             std::string::npos);
 }
 

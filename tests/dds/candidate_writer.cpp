@@ -1,9 +1,9 @@
 #include "tests/dds/candidate_writer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
-#include "client/dds/take_samples.hpp"
 #include "client/dds/writer_credentials.hpp"
 #include "sync_topics.h"
 
@@ -45,10 +45,22 @@ void CandidateWriter::offer(const std::string& member) {
 }
 
 std::size_t CandidateWriter::pings_to(const std::string& member) {
-  take_samples<aquapool_dds_ClockRequest>(request_reader_, [&](const aquapool_dds_ClockRequest& sample,
-                                                                const dds_sample_info_t& info) {
-    if (info.valid_data) ++pings_[sample.reference];
-  });
+  // A bare C take, as the rest of this stand-in: it is the other side of the wrapper.
+  constexpr int32_t kBatch = 16;
+  std::array<void*, kBatch> samples{};
+  std::array<dds_sample_info_t, kBatch> infos{};
+  for (;;) {
+    samples[0] = nullptr;
+    const dds_return_t taken = dds_take(request_reader_, samples.data(), infos.data(), kBatch, kBatch);
+    if (taken < 0) throw std::runtime_error("taking the clock requests");
+    for (int32_t i = 0; i < taken; ++i) {
+      if (infos[static_cast<std::size_t>(i)].valid_data) {
+        ++pings_[static_cast<const aquapool_dds_ClockRequest*>(samples[static_cast<std::size_t>(i)])->reference];
+      }
+    }
+    if (taken > 0) dds_return_loan(request_reader_, samples.data(), taken);
+    if (taken < kBatch) break;
+  }
   return pings_[member];
 }
 
