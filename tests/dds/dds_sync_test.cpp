@@ -72,6 +72,8 @@ class Member {
   Member& operator=(const Member&) = delete;
 
   const std::string& guid() const { return guid_; }
+  // The peer's log (its stderr), for a failure message.
+  std::string log() const { return test::read_text(process_.errors_path()); }
   void kill_now() { process_.kill(); }
   void finish() {
     process_.close_input();
@@ -226,7 +228,8 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
   ASSERT_TRUE(eventually("the others 30 frames past the kill",
                          [&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 30; },
                          {.time = 120s}))
-      << "the others stopped at " << a.newest_release() << " and " << b.newest_release();
+      << "the others stopped at " << a.newest_release() << " and " << b.newest_release() << "\n--- a's log:\n"
+      << a.log() << "\n--- b's log:\n" << b.log();
   for (const auto* member : {&a, &b}) {
     int waited_out = 0;
     int without_c = 0;
@@ -280,7 +283,8 @@ TEST(DdsSyncIntegrationTest, AKilledMemberFallsSilentAndIsNotWaitedForLongBefore
   ASSERT_TRUE(eventually("the others 20 frames past the kill",
                          [&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 20; },
                          {.time = 5s}))
-      << "the others stopped at " << a.newest_release() << " and " << b.newest_release();
+      << "the others stopped at " << a.newest_release() << " and " << b.newest_release() << "\n--- a's log:\n"
+      << a.log() << "\n--- b's log:\n" << b.log();
   for (const auto* member : {&a, &b}) {
     const auto releases = member->releases();
     EXPECT_EQ(releases.back().members, 2u) << member->guid() << ": the killed member is still counted";
