@@ -135,6 +135,11 @@ void SyncChannels::take_arrivals() {
     if (!rights_.authenticated(info.publication_handle, std::string("barrier ") + sample.group)) {
       return;
     }
+    // An arrival is a sign of life as good as a heartbeat. It matters: in about one
+    // run in ten of DdsSyncIntegrationTest's kill case, the last member to join had
+    // its heartbeats reach no one while its arrivals reached everyone (cause not yet
+    // found), and a member never heard from can never fall silent.
+    heard_[sample.member] = std::chrono::steady_clock::now();
     BarrierArrivalSample arrival{sample.member, sample.frame, sample.version, sample.expected, {}, std::nullopt};
     if (sample.released) {
       arrival.released = BarrierDecision{sample.released_frame, sample.released_version, sample.released_members, false};

@@ -94,7 +94,7 @@ class SyncChannels {
   bool closed_ = false;
   std::map<std::string, BarrierView> groups_;
   std::map<std::string, BarrierDecision> last_release_;  // per group, for the next arrival
-  std::map<std::string, std::chrono::steady_clock::time_point> heard_;  // each member's newest heartbeat
+  std::map<std::string, std::chrono::steady_clock::time_point> heard_;  // each member's newest heartbeat or arrival
   std::chrono::steady_clock::time_point last_beat_{};
   std::set<std::string> candidates_;  // participants alive that offer a clock, this one included
   std::string announced_reference_;
