@@ -5,6 +5,7 @@ add_library(aquapool_client
   replica.cpp
   server_address.cpp
   tcp_transport.cpp
+  tcp/request_table.cpp
   transport_cli.cpp
 )
 target_link_libraries(aquapool_client
