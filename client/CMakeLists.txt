@@ -6,6 +6,7 @@ add_library(aquapool_client
   server_address.cpp
   tcp_transport.cpp
   tcp/request_table.cpp
+  tcp/resync.cpp
   transport_cli.cpp
 )
 target_link_libraries(aquapool_client
