@@ -4,9 +4,10 @@ add_library(aquapool_client
   make_transport.cpp
   replica.cpp
   server_address.cpp
-  tcp_transport.cpp
+  tcp/connection.cpp
   tcp/request_table.cpp
   tcp/resync.cpp
+  tcp_transport.cpp
   transport_cli.cpp
 )
 target_link_libraries(aquapool_client

@@ -1,0 +1,93 @@
+#pragma once
+// One TCP connection to aquapoold, and the one part of the TCP transport that touches
+// a socket: it resolves the host, connects, writes frames from a queue (one write in
+// flight at a time) and decodes frames from a read loop. What the messages mean is
+// its owner's business (client/tcp_transport.cpp).
+//
+// One object per connection attempt, kept alive by its own pending operations.
+// Every failure goes through one sink, which closes the socket and reports once
+// through on_failed, saying what failed: the host did not resolve, the connect
+// failed, the server closed the connection or it broke, or the server sent a frame
+// that does not decode. After close(), finish() or a failure no handler of this
+// object runs again (except finish()'s `done`), so a dropped connection's late
+// completions cannot reach the next one.
+//
+// Not thread-safe: create it, call it and get its handlers on the io_context's one
+// thread. Asio stays in client/tcp/ and client/tcp_transport.cpp; no header outside
+// them includes this one.
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "protocol/codec.hpp"
+#include "protocol/error.hpp"
+
+namespace aquapool::client::tcp {
+
+class Connection : public std::enable_shared_from_this<Connection> {
+ public:
+  struct Target {
+    std::string host;
+    std::uint16_t port = 0;
+    std::uint32_t max_message_size = protocol::kDefaultMaxMessageSize;  // of a frame read
+  };
+
+  struct Handlers {
+    std::function<void()> on_connected;  // TCP is up; the server speaks first
+    std::function<void(protocol::Envelope&& envelope)> on_message;
+    std::function<void(const protocol::Error& why)> on_failed;
+  };
+
+  Connection(boost::asio::io_context& io, Target target, Handlers handlers);
+  Connection(const Connection&) = delete;
+  Connection& operator=(const Connection&) = delete;
+
+  // Resolves, connects and starts reading.
+  void start();
+  // Queues a frame; dropped unless the connection is up.
+  void send(const protocol::Envelope& envelope);
+  // Sends `last` after what is queued and then closes; `done` runs once the socket is
+  // closed (at once when the connection is not up, also when the write fails).
+  void finish(const protocol::Envelope& last, std::function<void()> done);
+  // Closes now, without draining what is queued.
+  void close();
+
+  // "host:port", for messages.
+  const std::string& peer() const { return peer_; }
+
+ private:
+  enum class State { Starting, Open, Finishing, Closed };
+  enum class Step { Resolve, Connect, Read, Write };
+
+  void do_read();
+  void on_read(const boost::system::error_code& ec, std::size_t bytes);
+  // Hands every complete frame in the buffer to on_message; false once closed.
+  bool drain_frames();
+  void do_write();
+  void on_write(const boost::system::error_code& ec);
+  // The failure sink: closes and reports `why` once.
+  void fail(const boost::system::error_code& ec, Step step);
+  void fail(const protocol::Error& why);
+  void close_socket();
+
+  boost::asio::ip::tcp::socket socket_;
+  boost::asio::ip::tcp::resolver resolver_;
+  Target target_;
+  std::string peer_;
+  Handlers handlers_;
+  State state_ = State::Starting;
+  std::vector<std::byte> read_buffer_;
+  std::size_t read_filled_ = 0;
+  std::deque<std::vector<std::byte>> write_queue_;
+  bool writing_ = false;
+  std::function<void()> finished_;
+};
+
+}  // namespace aquapool::client::tcp
