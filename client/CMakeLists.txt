@@ -4,6 +4,7 @@ add_library(aquapool_client
   make_transport.cpp
   replica.cpp
   server_address.cpp
+  tcp/client_handshake.cpp
   tcp/connection.cpp
   tcp/request_table.cpp
   tcp/resync.cpp

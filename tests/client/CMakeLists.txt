@@ -1,4 +1,5 @@
 add_executable(client_test
+  client_handshake_test.cpp
   client_test.cpp
   clock_sync_test.cpp
   replica_test.cpp
