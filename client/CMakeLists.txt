@@ -6,6 +6,7 @@ add_library(aquapool_client
   server_address.cpp
   tcp/client_handshake.cpp
   tcp/connection.cpp
+  tcp/ready_gate.cpp
   tcp/request_table.cpp
   tcp/resync.cpp
   tcp_transport.cpp
