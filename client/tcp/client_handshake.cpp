@@ -27,7 +27,9 @@ std::variant<protocol::Handshake, protocol::Error> ClientHandshake::answer(const
     return protocol::Error{error->code, "the server refused the connection: " + error->message};
   }
   const auto* received = std::get_if<protocol::Challenge>(&challenge);
-  if (received == nullptr) return protocol::Error{ErrorCode::UnexpectedMessage, "expected Challenge, got " + type_name(challenge)};
+  if (received == nullptr) {
+    return protocol::Error{ErrorCode::UnexpectedMessage, "expected Challenge, got " + type_name(challenge)};
+  }
   server_nonce_ = received->server_nonce;
   return protocol::Handshake{client_name_, role_, client_nonce_,
                              protocol::client_proof(token_, server_nonce_, client_nonce_, client_name_, role_)};
@@ -38,9 +40,12 @@ std::optional<protocol::Error> ClientHandshake::check(const protocol::Message& w
     return protocol::Error{error->code, "the server refused the handshake: " + error->message};
   }
   const auto* received = std::get_if<protocol::Welcome>(&welcome);
-  if (received == nullptr) return protocol::Error{ErrorCode::UnexpectedMessage, "expected Welcome, got " + type_name(welcome)};
+  if (received == nullptr) {
+    return protocol::Error{ErrorCode::UnexpectedMessage, "expected Welcome, got " + type_name(welcome)};
+  }
   if (received->server_proof != protocol::server_proof(token_, client_nonce_, server_nonce_)) {
-    return protocol::Error{ErrorCode::AuthFailed, "the server at " + peer_ + " could not prove it holds the same token"};
+    return protocol::Error{ErrorCode::AuthFailed,
+                           "the server at " + peer_ + " could not prove it holds the same token"};
   }
   return std::nullopt;
 }

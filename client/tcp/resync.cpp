@@ -108,8 +108,8 @@ Steps Resync::attach_reply(const std::string& pool_name, const Message& reply) {
     }
   } else {
     pool.state = PoolState::Detached;
-    steps.notes.push_back(
-        {ResyncNote::Level::Warning, "pool '" + pool_name + "' could not be re-attached: " + describe(reply) + "; retrying"});
+    steps.notes.push_back({ResyncNote::Level::Warning,
+                           "pool '" + pool_name + "' could not be re-attached: " + describe(reply) + "; retrying"});
   }
   settle(steps);
   return steps;
@@ -123,8 +123,8 @@ Steps Resync::resume_reply(const std::string& pool_name, const Message& reply) {
   const auto* resumed = std::get_if<protocol::Resumed>(&reply);
   if (resumed == nullptr) {
     pool.state = PoolState::Detached;  // try the whole pool again
-    steps.notes.push_back(
-        {ResyncNote::Level::Warning, "could not resubscribe to '" + pool_name + "': " + describe(reply) + "; retrying"});
+    steps.notes.push_back({ResyncNote::Level::Warning,
+                           "could not resubscribe to '" + pool_name + "': " + describe(reply) + "; retrying"});
     settle(steps);
     return steps;
   }

@@ -66,7 +66,8 @@ TEST(ClientHandshakeTest, EachWrongSecondMessageEndsTheAttemptWithItsCode) {
     const char* message;
   } cases[] = {
       {protocol::ErrorMessage{ErrorCode::AuthFailed, "the handshake proof does not match this server's token"},
-       ErrorCode::AuthFailed, "the server refused the handshake: the handshake proof does not match this server's token"},
+       ErrorCode::AuthFailed,
+       "the server refused the handshake: the handshake proof does not match this server's token"},
       {protocol::Challenge{}, ErrorCode::UnexpectedMessage, "expected Welcome, got Challenge"},
   };
   for (const auto& c : cases) {

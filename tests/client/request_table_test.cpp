@@ -189,9 +189,8 @@ TEST(RequestTableTest, ACompletionMayAddTheNextRequest) {
   RequestTable table("127.0.0.1:7400");
   Outcomes seen;
   std::uint32_t second = 0;
-  const auto first = table.add({"Attach", 2000ms,
-                                [&](const Message&) { second = table.add(seen.request(second, "Resume"), kStart); }, std::nullopt},
-                               kStart);
+  const auto add_resume = [&](const Message&) { second = table.add(seen.request(second, "Resume"), kStart); };
+  const auto first = table.add({"Attach", 2000ms, add_resume, std::nullopt}, kStart);
   ASSERT_TRUE(table.resolve(first, protocol::PoolInfo{}));
   EXPECT_EQ(table.size(), 1u);
   EXPECT_TRUE(table.resolve(second, protocol::Ack{}));
