@@ -42,7 +42,9 @@ protocol::Nonce random_nonce() {
   return nonce;
 }
 
-std::string type_name(const Message& message) { return std::string(protocol::message_type_name(protocol::type_of(message))); }
+std::string type_name(const Message& message) {
+  return std::string(protocol::message_type_name(protocol::type_of(message)));
+}
 
 // One reply slot: set once, on the I/O thread, by the reply, a failure or the close;
 // the caller waits on the future.
@@ -253,7 +255,8 @@ class TcpTransport::Session {
     asio::post(io_, [this, what, started, timeout, waiter, request = std::move(request), pool = std::move(pool),
                      on_reply = std::move(on_reply), release = std::move(release)]() mutable {
       if (phase_ != Phase::Ready) {
-        waiter->finish(ErrorMessage{ErrorCode::Timeout, "connection to " + peer_ + " lost before the request"});
+        waiter->finish(
+            ErrorMessage{ErrorCode::ConnectionClosed, "connection to " + peer_ + " lost before the request"});
         return;
       }
       if (pool && !fill_pool_id(request, *pool, *waiter)) return;
@@ -281,8 +284,8 @@ class TcpTransport::Session {
   bool fill_pool_id(Message& request, const std::string& pool, Waiter& waiter) {
     const auto pool_id = resync_.pool_id(pool);
     if (!pool_id) {
-      waiter.finish(ErrorMessage{ErrorCode::UnknownPool,
-                                 "pool '" + pool + "' is not attached on this connection; attach or allocate it first"});
+      const auto why = "pool '" + pool + "' is not attached on this connection; attach or allocate it first";
+      waiter.finish(ErrorMessage{ErrorCode::UnknownPool, why});
       return false;
     }
     std::visit(
@@ -403,11 +406,12 @@ class TcpTransport::Session {
     connection_->close();
     disarm(phase_timer_);
     disarm(pool_retry_timer_);
-    // The machine first, so that the failed resync requests below change nothing.
-    resync_.closed();
-    requests_.fail_all(
-        ErrorMessage{ErrorCode::Timeout, "connection to " + peer_ + " lost before the reply (" + why.message + ")"});
+    // The gate first, so that a caller woken by its failed request finds it shut; the
+    // machine next, so that the failed resync requests change nothing.
     gate_.shut(why, /*gave_up=*/!ever_connected_ || !options_.reconnect);
+    resync_.closed();
+    requests_.fail_all(ErrorMessage{ErrorCode::ConnectionClosed,
+                                    "connection to " + peer_ + " lost before the reply (" + why.message + ")"});
     if (!ever_connected_) {
       // The first attempt reports to connect(); the caller decides what to do.
       phase_ = Phase::Closed;

@@ -76,8 +76,12 @@ bool StatusPublisher::write(NodeStatus status) {
     client_.write_element(pool_, slot_, encode_node_status(status));
     return true;
   } catch (const protocol::ProtocolError& e) {
-    // A connection that is down or a server going away passes; the next beat retries.
-    if (e.code() == protocol::ErrorCode::Timeout || e.code() == protocol::ErrorCode::ShuttingDown) return true;
+    // A connection that is down or dropped, or a server going away, passes; the next
+    // beat retries.
+    if (e.code() == protocol::ErrorCode::Timeout || e.code() == protocol::ErrorCode::ConnectionClosed ||
+        e.code() == protocol::ErrorCode::ShuttingDown) {
+      return true;
+    }
     spdlog::warn("node: status not published to '{}' slot {} (and no longer tried): {}", pool_.name(), slot_,
                  e.what());
     failed_ = true;

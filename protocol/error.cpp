@@ -24,6 +24,9 @@ std::string_view error_code_name(ErrorCode code) {
     case ErrorCode::Timeout: return "timeout";
     case ErrorCode::UnexpectedMessage: return "unexpected_message";
     case ErrorCode::ShuttingDown: return "shutting_down";
+    case ErrorCode::ConnectionClosed: return "connection_closed";
+    case ErrorCode::HostNotFound: return "host_not_found";
+    case ErrorCode::Unreachable: return "unreachable";
     case ErrorCode::Internal: return "internal";
   }
   return "unknown_error_code";

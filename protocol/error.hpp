@@ -32,6 +32,12 @@ enum class ErrorCode : std::uint16_t {
   Timeout = 30,
   UnexpectedMessage = 31,
   ShuttingDown = 32,
+  // A connection's end as the client library sees it; no server sends these. The
+  // connection closed (the server closed it, or it broke) before the reply; the host
+  // name did not resolve; no connection could be made to the address it resolved to.
+  ConnectionClosed = 33,
+  HostNotFound = 34,
+  Unreachable = 35,
   Internal = 99,
 };
 

@@ -25,15 +25,16 @@ void Connection::start() {
       [self = shared_from_this()](const boost::system::error_code& ec, const tcp::resolver::results_type& results) {
         if (self->state_ != State::Starting) return;
         if (ec) return self->fail(ec, Step::Resolve);
-        asio::async_connect(self->socket_, results, [self](const boost::system::error_code& error, const tcp::endpoint&) {
-          if (self->state_ != State::Starting) return;
-          if (error) return self->fail(error, Step::Connect);
-          boost::system::error_code ignored;
-          self->socket_.set_option(tcp::no_delay(true), ignored);
-          self->state_ = State::Open;
-          self->do_read();
-          self->handlers_.on_connected();
-        });
+        asio::async_connect(self->socket_, results,
+                            [self](const boost::system::error_code& error, const tcp::endpoint&) {
+                              if (self->state_ != State::Starting) return;
+                              if (error) return self->fail(error, Step::Connect);
+                              boost::system::error_code ignored;
+                              self->socket_.set_option(tcp::no_delay(true), ignored);
+                              self->state_ = State::Open;
+                              self->do_read();
+                              self->handlers_.on_connected();
+                            });
       });
 }
 
@@ -120,14 +121,15 @@ void Connection::on_write(const boost::system::error_code& ec) {
 void Connection::fail(const boost::system::error_code& ec, Step step) {
   switch (step) {
     case Step::Resolve:
-      return fail({ErrorCode::Timeout, "cannot resolve " + peer_ + ": " + ec.message()});
+      return fail({ErrorCode::HostNotFound, "cannot resolve host '" + target_.host + "' (port " +
+                                                std::to_string(target_.port) + "): " + ec.message()});
     case Step::Connect:
-      return fail({ErrorCode::Timeout, "cannot connect to " + peer_ + ": " + ec.message()});
+      return fail({ErrorCode::Unreachable, "cannot connect to " + peer_ + ": " + ec.message()});
     case Step::Read:
-      if (ec == asio::error::eof) return fail({ErrorCode::Timeout, "the server closed the connection"});
-      return fail({ErrorCode::Timeout, "read failed: " + ec.message()});
+      if (ec == asio::error::eof) return fail({ErrorCode::ConnectionClosed, "the server closed the connection"});
+      return fail({ErrorCode::ConnectionClosed, "read failed: " + ec.message()});
     case Step::Write:
-      return fail({ErrorCode::Timeout, "write failed: " + ec.message()});
+      return fail({ErrorCode::ConnectionClosed, "write failed: " + ec.message()});
   }
 }
 

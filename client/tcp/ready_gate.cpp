@@ -48,7 +48,7 @@ void ReadyGate::wait(Clock::time_point deadline, std::chrono::milliseconds limit
   }
   if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, std::string(what) + " failed: the client is closed");
   if (!open_) {
-    throw ProtocolError(ErrorCode::Timeout,
+    throw ProtocolError(ErrorCode::ConnectionClosed,
                         std::string(what) + " failed: disconnected from " + peer_ + " (" + why_down_ + ")");
   }
 }

@@ -33,7 +33,7 @@ class ReadyGate {
 
   // Returns once the gate is open. Throws ProtocolError: Timeout when `deadline`
   // passed first (`limit` is the wait the caller allowed, for the message),
-  // ShuttingDown when closed, Timeout when the transport gave up; the
+  // ShuttingDown when closed, ConnectionClosed when the transport gave up; the
   // message says why the connection is down.
   void wait(Clock::time_point deadline, std::chrono::milliseconds limit, std::string_view what) const;
 

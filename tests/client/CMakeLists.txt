@@ -10,3 +10,9 @@ add_executable(client_test
 )
 target_link_libraries(client_test PRIVATE aquapool_client CLI11::CLI11 GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(client_test PROPERTIES LABELS "unit")
+
+# The TCP transport's errors against a stand-in server on 127.0.0.1.
+add_executable(client_tcp_integration_test tcp_transport_integration_test.cpp)
+target_link_libraries(client_tcp_integration_test
+  PRIVATE aquapool_client Boost::headers GTest::gtest_main aquapool_warnings)
+gtest_discover_tests(client_tcp_integration_test PROPERTIES LABELS "integration" TIMEOUT 120)

@@ -67,12 +67,13 @@ TEST(ReadyGateTest, EachStateOfTheGateGivesWaitersItsAnswer) {
 TEST(ReadyGateTest, AGateGivenUpOnAnswersAtOnceInsteadOfAtTheDeadline) {
   ReadyGate gate("127.0.0.1:7400");
   gate.open();
-  gate.shut({ErrorCode::Timeout, "the server closed the connection"}, /*gave_up=*/true);
+  gate.shut({ErrorCode::ConnectionClosed, "the server closed the connection"}, /*gave_up=*/true);
   const auto outcome = wait(gate, Clock::now() + 1h);  // would hang if it waited for the deadline
   EXPECT_FALSE(outcome.passed);
-  EXPECT_EQ(outcome.code, ErrorCode::Timeout);
-  EXPECT_NE(outcome.message.find("disconnected from 127.0.0.1:7400 (timeout: the server closed the connection)"),
-            std::string::npos)
+  EXPECT_EQ(outcome.code, ErrorCode::ConnectionClosed);
+  EXPECT_NE(
+      outcome.message.find("disconnected from 127.0.0.1:7400 (connection_closed: the server closed the connection)"),
+      std::string::npos)
       << outcome.message;
 }
 

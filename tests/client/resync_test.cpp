@@ -237,7 +237,7 @@ TEST_F(ResyncTest, RepliesOfAConnectionThatClosedMidResyncAreIgnored) {
   resync.closed();
 
   // What the closed connection still delivers (its requests fail when it closes).
-  const ErrorMessage lost{ErrorCode::Timeout, "connection lost before the reply"};
+  const ErrorMessage lost{ErrorCode::ConnectionClosed, "connection lost before the reply"};
   const struct {
     const char* what;
     Steps steps;

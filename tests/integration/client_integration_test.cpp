@@ -183,12 +183,13 @@ TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
 
   server.stop();
   // No silent queue: a write while the server is away fails once the request
-  // timeout has passed.
+  // timeout has passed, or at once when it was sent before the writer saw the drop.
+  const auto away = [](ErrorCode code) { return code == ErrorCode::Timeout || code == ErrorCode::ConnectionClosed; };
   try {
     writer.write(scene, uniform_batch(2.0f));
     FAIL() << "a write to a stopped server succeeded";
   } catch (const ProtocolError& e) {
-    EXPECT_EQ(e.code(), ErrorCode::Timeout);
+    EXPECT_TRUE(away(e.code())) << e.what();
   }
 
   server.restart();
@@ -200,7 +201,7 @@ TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
       writer.write(scene, uniform_batch(3.0f));
       written = true;
     } catch (const ProtocolError& e) {
-      ASSERT_EQ(e.code(), ErrorCode::Timeout) << e.what();
+      ASSERT_TRUE(away(e.code())) << e.what();
     }
   }
   ASSERT_TRUE(written);
