@@ -8,12 +8,15 @@
 // update callback or connection handler (those run on the transport's event thread;
 // a blocking call there throws std::logic_error). Blocking calls wait at most the
 // request timeout and throw protocol::ProtocolError carrying the server's error code
-// and message, or Timeout when no reply came. The render thread reads a replica
+// and message, Timeout when no reply came, or ConnectionClosed when the connection
+// closed before the reply. The render thread reads a replica
 // through a ReplicaReader without locks (see client/replica.hpp).
 //
 // Reconnect: after a drop the transport reconnects with backoff (100 ms doubling to
-// 2 s), re-attaches every pool by name and resubscribes; each replica takes the fresh
-// snapshot. Versions never go backwards against the same server; a server that lost
+// 2 s), re-attaches every pool by name and resumes every subscription from the
+// version its replica holds: the replica gets the changes since as one update, or a
+// fresh snapshot where the server no longer has them. Versions never go backwards
+// against the same server; a server that lost
 // its state (restarted without journal) may restart at a lower version: the replica
 // then takes that snapshot anyway and the epoch change is logged. A write issued
 // while disconnected waits for the connection at most the request timeout, then
@@ -70,9 +73,10 @@ class PoolHandle {
 };
 
 // Called on the event thread after each change to a replica: `state` is the pool
-// right after it (valid during the call only), `update` what changed. A snapshot
-// (on subscribe and after every reconnect) arrives as an update with commits == 0
-// covering every element.
+// right after it (valid during the call only), `update` what changed. A snapshot (on
+// subscribe, and after a reconnect the server had no history for) arrives as an
+// update with commits == 0 covering every element; the changes a resume brings after
+// a reconnect arrive as one update whose commits counts the commits they cover.
 using UpdateCallback = std::function<void(const pools::Pool& state, const protocol::Update& update)>;
 
 class Client {

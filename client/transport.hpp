@@ -10,7 +10,9 @@
 //
 // Threading: every method may be called from any thread except the transport's own
 // event thread (the one that runs the handlers); blocking calls wait at most the
-// request timeout and then throw protocol::ProtocolError(Timeout). Handlers run on
+// request timeout and then throw protocol::ProtocolError(Timeout), or
+// ProtocolError(ConnectionClosed) at once when the connection closes under them
+// (docs/CLIENT.md, "Errors"). Handlers run on
 // the event thread, one at a time, in the order the server sent the messages; they
 // must not block or call back into the transport's blocking methods.
 
@@ -57,8 +59,13 @@ struct ConnectionEvent {
 };
 
 // A subscription's two inbound streams. on_snapshot runs once when the subscription
-// starts (before subscribe() returns) and again after every reconnect, before any
-// update of the new connection; on_update runs for every update pushed after it.
+// starts (before subscribe() returns); on_update runs for every update pushed after
+// it. After a reconnect the subscription resumes from the version it holds, before
+// any update of the new connection: the changes since come as one on_update (its
+// `commits` counts the commits it covers), or, where the server no longer has them
+// (another server run, history too short), the whole pool comes as
+// on_snapshot(after_reconnect = true). The DDS transport raises on_snapshot(true)
+// after each re-read (docs/DDS.md).
 struct SubscriptionHandlers {
   std::function<void(const protocol::Snapshot&, bool after_reconnect)> on_snapshot;
   std::function<void(const protocol::Update&)> on_update;
@@ -68,8 +75,8 @@ class Transport {
  public:
   virtual ~Transport() = default;
 
-  // Connects and authenticates once; throws ProtocolError (auth_failed, timeout, ...)
-  // when that first attempt fails. Later drops are retried in the background when
+  // Connects and authenticates once; throws ProtocolError (auth_failed, timeout,
+  // host_not_found, unreachable, connection_closed, ...) when that first attempt fails. Later drops are retried in the background when
   // reconnect is on.
   virtual void connect() = 0;
   // Says goodbye and stops; later calls throw ProtocolError(ShuttingDown).
