@@ -32,9 +32,13 @@ class FakeServer {
  public:
   explicit FakeServer(std::function<void(tcp::socket&)> script)
       : acceptor_(io_, {asio::ip::make_address("127.0.0.1"), 0}), thread_([this, script = std::move(script)] {
-          tcp::socket socket(io_);
-          acceptor_.accept(socket);
-          script(socket);
+          try {
+            tcp::socket socket(io_);
+            acceptor_.accept(socket);
+            script(socket);
+          } catch (const std::exception& e) {
+            ADD_FAILURE() << "the stand-in server: " << e.what();
+          }
         }) {}
   ~FakeServer() { thread_.join(); }
   FakeServer(const FakeServer&) = delete;
@@ -83,22 +87,19 @@ TransportOptions options_for(std::uint16_t port) {
   return options;
 }
 
-struct Failure {
-  ErrorCode code = ErrorCode::Internal;
-  std::string message = "(nothing thrown)";
-};
-
-Failure failure_of(const std::function<void()>& call) {
+// What `call` threw; a test that expects a failure and gets none fails here.
+ProtocolError error_of(const std::function<void()>& call) {
   try {
     call();
   } catch (const ProtocolError& e) {
-    return {e.code(), e.what()};
+    return e;
   }
-  return {};
+  ADD_FAILURE() << "nothing was thrown";
+  return ProtocolError(ErrorCode::Internal, "(nothing thrown)");
 }
 
-bool mentions(const Failure& failure, const std::string& text) {
-  return failure.message.find(text) != std::string::npos;
+bool mentions(const ProtocolError& error, const std::string& text) {
+  return std::string(error.what()).find(text) != std::string::npos;
 }
 
 TEST(TcpTransportIntegrationTest, ARequestPendingWhenTheServerClosesFailsWithConnectionClosed) {
@@ -110,21 +111,21 @@ TEST(TcpTransportIntegrationTest, ARequestPendingWhenTheServerClosesFailsWithCon
   TcpTransport transport(options_for(server.port()));
   transport.connect();
 
-  const auto pending = failure_of([&] { transport.list_pools(); });
-  EXPECT_EQ(pending.code, ErrorCode::ConnectionClosed) << pending.message;
-  EXPECT_TRUE(mentions(pending, "the server closed the connection")) << pending.message;
+  const auto pending = error_of([&] { transport.list_pools(); });
+  EXPECT_EQ(pending.code(), ErrorCode::ConnectionClosed) << pending.what();
+  EXPECT_TRUE(mentions(pending, "the server closed the connection")) << pending.what();
 
   // With reconnect off the transport stays down, and says so rather than waiting.
-  const auto after = failure_of([&] { transport.list_pools(); });
-  EXPECT_EQ(after.code, ErrorCode::ConnectionClosed) << after.message;
-  EXPECT_TRUE(mentions(after, "disconnected from 127.0.0.1:" + std::to_string(server.port()))) << after.message;
+  const auto after = error_of([&] { transport.list_pools(); });
+  EXPECT_EQ(after.code(), ErrorCode::ConnectionClosed) << after.what();
+  EXPECT_TRUE(mentions(after, "disconnected from 127.0.0.1:" + std::to_string(server.port()))) << after.what();
 }
 
 TEST(TcpTransportIntegrationTest, AServerThatClosesDuringTheHandshakeFailsTheConnectWithConnectionClosed) {
   FakeServer server([](tcp::socket& socket) { socket.close(); });
   TcpTransport transport(options_for(server.port()));
-  const auto failed = failure_of([&] { transport.connect(); });
-  EXPECT_EQ(failed.code, ErrorCode::ConnectionClosed) << failed.message;
+  const auto failed = error_of([&] { transport.connect(); });
+  EXPECT_EQ(failed.code(), ErrorCode::ConnectionClosed) << failed.what();
 }
 
 TEST(TcpTransportIntegrationTest, AHostNameThatDoesNotResolveFailsWithHostNotFoundNamingTheHost) {
@@ -132,9 +133,9 @@ TEST(TcpTransportIntegrationTest, AHostNameThatDoesNotResolveFailsWithHostNotFou
   auto options = options_for(7400);
   options.host = "nonexistent.invalid";
   TcpTransport transport(options);
-  const auto failed = failure_of([&] { transport.connect(); });
-  EXPECT_EQ(failed.code, ErrorCode::HostNotFound) << failed.message;
-  EXPECT_TRUE(mentions(failed, "'nonexistent.invalid'")) << failed.message;
+  const auto failed = error_of([&] { transport.connect(); });
+  EXPECT_EQ(failed.code(), ErrorCode::HostNotFound) << failed.what();
+  EXPECT_TRUE(mentions(failed, "'nonexistent.invalid'")) << failed.what();
 }
 
 TEST(TcpTransportIntegrationTest, APortNobodyListensOnFailsWithUnreachable) {
@@ -145,9 +146,9 @@ TEST(TcpTransportIntegrationTest, APortNobodyListensOnFailsWithUnreachable) {
     port = probe.local_endpoint().port();
   }  // closed again: connecting there is refused
   TcpTransport transport(options_for(port));
-  const auto failed = failure_of([&] { transport.connect(); });
-  EXPECT_EQ(failed.code, ErrorCode::Unreachable) << failed.message;
-  EXPECT_TRUE(mentions(failed, "127.0.0.1:" + std::to_string(port))) << failed.message;
+  const auto failed = error_of([&] { transport.connect(); });
+  EXPECT_EQ(failed.code(), ErrorCode::Unreachable) << failed.what();
+  EXPECT_TRUE(mentions(failed, "127.0.0.1:" + std::to_string(port))) << failed.what();
 }
 
 }  // namespace
