@@ -55,8 +55,8 @@ void put(json& out, const T& e, const fields::Plain<T, M>& f) {
 }
 template <typename T, typename M>
 void get(const json& j, T& e, const fields::Plain<T, M>& f, const std::string& at) {
-  const std::string name = at + std::string(f.name);
   if (!j.contains(f.name)) return;
+  const std::string name = at + std::string(f.name);
   const json& v = j.at(f.name);
   if constexpr (std::is_same_v<M, float>) {
     e.*f.member = to_float(v, name);

@@ -359,11 +359,12 @@ DecodeResult decode(std::span<const std::byte> input, const DecodeLimits& limits
 
   ByteReader r(input.subspan(kHeaderSize, h.payload_length));
   std::visit([&](auto& m) { get(r, m); }, envelope.message);
-  const auto type_name = std::string(message_type_name(static_cast<MessageType>(h.type)));
-  if (!r.ok()) return bad(ErrorCode::MalformedPayload, type_name + ": " + r.failure());
+  // Named only on failure: a good message, the common case, costs no lookup or string.
+  const auto type_name = [&] { return std::string(message_type_name(type_of(envelope.message))); };
+  if (!r.ok()) return bad(ErrorCode::MalformedPayload, type_name() + ": " + r.failure());
   if (r.remaining() != 0) {
     return bad(ErrorCode::MalformedPayload,
-               type_name + ": " + std::to_string(r.remaining()) + " unexpected bytes after the payload");
+               type_name() + ": " + std::to_string(r.remaining()) + " unexpected bytes after the payload");
   }
   DecodeResult result;
   result.status = DecodeStatus::Good;
