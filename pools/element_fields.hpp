@@ -19,6 +19,9 @@ struct Plain {
   std::string_view name;
   M T::*member;
 };
+// Spelled out because clang before 17 deduces no template arguments for aggregates.
+template <typename T, typename M>
+Plain(std::string_view, M T::*) -> Plain<T, M>;
 
 // An eye: u32 0..2 on the wire, "mono", "left" or "right" in JSON.
 template <typename T>

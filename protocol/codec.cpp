@@ -1,5 +1,6 @@
 #include "protocol/codec.hpp"
 
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -235,6 +236,8 @@ void get(ByteReader& r, Stats& m) {
   for (auto& e : m.entries) {
     e.name = r.string("stats name", kMaxNameLength);
     e.value = r.f64("stats value");
+    // A counter or gauge is a number; NaN would also make a decoded Stats unequal to itself.
+    if (r.ok() && !std::isfinite(e.value)) r.fail("stats value of " + e.name + " is not finite");
   }
 }
 void get(ByteReader& r, Resume& m) {

@@ -161,7 +161,8 @@ void run_irradiance_accuracy(const IblBenchOptions& options, Report& report) {
     s.y.push_back(summarize(err).p50);
   }
   std::vector<Series> lines;
-  for (auto& [name, s] : series) {
+  for (auto& entry : series) {
+    const Series& s = entry.second;
     // One line per method, from its cheapest knob to its dearest.
     std::vector<std::size_t> order(s.x.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

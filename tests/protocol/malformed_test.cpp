@@ -1,5 +1,7 @@
 #include "protocol/codec.hpp"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "raw_frame.hpp"
@@ -138,6 +140,18 @@ std::vector<Case> stream_cases() {
          w.integer(std::uint64_t{1});
        }),
        ErrorCode::MalformedPayload, "Resumed: resume mode 3 is not 1 or 2"},
+      {"a stats value that is NaN", raw_frame(MessageType::Stats, [](ByteWriter& w) {
+         w.integer(u32(1));
+         w.string("aquapool_commits_total");
+         w.f64(std::numeric_limits<double>::quiet_NaN());
+       }),
+       ErrorCode::MalformedPayload, "Stats: stats value of aquapool_commits_total is not finite"},
+      {"a stats value that is infinite", raw_frame(MessageType::Stats, [](ByteWriter& w) {
+         w.integer(u32(1));
+         w.string("aquapool_restore_seconds");
+         w.f64(-std::numeric_limits<double>::infinity());
+       }),
+       ErrorCode::MalformedPayload, "Stats: stats value of aquapool_restore_seconds is not finite"},
       {"fixed-size field cut short", raw_frame(MessageType::Welcome, [](ByteWriter& w) {
          w.integer(std::uint64_t{1});
          w.raw(Bytes(8));
