@@ -25,7 +25,7 @@ Client::Client(ClientOptions options)
     : Client(options, make_transport(options.transport, options)) {}
 
 Client::Client(ClientOptions options, std::unique_ptr<Transport> transport)
-    : options_(std::move(options)), transport_(std::move(transport)), clock_(options_.clock_window) {
+    : options_(std::move(options)), transport_(std::move(transport)), clock_(options_.clock_window, options_.clock_mode) {
   transport_->set_connection_handler([this](const ConnectionEvent& event) { on_connection(event); });
   transport_->connect();
   if (options_.clock_sync) {

@@ -51,6 +51,8 @@ struct ClientOptions : TransportOptions {
   std::size_t clock_burst = 8;
   std::chrono::milliseconds clock_interval{1000};
   std::size_t clock_window = 16;
+  // Auto: a server on this host's clock is taken at offset 0 (clock_sync.hpp).
+  ClockMode clock_mode = ClockMode::Auto;
   // Runs on the event thread on every connection change; must not block.
   std::function<void(const ConnectionEvent&)> on_connection;
 };

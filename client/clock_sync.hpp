@@ -8,6 +8,11 @@
 // samples (the minimum-RTT filter): the quickest exchange had the least room for
 // queueing on either leg, and a late, delayed sample cannot drag the offset away.
 //
+// A server on this process's own clock (same kernel and time namespace, which its
+// pong says: protocol/clock_domain.hpp) needs no estimate: the offset is exactly 0.
+// ClockMode::Estimate estimates it anyway, as across hosts; the clock bench measures
+// the estimate that way.
+//
 // Not thread-safe; the owner serialises access.
 
 #include <cstddef>
@@ -23,6 +28,7 @@ struct ClockSample {
   std::int64_t t2 = 0;
   std::int64_t t3 = 0;
   std::int64_t t4 = 0;
+  bool same_clock = false;  // the server's clock is this process's (its pong said so)
 
   std::int64_t rtt_ns() const { return (t4 - t1) - (t3 - t2); }
   std::int64_t offset_ns() const { return ((t2 - t1) + (t3 - t4)) / 2; }
@@ -32,11 +38,15 @@ struct ClockEstimate {
   std::int64_t offset_ns = 0;  // server clock − client clock
   std::int64_t rtt_ns = 0;     // round trip of the sample the offset came from
   std::size_t samples = 0;     // samples in the window; 0: no estimate yet
+  bool same_clock = false;     // offset 0 because the clocks are one, not estimated
 };
+
+enum class ClockMode { Auto, Estimate };
 
 class ClockSync {
  public:
-  explicit ClockSync(std::size_t window = 16) : window_(window == 0 ? 1 : window) {}
+  explicit ClockSync(std::size_t window = 16, ClockMode mode = ClockMode::Auto)
+      : window_(window == 0 ? 1 : window), mode_(mode) {}
 
   // Samples with a negative round trip (a clock that went backwards, a bogus pong)
   // are dropped: they would win the minimum-RTT filter for the wrong reason.
@@ -47,6 +57,7 @@ class ClockSync {
 
  private:
   std::size_t window_;
+  ClockMode mode_;
   std::deque<ClockSample> samples_;
 };
 

@@ -17,6 +17,7 @@
 #include "client/tcp/ready_gate.hpp"
 #include "client/tcp/request_table.hpp"
 #include "client/tcp/resync.hpp"
+#include "protocol/clock_domain.hpp"
 #include "protocol/steady_clock.hpp"
 
 namespace aquapool::client {
@@ -179,7 +180,7 @@ class TcpTransport::Session {
     auto t4 = std::make_shared<std::int64_t>(0);
     const auto pong = call<protocol::ClockPong>(protocol::ClockPing{}, std::nullopt,
                                                 [t4](const Message&) { *t4 = protocol::steady_now_ns(); });
-    return {pong.t1, pong.t2, pong.t3, *t4};
+    return {pong.t1, pong.t2, pong.t3, *t4, protocol::same_clock(pong.clock_domain, protocol::this_clock_domain())};
   }
 
   std::optional<protocol::BarrierRelease> barrier(const protocol::BarrierArrive& arrive,

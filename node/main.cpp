@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   std::string prediction = "none";
   int stale_ms = 500;
+  std::string clock = "auto";
   client::add_transport_options(app, transport);
   app.add_option("--name", name, "client name (default: node-<display>)");
   app.add_option("--display", o.display, "element of the pipe pool this node shows")->capture_default_str();
@@ -58,6 +59,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "velocity", "acceleration"}))->capture_default_str();
   app.add_option("--sensor-stale-ms", stale_ms, "head tracking: report a sensor silent this long as stale")
       ->check(CLI::Range(1, 600000))->capture_default_str();
+  app.add_option("--clock", clock,
+                 "auto: a server on this host's clock is at offset 0 | estimate: always from pings, as across hosts")
+      ->check(CLI::IsMember({"auto", "estimate"}))->capture_default_str();
   std::uint32_t status_slot = 0;
   auto* status_slot_option = app.add_option("--status-slot", status_slot,
                                             "element of the node-status pool this node writes (default: --display)");
@@ -103,6 +107,7 @@ int main(int argc, char** argv) {
     o.client = client::client_options(transport);
     o.client.client_name = name.empty() ? "node-" + std::to_string(o.display) : name;
     o.client.role = "node";
+    o.client.clock_mode = clock == "auto" ? client::ClockMode::Auto : client::ClockMode::Estimate;
     const auto frames = node::run_render_node(o, stop_requested);
     spdlog::info("node: {} frames presented", frames);
     return 0;

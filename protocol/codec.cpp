@@ -84,6 +84,7 @@ void put(ByteWriter& w, const ClockPong& m) {
   w.integer(m.t1);
   w.integer(m.t2);
   w.integer(m.t3);
+  w.fixed(m.clock_domain);
 }
 void put(ByteWriter& w, const BarrierArrive& m) {
   w.string(m.group);
@@ -209,6 +210,7 @@ void get(ByteReader& r, ClockPong& m) {
   m.t1 = r.integer<std::int64_t>("t1");
   m.t2 = r.integer<std::int64_t>("t2");
   m.t3 = r.integer<std::int64_t>("t3");
+  m.clock_domain = r.fixed<std::tuple_size_v<ClockDomain>>("clock domain");
 }
 void get(ByteReader& r, BarrierArrive& m) {
   m.group = r.string("barrier group", kMaxNameLength);

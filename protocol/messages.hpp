@@ -17,12 +17,13 @@
 #include <variant>
 #include <vector>
 
+#include "protocol/clock_domain.hpp"
 #include "protocol/error.hpp"
 
 namespace aquapool::protocol {
 
 inline constexpr std::uint32_t kMagic = 0x4c505141;  // bytes 'A' 'Q' 'P' 'L'
-inline constexpr std::uint16_t kProtocolVersion = 2;  // 2: Stats values are f64 (seconds travel as shown)
+inline constexpr std::uint16_t kProtocolVersion = 3;  // 2: Stats values are f64; 3: ClockPong names its clock
 inline constexpr std::size_t kHeaderSize = 16;
 inline constexpr std::uint32_t kDefaultMaxMessageSize = 1u << 20;
 inline constexpr std::size_t kMaxNameLength = 128;
@@ -239,6 +240,9 @@ struct ClockPong {
   std::int64_t t1 = 0;
   std::int64_t t2 = 0;
   std::int64_t t3 = 0;
+  // The server's clock (clock_domain.hpp): a client on the same clock takes the
+  // offset as exactly 0 instead of estimating it.
+  ClockDomain clock_domain{};
 
   bool operator==(const ClockPong&) const = default;
 };

@@ -183,7 +183,7 @@ void Session::handle_request(std::uint32_t request_id, protocol::Message& messag
   if (auto* m = std::get_if<BarrierArrive>(&message)) return on_barrier_arrive(request_id, *m);
   if (auto* m = std::get_if<ClockPing>(&message)) {
     // t2 is when the bytes arrived; t3 is stamped as the reply goes out.
-    queue({nullptr, Envelope{request_id, ClockPong{m->t1, last_read_ns_, 0}}});
+    queue({nullptr, Envelope{request_id, ClockPong{m->t1, last_read_ns_, 0, protocol::this_clock_domain()}}});
     return;
   }
   if (std::holds_alternative<StatsRequest>(message)) return on_stats(request_id);

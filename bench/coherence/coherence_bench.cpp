@@ -88,6 +88,8 @@ void add_row(Table& table, const Row& r) {
                  share(s.classifier_agrees, s.grabs), fixed(s.commit_to_present_ms.p50, 1),
                  fixed(s.commit_to_present_ms.p99, 1), s.grid_hz > 0 ? fixed(s.grid_hz, 1) : "-",
                  s.budget_ms > 0 ? fixed(s.budget_ms, 1) : "-",
+                 s.present_spread_us.count > 0 ? fixed(s.present_spread_us.p50, 1) : "-",
+                 s.present_spread_us.count > 0 ? fixed(s.present_spread_us.max, 1) : "-",
                  fixed(s.min_node_fps, 1), std::to_string(s.missing)});
 }
 
@@ -227,6 +229,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
           spec.latency_budget_ms = o.latency_budget_ms;
           spec.barrier_present_lead_ms = o.barrier_present_lead_ms.value_or(test == "S" ? 25 : 5);
           spec.extra_draw_ms = o.extra_draw_ms;
+          spec.clock = o.clock;
           spec.transport = o.transport;
           spec.scene = test == "C" ? o.scene.parent_path() / "fans-200.json" : o.scene;
           if (test == "C") spec.grid_count = n;
@@ -244,7 +247,8 @@ int run_coherence_bench(const CoherenceOptions& o) {
             << "\n";
   Table table({"test", "mode", "rate_hz", "objects", "grabs", "out_of_sync", "out_of_sync_min", "out_of_sync_max",
                "runs", "model_expected", "paper", "1_step", "2+_steps", "version_agree_%", "latency_p50_ms",
-               "latency_p99_ms", "grid_hz", "locked_d_ms", "min_node_fps", "missing"});
+               "latency_p99_ms", "grid_hz", "locked_d_ms", "present_spread_p50_us", "present_spread_max_us",
+               "min_node_fps", "missing"});
   for (std::size_t i = 0; i < specs.size(); ++i) {
     std::cerr << "[" << i + 1 << "/" << specs.size() << "] Test " << rows[i].test << ", " << rows[i].mode << ", "
               << rows[i].rate << " Hz, " << rows[i].objects << " objects ..." << std::flush;
@@ -263,6 +267,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
                     "frames; locked budget D = ", o.latency_budget_ms, " ms; barrier present lead ",
                     o.barrier_present_lead_ms ? std::to_string(*o.barrier_present_lead_ms) + " ms"
                                               : "5 ms (Test S 25 ms)",
+                    "; node clocks: ", o.clock == "auto" ? "this host's one clock" : "estimated from pings",
                     "; out_of_sync is the median of the runs"),
                table, "coherence.csv");
   write_plots(rows, report, o.grabs);
@@ -304,6 +309,9 @@ harness::Command add_coherence_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   command->add_option("--extra-draw-ms", options->extra_draw_ms, "the last node draws this much slower")
       ->check(CLI::Range(0u, 1000u))->capture_default_str();
+  command->add_option("--clock", options->clock,
+                      "the nodes' clock: auto (this host's one clock) | estimate (from pings, as across hosts)")
+      ->check(CLI::IsMember({"auto", "estimate"}))->capture_default_str();
   command->add_flag("--quick", *quick, "Test B at 30 Hz only, every mode, one run: the README's main job");
   client::add_transport_choice(*command, options->transport);
   return {command,

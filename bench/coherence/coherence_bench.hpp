@@ -31,6 +31,7 @@ struct CoherenceOptions {
   std::uint32_t repeats = 3;        // runs of each cell: the table gives the median and the spread
   std::optional<std::uint64_t> seed;  // of the grab instants; default: a random one, printed
   std::uint32_t extra_draw_ms = 0;  // the last node draws this much slower
+  std::string clock = "auto";       // the nodes' --clock: estimate, as nodes on several hosts
   std::filesystem::path scene;      // default: scenes/fan.json of the source tree
   std::filesystem::path out_dir = "out/coherence";
   client::TransportFlags transport;  // dds: Tests B and S only (A and C place a server remotely)

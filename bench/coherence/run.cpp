@@ -214,7 +214,7 @@ RunResult run_coherence(const RunSpec& spec) {
               std::to_string(spec.latency_budget_ms), "--barrier-members", std::to_string(spec.nodes),
               "--log-level", "warn"};
     if (spec.grid_count) n.args.insert(n.args.end(), {"--grid-count", std::to_string(*spec.grid_count)});
-    n.args.insert(n.args.end(), {"--status-slot", std::to_string(i)});
+    n.args.insert(n.args.end(), {"--status-slot", std::to_string(i), "--clock", spec.clock});
     if (spec.extra_draw_ms > 0 && i + 1 == spec.nodes) {
       n.args.insert(n.args.end(), {"--extra-draw-ms", std::to_string(spec.extra_draw_ms)});
     }
@@ -240,7 +240,7 @@ RunResult run_coherence(const RunSpec& spec) {
   const auto instants = stratified_instants(protocol::steady_now_ns(), period_ns, spec.grabs, spec.seed);
   const double frame_ns = 1e9 / spec.fps;
   std::vector<std::vector<double>> phases(spec.nodes);  // each node's present phase against node 0's
-  std::vector<double> grid_periods, budgets;
+  std::vector<double> grid_periods, budgets, present_spreads;
   std::ofstream disagreements(spec.work_dir / "out-of-sync-grabs.txt");
   for (const std::int64_t instant : instants) {
     sleep_until_ns(instant + kCaptureMarginNs);
@@ -260,6 +260,14 @@ RunResult run_coherence(const RunSpec& spec) {
     result.grabs += 1;
     for (std::uint32_t i = 0; i < spec.nodes; ++i) {
       phases[i].push_back(static_cast<double>(frames[i].info.present_time_ns - frames[0].info.present_time_ns));
+    }
+    const auto [earliest, latest] = std::minmax_element(frames.begin(), frames.end(), [](const auto& a, const auto& b) {
+      return a.info.present_time_ns < b.info.present_time_ns;
+    });
+    const bool one_frame = std::all_of(frames.begin(), frames.end(),
+                                       [&](const auto& f) { return f.info.frame == frames[0].info.frame; });
+    if (spec.mode != node::SyncMode::Free && one_frame) {
+      present_spreads.push_back(static_cast<double>(latest->info.present_time_ns - earliest->info.present_time_ns) / 1e3);
     }
     if (frames[0].info.grid_period_ns > 0) grid_periods.push_back(static_cast<double>(frames[0].info.grid_period_ns));
     if (frames[0].info.budget_ns > 0) budgets.push_back(static_cast<double>(frames[0].info.budget_ns) / 1e6);
@@ -293,6 +301,7 @@ RunResult run_coherence(const RunSpec& spec) {
   std::sort(result.pixel_differences.rbegin(), result.pixel_differences.rend());
   if (spec.mode == node::SyncMode::Locked && !grid_periods.empty()) result.grid_hz = 1e9 / summarize(grid_periods).p50;
   if (!budgets.empty()) result.budget_ms = summarize(budgets).p50;
+  if (!present_spreads.empty()) result.present_spread_us = summarize(present_spreads);
   if (spec.mode == node::SyncMode::Free) {
     std::vector<double> node_phases;
     for (const auto& p : phases) node_phases.push_back(circular_mean(p, frame_ns));

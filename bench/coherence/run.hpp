@@ -31,6 +31,9 @@ struct RunSpec {
   int barrier_present_lead_ms = 5;  // aquapoold's: a swap release is presented this long after it
   std::uint64_t seed = 1;           // the grab instants'
   std::uint32_t extra_draw_ms = 0;  // added to the last node's draws: a slower member
+  // The nodes' --clock: auto takes this host's one clock as it is; estimate makes each
+  // node estimate it from pings, as nodes on other hosts must.
+  std::string clock = "auto";
   std::filesystem::path scene;
   std::optional<std::uint32_t> grid_count;  // for a fan_grid scene: = objects
   std::filesystem::path work_dir;  // logs of the children
@@ -51,6 +54,10 @@ struct RunResult {
   double grid_hz = 0;                         // locked: the grid the grabbed frames lay on (0: not locked)
   double budget_ms = 0;                       // locked: the median D the grabbed frames drew with
   double model_expected = 0;                  // free: out-of-sync grabs the δ/P model predicts from the phases
+  // Synced modes: per grab where every node shows the same frame, how far apart the
+  // nodes presented it (µs). The clock estimates' disagreement, plus any lateness: a
+  // grab that falls inside that spread sees the displays differ.
+  harness::Summary present_spread_us;
 };
 
 // Runs one measurement; throws std::runtime_error when a child fails to start, and

@@ -46,6 +46,9 @@ ClockResult measure(const std::string& host, std::uint16_t port, const std::stri
   o.token = token;
   o.client_name = "clock-bench";
   o.clock_interval = std::chrono::milliseconds(100);
+  // Both paths are on this host's one clock, which the client would take at offset 0:
+  // estimate anyway, as a client on another host must, so that the error shows.
+  o.clock_mode = client::ClockMode::Estimate;
   client::Client client(o);
   std::vector<double> errors, rtts;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);

@@ -2,11 +2,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <iterator>
 #include <vector>
 
 #include "client/dds/dds_call.hpp"
 #include "client/dds/dds_qos.hpp"
 #include "client/dds/take_samples.hpp"
+#include "protocol/clock_domain.hpp"
 #include "protocol/steady_clock.hpp"
 #include "sync_topics.h"
 
@@ -182,7 +185,13 @@ void SyncChannels::answer_requests() {
     const auto received = protocol::steady_now_ns();
     if (!rights_.authenticated(info.publication_handle, "clock request")) return;
     requesters.emplace_back(sample.requester);
-    replies.push_back({nullptr, nullptr, sample.ping, sample.t1, received, 0});
+    aquapool_dds_ClockReply reply{};
+    reply.ping = sample.ping;
+    reply.t1 = sample.t1;
+    reply.t2 = received;
+    const auto& domain = protocol::this_clock_domain();
+    std::copy(domain.begin(), domain.end(), reply.clock_domain);
+    replies.push_back(reply);
   });
   for (std::size_t i = 0; i < replies.size(); ++i) {
     replies[i].requester = requesters[i].data();
@@ -204,7 +213,9 @@ void SyncChannels::take_replies() {
     if (!info.valid_data || sample.requester != self_) return;
     const auto t4 = protocol::steady_now_ns();
     if (!rights_.authenticated(info.publication_handle, "clock reply")) return;
-    replies_[sample.ping] = {sample.t1, sample.t2, sample.t3, t4};
+    protocol::ClockDomain domain{};
+    std::copy(std::begin(sample.clock_domain), std::end(sample.clock_domain), domain.begin());
+    replies_[sample.ping] = {sample.t1, sample.t2, sample.t3, t4, protocol::same_clock(domain, protocol::this_clock_domain())};
   });
 }
 
@@ -220,7 +231,7 @@ ClockSample SyncChannels::clock_ping() {
   if (reference == self_) {
     // This participant's clock is the time base.
     const auto now = protocol::steady_now_ns();
-    return {now, now, now, now};
+    return {now, now, now, now, true};
   }
   const auto sequence = ++next_sequence_;
   lock.unlock();

@@ -68,6 +68,38 @@ TEST(ClockSyncTest, NegativeRoundTripIsDropped) {
   EXPECT_EQ(sync.estimate().samples, 0u);
 }
 
+// One clock: a queued leg would bias any estimate (here by 3 ms), but the offset is 0.
+TEST(ClockSyncTest, AServerOnThisClockIsAtOffsetZeroWhateverTheDelays) {
+  ClockSync sync;
+  ClockSample skewed = exchange(0, 0, 8 * kMs, 2 * kMs);
+  skewed.same_clock = true;
+  sync.add(skewed);
+  const auto estimate = sync.estimate();
+  EXPECT_EQ(estimate.offset_ns, 0);
+  EXPECT_TRUE(estimate.same_clock);
+  EXPECT_EQ(estimate.rtt_ns, 10 * kMs);
+}
+
+TEST(ClockSyncTest, EstimateModeEstimatesEvenOnOneClock) {
+  ClockSync sync(16, ClockMode::Estimate);
+  ClockSample skewed = exchange(0, 0, 8 * kMs, 2 * kMs);
+  skewed.same_clock = true;
+  sync.add(skewed);
+  EXPECT_EQ(sync.estimate().offset_ns, 3 * kMs);
+  EXPECT_FALSE(sync.estimate().same_clock);
+}
+
+// The newest pong speaks for the server: one that moved to another host is estimated.
+TEST(ClockSyncTest, AServerThatIsNoLongerOnThisClockIsEstimatedAgain) {
+  ClockSync sync;
+  ClockSample here = exchange(0, 0, kMs, kMs);
+  here.same_clock = true;
+  sync.add(here);
+  sync.add(exchange(10 * kMs, 42 * kMs, 2 * kMs, 2 * kMs));
+  EXPECT_EQ(sync.estimate().offset_ns, 42 * kMs);
+  EXPECT_FALSE(sync.estimate().same_clock);
+}
+
 TEST(ClockSyncTest, ResetForgetsEverything) {
   ClockSync sync;
   sync.add(exchange(0, kMs, kMs, kMs));

@@ -179,12 +179,25 @@ TEST_P(ClientTransportIntegrationTest, BadRequestsFailWithTheirCodeAndChangeNoth
   EXPECT_EQ(uniform_value(reader.reader(viewed).acquire()), 7.0f);
 }
 
-TEST_P(ClientTransportIntegrationTest, ClockOffsetOnOneHostIsSmall) {
+// One host, one CLOCK_MONOTONIC: the pong says so, and the offset is exactly 0.
+TEST_P(ClientTransportIntegrationTest, AServerOnThisHostIsKnownToBeOnTheSameClock) {
   auto options = options_for("clock", "node");
-  options.clock_interval = std::chrono::hours(1);  // the constructor's burst only: the estimate holds still
+  options.clock_interval = std::chrono::hours(1);
   Client client(options);
   const auto estimate = client.clock_estimate();
   ASSERT_GT(estimate.samples, 0u);
+  EXPECT_TRUE(estimate.same_clock);
+  EXPECT_EQ(estimate.offset_ns, 0);
+}
+
+TEST_P(ClientTransportIntegrationTest, ClockOffsetEstimatedOnOneHostIsSmall) {
+  auto options = options_for("clock", "node");
+  options.clock_interval = std::chrono::hours(1);  // the constructor's burst only: the estimate holds still
+  options.clock_mode = ClockMode::Estimate;  // as across hosts
+  Client client(options);
+  const auto estimate = client.clock_estimate();
+  ASSERT_GT(estimate.samples, 0u);
+  EXPECT_FALSE(estimate.same_clock);
   // One host, one CLOCK_MONOTONIC: the true offset is 0, and the fastest exchange
   // bounds the error by half its round trip. A wrong formula would be off by the
   // whole round trip or worse.

@@ -10,6 +10,7 @@ add_executable(protocol_test
   malformed_test.cpp
   error_test.cpp
   wire_types_test.cpp
+  clock_domain_test.cpp
 )
 target_link_libraries(protocol_test PRIVATE aquapool_protocol_samples aquapool_protocol GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(protocol_test PROPERTIES LABELS "unit")

@@ -44,7 +44,7 @@ std::vector<Envelope> all_messages() {
       {13, Update{6, 78, 1'700'000'000'000'000'001, 1'700'000'000'020'000'000, 3, {{4, 3, some_bytes(12, 3)}}}},
       {14, Snapshot{pool_info(6, "scene", PoolKind::Data), 11, 22, some_bytes(96, 4)}},
       {15, ClockPing{-1}},
-      {16, ClockPong{100, 200, 300}},
+      {16, ClockPong{100, 200, 300, counting_bytes<16>(40)}},
       {17, BarrierArrive{"wall", 1000, 79, 4}},
       {0, BarrierRelease{"wall", 1000, 78, 1'700'000'000'033'000'000, 3}},
       {18, ErrorMessage{ErrorCode::IndexOutOfRange, "elements 10..13 are outside pool 'scene' of 12 elements"}},
