@@ -13,11 +13,6 @@ using protocol::ProtocolError;
 
 constexpr std::uint32_t kGridPlanSize = 64;
 
-std::int64_t ceil_to(std::int64_t t, std::int64_t period) {
-  const std::int64_t s = t / period * period;
-  return s >= t ? s : s + period;
-}
-
 bool live_locked(const GridRule& rule, const NodeStatus& s, std::int64_t now_ns) {
   return s.sync == SyncMode::Locked && !s.stopped && s.written_at_ns >= now_ns - rule.live_within_ns;
 }
@@ -89,11 +84,11 @@ std::optional<GridPlan> replan(const GridRule& rule, std::span<const SlotStatus>
   for (const auto& [slot, s] : statuses) {
     if (live_locked(rule, s, now_ns)) lag = std::max(lag, s.update_lag_max_ns);
   }
-  const std::int64_t period = rule.base_period_ns * needed.multiple;
   GridPlan next;
   next.now = plan.next;  // the switch has passed: its grid is the one in force
   next.next = needed;
-  next.switch_at_ns = ceil_to(now_ns + std::max(rule.min_switch_delay_ns, 2 * lag), period);
+  next.switch_at_ns =
+      protocol::RateGrid(rule.fps, needed.multiple).first_at_or_after(now_ns + std::max(rule.min_switch_delay_ns, 2 * lag));
   next.planned_by = self;
   return next;
 }
@@ -101,9 +96,12 @@ std::optional<GridPlan> replan(const GridRule& rule, std::span<const SlotStatus>
 GridDecision decision_of(const GridRule& rule, const Grid& grid) {
   GridDecision d;
   d.grid = grid;
-  d.period_ns = rule.base_period_ns * grid.multiple;
-  const std::int64_t lag = rule.base_period_ns * grid.lag_multiple;
-  d.budget_ns = std::max(rule.budget_ns, d.period_ns + std::max(rule.budget_ns / 2, lag));
+  const protocol::RateGrid display(rule.fps);
+  d.period_ns = display.span_ns(grid.multiple);
+  // Whole display periods, each rounded up: never less than asked.
+  const auto periods = [&](std::int64_t ns) { return static_cast<std::uint32_t>(display.index_at_or_after(ns)); };
+  d.budget_periods = std::max(periods(rule.budget_ns), grid.multiple + std::max(periods(rule.budget_ns / 2), grid.lag_multiple));
+  d.budget_ns = display.span_ns(d.budget_periods);
   return d;
 }
 
@@ -115,10 +113,17 @@ void LockedGrid::on_plan(const GridPlan& plan) {
 GridSlot LockedGrid::next_slot(std::int64_t time_ns) const {
   std::lock_guard lock(mutex_);
   const GridDecision before = decision_of(rule_, plan_.now), after = decision_of(rule_, plan_.next);
-  if (time_ns >= plan_.switch_at_ns) return {ceil_to(time_ns, after.period_ns), after};
-  const std::int64_t slot = ceil_to(time_ns, before.period_ns);
-  if (slot >= plan_.switch_at_ns) return {plan_.switch_at_ns, after};
-  return {slot, before};
+  // A slot is a display instant; its T − D is the instant D periods before it.
+  const auto slot_at = [&](std::int64_t display_index, const GridDecision& grid) {
+    return GridSlot{display_.at(display_index), display_.at(display_index - grid.budget_periods), grid};
+  };
+  const auto first_on = [&](const GridDecision& grid, std::int64_t t) {
+    return protocol::RateGrid(rule_.fps, grid.grid.multiple).index_at_or_after(t) * grid.grid.multiple;
+  };
+  if (time_ns >= plan_.switch_at_ns) return slot_at(first_on(after, time_ns), after);
+  const std::int64_t index = first_on(before, time_ns);
+  if (display_.at(index) >= plan_.switch_at_ns) return slot_at(display_.index_at_or_after(plan_.switch_at_ns), after);
+  return slot_at(index, before);
 }
 
 }  // namespace aquapool::node

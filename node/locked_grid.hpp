@@ -1,8 +1,10 @@
 #pragma once
 // Locked mode's common grid (docs/SYNC.md, "locked"). Frames are presented at slots
-// of the server clock, multiples of a grid period that is a whole number of display
-// periods, so that the slowest live node makes every slot, and they draw the state
-// stamped a budget D before the slot, so that the state has reached every node.
+// of the server clock, every m-th instant of the display rate (protocol/rate_grid.hpp)
+// so that the slowest live node makes every slot, and they draw the state stamped a
+// budget D before the slot, so that the state has reached every node. D is a whole
+// number of display periods: T − D is itself a display instant, and a commit on a rate
+// that divides the display's falls exactly on it and is drawn.
 //
 // One live node — the locked node of the lowest status slot — writes the grid plan
 // to the node-grid pool: the grid in force, the grid to come and the slot it starts
@@ -19,13 +21,14 @@
 #include <span>
 
 #include "node/node_status.hpp"
+#include "protocol/rate_grid.hpp"
 
 namespace aquapool::node {
 
 inline constexpr std::string_view kNodeGridPool = protocol::kNodeGridPool;
 
 struct GridRule {
-  std::int64_t base_period_ns = 16'666'667;     // 1/fps
+  double fps = 60;                              // the display rate: the base grid
   std::int64_t budget_ns = 50'000'000;          // D as configured
   std::int64_t min_switch_delay_ns = 500'000'000;  // a plan's switch at least this far ahead
   std::int64_t live_within_ns = 3'000'000'000;  // a status older than this is a dead node's
@@ -69,11 +72,13 @@ std::optional<GridPlan> replan(const GridRule& rule, std::span<const SlotStatus>
 
 struct GridDecision {
   Grid grid;
-  std::int64_t period_ns = 0;
-  // D in force: a frame at slot T draws the newest state stamped ≤ T − D. A draw
-  // starts up to one period before T, and by then the state must be there: D is at
-  // least a period plus the larger of D/2 and the slowest live node's update lag.
-  std::int64_t budget_ns = 0;
+  std::int64_t period_ns = 0;  // nominal (the grid's own instants are exact)
+  // D in force, in display periods: a frame at slot T draws the newest state stamped
+  // ≤ T − D. A draw starts up to one period before T, and by then the state must be
+  // there: D is at least the configured D, and a period plus the larger of D/2 and the
+  // slowest live node's update lag.
+  std::uint32_t budget_periods = 0;
+  std::int64_t budget_ns = 0;  // the same D in ns
 
   bool operator==(const GridDecision&) const = default;
 };
@@ -82,6 +87,7 @@ GridDecision decision_of(const GridRule& rule, const Grid& grid);
 
 struct GridSlot {
   std::int64_t time_ns = 0;
+  std::int64_t stamp_limit_ns = 0;  // T − D: the state drawn is the newest stamped ≤ this
   GridDecision grid;
 };
 
@@ -89,7 +95,7 @@ struct GridSlot {
 // the render thread asks it for slots.
 class LockedGrid {
  public:
-  explicit LockedGrid(GridRule rule) : rule_(rule) {}
+  explicit LockedGrid(GridRule rule) : rule_(rule), display_(rule.fps) {}
 
   void on_plan(const GridPlan& plan);
   // The first slot at or after `time_ns`, with the grid it lies on.
@@ -98,6 +104,7 @@ class LockedGrid {
 
  private:
   GridRule rule_;
+  protocol::RateGrid display_;
   mutable std::mutex mutex_;
   GridPlan plan_;  // before any: the display's own grid
 };

@@ -23,7 +23,7 @@ FramePlan LockedScheduler::begin_frame() {
   FramePlan plan;
   plan.start_local_ns = start;
   plan.frame = frame_++;
-  plan.pick = {StatePick::Rule::StampedBefore, slot.time_ns - slot.grid.budget_ns, 0};
+  plan.pick = {StatePick::Rule::StampedBefore, slot.stamp_limit_ns, 0};
   plan.present_server_ns = slot.time_ns;
   plan.grid_period_ns = slot.grid.period_ns;
   plan.budget_ns = slot.grid.budget_ns;

@@ -250,7 +250,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   if (o.sync == SyncMode::Locked) {
     const auto budget_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(o.latency_budget).count();
     GridRule rule;
-    rule.base_period_ns = period_ns;
+    rule.fps = o.fps;
     rule.budget_ns = budget_ns;
     grid = std::make_shared<LockedGrid>(rule);
   }

@@ -264,8 +264,13 @@ RunResult run_coherence(const RunSpec& spec) {
     const auto [earliest, latest] = std::minmax_element(frames.begin(), frames.end(), [](const auto& a, const auto& b) {
       return a.info.present_time_ns < b.info.present_time_ns;
     });
-    const bool one_frame = std::all_of(frames.begin(), frames.end(),
-                                       [&](const auto& f) { return f.info.frame == frames[0].info.frame; });
+    // Barrier members number their frames alike; locked nodes count their own, so one
+    // slot's frames are those presented within half a display period of node 0's.
+    const bool one_frame = std::all_of(frames.begin(), frames.end(), [&](const auto& f) {
+      return spec.mode == node::SyncMode::Barrier
+                 ? f.info.frame == frames[0].info.frame
+                 : std::abs(static_cast<double>(f.info.present_time_ns - frames[0].info.present_time_ns)) < frame_ns / 2;
+    });
     if (spec.mode != node::SyncMode::Free && one_frame) {
       present_spreads.push_back(static_cast<double>(latest->info.present_time_ns - earliest->info.present_time_ns) / 1e3);
     }

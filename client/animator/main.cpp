@@ -16,6 +16,7 @@
 #include "client/client.hpp"
 #include "client/transport_cli.hpp"
 #include "pools/elements.hpp"
+#include "protocol/rate_grid.hpp"
 
 namespace {
 
@@ -56,15 +57,16 @@ int main(int argc, char** argv) {
     client::Client client(options);
     const auto pool = client.allocate(pool_name, protocol::PoolKind::Data, objects, element_floats * 4);
 
-    // Commits fall on multiples of the period in the server's clock, so every run at
-    // one rate samples the animation at the same phases.
-    const auto period_ns = static_cast<std::int64_t>(1e9 / rate_hz);
-    std::int64_t tick = client.server_now_ns() / period_ns + 1;
+    // Commits fall on the rate's instants of the server's clock, so every run at one
+    // rate samples the animation at the same phases, and locked nodes whose display
+    // rate the rate divides find a commit exactly at their slots (protocol/rate_grid.hpp).
+    const protocol::RateGrid ticks(rate_hz);
+    std::int64_t tick = ticks.index_at_or_after(client.server_now_ns() + 1);
     const std::int64_t end_ns = seconds > 0 ? client.server_now_ns() + static_cast<std::int64_t>(seconds * 1e9) : 0;
     std::vector<float> values(std::size_t{objects} * element_floats, 0.0f);
     std::uint64_t commits = 0;
     while (!stop_requested) {
-      const std::int64_t sample_ns = tick * period_ns;
+      const std::int64_t sample_ns = ticks.at(tick);
       if (end_ns != 0 && sample_ns > end_ns) break;
       const std::int64_t wait_ns = sample_ns - client.server_now_ns();
       if (wait_ns > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait_ns));
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
       ++commits;
       ++tick;
       // A late writer skips samples instead of bunching them up.
-      const std::int64_t behind = client.server_now_ns() / period_ns + 1;
+      const std::int64_t behind = ticks.index_at_or_after(client.server_now_ns() + 1);
       if (behind > tick) tick = behind;
     }
     spdlog::info("animator: {} commits to '{}' ({} fans at {} Hz)", commits, pool_name, objects, rate_hz);

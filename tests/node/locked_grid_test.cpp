@@ -5,16 +5,19 @@
 #include <vector>
 
 #include "protocol/error.hpp"
+#include "protocol/rate_grid.hpp"
 
 namespace aquapool::node {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kSec = 1'000 * kMs;
-const std::int64_t kBase = 16'666'667;
+const protocol::RateGrid kDisplay(60);
+// The k-th display instant, at exactly k / 60 s.
+std::int64_t display(std::int64_t k) { return kDisplay.at(k); }
 GridRule rule() {
   GridRule r;
-  r.base_period_ns = kBase;
+  r.fps = 60;
   r.budget_ns = 50 * kMs;
   return r;
 }
@@ -51,9 +54,30 @@ TEST(LockedGridTest, TheSlowestLiveLockedNodeSetsTheGrid) {
 }
 
 TEST(LockedGridTest, TheBudgetLeavesHalfOfDOrTheUpdateLagAfterADrawOnePeriodAhead) {
+  // In whole display periods, rounded up: D = 50 ms is 3, D/2 = 25 ms rounds to 2.
+  EXPECT_EQ(decision_of(rule(), {1, 1}).budget_periods, 3u);
   EXPECT_EQ(decision_of(rule(), {1, 1}).budget_ns, 50 * kMs);
-  EXPECT_EQ(decision_of(rule(), {4, 1}).budget_ns, 4 * kBase + 25 * kMs);
-  EXPECT_EQ(decision_of(rule(), {2, 3}).budget_ns, 2 * kBase + 3 * kBase) << "a lag longer than D/2";
+  EXPECT_EQ(decision_of(rule(), {4, 1}).budget_periods, 4u + 2u);
+  EXPECT_EQ(decision_of(rule(), {4, 1}).budget_ns, 100 * kMs);
+  EXPECT_EQ(decision_of(rule(), {2, 3}).budget_periods, 2u + 3u) << "a lag longer than D/2";
+  EXPECT_EQ(decision_of(rule(), {2, 3}).budget_ns, display(5));
+  GridRule odd = rule();
+  odd.budget_ns = 40 * kMs;
+  EXPECT_EQ(decision_of(odd, {1, 1}).budget_periods, 3u) << "40 ms is not a whole number of periods: 3 of them";
+}
+
+// The animator commits at 30 Hz on the same exact instants (rate_grid.hpp): the commit
+// due at a slot's T − D is the one drawn, however long the host has been up, so a
+// frame's state is D or D + one period old and never a commit period older.
+TEST(LockedGridTest, ACommitOnARateThatDividesTheDisplaysIsDrawnAtTheSlotItIsDueFor) {
+  const LockedGrid grid(rule());
+  const protocol::RateGrid commits(30);
+  for (const std::int64_t k : {std::int64_t{1}, std::int64_t{1'000'003}, std::int64_t{30} * 86'400 * 30}) {
+    const GridSlot slot = grid.next_slot(display(2 * k + 3) - 1);
+    EXPECT_EQ(slot.time_ns, display(2 * k + 3));
+    EXPECT_EQ(slot.stamp_limit_ns, commits.at(k)) << "commit " << k << ", " << k / 30 / 86'400 << " days up";
+    EXPECT_EQ(slot.time_ns - slot.stamp_limit_ns, 50 * kMs);
+  }
 }
 
 TEST(LockedGridTest, OnlyTheLowestLiveSlotPlansAndOnlyForAChange) {
@@ -65,7 +89,8 @@ TEST(LockedGridTest, OnlyTheLowestLiveSlotPlansAndOnlyForAChange) {
   EXPECT_EQ(plan->now, (Grid{1, 1}));
   EXPECT_EQ(plan->next, (Grid{3, 1}));
   EXPECT_EQ(plan->planned_by, 2u);
-  EXPECT_EQ(plan->switch_at_ns % (3 * kBase), 0) << "the switch is a slot of the new grid";
+  EXPECT_EQ(protocol::RateGrid(60, 3).first_at_or_after(plan->switch_at_ns), plan->switch_at_ns)
+      << "the switch is a slot of the new grid";
   EXPECT_GE(plan->switch_at_ns, now + rule().min_switch_delay_ns);
   EXPECT_FALSE(replan(rule(), statuses, plan, now + 5 * kSec, 2)) << "the plan already leads there";
 }
@@ -87,13 +112,15 @@ TEST(LockedGridTest, APlanWaitsForTheLastSwitchToStandAndReachesTheSlowestNodeFi
 
 TEST(LockedGridTest, SlotsFollowThePlanAndSwitchAtItsSlot) {
   LockedGrid grid(rule());
-  EXPECT_EQ(grid.next_slot(10 * kBase + 1).time_ns, 11 * kBase) << "before any plan: the display's grid";
-  const std::int64_t switch_at = 3000 * kBase;  // a multiple of 3 periods
+  EXPECT_EQ(grid.next_slot(display(10) + 1).time_ns, display(11)) << "before any plan: the display's grid";
+  EXPECT_EQ(grid.next_slot(display(11)).time_ns, display(11)) << "a slot at the instant asked is that slot";
+  const std::int64_t switch_at = display(3000);  // every third display instant
   grid.on_plan({{1, 1}, {3, 1}, switch_at, 0});
-  EXPECT_EQ(grid.next_slot(switch_at - 5 * kBase + 1).time_ns, switch_at - 4 * kBase);
-  EXPECT_EQ(grid.next_slot(switch_at - kBase + 1).time_ns, switch_at);
-  EXPECT_EQ(grid.next_slot(switch_at - kBase + 1).grid.grid.multiple, 3u);
-  EXPECT_EQ(grid.next_slot(switch_at + 1).time_ns, switch_at + 3 * kBase);
+  EXPECT_EQ(grid.next_slot(display(2995) + 1).time_ns, display(2996));
+  EXPECT_EQ(grid.next_slot(display(2999) + 1).time_ns, switch_at);
+  EXPECT_EQ(grid.next_slot(display(2999) + 1).grid.grid.multiple, 3u);
+  EXPECT_EQ(grid.next_slot(switch_at + 1).time_ns, display(3003));
+  EXPECT_EQ(grid.next_slot(switch_at + 1).stamp_limit_ns, display(3003 - 5)) << "D: 3 + 2 periods on that grid";
 }
 
 TEST(LockedGridTest, ANodeThatMissedAPlanAgreesFromNowOnWithOneThatSawEvery) {
@@ -101,15 +128,15 @@ TEST(LockedGridTest, ANodeThatMissedAPlanAgreesFromNowOnWithOneThatSawEvery) {
   // slot from now on, so a node that missed the middle one (a coalesced update)
   // holds the same slots as one that saw all three.
   LockedGrid every(rule()), missed(rule());
-  const GridPlan first{{1, 1}, {2, 1}, 600 * kBase, 0};
-  const GridPlan second{{2, 1}, {4, 1}, 1200 * kBase, 0};
-  const GridPlan third{{4, 1}, {3, 2}, 1800 * kBase, 0};
+  const GridPlan first{{1, 1}, {2, 1}, display(600), 0};
+  const GridPlan second{{2, 1}, {4, 1}, display(1200), 0};
+  const GridPlan third{{4, 1}, {3, 2}, display(1800), 0};
   every.on_plan(first);
   every.on_plan(second);
   every.on_plan(third);
   missed.on_plan(first);
   missed.on_plan(third);
-  for (std::int64_t t = 1300 * kBase; t < 2500 * kBase; t += 3 * kMs) {
+  for (std::int64_t t = display(1300); t < display(2500); t += 3 * kMs) {
     ASSERT_EQ(every.next_slot(t).time_ns, missed.next_slot(t).time_ns) << t;
     ASSERT_EQ(every.next_slot(t).grid, missed.next_slot(t).grid) << t;
   }

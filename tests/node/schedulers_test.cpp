@@ -15,6 +15,7 @@
 #include "node/barrier_scheduler.hpp"
 #include "node/free_scheduler.hpp"
 #include "node/locked_scheduler.hpp"
+#include "protocol/rate_grid.hpp"
 #include "server/barrier.hpp"
 
 namespace aquapool::node {
@@ -23,6 +24,9 @@ namespace {
 using testing::FakeFrameClock;
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kPeriod = 16'666'667;
+// Locked slots are the display's exact instants, k / 60 s (protocol/rate_grid.hpp).
+const protocol::RateGrid kDisplay(60);
+bool on_display_grid(std::int64_t t) { return kDisplay.first_at_or_after(t) == t; }
 
 PoolVersionPtr version(std::uint64_t v, std::int64_t stamp) {
   auto p = std::make_shared<PoolVersion>();
@@ -57,7 +61,7 @@ TEST(FreeSchedulerTest, ANodeThatFellBehindTakesUpThePaceWithoutABurst) {
 
 struct LockedFixture {
   FakeFrameClock clock{123 * kMs};  // the server clock is 123 ms ahead of this host's
-  LockedGrid grid{GridRule{kPeriod, 50 * kMs, 500 * kMs, 3'000 * kMs, 1'000 * kMs}};
+  LockedGrid grid{GridRule{60, 50 * kMs, 500 * kMs, 3'000 * kMs, 1'000 * kMs}};
   LockedScheduler scheduler{clock, grid};
 };
 
@@ -66,7 +70,7 @@ TEST(LockedSchedulerTest, FramesLieOnTheGridAndDrawTheStateStampedBeforeTheBudge
   std::int64_t previous = 0;
   for (int i = 0; i < 20; ++i) {
     const auto plan = f.scheduler.begin_frame();
-    EXPECT_EQ(plan.present_server_ns % kPeriod, 0) << "on the grid";
+    EXPECT_TRUE(on_display_grid(plan.present_server_ns)) << plan.present_server_ns << " is on the grid";
     EXPECT_GT(plan.present_server_ns, previous);
     EXPECT_EQ(plan.pick.rule, StatePick::Rule::StampedBefore);
     EXPECT_EQ(plan.pick.stamp_limit_ns, plan.present_server_ns - 50 * kMs);
@@ -100,7 +104,7 @@ TEST(LockedSchedulerTest, AFrameThatMissesItsSlotIsFollowedByTheNextSlotItCanMak
   const auto late = f.scheduler.end_frame(plan);
   EXPECT_LT(late, f.clock.local_now_ns()) << "its present time has passed: a missed present";
   const auto next = f.scheduler.begin_frame();
-  EXPECT_EQ(next.present_server_ns % kPeriod, 0) << "back on the grid, never off it";
+  EXPECT_TRUE(on_display_grid(next.present_server_ns)) << "back on the grid, never off it";
   EXPECT_GE(next.present_server_ns, f.clock.server_now_ns());
 }
 
@@ -109,10 +113,10 @@ TEST(LockedSchedulerTest, AFastAndASlowNodePresentAtTheSameSlotsAcrossAGridChang
   // node's needs move both to a grid of three periods.
   FakeFrameClock clock_a, clock_b;
   GridRule rule;
-  rule.base_period_ns = kPeriod;
+  rule.fps = 60;
   LockedGrid grid_a{rule}, grid_b{rule};
   LockedScheduler a(clock_a, grid_a), b(clock_b, grid_b);
-  const std::int64_t switch_at = (clock_a.server_now_ns() + 300 * kMs) / (3 * kPeriod) * (3 * kPeriod);
+  const std::int64_t switch_at = protocol::RateGrid(60, 3).first_at_or_after(clock_a.server_now_ns() + 300 * kMs);
   const GridPlan plan{{1, 1}, {3, 1}, switch_at, 0};
   grid_a.on_plan(plan);
   grid_b.on_plan(plan);
@@ -136,7 +140,7 @@ TEST(LockedSchedulerTest, AFastAndASlowNodePresentAtTheSameSlotsAcrossAGridChang
   for (auto t : slots_b) if (t > switch_at) after_b.push_back(t);
   ASSERT_GT(after_a.size(), 10u);
   EXPECT_EQ(after_a, after_b);
-  for (std::size_t i = 1; i < after_a.size(); ++i) EXPECT_EQ(after_a[i] - after_a[i - 1], 3 * kPeriod);
+  for (std::size_t i = 1; i < after_a.size(); ++i) EXPECT_EQ(after_a[i] - after_a[i - 1], 50 * kMs) << "3 / 60 s";
 }
 
 // The barrier's members on one synthetic timeline. A member's arrival carries its

@@ -11,6 +11,7 @@ add_executable(protocol_test
   error_test.cpp
   wire_types_test.cpp
   clock_domain_test.cpp
+  rate_grid_test.cpp
 )
 target_link_libraries(protocol_test PRIVATE aquapool_protocol_samples aquapool_protocol GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(protocol_test PROPERTIES LABELS "unit")
