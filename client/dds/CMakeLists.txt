@@ -8,7 +8,7 @@ target_include_directories(aquapool_dds_types PUBLIC $<TARGET_PROPERTY:aquapool_
 
 add_library(aquapool_client_dds STATIC
   barrier_view.cpp commit_assembler.cpp dds_call.cpp dds_entity.cpp dds_qos.cpp dds_transport.cpp dds_waitset.cpp
-  ranked_mutex.cpp sync_channels.cpp writer_credentials.cpp writer_rights.cpp)
+  ranked_mutex.cpp silence_watch.cpp sync_channels.cpp writer_credentials.cpp writer_rights.cpp)
 target_link_libraries(aquapool_client_dds
   PUBLIC aquapool_pools aquapool_protocol Threads::Threads
   PRIVATE aquapool_dds_types OpenSSL::Crypto spdlog::spdlog aquapool_warnings)

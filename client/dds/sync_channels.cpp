@@ -112,17 +112,18 @@ void SyncChannels::take_heartbeats() {
   take_samples<aquapool_dds_Heartbeat>(heartbeat_.reader, [&](const aquapool_dds_Heartbeat& sample,
                                                                const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    heard_[sample.member] = now;
+    heard_.heard(sample.member, now);
   });
 }
 
 void SyncChannels::lapse_silent(BarrierView& view, const std::string& group, std::uint64_t frame) {
-  const auto now = std::chrono::steady_clock::now();
-  for (const auto& [member, heard] : heard_) {
-    if (now - heard < kSilentAfter || !view.lapse_if_behind(member, frame)) continue;
-    spdlog::warn("DDS: barrier '{}' frame {}: member {} silent for {} ms, no longer waited for until it arrives again",
-                 group, frame, member,
-                 std::chrono::duration_cast<std::chrono::milliseconds>(now - heard).count());
+  for (const auto& [member, how_long] : heard_.silent(std::chrono::steady_clock::now())) {
+    if (!view.lapse_if_behind(member, frame)) continue;
+    using std::chrono::duration_cast, std::chrono::milliseconds;
+    spdlog::warn("DDS: barrier '{}' frame {}: member {} silent for {} ms (allowed {} ms), no longer waited for until it "
+                 "arrives again",
+                 group, frame, member, duration_cast<milliseconds>(how_long).count(),
+                 duration_cast<milliseconds>(heard_.allowance(member)).count());
   }
 }
 
@@ -142,7 +143,7 @@ void SyncChannels::take_arrivals() {
     // run in ten of DdsSyncIntegrationTest's kill case, the last member to join had
     // its heartbeats reach no one while its arrivals reached everyone (cause not yet
     // found), and a member never heard from can never fall silent.
-    heard_[sample.member] = std::chrono::steady_clock::now();
+    heard_.heard(sample.member, std::chrono::steady_clock::now());
     BarrierArrivalSample arrival{sample.member, sample.frame, sample.version, sample.expected, {}, std::nullopt};
     if (sample.released) {
       arrival.released = BarrierDecision{sample.released_frame, sample.released_version, sample.released_members, false};

@@ -28,6 +28,7 @@
 #include "client/dds/dds_qos.hpp"
 #include "client/dds/dds_waitset.hpp"
 #include "client/dds/ranked_mutex.hpp"
+#include "client/dds/silence_watch.hpp"
 #include "client/dds/writer_rights.hpp"
 #include "protocol/messages.hpp"
 
@@ -36,10 +37,9 @@ namespace aquapool::client::dds {
 class SyncChannels {
  public:
   // How often poll() must run: each run says this member is alive when due.
-  static constexpr std::chrono::milliseconds kHeartbeatEvery{20};
-  // A member silent this long is not waited for at a barrier (lapsed, re-admitted
-  // when it arrives again): it was killed, or its host is too busy to say otherwise.
-  static constexpr std::chrono::milliseconds kSilentAfter{150};
+  // A member silent for longer than its allowance (silence_watch.hpp) is not waited
+  // for at a barrier: lapsed, re-admitted when it arrives again.
+  static constexpr std::chrono::milliseconds kHeartbeatEvery{10};
 
   // Topics, readers and writers are made in `participant`, the writers with
   // `credentials` as USER_DATA, and the readers watched by `waitset`. They keep the
@@ -94,7 +94,7 @@ class SyncChannels {
   bool closed_ = false;
   std::map<std::string, BarrierView> groups_;
   std::map<std::string, BarrierDecision> last_release_;  // per group, for the next arrival
-  std::map<std::string, std::chrono::steady_clock::time_point> heard_;  // each member's newest heartbeat or arrival
+  SilenceWatch heard_;  // each member's heartbeats and arrivals
   std::chrono::steady_clock::time_point last_beat_{};
   std::set<std::string> candidates_;  // participants alive that offer a clock, this one included
   std::string announced_reference_;

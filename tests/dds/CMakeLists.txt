@@ -25,7 +25,7 @@ target_compile_definitions(dds_transport_test PRIVATE
 add_dependencies(dds_transport_test aquapool-dds-peer aquapool-dds-sync-peer)
 gtest_discover_tests(dds_transport_test PROPERTIES LABELS "integration")
 
-add_executable(dds_sync_unit_test barrier_view_test.cpp writer_credentials_test.cpp)
+add_executable(dds_sync_unit_test barrier_view_test.cpp silence_watch_test.cpp writer_credentials_test.cpp)
 target_link_libraries(dds_sync_unit_test PRIVATE aquapool_client_dds GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(dds_sync_unit_test PROPERTIES LABELS "unit")
 
