@@ -12,13 +12,16 @@ class FrameClock {
   virtual ~FrameClock() = default;
   // This host's steady clock, ns.
   virtual std::int64_t local_now_ns() const = 0;
-  // The server's clock as this node estimates it, ns (the grid and the barrier's
-  // present times are in it).
-  virtual std::int64_t server_now_ns() const = 0;
+  // The server's clock minus this host's as this node knows it, ns (the grid and the
+  // barrier's present times are in the server's clock).
+  virtual std::int64_t server_offset_ns() const = 0;
   virtual void sleep_until_local(std::int64_t local_ns) = 0;
 
-  std::int64_t to_local(std::int64_t server_ns) const { return server_ns - (server_now_ns() - local_now_ns()); }
-  std::int64_t to_server(std::int64_t local_ns) const { return local_ns + (server_now_ns() - local_now_ns()); }
+  std::int64_t server_now_ns() const { return local_now_ns() + server_offset_ns(); }
+  // From the offset alone, not from two clock reads a moment apart: nodes on one clock
+  // map one present time to the very same local instant.
+  std::int64_t to_local(std::int64_t server_ns) const { return server_ns - server_offset_ns(); }
+  std::int64_t to_server(std::int64_t local_ns) const { return local_ns + server_offset_ns(); }
 };
 
 }  // namespace aquapool::node

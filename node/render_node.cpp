@@ -147,7 +147,7 @@ class SteadyFrameClock : public FrameClock {
  public:
   explicit SteadyFrameClock(const client::Client& client) : client_(client) {}
   std::int64_t local_now_ns() const override { return aquapool::node::local_now_ns(); }
-  std::int64_t server_now_ns() const override { return client_.server_now_ns(); }
+  std::int64_t server_offset_ns() const override { return client_.clock_estimate().offset_ns; }
   void sleep_until_local(std::int64_t local_ns) override { aquapool::node::sleep_until_local(local_ns); }
 
  private:

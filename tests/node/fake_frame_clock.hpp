@@ -15,7 +15,7 @@ class FakeFrameClock : public FrameClock {
       : now_(start_ns), offset_(server_offset_ns) {}
 
   std::int64_t local_now_ns() const override { return now_; }
-  std::int64_t server_now_ns() const override { return now_ + offset_; }
+  std::int64_t server_offset_ns() const override { return offset_; }
   void sleep_until_local(std::int64_t local_ns) override { now_ = std::max(now_, local_ns); }
 
   void advance(std::int64_t ns) { now_ += ns; }
