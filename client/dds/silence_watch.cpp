@@ -8,7 +8,7 @@ void SilenceWatch::heard(const std::string& member, Clock::time_point at) {
   auto [it, first] = members_.try_emplace(member);
   Member& m = it->second;
   if (first) {
-    m.last = m.window_start = at;
+    m.first = m.last = m.window_start = at;
     return;
   }
   if (at < m.last) return;  // taken out of order: no gap to learn from
@@ -23,8 +23,8 @@ void SilenceWatch::heard(const std::string& member, Clock::time_point at) {
 }
 
 SilenceWatch::Clock::duration SilenceWatch::allowance(const Member& m) {
-  const Clock::duration quickest = kQuickest;
-  return std::max(quickest, kSlack * std::max(m.longest_gap, m.previous_longest_gap));
+  const Clock::duration least = m.last - m.first < kWindow ? Clock::duration{kUnlearned} : Clock::duration{kQuickest};
+  return std::max(least, kSlack * std::max(m.longest_gap, m.previous_longest_gap));
 }
 
 SilenceWatch::Clock::duration SilenceWatch::allowance(const std::string& member) const {

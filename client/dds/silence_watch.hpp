@@ -7,8 +7,9 @@
 // gaps are a heartbeat long and a killed member is let go after kQuickest, two frames
 // at 30 fps; on a host busy enough to hold a member up for 40 ms the allowance grows
 // to 120 ms, so that member is not let go while alive (that would make it present a
-// frame alone). A member never heard from is never silent: the barrier's timeout
-// covers it.
+// frame alone). Until a member has been heard for a whole window its gaps say little,
+// and it gets kUnlearned. A member never heard from is never silent: the barrier's
+// timeout covers it.
 //
 // No clock and no DDS: times are passed in. Not thread-safe; the owner locks.
 
@@ -23,6 +24,7 @@ class SilenceWatch {
  public:
   using Clock = std::chrono::steady_clock;
   static constexpr std::chrono::milliseconds kQuickest{60};
+  static constexpr std::chrono::milliseconds kUnlearned{150};
   static constexpr int kSlack = 3;
   static constexpr std::chrono::milliseconds kWindow{1000};
 
@@ -39,6 +41,7 @@ class SilenceWatch {
 
  private:
   struct Member {
+    Clock::time_point first{};
     Clock::time_point last{};
     Clock::time_point window_start{};
     Clock::duration longest_gap{};           // in the window now running

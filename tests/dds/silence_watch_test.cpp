@@ -37,8 +37,8 @@ TEST(SilenceWatchTest, AMemberHeldUpOnABusyHostGetsThreeTimesItsLongestRecentGap
   SilenceWatch w;
   beats(w, "busy", t0, t0 + 500ms, 10ms);
   w.heard("busy", t0 + 545ms);  // held up for 45 ms once
-  beats(w, "busy", t0 + 555ms, t0 + 900ms, 10ms);
-  const auto last = t0 + 895ms;
+  beats(w, "busy", t0 + 555ms, t0 + 1200ms, 10ms);
+  const auto last = t0 + 1195ms;
   EXPECT_EQ(w.allowance("busy"), Clock::duration{135ms});
   EXPECT_FALSE(is_silent(w, "busy", last + 130ms)) << "alive but slow: not let go";
   EXPECT_TRUE(is_silent(w, "busy", last + 136ms));
@@ -55,6 +55,16 @@ TEST(SilenceWatchTest, ALongGapIsForgottenAfterTwoQuietWindows) {
   EXPECT_EQ(w.allowance("a"), Clock::duration{60ms});
 }
 
+TEST(SilenceWatchTest, AMemberHeardForLessThanAWindowGetsTheUnlearnedAllowance) {
+  SilenceWatch w;
+  beats(w, "new", t0, t0 + 500ms, 10ms);
+  EXPECT_EQ(w.allowance("new"), Clock::duration{150ms});
+  EXPECT_FALSE(is_silent(w, "new", t0 + 500ms + 100ms)) << "a start-up stall is not a kill";
+  EXPECT_TRUE(is_silent(w, "new", t0 + 500ms + 151ms));
+  beats(w, "new", t0 + 510ms, t0 + 1s, 10ms);
+  EXPECT_EQ(w.allowance("new"), Clock::duration{60ms});
+}
+
 TEST(SilenceWatchTest, AMemberNeverHeardFromIsNeverSilentAndEachMemberHasItsOwnAllowance) {
   SilenceWatch w;
   EXPECT_TRUE(w.silent(t0 + 10s).empty());
@@ -67,10 +77,10 @@ TEST(SilenceWatchTest, AMemberNeverHeardFromIsNeverSilentAndEachMemberHasItsOwnA
 
 TEST(SilenceWatchTest, ASignTakenOutOfOrderTeachesNoGap) {
   SilenceWatch w;
-  w.heard("a", t0 + 100ms);
-  w.heard("a", t0);  // an arrival stamped before a heartbeat taken in the same poll
+  beats(w, "a", t0, t0 + 1s, 10ms);
+  w.heard("a", t0 + 1s - 5ms);  // an arrival stamped before a heartbeat taken in the same poll
   EXPECT_EQ(w.allowance("a"), Clock::duration{60ms});
-  EXPECT_FALSE(is_silent(w, "a", t0 + 150ms));
+  EXPECT_FALSE(is_silent(w, "a", t0 + 1s + 60ms));
 }
 
 }  // namespace
