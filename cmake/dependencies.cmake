@@ -9,6 +9,7 @@ find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(GTest REQUIRED)
 # The lit-object scene: HDR panoramas (OpenEXR; .hdr through stb) and meshes (assimp).
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   std::string prediction = "none";
   int stale_ms = 500;
   std::string clock = "auto";
+  std::string gl = "osmesa";
   client::add_transport_options(app, transport);
   app.add_option("--name", name, "client name (default: node-<display>)");
   app.add_option("--display", o.display, "element of the pipe pool this node shows")->capture_default_str();
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "velocity", "acceleration"}))->capture_default_str();
   app.add_option("--sensor-stale-ms", stale_ms, "head tracking: report a sensor silent this long as stale")
       ->check(CLI::Range(1, 600000))->capture_default_str();
+  app.add_option("--gl", gl, "osmesa | egl (a GPU through EGL's device platform, else Mesa's surfaceless)")
+      ->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   app.add_option("--clock", clock,
                  "auto: a server on this host's clock is at offset 0 | estimate: always from pings, as across hosts")
       ->check(CLI::IsMember({"auto", "estimate"}))->capture_default_str();
@@ -94,6 +97,7 @@ int main(int argc, char** argv) {
     o.width = w;
     o.height = h;
     o.sync = *node::sync_mode_from_name(sync);
+    o.gl = *render::gl_backend_from_name(gl);
     if (grid_count > 0) o.grid_count = grid_count;
     o.latency_budget = std::chrono::milliseconds(budget_ms);
     if (*status_slot_option) o.status_slot = status_slot;

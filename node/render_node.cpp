@@ -234,7 +234,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   StateHistory* primary = pool_names.empty() ? nullptr : histories.at(pool_names.front()).get();
 
   auto first_pipe = display.pipe();
-  auto context = render::create_offscreen_context(first_pipe.width, first_pipe.height);
+  auto context = render::create_offscreen_context(first_pipe.width, first_pipe.height, o.gl);
   std::unique_ptr<FrameTapWriter> tap;
   std::uint32_t tap_width = first_pipe.width, tap_height = first_pipe.height;
   // The ring holds 250 ms of frames, so a grabber reading late still finds the one a

@@ -13,12 +13,14 @@
 #include "client/client.hpp"
 #include "node/head_tracking.hpp"
 #include "node/sync_mode.hpp"
+#include "render/gl_context.hpp"
 
 namespace aquapool::node {
 
 struct NodeOptions {
   client::ClientOptions client;
   std::filesystem::path scene;
+  render::GlBackend gl = render::GlBackend::OsMesa;
   std::optional<std::uint32_t> grid_count;  // overrides the scene's fan_grid count
   std::uint32_t display = 0;                // element of the pipe pool this node shows
   std::string pipe_pool = "pipes";          // absent on the server, or empty: the scene's default view

@@ -31,6 +31,8 @@ add_library(aquapool_render
   objects/fan.cpp
   objects/mesh_object.cpp
   objects/street.cpp
+  egl_context.cpp
+  gl_context.cpp
   osmesa_context.cpp
   renderer.cpp
   scene_file.cpp
@@ -44,11 +46,11 @@ add_library(aquapool_render
   world.cpp
 )
 # pools is used for its element types only (projector, pipe, channel, eye). GL stays
-# private: no public header names it, so another back end can replace OSMesa. OpenEXR
+# private: no public header names it; OSMesa and EGL are the two back ends. OpenEXR
 # reads the lit-object scene's panoramas, assimp its meshes.
 target_link_libraries(aquapool_render
   PUBLIC aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OSMESA PkgConfig::OPENEXR PkgConfig::ASSIMP aquapool_warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::OPENEXR PkgConfig::ASSIMP aquapool_warnings)
 
 add_executable(aquapool-render aquapool_render_main.cpp)
 target_link_libraries(aquapool-render PRIVATE aquapool_render CLI11::CLI11 aquapool_warnings)

@@ -44,7 +44,7 @@ pools::PipeElement make_pipe(const std::string& eye, Size size) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Render one frame of an aquapool scene to a PNG"};
-  std::string scene_path, size_text = "800x600", out_path, eye = "mono", pool = "fan";
+  std::string scene_path, size_text = "800x600", out_path, eye = "mono", pool = "fan", gl = "osmesa";
   std::vector<float> angles{0.0f};
   std::uint32_t count = 0;
   std::uint64_t tick = 0;
@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
   app.add_option("--tick", tick, "simulation tick")->capture_default_str();
   app.add_option("--eye", eye, "mono, left, right, or stereo (side by side)")
       ->check(CLI::IsMember({"mono", "left", "right", "stereo"}))
+      ->capture_default_str();
+  app.add_option("--gl", gl, "osmesa | egl (a GPU through EGL's device platform, else Mesa's surfaceless)")
+      ->check(CLI::IsMember({"osmesa", "egl"}))
       ->capture_default_str();
   app.add_option("--out", out_path, "PNG to write")->required();
   CLI11_PARSE(app, argc, argv);
@@ -82,7 +85,7 @@ int main(int argc, char** argv) {
     // Stereo halves each show half the image, so the window is sized for one half.
     const std::uint32_t channel_width = pipe.channels[0].width;
     const pools::ProjectorElement projector = render::projector_for_view(world.scene().view, channel_width, size.height);
-    auto context = render::create_offscreen_context(size.width, size.height);
+    auto context = render::create_offscreen_context(size.width, size.height, *render::gl_backend_from_name(gl));
     const render::Image image = render::render_frame(*context, world, pipe, {&projector, 1});
     render::write_png(image, out_path);
   } catch (const std::exception& e) {

@@ -1,9 +1,10 @@
 #pragma once
 // The off-screen GL context, behind the smallest interface the renderer needs, so that
-// scenes, effects and the camera never see the back end. OSMesa is the one back end
-// today (osmesa_context.cpp is the only file that includes <GL/osmesa.h>); Mesa removed
-// OSMesa in 25.1, and an EGL surfaceless context with a framebuffer object can
-// implement this same interface.
+// scenes, effects and the camera never see the back end. Two back ends: OSMesa
+// (osmesa_context.cpp, the only file that includes <GL/osmesa.h>), the default while
+// Debian ships it, and EGL without a window, into a framebuffer object
+// (egl_context.cpp): a GPU through EGL's device platform, else Mesa's surfaceless
+// platform, which is what remains when OSMesa goes (Mesa removed it in 25.1).
 //
 // The context gives a compatibility-profile GL (fixed-function 1.x/2.1 calls work)
 // with an RGBA8 colour buffer and a 24-bit depth buffer.
@@ -11,6 +12,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string_view>
 
 #include "render/image.hpp"
 
@@ -34,10 +37,14 @@ class OffscreenContext {
   virtual Image read_pixels() = 0;
 };
 
-// The default back end (OSMesa, llvmpipe). Before the first context of the process is
-// created this sets LP_NUM_THREADS=1 unless the environment already sets it: one
-// rasterizer thread keeps frames bit-identical between processes (docs/RENDER.md).
-// Throws ContextError.
-std::unique_ptr<OffscreenContext> create_offscreen_context(std::uint32_t width, std::uint32_t height);
+enum class GlBackend { OsMesa, Egl };
+std::optional<GlBackend> gl_backend_from_name(std::string_view name);  // "osmesa", "egl"
+std::string_view gl_backend_name(GlBackend backend);
+
+// Before the first context of the process is created this sets LP_NUM_THREADS=1 unless
+// the environment already sets it: one llvmpipe rasterizer thread keeps frames
+// bit-identical between processes (docs/RENDER.md). Throws ContextError.
+std::unique_ptr<OffscreenContext> create_offscreen_context(std::uint32_t width, std::uint32_t height,
+                                                           GlBackend backend = GlBackend::OsMesa);
 
 }  // namespace aquapool::render

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "render/error.hpp"
-#include "render/gl_context.hpp"
+#include "render/gl_backends.hpp"
 
 namespace aquapool::render {
 
@@ -102,7 +102,7 @@ class OsMesaContext final : public OffscreenContext {
 
 }  // namespace
 
-std::unique_ptr<OffscreenContext> create_offscreen_context(std::uint32_t width, std::uint32_t height) {
+std::unique_ptr<OffscreenContext> create_osmesa_context(std::uint32_t width, std::uint32_t height) {
   return std::make_unique<OsMesaContext>(width, height);
 }
 

@@ -21,6 +21,7 @@ gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit")
 
 add_executable(render_gl_tests
   droplet_gl_test.cpp
+  egl_gl_test.cpp
   golden_gl_test.cpp
   render_gl_test.cpp
   snow_gl_test.cpp
