@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   int stale_ms = 500;
   std::string clock = "auto";
   std::string gl = "osmesa";
+  std::string present = "offscreen";
   client::add_transport_options(app, transport);
   app.add_option("--name", name, "client name (default: node-<display>)");
   app.add_option("--display", o.display, "element of the pipe pool this node shows")->capture_default_str();
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 600000))->capture_default_str();
   app.add_option("--gl", gl, "osmesa | egl (a GPU through EGL's device platform, else Mesa's surfaceless)")
       ->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
+  app.add_option("--present", present, "offscreen (the frame tap only) | window | fullscreen (an X11 window, GLFW)")
+      ->check(CLI::IsMember({"offscreen", "window", "fullscreen"}))->capture_default_str();
   app.add_option("--clock", clock,
                  "auto: a server on this host's clock is at offset 0 | estimate: always from pings, as across hosts")
       ->check(CLI::IsMember({"auto", "estimate"}))->capture_default_str();
@@ -98,6 +101,9 @@ int main(int argc, char** argv) {
     o.height = h;
     o.sync = *node::sync_mode_from_name(sync);
     o.gl = *render::gl_backend_from_name(gl);
+    o.present = present == "window"       ? node::Presentation::Window
+                : present == "fullscreen" ? node::Presentation::Fullscreen
+                                          : node::Presentation::Offscreen;
     if (grid_count > 0) o.grid_count = grid_count;
     o.latency_budget = std::chrono::milliseconds(budget_ms);
     if (*status_slot_option) o.status_slot = status_slot;
@@ -108,6 +114,7 @@ int main(int argc, char** argv) {
     o.barrier_timeout = std::chrono::milliseconds(barrier_timeout_ms);
     o.tracking.prediction = *tracking::prediction_from_name(prediction);
     o.tracking.stale_after = std::chrono::milliseconds(stale_ms);
+    if (o.present != node::Presentation::Offscreen) render::WindowContext::connect_display();
     o.client = client::client_options(transport);
     o.client.client_name = name.empty() ? "node-" + std::to_string(o.display) : name;
     o.client.role = "node";

@@ -234,7 +234,18 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   StateHistory* primary = pool_names.empty() ? nullptr : histories.at(pool_names.front()).get();
 
   auto first_pipe = display.pipe();
-  auto context = render::create_offscreen_context(first_pipe.width, first_pipe.height, o.gl);
+  // A window shows the frame; off screen, "presenting" is the time stamp in the tap.
+  std::unique_ptr<render::OffscreenContext> context;
+  render::WindowContext* window = nullptr;
+  if (o.present == Presentation::Offscreen) {
+    context = render::create_offscreen_context(first_pipe.width, first_pipe.height, o.gl);
+  } else {
+    auto opened = render::WindowContext::open(
+        first_pipe.width, first_pipe.height,
+        {.title = "aquapool " + o.client.client_name, .fullscreen = o.present == Presentation::Fullscreen});
+    window = opened.get();
+    context = std::move(opened);
+  }
   std::unique_ptr<FrameTapWriter> tap;
   std::uint32_t tap_width = first_pipe.width, tap_height = first_pipe.height;
   // The ring holds 250 ms of frames, so a grabber reading late still finds the one a
@@ -264,7 +275,8 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   std::deque<std::int64_t> recent_presents;  // the last second's, for the status's fps
   std::int64_t last_draw_ns = 0;
   std::uint64_t presented = 0;
-  for (; !stop && (o.frames == 0 || presented < o.frames) && (end_local == 0 || local_now_ns() < end_local);
+  for (; !stop && (o.frames == 0 || presented < o.frames) && (end_local == 0 || local_now_ns() < end_local) &&
+         !(window && window->close_requested());
        ++presented) {
     const FramePlan plan = scheduler->begin_frame();
     PoolVersionPtr drawn;
@@ -310,9 +322,11 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     last_draw_ns = drawn_at - draw_start;
     frame_times.add(drawn_at, drawn_at - plan.start_local_ns);
 
-    // A frame ready before its scheduled present is shown exactly then, as a display
-    // swaps on its vertical blank whenever this process wakes up; a late one is shown
-    // when it is ready (a missed swap). Without a schedule a frame is shown when drawn.
+    // Off screen, a frame ready before its scheduled present is shown exactly then, as
+    // a display swaps on its vertical blank whenever this process wakes up; a late one
+    // is shown when it is ready (a missed swap). A window is swapped at the scheduled
+    // time (slept for) or at once when late, and its frame is shown when the swap
+    // returned. Without a schedule a frame is shown when drawn.
     const std::int64_t scheduled = scheduler->end_frame(plan);
     const std::int64_t now = local_now_ns();
     if (scheduled != 0 && now > scheduled) {
@@ -323,7 +337,13 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     }
     FrameInfo info;
     info.frame = plan.frame;
-    info.present_time_ns = std::max(scheduled, now);
+    if (window) {
+      if (scheduled > now) sleep_until_local(scheduled);
+      window->swap();
+      info.present_time_ns = local_now_ns();
+    } else {
+      info.present_time_ns = std::max(scheduled, now);
+    }
     info.drawn_at_ns = drawn_at;
     info.grid_period_ns = plan.grid_period_ns;
     info.budget_ns = plan.budget_ns;

@@ -14,13 +14,19 @@
 #include "node/head_tracking.hpp"
 #include "node/sync_mode.hpp"
 #include "render/gl_context.hpp"
+#include "render/window_context.hpp"
 
 namespace aquapool::node {
+
+// Where a node's frames go: off screen (the frame tap only), a window, or fullscreen
+// on the X server's primary monitor (docs/DISPLAYS.md).
+enum class Presentation { Offscreen, Window, Fullscreen };
 
 struct NodeOptions {
   client::ClientOptions client;
   std::filesystem::path scene;
-  render::GlBackend gl = render::GlBackend::OsMesa;
+  render::GlBackend gl = render::GlBackend::OsMesa;  // off screen
+  Presentation present = Presentation::Offscreen;
   std::optional<std::uint32_t> grid_count;  // overrides the scene's fan_grid count
   std::uint32_t display = 0;                // element of the pipe pool this node shows
   std::string pipe_pool = "pipes";          // absent on the server, or empty: the scene's default view
