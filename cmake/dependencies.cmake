@@ -11,7 +11,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)  # the window test reads the X server's pixels
+# The window test and the coherence bench's screen grabber read the X server's pixels.
+pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
+pkg_check_modules(XEXT REQUIRED IMPORTED_TARGET xext)
 find_package(GTest REQUIRED)
 # The lit-object scene: HDR panoramas (OpenEXR; .hdr through stb) and meshes (assimp).
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
   std::string clock = "auto";
   std::string gl = "osmesa";
   std::string present = "offscreen";
+  std::vector<int> window_position;
   client::add_transport_options(app, transport);
   app.add_option("--name", name, "client name (default: node-<display>)");
   app.add_option("--display", o.display, "element of the pipe pool this node shows")->capture_default_str();
@@ -65,6 +68,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   app.add_option("--present", present, "offscreen (the frame tap only) | window | fullscreen (an X11 window, GLFW)")
       ->check(CLI::IsMember({"offscreen", "window", "fullscreen"}))->capture_default_str();
+  app.add_option("--window-position", window_position, "window: X Y of its top-left corner on the screen")
+      ->expected(2);
   app.add_option("--clock", clock,
                  "auto: a server on this host's clock is at offset 0 | estimate: always from pings, as across hosts")
       ->check(CLI::IsMember({"auto", "estimate"}))->capture_default_str();
@@ -104,6 +109,7 @@ int main(int argc, char** argv) {
     o.present = present == "window"       ? node::Presentation::Window
                 : present == "fullscreen" ? node::Presentation::Fullscreen
                                           : node::Presentation::Offscreen;
+    if (window_position.size() == 2) o.window_position = std::pair{window_position[0], window_position[1]};
     if (grid_count > 0) o.grid_count = grid_count;
     o.latency_budget = std::chrono::milliseconds(budget_ms);
     if (*status_slot_option) o.status_slot = status_slot;

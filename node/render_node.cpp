@@ -242,7 +242,9 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
   } else {
     auto opened = render::WindowContext::open(
         first_pipe.width, first_pipe.height,
-        {.title = "aquapool " + o.client.client_name, .fullscreen = o.present == Presentation::Fullscreen});
+        {.title = "aquapool " + o.client.client_name,
+         .fullscreen = o.present == Presentation::Fullscreen,
+         .position = o.window_position});
     window = opened.get();
     context = std::move(opened);
   }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "client/client.hpp"
 #include "node/head_tracking.hpp"
@@ -27,6 +28,7 @@ struct NodeOptions {
   std::filesystem::path scene;
   render::GlBackend gl = render::GlBackend::OsMesa;  // off screen
   Presentation present = Presentation::Offscreen;
+  std::optional<std::pair<int, int>> window_position;  // window: its top-left on the screen
   std::optional<std::uint32_t> grid_count;  // overrides the scene's fan_grid count
   std::uint32_t display = 0;                // element of the pipe pool this node shows
   std::string pipe_pool = "pipes";          // absent on the server, or empty: the scene's default view

@@ -74,11 +74,17 @@ class GlfwWindow final : public WindowContext {
     glfwWindowHint(GLFW_ALPHA_BITS, 8);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    // Hidden until placed, so that it never shows where the X server first put it.
+    glfwWindowHint(GLFW_VISIBLE, options.position && !options.fullscreen ? GLFW_FALSE : GLFW_TRUE);
     window_ = glfwCreateWindow(static_cast<int>(width), static_cast<int>(height), options.title.c_str(), monitor,
                                nullptr);
     if (window_ == nullptr) {
       throw ContextError("window: the X server refused a " + std::to_string(width) + "x" + std::to_string(height) +
                          " window with a GL 2.1 context (RGBA8, depth 24): " + glfw_error());
+    }
+    if (options.position && !options.fullscreen) {
+      glfwSetWindowPos(window_, options.position->first, options.position->second);
+      glfwShowWindow(window_);
     }
     width_ = width;
     height_ = height;

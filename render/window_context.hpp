@@ -11,7 +11,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "render/gl_context.hpp"
 
@@ -22,6 +24,7 @@ struct WindowOptions {
   bool fullscreen = false;  // on `monitor` at its current video mode (the size then is the monitor's)
   int monitor = 0;          // index in GLFW's monitor list; 0 is the primary
   bool vsync = true;        // swap interval 1: a swap lands on a vertical blank where the driver honours it
+  std::optional<std::pair<int, int>> position;  // the window's top-left on the screen; default: the X server's choice
 };
 
 class WindowContext : public OffscreenContext {

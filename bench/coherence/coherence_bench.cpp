@@ -90,6 +90,8 @@ void add_row(Table& table, const Row& r) {
                  s.budget_ms > 0 ? fixed(s.budget_ms, 1) : "-",
                  s.present_spread_us.count > 0 ? fixed(s.present_spread_us.p50, 1) : "-",
                  s.present_spread_us.count > 0 ? fixed(s.present_spread_us.max, 1) : "-",
+                 s.screen_grabs > 0 ? std::to_string(s.screen_out_of_sync) : "-",
+                 s.screen_grabs > 0 ? share(s.screen_agrees_with_taps, s.screen_grabs) : "-",
                  fixed(s.min_node_fps, 1), std::to_string(s.missing)});
 }
 
@@ -230,6 +232,8 @@ int run_coherence_bench(const CoherenceOptions& o) {
           spec.barrier_present_lead_ms = o.barrier_present_lead_ms.value_or(test == "S" ? 25 : 5);
           spec.extra_draw_ms = o.extra_draw_ms;
           spec.clock = o.clock;
+          spec.windows = o.present == "window";
+          spec.grab_screen = o.grab == "screen";
           spec.transport = o.transport;
           spec.scene = test == "C" ? o.scene.parent_path() / "fans-200.json" : o.scene;
           if (test == "C") spec.grid_count = n;
@@ -248,6 +252,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
   Table table({"test", "mode", "rate_hz", "objects", "grabs", "out_of_sync", "out_of_sync_min", "out_of_sync_max",
                "runs", "model_expected", "paper", "1_step", "2+_steps", "version_agree_%", "latency_p50_ms",
                "latency_p99_ms", "grid_hz", "locked_d_ms", "present_spread_p50_us", "present_spread_max_us",
+               "screen_out_of_sync", "screen_tap_agree_%",
                "min_node_fps", "missing"});
   for (std::size_t i = 0; i < specs.size(); ++i) {
     std::cerr << "[" << i + 1 << "/" << specs.size() << "] Test " << rows[i].test << ", " << rows[i].mode << ", "
@@ -312,6 +317,11 @@ harness::Command add_coherence_command(CLI::App& app) {
   command->add_option("--clock", options->clock,
                       "the nodes' clock: auto (this host's one clock) | estimate (from pings, as across hosts)")
       ->check(CLI::IsMember({"auto", "estimate"}))->capture_default_str();
+  command->add_option("--present", options->present, "offscreen | window (X11 windows side by side on $DISPLAY)")
+      ->check(CLI::IsMember({"offscreen", "window"}))->capture_default_str();
+  command->add_option("--grab", options->grab,
+                      "tap (the frame taps) | screen (the X screen at each instant as well; implies --present window)")
+      ->check(CLI::IsMember({"tap", "screen"}))->capture_default_str();
   command->add_flag("--quick", *quick, "Test B at 30 Hz only, every mode, one run: the README's main job");
   client::add_transport_choice(*command, options->transport);
   return {command,

@@ -32,6 +32,8 @@ struct CoherenceOptions {
   std::optional<std::uint64_t> seed;  // of the grab instants; default: a random one, printed
   std::uint32_t extra_draw_ms = 0;  // the last node draws this much slower
   std::string clock = "auto";       // the nodes' --clock: estimate, as nodes on several hosts
+  std::string present = "offscreen";  // window: the nodes in X11 windows side by side
+  std::string grab = "tap";           // screen: also read the X screen at each instant
   std::filesystem::path scene;      // default: scenes/fan.json of the source tree
   std::filesystem::path out_dir = "out/coherence";
   client::TransportFlags transport;  // dds: Tests B and S only (A and C place a server remotely)

@@ -14,6 +14,7 @@
 
 #include "bench/coherence/grab_instants.hpp"
 #include "bench/coherence/pixel_classifier.hpp"
+#include "bench/coherence/screen_grabber.hpp"
 #include "bench/harness/child_process.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/server_under_test.hpp"
@@ -201,6 +202,8 @@ RunResult run_coherence(const RunSpec& spec) {
   animator.log_file = (spec.work_dir / "animator.log").string();
   ChildProcess animator_process(animator);
 
+  std::unique_ptr<ScreenGrabber> grabber;
+  if (spec.grab_screen) grabber = std::make_unique<ScreenGrabber>(spec.nodes, spec.width, spec.height);
   std::vector<std::string> tap_names;
   std::vector<ChildProcess> nodes;
   for (std::uint32_t i = 0; i < spec.nodes; ++i) {
@@ -215,6 +218,10 @@ RunResult run_coherence(const RunSpec& spec) {
               "--log-level", "warn"};
     if (spec.grid_count) n.args.insert(n.args.end(), {"--grid-count", std::to_string(*spec.grid_count)});
     n.args.insert(n.args.end(), {"--status-slot", std::to_string(i), "--clock", spec.clock});
+    if (spec.windows || spec.grab_screen) {
+      const auto x = static_cast<int>(i * spec.width);
+      n.args.insert(n.args.end(), {"--present", "window", "--window-position", std::to_string(x), "0"});
+    }
     if (spec.extra_draw_ms > 0 && i + 1 == spec.nodes) {
       n.args.insert(n.args.end(), {"--extra-draw-ms", std::to_string(spec.extra_draw_ms)});
     }
@@ -243,6 +250,14 @@ RunResult run_coherence(const RunSpec& spec) {
   std::vector<double> grid_periods, budgets, present_spreads;
   std::ofstream disagreements(spec.work_dir / "out-of-sync-grabs.txt");
   for (const std::int64_t instant : instants) {
+    // The screen is read at the instant itself: a camera cannot look back.
+    std::optional<bool> screen_differs;
+    if (grabber) {
+      sleep_until_ns(instant);
+      const auto shots = grabber->grab();
+      screen_differs = false;
+      for (std::size_t i = 1; i < shots.size(); ++i) *screen_differs |= render::pixel_difference(shots[0], shots[i]) > 0;
+    }
     sleep_until_ns(instant + kCaptureMarginNs);
     std::vector<node::TappedFrame> frames;
     for (std::uint32_t i = 0; i < spec.nodes; ++i) {
@@ -255,6 +270,12 @@ RunResult run_coherence(const RunSpec& spec) {
     }
     if (frames.size() != spec.nodes) {
       result.missing += 1;
+      const auto newest = taps[frames.size()]->latest();
+      disagreements << "grab at " << instant << ": node " << frames.size() << " had no frame presented by then"
+                    << (newest ? "; its newest was presented " + std::to_string(newest->info.present_time_ns - instant) +
+                                     " ns after the instant"
+                               : "; it had none")
+                    << "\n";
       continue;
     }
     result.grabs += 1;
@@ -286,6 +307,11 @@ RunResult run_coherence(const RunSpec& spec) {
       }
       const auto a = frames[0].info.version, b = frames[i].info.version;
       worst_version_steps = std::max<std::size_t>(worst_version_steps, a > b ? a - b : b - a);
+    }
+    if (screen_differs) {
+      result.screen_grabs += 1;
+      result.screen_out_of_sync += *screen_differs ? 1u : 0u;
+      result.screen_agrees_with_taps += *screen_differs == (worst_pixels > 0) ? 1u : 0u;
     }
     if (worst_pixels > 0) {
       result.out_of_sync += 1;

@@ -34,6 +34,10 @@ struct RunSpec {
   // The nodes' --clock: auto takes this host's one clock as it is; estimate makes each
   // node estimate it from pings, as nodes on other hosts must.
   std::string clock = "auto";
+  // window: the nodes present in X11 windows side by side on $DISPLAY; grab_screen
+  // reads that screen at each instant too, as the paper's frame grabber did.
+  bool windows = false;
+  bool grab_screen = false;
   std::filesystem::path scene;
   std::optional<std::uint32_t> grid_count;  // for a fan_grid scene: = objects
   std::filesystem::path work_dir;  // logs of the children
@@ -58,6 +62,11 @@ struct RunResult {
   // nodes presented it (µs). The clock estimates' disagreement, plus any lateness: a
   // grab that falls inside that spread sees the displays differ.
   harness::Summary present_spread_us;
+  // grab_screen: grabs whose screen capture had the windows differ, and grabs where the
+  // screen and the taps said the same (both in step, or both not).
+  std::uint32_t screen_grabs = 0;
+  std::uint32_t screen_out_of_sync = 0;
+  std::uint32_t screen_agrees_with_taps = 0;
 };
 
 // Runs one measurement; throws std::runtime_error when a child fails to start, and

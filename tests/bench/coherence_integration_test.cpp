@@ -56,4 +56,46 @@ TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree
   std::filesystem::remove_all(out);
 }
 
+// The paper's set-up under Xvfb: the two nodes in windows side by side, the screen read
+// at each instant beside the taps. Checks that the screen grab happens and is counted,
+// not how often the windows agree (that is the bench's figure).
+TEST(CoherenceIntegrationTest, TheScreenGrabberReadsTheWindowsBesideTheTaps) {
+  if (!std::filesystem::exists("/usr/bin/Xvfb")) GTEST_SKIP() << "/usr/bin/Xvfb is not installed (Debian package xvfb)";
+  aquapool::test::Process xvfb({.argv = {"/usr/bin/Xvfb", "-displayfd", "1", "-screen", "0", "640x240x24", "-nolisten",
+                                         "tcp"}});
+  const std::string display = ":" + xvfb.next_line({.time = std::chrono::seconds(30)});
+  const auto out = std::filesystem::temp_directory_path() / ("aquapool-screen-" + std::to_string(getpid()));
+  const auto bench = aquapool::test::run({"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_BENCH, "coherence", "--tests",
+                                          "B", "--rates", "30", "--modes", "barrier", "--grabs", "20", "--repeats", "1",
+                                          "--width", "320", "--height", "240", "--grab", "screen", "--out",
+                                          out.string()},
+                                         kBenchRunBound);
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
+  const auto rows = read_csv(out / "coherence.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  const int grabs = std::stoi(rows[0].at("grabs"));
+  ASSERT_GT(grabs, 0) << bench.output;
+  EXPECT_LE(std::stoi(rows[0].at("screen_out_of_sync")), grabs);
+  const double agree = std::stod(rows[0].at("screen_tap_agree_%"));
+  EXPECT_GE(agree, 0.0);
+  EXPECT_LE(agree, 100.0);
+  std::filesystem::remove_all(out);
+}
+
+TEST(CoherenceIntegrationTest, AScreenTooSmallForTheWindowsIsNamedWithTheSizeItNeeds) {
+  if (!std::filesystem::exists("/usr/bin/Xvfb")) GTEST_SKIP() << "/usr/bin/Xvfb is not installed (Debian package xvfb)";
+  aquapool::test::Process xvfb({.argv = {"/usr/bin/Xvfb", "-displayfd", "1", "-screen", "0", "400x240x24", "-nolisten",
+                                         "tcp"}});
+  const std::string display = ":" + xvfb.next_line({.time = std::chrono::seconds(30)});
+  const auto bench = aquapool::test::run({"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_BENCH, "coherence", "--tests",
+                                          "B", "--rates", "30", "--modes", "barrier", "--grabs", "5", "--repeats", "1",
+                                          "--width", "320", "--height", "240", "--grab", "screen", "--out",
+                                          (std::filesystem::temp_directory_path() / "aquapool-screen-small").string()},
+                                         kBenchRunBound);
+  EXPECT_NE(bench.exit_code, 0);
+  EXPECT_NE(bench.output.find("the X screen is 400x240; 2 windows of 320x240 side by side need 640x240"),
+            std::string::npos)
+      << bench.output;
+}
+
 }  // namespace
