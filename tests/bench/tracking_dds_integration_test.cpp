@@ -22,7 +22,10 @@ TEST(TrackingDdsIntegrationTest, LockedModeShowsEveryHeadSampleNoSoonerThanTheLa
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-tracking-dds-" + std::to_string(getpid()));
   const auto bench = aquapool::test::run({AQUAPOOL_BENCH, "tracking", "--transport", "dds", "--dds-domain",
                                           std::to_string(aquapool::test::test_dds_domain()), "--modes", "locked",
-                                          "--seconds", "3", "--fps", "20", "--predictions", "none", "--horizons-ms",
+                                          // Long enough for the locked grid to come back from the wide one a
+                                          // node's first slow frames ask for (under a sanitizer, at load 6,
+                                          // 3 s gave no grab at all).
+                                          "--seconds", "8", "--fps", "20", "--predictions", "none", "--horizons-ms",
                                           "0", "--out", out.string()},
                                          kBenchRunBound);
   const auto& log = bench.output;
