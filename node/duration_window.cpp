@@ -38,4 +38,11 @@ std::uint32_t needed_multiple(std::int64_t p95_ns, std::int64_t base_period_ns, 
   return m;
 }
 
+std::uint32_t grid_multiple_for(std::int64_t p95_ns, std::int64_t longest_ns, std::int64_t base_period_ns,
+                                std::uint32_t current) {
+  std::uint32_t m = needed_multiple(p95_ns, base_period_ns, current);
+  while (longest_ns > static_cast<std::int64_t>(m) * base_period_ns) ++m;
+  return m;
+}
+
 }  // namespace aquapool::node

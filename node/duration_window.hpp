@@ -33,4 +33,11 @@ class DurationWindow {
 // soon as it is needed, and shrinks only once one less would hold twice the p95.
 std::uint32_t needed_multiple(std::int64_t p95_ns, std::int64_t base_period_ns, std::uint32_t current);
 
+// Locked mode's grid multiple for one node: needed_multiple of its frame times' p95,
+// and at least enough periods to hold its slowest frame of the last second. A locked
+// frame longer than its grid period is shown late, alone, and the tail a p95 leaves
+// out is where a busy host's late frames are (Test S: 30 nodes on two cores).
+std::uint32_t grid_multiple_for(std::int64_t p95_ns, std::int64_t longest_ns, std::int64_t base_period_ns,
+                                std::uint32_t current);
+
 }  // namespace aquapool::node

@@ -371,7 +371,8 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     status.drawn_version = info.version;
     status.frame_time_p95_ns = frame_times.p95_ns();
     status.fps = static_cast<float>(recent_presents.size());
-    status.grid_multiple = needed_multiple(status.frame_time_p95_ns, period_ns, status.grid_multiple);
+    status.grid_multiple =
+        grid_multiple_for(status.frame_time_p95_ns, frame_times.max_ns(), period_ns, status.grid_multiple);
     status.update_lag_max_ns = lag->max_ns();
     status.lag_multiple = needed_multiple(status.update_lag_max_ns, period_ns, status.lag_multiple);
     if (status_out.publisher) status_out.publisher->update(status);

@@ -39,5 +39,13 @@ TEST(DurationWindowTest, NeededMultipleGrowsAtOnceAndShrinksWithHysteresis) {
   }
 }
 
+TEST(DurationWindowTest, TheGridAlsoHoldsTheSlowestFrameOfTheLastSecond) {
+  const std::int64_t base = 16'666'667;
+  EXPECT_EQ(grid_multiple_for(10 * kMs, 16 * kMs, base, 1), 1u);
+  EXPECT_EQ(grid_multiple_for(10 * kMs, 17 * kMs, base, 1), 2u) << "one frame of 17 ms would be shown late";
+  EXPECT_EQ(grid_multiple_for(20 * kMs, 40 * kMs, base, 2), 3u) << "the p95 asks for 2, the slowest frame for 3";
+  EXPECT_EQ(grid_multiple_for(20 * kMs, 20 * kMs, base, 3), 3u) << "the p95's hysteresis still holds";
+}
+
 }  // namespace
 }  // namespace aquapool::node
