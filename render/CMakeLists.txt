@@ -33,6 +33,7 @@ add_library(aquapool_render
   objects/street.cpp
   egl_context.cpp
   gl_context.cpp
+  gl_readback.cpp
   osmesa_context.cpp
   renderer.cpp
   scene_file.cpp

@@ -26,8 +26,6 @@ namespace aquapool::render {
 
 namespace {
 
-constexpr std::size_t kBytesPerPixel = 4;
-
 std::string egl_error() {
   const EGLint code = eglGetError();
   char hex[16];
@@ -88,7 +86,7 @@ OpenedDisplay open_display() {
 class EglContext final : public OffscreenContext {
  public:
   EglContext(std::uint32_t width, std::uint32_t height) {
-    check_size(width, height);
+    check_context_size("EGL context", width, height);
     // As for OSMesa: one llvmpipe rasterizer thread keeps frames bit-identical.
     setenv("LP_NUM_THREADS", "1", 0);
     const auto opened = open_display();
@@ -141,7 +139,7 @@ class EglContext final : public OffscreenContext {
   }
 
   void resize(std::uint32_t width, std::uint32_t height) override {
-    check_size(width, height);
+    check_context_size("EGL context", width, height);
     make_current();
     width_ = width;
     height_ = height;
@@ -166,29 +164,10 @@ class EglContext final : public OffscreenContext {
 
   Image read_pixels() override {
     make_current();
-    glFinish();
-    std::vector<std::uint8_t> bottom_up(std::size_t{width_} * height_ * kBytesPerPixel);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_), GL_RGBA, GL_UNSIGNED_BYTE,
-                 bottom_up.data());
-    Image image(width_, height_);
-    const std::size_t row = std::size_t{width_} * kBytesPerPixel;
-    for (std::uint32_t y = 0; y < height_; ++y) {
-      const auto src = bottom_up.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row);
-      std::copy_n(src, row, image.bytes().begin() + static_cast<std::ptrdiff_t>(y * row));
-    }
-    return image;
+    return read_current_framebuffer(width_, height_);
   }
 
  private:
-  static void check_size(std::uint32_t width, std::uint32_t height) {
-    constexpr std::uint32_t kMaxSide = 16384;
-    if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide) {
-      throw ContextError("EGL context: size " + std::to_string(width) + "x" + std::to_string(height) +
-                         " must be between 1x1 and " + std::to_string(kMaxSide) + "x" + std::to_string(kMaxSide));
-    }
-  }
-
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
   GLuint framebuffer_ = 0;

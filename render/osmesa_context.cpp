@@ -15,8 +15,6 @@ namespace aquapool::render {
 namespace {
 
 constexpr std::size_t kBytesPerPixel = 4;
-// OSMesa's own limit (SWRAST_MAX_WIDTH/HEIGHT in Mesa 22).
-constexpr std::uint32_t kMaxSide = 16384;
 
 void pin_rasterizer_threads() {
   // llvmpipe reads LP_NUM_THREADS when its screen is created, i.e. with the first
@@ -24,18 +22,10 @@ void pin_rasterizer_threads() {
   setenv("LP_NUM_THREADS", "1", 0);
 }
 
-void check_size(std::uint32_t width, std::uint32_t height) {
-  if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide) {
-    throw ContextError("OSMesa context: size " + std::to_string(width) + "x" + std::to_string(height) +
-                       " must be between 1x1 and " + std::to_string(kMaxSide) + "x" +
-                       std::to_string(kMaxSide));
-  }
-}
-
 class OsMesaContext final : public OffscreenContext {
  public:
   OsMesaContext(std::uint32_t width, std::uint32_t height) {
-    check_size(width, height);
+    check_context_size("OSMesa context", width, height);
     pin_rasterizer_threads();
     const int attributes[] = {
         OSMESA_FORMAT, OSMESA_RGBA,
@@ -71,7 +61,7 @@ class OsMesaContext final : public OffscreenContext {
   }
 
   void resize(std::uint32_t width, std::uint32_t height) override {
-    check_size(width, height);
+    check_context_size("OSMesa context", width, height);
     width_ = width;
     height_ = height;
     buffer_.assign(std::size_t{width} * height * kBytesPerPixel, 0);
@@ -85,13 +75,7 @@ class OsMesaContext final : public OffscreenContext {
     make_current();
     glFinish();
     // OSMesa's buffer has its first row at the bottom (OSMESA_Y_UP defaults to 1).
-    Image image(width_, height_);
-    const std::size_t row = std::size_t{width_} * kBytesPerPixel;
-    for (std::uint32_t y = 0; y < height_; ++y) {
-      const auto src = buffer_.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row);
-      std::copy_n(src, row, image.bytes().begin() + static_cast<std::ptrdiff_t>(y * row));
-    }
-    return image;
+    return image_from_bottom_up(buffer_.data(), width_, height_);
   }
 
  private:

@@ -12,13 +12,12 @@
 #include <vector>
 
 #include "render/error.hpp"
+#include "render/gl_backends.hpp"
 #include "render/window_context.hpp"
 
 namespace aquapool::render {
 
 namespace {
-
-constexpr std::size_t kBytesPerPixel = 4;
 
 std::string glfw_error() {
   const char* text = nullptr;
@@ -44,10 +43,7 @@ void init_glfw() {
 class GlfwWindow final : public WindowContext {
  public:
   GlfwWindow(std::uint32_t width, std::uint32_t height, const WindowOptions& options) {
-    if (width == 0 || height == 0 || width > 16384 || height > 16384) {
-      throw ContextError("window: size " + std::to_string(width) + "x" + std::to_string(height) +
-                         " must be between 1x1 and 16384x16384");
-    }
+    check_context_size("window", width, height);
     setenv("LP_NUM_THREADS", "1", 0);  // as the off-screen back ends: bit-identical frames on llvmpipe
     init_glfw();
     GLFWmonitor* monitor = nullptr;
@@ -103,10 +99,7 @@ class GlfwWindow final : public WindowContext {
   }
 
   void resize(std::uint32_t width, std::uint32_t height) override {
-    if (width == 0 || height == 0 || width > 16384 || height > 16384) {
-      throw ContextError("window: size " + std::to_string(width) + "x" + std::to_string(height) +
-                         " must be between 1x1 and 16384x16384");
-    }
+    check_context_size("window", width, height);
     if (width != width_ || height != height_) {
       glfwSetWindowSize(window_, static_cast<int>(width), static_cast<int>(height));
       // The X server may take a moment, or refuse: draw into what the window now is.
@@ -124,19 +117,8 @@ class GlfwWindow final : public WindowContext {
 
   Image read_pixels() override {
     make_current();
-    glFinish();
-    std::vector<std::uint8_t> bottom_up(std::size_t{width_} * height_ * kBytesPerPixel);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_), GL_RGBA, GL_UNSIGNED_BYTE,
-                 bottom_up.data());
-    Image image(width_, height_);
-    const std::size_t row = std::size_t{width_} * kBytesPerPixel;
-    for (std::uint32_t y = 0; y < height_; ++y) {
-      const auto src = bottom_up.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row);
-      std::copy_n(src, row, image.bytes().begin() + static_cast<std::ptrdiff_t>(y * row));
-    }
-    return image;
+    glReadBuffer(GL_BACK);  // the frame about to be swapped
+    return read_current_framebuffer(width_, height_);
   }
 
   void swap() override {

@@ -61,8 +61,10 @@ TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree
 // not how often the windows agree (that is the bench's figure).
 TEST(CoherenceIntegrationTest, TheScreenGrabberReadsTheWindowsBesideTheTaps) {
   if (!std::filesystem::exists("/usr/bin/Xvfb")) GTEST_SKIP() << "/usr/bin/Xvfb is not installed (Debian package xvfb)";
+  // The display number on stdout; what Xvfb logs (numbers found taken) on stderr.
   aquapool::test::Process xvfb({.argv = {"/usr/bin/Xvfb", "-displayfd", "1", "-screen", "0", "640x240x24", "-nolisten",
-                                         "tcp"}});
+                                         "tcp"},
+                                .split_stderr = true});
   const std::string display = ":" + xvfb.next_line({.time = std::chrono::seconds(30)});
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-screen-" + std::to_string(getpid()));
   const auto bench = aquapool::test::run({"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_BENCH, "coherence", "--tests",
@@ -85,7 +87,8 @@ TEST(CoherenceIntegrationTest, TheScreenGrabberReadsTheWindowsBesideTheTaps) {
 TEST(CoherenceIntegrationTest, AScreenTooSmallForTheWindowsIsNamedWithTheSizeItNeeds) {
   if (!std::filesystem::exists("/usr/bin/Xvfb")) GTEST_SKIP() << "/usr/bin/Xvfb is not installed (Debian package xvfb)";
   aquapool::test::Process xvfb({.argv = {"/usr/bin/Xvfb", "-displayfd", "1", "-screen", "0", "400x240x24", "-nolisten",
-                                         "tcp"}});
+                                         "tcp"},
+                                .split_stderr = true});
   const std::string display = ":" + xvfb.next_line({.time = std::chrono::seconds(30)});
   const auto bench = aquapool::test::run({"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_BENCH, "coherence", "--tests",
                                           "B", "--rates", "30", "--modes", "barrier", "--grabs", "5", "--repeats", "1",

@@ -32,7 +32,11 @@ constexpr const char* kXvfb = "/usr/bin/Xvfb";
 // An X server of the test's own, on a display number it picks itself.
 class Xvfb {
  public:
-  Xvfb() : process_({.argv = {kXvfb, "-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"}}) {
+  // Xvfb writes the display number it took to stdout; what it logs (the numbers it
+  // found taken, on a host running other X servers) goes to stderr, kept apart.
+  Xvfb()
+      : process_({.argv = {kXvfb, "-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"},
+                  .split_stderr = true}) {
     display_ = ":" + process_.next_line({.time = 30s});
   }
   const std::string& display() const { return display_; }
