@@ -12,7 +12,6 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>

@@ -2,7 +2,6 @@
 
 #include <GL/osmesa.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <vector>

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string>
-#include <vector>
 
 #include "render/error.hpp"
 #include "render/gl_backends.hpp"

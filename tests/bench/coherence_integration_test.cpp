@@ -12,6 +12,7 @@
 
 #include "tests/bench/bench_output.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/xvfb.hpp"
 
 namespace {
 
@@ -60,12 +61,9 @@ TEST(CoherenceIntegrationTest, TestBRunsInEveryModeAndTheTwoClassificationsAgree
 // at each instant beside the taps. Checks that the screen grab happens and is counted,
 // not how often the windows agree (that is the bench's figure).
 TEST(CoherenceIntegrationTest, TheScreenGrabberReadsTheWindowsBesideTheTaps) {
-  if (!std::filesystem::exists("/usr/bin/Xvfb")) GTEST_SKIP() << "/usr/bin/Xvfb is not installed (Debian package xvfb)";
-  // The display number on stdout; what Xvfb logs (numbers found taken) on stderr.
-  aquapool::test::Process xvfb({.argv = {"/usr/bin/Xvfb", "-displayfd", "1", "-screen", "0", "640x240x24", "-nolisten",
-                                         "tcp"},
-                                .split_stderr = true});
-  const std::string display = ":" + xvfb.next_line({.time = std::chrono::seconds(30)});
+  if (!aquapool::test::Xvfb::installed()) GTEST_SKIP() << aquapool::test::Xvfb::kMissing;
+  const aquapool::test::Xvfb xvfb("640x240x24");
+  const std::string& display = xvfb.display();
   const auto out = std::filesystem::temp_directory_path() / ("aquapool-screen-" + std::to_string(getpid()));
   const auto bench = aquapool::test::run({"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_BENCH, "coherence", "--tests",
                                           "B", "--rates", "30", "--modes", "barrier", "--grabs", "20", "--repeats", "1",
@@ -85,11 +83,9 @@ TEST(CoherenceIntegrationTest, TheScreenGrabberReadsTheWindowsBesideTheTaps) {
 }
 
 TEST(CoherenceIntegrationTest, AScreenTooSmallForTheWindowsIsNamedWithTheSizeItNeeds) {
-  if (!std::filesystem::exists("/usr/bin/Xvfb")) GTEST_SKIP() << "/usr/bin/Xvfb is not installed (Debian package xvfb)";
-  aquapool::test::Process xvfb({.argv = {"/usr/bin/Xvfb", "-displayfd", "1", "-screen", "0", "400x240x24", "-nolisten",
-                                         "tcp"},
-                                .split_stderr = true});
-  const std::string display = ":" + xvfb.next_line({.time = std::chrono::seconds(30)});
+  if (!aquapool::test::Xvfb::installed()) GTEST_SKIP() << aquapool::test::Xvfb::kMissing;
+  const aquapool::test::Xvfb xvfb("400x240x24");
+  const std::string& display = xvfb.display();
   const auto bench = aquapool::test::run({"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_BENCH, "coherence", "--tests",
                                           "B", "--rates", "30", "--modes", "barrier", "--grabs", "5", "--repeats", "1",
                                           "--width", "320", "--height", "240", "--grab", "screen", "--out",

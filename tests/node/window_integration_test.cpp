@@ -21,30 +21,12 @@
 #include "tests/support/eventually.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/server_process.hpp"
+#include "tests/support/xvfb.hpp"
 
 namespace aquapool {
 namespace {
 
 using namespace std::chrono_literals;
-
-constexpr const char* kXvfb = "/usr/bin/Xvfb";
-
-// An X server of the test's own, on a display number it picks itself.
-class Xvfb {
- public:
-  // Xvfb writes the display number it took to stdout; what it logs (the numbers it
-  // found taken, on a host running other X servers) goes to stderr, kept apart.
-  Xvfb()
-      : process_({.argv = {kXvfb, "-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"},
-                  .split_stderr = true}) {
-    display_ = ":" + process_.next_line({.time = 30s});
-  }
-  const std::string& display() const { return display_; }
-
- private:
-  test::Process process_;
-  std::string display_;
-};
 
 // The pixels of the top-level window named `title`, top row first as RGBA; nullopt
 // while there is no such window yet.
@@ -84,8 +66,8 @@ std::optional<std::vector<std::uint8_t>> window_pixels(const std::string& displa
 }
 
 TEST(WindowIntegrationTest, AWindowNodeShowsTheFrameItsTapHolds) {
-  if (!std::filesystem::exists(kXvfb)) GTEST_SKIP() << kXvfb << " is not installed (Debian package xvfb)";
-  Xvfb x;
+  if (!test::Xvfb::installed()) GTEST_SKIP() << test::Xvfb::kMissing;
+  test::Xvfb x("640x480x24");
   test::ServerProcess server;
   auto o = test::client_options(server.port(), "admin", "window-test");
   client::Client writer(o);
