@@ -96,6 +96,17 @@ class Member {
     std::lock_guard lock(mutex_);
     return done_;
   }
+  // Whether everything the process wrote has been read: it exited and its output
+  // ended. Only then are arrivals() all it made.
+  bool drained() const {
+    std::lock_guard lock(mutex_);
+    return drained_;
+  }
+  // The newest frame it said it was arriving at (it says so before it arrives).
+  std::uint64_t newest_arrival() const {
+    std::lock_guard lock(mutex_);
+    return arrivals_.empty() ? 0 : arrivals_.back().frame;
+  }
   std::uint64_t newest_release() const {
     std::lock_guard lock(mutex_);
     return releases_.empty() ? 0 : releases_.back().frame;
@@ -133,6 +144,8 @@ class Member {
     } catch (const std::runtime_error&) {
       // The process exited (or was killed): nothing more to read.
     }
+    std::lock_guard lock(mutex_);
+    drained_ = true;
   }
 
   test::Process process_;
@@ -143,7 +156,30 @@ class Member {
   std::vector<Release> releases_;
   std::vector<Sample> samples_;
   bool done_ = false;
+  bool drained_ = false;
 };
+
+// Kills `member` and returns the newest frame it arrived at: no release of a later
+// frame may count it. Read from its own output once that has ended, not from the
+// survivors' output, which a loaded machine lets lag many frames behind.
+std::uint64_t kill_and_read_last_arrival(Member& member) {
+  member.kill_now();
+  EXPECT_TRUE(eventually("the killed member's output to end", [&] { return member.drained(); }, {.time = 10s}));
+  return member.newest_arrival();
+}
+
+// Every release of a frame after `last_arrival` counted the members without the
+// killed one; returns how many there were.
+std::size_t expect_releases_after_count(const Member& survivor, std::uint64_t last_arrival, std::uint32_t members) {
+  std::size_t after = 0;
+  for (const auto& r : survivor.releases()) {
+    if (r.frame <= last_arrival) continue;
+    ++after;
+    EXPECT_EQ(r.members, members) << survivor.guid() << ": release of frame " << r.frame << " (asked " << r.asked
+                                  << ") after the killed member's last arrival at " << last_arrival;
+  }
+  return after;
+}
 
 // A clock candidate that never answers a ping offers member "0", below every GUID in
 // hex, with valid credentials, so that every transport takes it as the reference.
@@ -222,28 +258,20 @@ TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadm
   ASSERT_TRUE(eventually("two members released for frame 30",
                          [&] { return a.newest_release() >= 30 && b.newest_release() >= 30; }, {.time = 120s}));
 
-  const auto killed_at = protocol::steady_now_ns();
-  c->kill_now();
-  const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
-  ASSERT_TRUE(eventually("the others 30 frames past the kill",
-                         [&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 30; },
+  const auto last_arrival = kill_and_read_last_arrival(*c);
+  ASSERT_TRUE(eventually("the others 30 frames past the killed member's last arrival",
+                         [&] { return std::min(a.newest_release(), b.newest_release()) >= last_arrival + 30; },
                          {.time = 120s}))
       << "the others stopped at " << a.newest_release() << " and " << b.newest_release() << "\n--- a's log:\n"
       << a.log() << "\n--- b's log:\n" << b.log();
   for (const auto* member : {&a, &b}) {
-    int waited_out = 0;
-    int without_c = 0;
-    for (const auto& r : member->releases()) {
-      if (r.at_ns < killed_at) continue;
-      if (r.members == 2) ++without_c;
-      // A wait of most of a timeout: the frame the kill interrupted, at most once.
-      if (r.elapsed_ms >= kTimeoutMs * 9 / 10) ++waited_out;
-    }
-    EXPECT_LE(waited_out, 1) << member->guid() << " waited out the timeout more than once";
-    // The group went on without c. Not that every one of the 30 releases after the kill
-    // counts two: in a clean-checkout run, 8 of them still counted three (the count of
-    // a release after a kill is open, see docs/DDS.md).
-    EXPECT_GT(without_c, 0) << member->guid() << ": no release after the kill without the killed member";
+    EXPECT_GE(expect_releases_after_count(*member, last_arrival, 2), 30u);
+    // A wait of most of a timeout: the frame the kill interrupted, at most once.
+    const auto releases = member->releases();
+    EXPECT_LE(std::count_if(releases.begin(), releases.end(),
+                            [](const Release& r) { return r.elapsed_ms >= kTimeoutMs * 9 / 10; }),
+              1)
+        << member->guid() << " waited out the timeout more than once";
   }
 
   const auto restarted_at = protocol::steady_now_ns();
@@ -280,25 +308,14 @@ TEST(DdsSyncIntegrationTest, AKilledMemberFallsSilentAndIsNotWaitedForLongBefore
   Member c(barrier_args(2, 0, kTimeoutMs));
   ASSERT_TRUE(eventually("two members released for frame 20",
                          [&] { return a.newest_release() >= 20 && b.newest_release() >= 20; }, {.time = 120s}));
-  c.kill_now();
-  const auto frame_at_kill = std::max(a.newest_release(), b.newest_release());
+  const auto last_arrival = kill_and_read_last_arrival(c);
   // Well short of the lease and the timeout: only the heartbeat's silence can do it.
-  ASSERT_TRUE(eventually("the others 20 frames past the kill",
-                         [&] { return std::min(a.newest_release(), b.newest_release()) >= frame_at_kill + 20; },
+  ASSERT_TRUE(eventually("the others 20 frames past the killed member's last arrival",
+                         [&] { return std::min(a.newest_release(), b.newest_release()) >= last_arrival + 20; },
                          {.time = 5s}))
       << "the others stopped at " << a.newest_release() << " and " << b.newest_release() << "\n--- a's log:\n"
       << a.log() << "\n--- b's log:\n" << b.log();
-  // Each survivor let the killed member go: some release after the kill counts only
-  // the two. (Not asserted of the newest release: in one run of about eight, both
-  // survivors' newest release still counted three, 20 frames after the kill — open,
-  // see docs/DDS.md.)
-  for (const auto* member : {&a, &b}) {
-    const auto releases = member->releases();
-    const bool let_go = std::any_of(releases.begin(), releases.end(), [&](const Release& r) {
-      return r.frame > frame_at_kill && r.members == 2;
-    });
-    EXPECT_TRUE(let_go) << member->guid() << ": no release after the kill without the killed member";
-  }
+  for (const auto* member : {&a, &b}) EXPECT_GE(expect_releases_after_count(*member, last_arrival, 2), 20u);
 }
 
 TEST(DdsSyncIntegrationTest, TheLowestGuidIsTheClockAndItsLeavingHandsOver) {
