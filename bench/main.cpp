@@ -26,6 +26,7 @@
 #include "bench/latency/tracking_bench.hpp"
 #include "bench/scenes/droplet_bench.hpp"
 #include "bench/scenes/ibl_bench.hpp"
+#include "bench/scenes/present_cost_bench.hpp"
 #include "bench/scenes/snow_bench.hpp"
 
 int main(int argc, char** argv) {
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
       scenes::add_snow_command(app),
       scenes::add_irradiance_command(app),
       scenes::add_ibl_command(app),
+      scenes::add_present_cost_command(app),
       faults::add_faults_command(app),
       faults::add_soak_command(app),
       faults::add_badclients_command(app),

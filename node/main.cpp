@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"offscreen", "window", "fullscreen"}))->capture_default_str();
   app.add_option("--window-position", window_position, "window: X Y of its top-left corner on the screen")
       ->expected(2);
+  app.add_option("--swap-group", o.swap_group,
+                 "window: join this hardware swap group and its barrier (GLX_NV_swap_group; 0: none)")
+      ->capture_default_str();
   app.add_option("--clock", clock,
                  "auto: a server on this host's clock is at offset 0 | estimate: always from pings, as across hosts")
       ->check(CLI::IsMember({"auto", "estimate"}))->capture_default_str();
@@ -109,6 +112,10 @@ int main(int argc, char** argv) {
     o.present = present == "window"       ? node::Presentation::Window
                 : present == "fullscreen" ? node::Presentation::Fullscreen
                                           : node::Presentation::Offscreen;
+    if (o.swap_group > 0 && o.present == node::Presentation::Offscreen) {
+      throw std::invalid_argument("--swap-group " + std::to_string(o.swap_group) +
+                                  " needs --present window or fullscreen: a swap group swaps a window");
+    }
     if (window_position.size() == 2) o.window_position = std::pair{window_position[0], window_position[1]};
     if (grid_count > 0) o.grid_count = grid_count;
     o.latency_budget = std::chrono::milliseconds(budget_ms);

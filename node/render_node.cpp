@@ -244,8 +244,12 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
         first_pipe.width, first_pipe.height,
         {.title = "aquapool " + o.client.client_name,
          .fullscreen = o.present == Presentation::Fullscreen,
-         .position = o.window_position});
+         .position = o.window_position,
+         .swap_group = o.swap_group});
     window = opened.get();
+    spdlog::info("node: a window{}; frames are stamped {}",
+                 o.swap_group > 0 ? " in swap group " + std::to_string(o.swap_group) : std::string(),
+                 render::describe(window->present_stamp()));
     context = std::move(opened);
   }
   std::unique_ptr<FrameTapWriter> tap;
@@ -341,8 +345,12 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     info.frame = plan.frame;
     if (window) {
       if (scheduled > now) sleep_until_local(scheduled);
-      window->swap();
-      info.present_time_ns = local_now_ns();
+      const auto stamped_by = window->present_stamp();
+      info.present_time_ns = window->swap();
+      if (window->present_stamp() != stamped_by) {
+        spdlog::warn("node: the driver's vertical-blank time is not on CLOCK_MONOTONIC; frames are stamped {} from now on",
+                     render::describe(window->present_stamp()));
+      }
     } else {
       info.present_time_ns = std::max(scheduled, now);
     }

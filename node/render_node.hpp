@@ -29,6 +29,7 @@ struct NodeOptions {
   render::GlBackend gl = render::GlBackend::OsMesa;  // off screen
   Presentation present = Presentation::Offscreen;
   std::optional<std::pair<int, int>> window_position;  // window: its top-left on the screen
+  unsigned swap_group = 0;  // window: > 0 joins this hardware swap group (GLX_NV_swap_group)
   std::optional<std::uint32_t> grid_count;  // overrides the scene's fan_grid count
   std::uint32_t display = 0;                // element of the pipe pool this node shows
   std::string pipe_pool = "pipes";          // absent on the server, or empty: the scene's default view

@@ -52,7 +52,7 @@ add_library(aquapool_render
 # reads the lit-object scene's panoramas, assimp its meshes.
 target_link_libraries(aquapool_render
   PUBLIC aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW PkgConfig::OPENEXR PkgConfig::ASSIMP aquapool_warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW PkgConfig::X11 PkgConfig::OPENEXR PkgConfig::ASSIMP aquapool_warnings)
 
 add_executable(aquapool-render aquapool_render_main.cpp)
 target_link_libraries(aquapool-render PRIVATE aquapool_render CLI11::CLI11 aquapool_warnings)

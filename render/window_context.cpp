@@ -5,8 +5,11 @@
 #define GLFW_EXPOSE_NATIVE_X11
 #include <GLFW/glfw3native.h>
 #include <GL/gl.h>
+#include <GL/glx.h>
+#include <GL/glxext.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <string>
 
@@ -37,6 +40,41 @@ void init_glfw() {
     return true;
   }();
   (void)initialised;
+}
+
+std::int64_t monotonic_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// A GLX extension function, through GLFW's loader (glXGetProcAddressARB of the libGL
+// it opened), so that this library links no libGL of its own beside OSMesa's.
+template <typename Function>
+Function glx_function(const char* name) {
+  return reinterpret_cast<Function>(glfwGetProcAddress(name));
+}
+
+// Joins `group` and binds it to barrier 1, as NVIDIA's Quadro Sync documentation
+// describes for one frame-locked wall. Throws ContextError naming what the X server
+// lacks.
+void join_swap_group(Display* display, GLXDrawable drawable, unsigned group) {
+  const std::string what = "window: --swap-group " + std::to_string(group);
+  if (glfwExtensionSupported("GLX_NV_swap_group") == GLFW_FALSE) {
+    throw ContextError(what + " needs GLX_NV_swap_group, which this X server does not offer (NVIDIA Quadro/RTX "
+                       "with a Sync board); run without it to synchronise by the barrier alone");
+  }
+  const auto query_max = glx_function<PFNGLXQUERYMAXSWAPGROUPSNVPROC>("glXQueryMaxSwapGroupsNV");
+  const auto join = glx_function<PFNGLXJOINSWAPGROUPNVPROC>("glXJoinSwapGroupNV");
+  const auto bind = glx_function<PFNGLXBINDSWAPBARRIERNVPROC>("glXBindSwapBarrierNV");
+  if (!query_max || !join || !bind) throw ContextError(what + ": GLX_NV_swap_group is offered but its functions are not");
+  GLuint max_groups = 0, max_barriers = 0;
+  if (query_max(display, DefaultScreen(display), &max_groups, &max_barriers) == False || group > max_groups) {
+    throw ContextError(what + ": this X server has " + std::to_string(max_groups) + " swap group(s)");
+  }
+  if (join(display, drawable, group) == False) throw ContextError(what + ": glXJoinSwapGroupNV refused the window");
+  if (max_barriers > 0 && bind(display, group, 1) == False) {
+    throw ContextError(what + ": glXBindSwapBarrierNV refused barrier 1");
+  }
 }
 
 class GlfwWindow final : public WindowContext {
@@ -85,6 +123,11 @@ class GlfwWindow final : public WindowContext {
     height_ = height;
     make_current();
     glfwSwapInterval(options.vsync ? 1 : 0);
+    display_ = glfwGetX11Display();
+    if (options.swap_group > 0) join_swap_group(display_, glfwGetX11Window(window_), options.swap_group);
+    if (glfwExtensionSupported("GLX_OML_sync_control") == GLFW_TRUE) {
+      wait_for_sbc_ = glx_function<PFNGLXWAITFORSBCOMLPROC>("glXWaitForSbcOML");
+    }
   }
 
   ~GlfwWindow() override {
@@ -93,6 +136,10 @@ class GlfwWindow final : public WindowContext {
   }
 
   void make_current() override {
+    // Released first: an OSMesa context made current in between (a process drawing
+    // with both) bypasses GLVND, which would still take the window's context for the
+    // current one and skip the rebinding.
+    glfwMakeContextCurrent(nullptr);
     glfwMakeContextCurrent(window_);
     if (glfwGetCurrentContext() != window_) throw ContextError("window: cannot make its context current: " + glfw_error());
   }
@@ -120,9 +167,21 @@ class GlfwWindow final : public WindowContext {
     return read_current_framebuffer(width_, height_);
   }
 
-  void swap() override {
+  std::int64_t swap() override {
+    const std::int64_t before = monotonic_now_ns();
     glfwSwapBuffers(window_);
+    std::int64_t shown = 0;
+    if (wait_for_sbc_) shown = vblank_of_last_swap(before);
+    if (shown == 0) {
+      XSync(display_, False);  // the server has drawn the swapped pixels once it answers
+      shown = monotonic_now_ns();
+    }
     glfwPollEvents();  // keeps the window answering the X server
+    return shown;
+  }
+
+  PresentStamp present_stamp() const override {
+    return wait_for_sbc_ ? PresentStamp::Vblank : PresentStamp::ServerSync;
   }
 
   bool close_requested() override { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
@@ -130,11 +189,33 @@ class GlfwWindow final : public WindowContext {
   unsigned long x11_window() const override { return glfwGetX11Window(window_); }
 
  private:
+  // The UST of the swap just issued, in ns, once it completed; 0 (and no more OML) if
+  // the driver's UST is not CLOCK_MONOTONIC in microseconds, as the OML spec leaves
+  // open and Mesa and NVIDIA's drivers use: a stamp before the swap was asked for or
+  // after now cannot be the vertical blank it landed on.
+  std::int64_t vblank_of_last_swap(std::int64_t asked_at) {
+    std::int64_t ust = 0, msc = 0, sbc = 0;
+    if (wait_for_sbc_(display_, glfwGetX11Window(window_), 0, &ust, &msc, &sbc) == False) return 0;
+    const std::int64_t shown = ust * 1000;
+    if (shown + 1'000'000 < asked_at || shown > monotonic_now_ns()) {
+      wait_for_sbc_ = nullptr;
+      return 0;
+    }
+    return std::max(shown, asked_at);
+  }
+
   GLFWwindow* window_ = nullptr;
+  Display* display_ = nullptr;
+  PFNGLXWAITFORSBCOMLPROC wait_for_sbc_ = nullptr;
   std::uint32_t width_ = 0, height_ = 0;
 };
 
 }  // namespace
+
+std::string_view describe(PresentStamp stamp) {
+  return stamp == PresentStamp::Vblank ? "at the vertical blank (GLX_OML_sync_control)"
+                                       : "when the X server took the swap (no GLX_OML_sync_control)";
+}
 
 void WindowContext::connect_display() { init_glfw(); }
 

@@ -65,22 +65,37 @@ std::optional<std::vector<std::uint8_t>> window_pixels(const std::string& displa
   return pixels;
 }
 
+// A pool server holding one fan state, held still (every frame a node draws of it is
+// the same), and the command line of a window node on `display` that shows it.
+class WindowNodeSetUp {
+ public:
+  WindowNodeSetUp() {
+    client::Client writer(test::client_options(server_.port(), "admin", "window-test"));
+    const auto fan = writer.allocate("fan", protocol::PoolKind::Data, 1);
+    std::vector<float> angle(16, 0.0f);
+    angle[0] = 30.0f;
+    writer.write_element(fan, 0, pools::encode_floats(angle));
+  }
+
+  std::vector<std::string> node_argv(const std::string& display, std::vector<std::string> extra) const {
+    std::vector<std::string> argv = {"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_NODE, "--server",
+                                     "127.0.0.1:" + std::to_string(server_.port()), "--scene",
+                                     AQUAPOOL_SOURCE_DIR "/scenes/fan.json", "--pipe-pool", "", "--size", "320x240",
+                                     "--present", "window", "--name", "window-node"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  }
+
+ private:
+  test::ServerProcess server_;
+};
+
 TEST(WindowIntegrationTest, AWindowNodeShowsTheFrameItsTapHolds) {
   if (!test::Xvfb::installed()) GTEST_SKIP() << test::Xvfb::kMissing;
   test::Xvfb x("640x480x24");
-  test::ServerProcess server;
-  auto o = test::client_options(server.port(), "admin", "window-test");
-  client::Client writer(o);
-  const auto fan = writer.allocate("fan", protocol::PoolKind::Data, 1);
-  std::vector<float> angle(16, 0.0f);
-  angle[0] = 30.0f;  // one state, held still: every frame the node draws is the same
-  writer.write_element(fan, 0, pools::encode_floats(angle));
-
+  const WindowNodeSetUp room;
   const std::string tap = node::tap_name(std::to_string(getpid()), "window");
-  test::Process node({.argv = {"/usr/bin/env", "DISPLAY=" + x.display(), AQUAPOOL_NODE, "--server",
-                               "127.0.0.1:" + std::to_string(server.port()), "--scene",
-                               AQUAPOOL_SOURCE_DIR "/scenes/fan.json", "--pipe-pool", "", "--size", "320x240",
-                               "--present", "window", "--name", "window-node", "--tap", tap, "--seconds", "60"}});
+  test::Process node({.argv = room.node_argv(x.display(), {"--tap", tap, "--seconds", "60"})});
   std::optional<node::TappedFrame> tapped;
   std::optional<std::vector<std::uint8_t>> shown;
   const bool same = test::eventually(
@@ -101,7 +116,31 @@ TEST(WindowIntegrationTest, AWindowNodeShowsTheFrameItsTapHolds) {
   std::size_t differing = 0;
   for (std::size_t i = 0; i < shown->size() && i < tapped->rgba.size(); ++i) differing += (*shown)[i] != tapped->rgba[i];
   EXPECT_TRUE(same) << differing << " of " << shown->size() << " bytes differ";
+  // The stamp is when the X server had the swap, after the frame's drawing ended.
+  EXPECT_GE(tapped->info.present_time_ns, tapped->info.drawn_at_ns);
   EXPECT_EQ(node.stop(), 0) << node.output();
+  // Xvfb offers no GLX_OML_sync_control: the node says how it stamps instead.
+  EXPECT_NE(node.output().find("frames are stamped when the X server took the swap"), std::string::npos)
+      << node.output();
+}
+
+TEST(WindowIntegrationTest, ASwapGroupTheXServerDoesNotOfferIsNamedAndTheNodeExitsNonZero) {
+  if (!test::Xvfb::installed()) GTEST_SKIP() << test::Xvfb::kMissing;
+  test::Xvfb x("640x480x24");
+  const WindowNodeSetUp room;
+  test::Process node({.argv = room.node_argv(x.display(), {"--swap-group", "1", "--seconds", "60"})});
+  ASSERT_TRUE(test::eventually("the node to exit", [&] { return !node.running(); }, {.time = 60s}));
+  EXPECT_NE(node.wait(1s), 0);
+  EXPECT_NE(node.output().find("--swap-group 1 needs GLX_NV_swap_group, which this X server does not offer"),
+            std::string::npos)
+      << node.output();
+}
+
+TEST(WindowIntegrationTest, ASwapGroupWithoutAWindowIsRefused) {
+  const auto run = test::run({AQUAPOOL_NODE, "--scene", AQUAPOOL_SOURCE_DIR "/scenes/fan.json", "--pipe-pool", "",
+                              "--swap-group", "2", "--server", "127.0.0.1:1", "--frames", "1"});
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("--swap-group 2 needs --present window or fullscreen"), std::string::npos) << run.output;
 }
 
 // Said at start, before the node waits for a pool server (there is none here).
