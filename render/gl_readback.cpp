@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <string>
-#include <vector>
 
 #include "render/error.hpp"
 #include "render/gl_backends.hpp"
@@ -32,11 +31,20 @@ Image image_from_bottom_up(const std::uint8_t* rgba, std::uint32_t width, std::u
 
 Image read_current_framebuffer(std::uint32_t width, std::uint32_t height) {
   glFinish();
-  std::vector<std::uint8_t> bottom_up(std::size_t{width} * height * kBytesPerPixel);
+  // Read straight into the image and turned upright in place: one frame-sized buffer,
+  // not two. Each is fresh memory the kernel must fault in, which on a virtual
+  // machine cost more than the drawing (8 ms of a window's 10 ms fan frame).
+  Image image(width, height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, static_cast<GLsizei>(width), static_cast<GLsizei>(height), GL_RGBA, GL_UNSIGNED_BYTE,
-               bottom_up.data());
-  return image_from_bottom_up(bottom_up.data(), width, height);
+               image.bytes().data());
+  const std::size_t row = std::size_t{width} * kBytesPerPixel;
+  auto top = image.bytes().begin();
+  auto bottom = image.bytes().end() - static_cast<std::ptrdiff_t>(row);
+  for (; top < bottom; top += static_cast<std::ptrdiff_t>(row), bottom -= static_cast<std::ptrdiff_t>(row)) {
+    std::swap_ranges(top, top + static_cast<std::ptrdiff_t>(row), bottom);
+  }
+  return image;
 }
 
 }  // namespace aquapool::render
