@@ -1,6 +1,11 @@
+# The clock-offset estimate, pure arithmetic: the client's clock sync and the DDS
+# barrier's time base both use it.
+add_library(aquapool_clock_sync STATIC clock_sync.cpp)
+target_include_directories(aquapool_clock_sync PUBLIC ${AQUAPOOL_SOURCE_ROOT})
+target_link_libraries(aquapool_clock_sync PRIVATE aquapool_warnings)
+
 add_library(aquapool_client
   client.cpp
-  clock_sync.cpp
   make_transport.cpp
   replica.cpp
   server_address.cpp
@@ -13,7 +18,7 @@ add_library(aquapool_client
   transport_cli.cpp
 )
 target_link_libraries(aquapool_client
-  PUBLIC aquapool_pools aquapool_protocol Threads::Threads
+  PUBLIC aquapool_pools aquapool_protocol aquapool_clock_sync Threads::Threads
   PRIVATE Boost::headers CLI11::CLI11 spdlog::spdlog aquapool_warnings)
 # --dds-config loopback|lan name the files in deploy/ (client/transport_cli.hpp).
 target_compile_definitions(aquapool_client PRIVATE AQUAPOOL_DEPLOY_DIR="${AQUAPOOL_SOURCE_ROOT}/deploy")

@@ -10,7 +10,7 @@ add_library(aquapool_client_dds STATIC
   barrier_view.cpp commit_assembler.cpp dds_call.cpp dds_entity.cpp dds_qos.cpp dds_transport.cpp dds_waitset.cpp
   ranked_mutex.cpp silence_watch.cpp sync_channels.cpp writer_credentials.cpp writer_rights.cpp)
 target_link_libraries(aquapool_client_dds
-  PUBLIC aquapool_pools aquapool_protocol Threads::Threads
+  PUBLIC aquapool_pools aquapool_protocol aquapool_clock_sync Threads::Threads
   PRIVATE aquapool_dds_types OpenSSL::Crypto spdlog::spdlog aquapool_warnings)
 target_include_directories(aquapool_client_dds PUBLIC ${AQUAPOOL_SOURCE_ROOT})
 # The XML the transport uses unless told otherwise (the project has no install step

@@ -5,9 +5,9 @@
 namespace aquapool::client::dds {
 
 namespace {
-// Enough frames of each member's versions for the frame being decided: no live
+// Enough frames of each member's arrivals for the frame being decided: no live
 // member is more than one frame ahead of another.
-constexpr std::size_t kVersionsKept = 8;
+constexpr std::size_t kArrivalsKept = 8;
 }  // namespace
 
 void BarrierView::arrival(const BarrierArrivalSample& sample) {
@@ -20,8 +20,8 @@ void BarrierView::arrival(const BarrierArrivalSample& sample) {
   }
   if (sample.frame >= member.latest && sample.released) member.released = sample.released;
   member.latest = std::max(member.latest, sample.frame);
-  member.versions[sample.frame] = sample.version;
-  while (member.versions.size() > kVersionsKept) member.versions.erase(member.versions.begin());
+  member.arrivals[sample.frame] = {sample.version, sample.arrived_at_ns};
+  while (member.arrivals.size() > kArrivalsKept) member.arrivals.erase(member.arrivals.begin());
   if (sample.member == self_) expected_ = sample.expected;
 
   for (const auto& declared : sample.lapsed) {
@@ -65,9 +65,11 @@ std::optional<BarrierDecision> BarrierView::decide(std::uint64_t frame) const {
     for (const auto& [name, member] : members_) {
       if (name != self_ && member.state == State::Live && member.released &&
           member.released->frame == decision.frame) {
-        return BarrierDecision{decision.frame, member.released->version, member.released->members, false};
+        return BarrierDecision{decision.frame, member.released->version, member.released->members, false,
+                               member.released->present_at_ns};
       }
     }
+    decision.present_at_ns = 0;  // behind, and not told when the others present: at once
     return decision;
   }
   if (!waiting && members_.size() + waived_ >= expected_) return decision;
@@ -82,6 +84,7 @@ BarrierDecision BarrierView::expire(std::uint64_t frame) {
   if (expected_ > known + waived_) waived_ = expected_ - known;
   auto decision = count(frame);
   decision.timed_out = true;
+  decision.present_at_ns = 0;
   return decision;
 }
 
@@ -99,16 +102,19 @@ void BarrierView::lapse(Member& member, std::uint64_t frame) {
 }
 
 BarrierDecision BarrierView::count(std::uint64_t frame) const {
-  BarrierDecision decision{frame, 0, 0, false};
+  BarrierDecision decision{frame, 0, 0, false, 0};
   bool any_version = false;
+  std::int64_t last_arrival = 0;
   for (const auto& [name, member] : members_) {
     if (member.state == State::Lapsed || member.latest < frame) continue;
     ++decision.members;
-    if (const auto version = member.versions.find(frame); version != member.versions.end()) {
-      decision.version = any_version ? std::min(decision.version, version->second) : version->second;
+    if (const auto arrived = member.arrivals.find(frame); arrived != member.arrivals.end()) {
+      decision.version = any_version ? std::min(decision.version, arrived->second.version) : arrived->second.version;
+      last_arrival = any_version ? std::max(last_arrival, arrived->second.at_ns) : arrived->second.at_ns;
       any_version = true;
     }
   }
+  if (any_version && last_arrival != 0) decision.present_at_ns = last_arrival + present_lead_ns_;
   return decision;
 }
 

@@ -23,6 +23,13 @@
 // member that learns of a release from one ahead of it takes that release's version,
 // so all draw the same state.
 //
+// The release also names when to present the frame, the same instant for every
+// member that counted the same arrivals: the latest of their arrival stamps plus the
+// lead the view was made with. The stamps are on the group's time base (the clock
+// reference's, as each member estimates it), so the members need not agree on when
+// they decided, only on whom they counted. A release after a timeout has no common
+// instant (present_at_ns 0): each member decides it on its own, late.
+//
 // Not thread-safe; the owner serialises access.
 
 #include <cstdint>
@@ -45,6 +52,7 @@ struct BarrierDecision {
   std::uint64_t version = 0;  // the smallest version the counted members reported for it
   std::uint32_t members = 0;  // the members counted as arrived
   bool timed_out = false;
+  std::int64_t present_at_ns = 0;  // group time base; 0: present when decided
 
   bool operator==(const BarrierDecision&) const = default;
 };
@@ -54,13 +62,17 @@ struct BarrierArrivalSample {
   std::uint64_t frame = 0;
   std::uint64_t version = 0;
   std::uint32_t expected = 0;
+  std::int64_t arrived_at_ns = 0;           // on the group's time base
   std::vector<BarrierLapse> lapsed;         // whom the member no longer waited for
   std::optional<BarrierDecision> released;  // the member's previous release
 };
 
 class BarrierView {
  public:
-  explicit BarrierView(std::string self) : self_(std::move(self)) {}
+  // `present_lead_ns`: how long after the last counted arrival a release's frame is
+  // presented (covers the arrival's delivery to every member and their waking up).
+  explicit BarrierView(std::string self, std::int64_t present_lead_ns = 0)
+      : self_(std::move(self)), present_lead_ns_(present_lead_ns) {}
 
   // Arrival samples in any order and any number of times (a replay counts once).
   void arrival(const BarrierArrivalSample& sample);
@@ -86,16 +98,21 @@ class BarrierView {
     State state = State::Live;
     std::uint64_t latest = 0;
     std::uint64_t lapsed_at = 0;
-    std::map<std::uint64_t, std::uint64_t> versions;  // frame → version, the newest few
+    struct Arrived {
+      std::uint64_t version = 0;
+      std::int64_t at_ns = 0;
+    };
+    std::map<std::uint64_t, Arrived> arrivals;  // by frame, the newest few
     std::optional<BarrierDecision> released;          // as its newest arrival said
   };
 
   void lapse(Member& member, std::uint64_t frame);
   // The members that arrived at `frame` or later (the gone ones too), the smallest of
-  // their versions for it.
+  // their versions for it, and the present time from the latest of their stamps.
   BarrierDecision count(std::uint64_t frame) const;
 
   std::string self_;
+  std::int64_t present_lead_ns_;
   std::map<std::string, Member> members_;
   std::uint32_t waived_ = 0;  // members expected but never seen that a timeout stopped waiting for
   std::uint32_t expected_ = 0;  // from this member's own newest arrival

@@ -116,6 +116,11 @@ void SyncChannels::take_heartbeats() {
   });
 }
 
+BarrierView& SyncChannels::group_view(const std::string& group) {
+  const auto lead = std::chrono::duration_cast<std::chrono::nanoseconds>(kPresentLead).count();
+  return groups_.try_emplace(group, self_, lead).first->second;
+}
+
 void SyncChannels::lapse_silent(BarrierView& view, const std::string& group, std::uint64_t frame) {
   for (const auto& [member, how_long] : heard_.silent(std::chrono::steady_clock::now())) {
     if (!view.lapse_if_behind(member, frame)) continue;
@@ -131,7 +136,7 @@ void SyncChannels::take_arrivals() {
   std::lock_guard lock(mutex_);
   take_samples<aquapool_dds_BarrierArrival>(arrival_.reader, [&](const aquapool_dds_BarrierArrival& sample,
                                                                  const dds_sample_info_t& info) {
-    auto& view = groups_.try_emplace(sample.group, self_).first->second;
+    auto& view = group_view(sample.group);
     if (!info.valid_data) {
       if (info.instance_state != DDS_IST_ALIVE) view.gone(sample.member);
       return;
@@ -144,9 +149,12 @@ void SyncChannels::take_arrivals() {
     // its heartbeats reach no one while its arrivals reached everyone (cause not yet
     // found), and a member never heard from can never fall silent.
     heard_.heard(sample.member, std::chrono::steady_clock::now());
-    BarrierArrivalSample arrival{sample.member, sample.frame, sample.version, sample.expected, {}, std::nullopt};
+    BarrierArrivalSample arrival{sample.member, sample.frame,           sample.version,
+                                 sample.expected, sample.arrived_at_ns, {},
+                                 std::nullopt};
     if (sample.released) {
-      arrival.released = BarrierDecision{sample.released_frame, sample.released_version, sample.released_members, false};
+      arrival.released = BarrierDecision{sample.released_frame, sample.released_version, sample.released_members, false,
+                                         sample.released_present_at_ns};
     }
     for (std::uint32_t i = 0; i < sample.lapsed._length; ++i) {
       arrival.lapsed.push_back({sample.lapsed._buffer[i].member, sample.lapsed._buffer[i].frame});
@@ -172,6 +180,7 @@ void SyncChannels::take_candidates() {
   const auto now = *candidates_.begin();
   if (now == announced_reference_) return;
   announced_reference_ = now;
+  reference_clock_.reset();  // its samples measured the old time base
   lock.unlock();  // the callback reaches the caller's own locks
   spdlog::debug("DDS: clock reference is now participant {}{}", now, now == self_ ? " (this one)" : "");
   if (on_reference_) on_reference_(now);
@@ -232,7 +241,9 @@ ClockSample SyncChannels::clock_ping() {
   if (reference == self_) {
     // This participant's clock is the time base.
     const auto now = protocol::steady_now_ns();
-    return {now, now, now, now, true};
+    const ClockSample own{now, now, now, now, true};
+    reference_clock_.add(own);
+    return own;
   }
   const auto sequence = ++next_sequence_;
   lock.unlock();
@@ -259,6 +270,7 @@ ClockSample SyncChannels::clock_ping() {
   const auto sample = replies_.at(sequence);
   // Replies to pings that timed out are never taken: drop them with this one.
   replies_.erase(replies_.begin(), std::next(replies_.find(sequence)));
+  reference_clock_.add(sample);
   return sample;
 }
 
@@ -271,9 +283,15 @@ std::optional<protocol::BarrierRelease> SyncChannels::barrier(const protocol::Ba
   }
   std::unique_lock lock(mutex_);
   if (closed_) throw ProtocolError(ErrorCode::ShuttingDown, "the DDS transport is closed");
-  auto& view = groups_.try_emplace(arrive.group, self_).first->second;
+  auto& view = group_view(arrive.group);
   const auto previous = last_release_.find(arrive.group);
-  BarrierArrivalSample mine{self_, arrive.frame, arrive.version, arrive.expected, view.lapsed(),
+  const std::int64_t arrived_at = protocol::steady_now_ns() + reference_clock_.estimate().offset_ns;
+  BarrierArrivalSample mine{self_,
+                            arrive.frame,
+                            arrive.version,
+                            arrive.expected,
+                            arrived_at,
+                            view.lapsed(),
                             previous == last_release_.end() ? std::nullopt : std::optional(previous->second)};
   view.arrival(mine);
   lock.unlock();
@@ -286,6 +304,7 @@ std::optional<protocol::BarrierRelease> SyncChannels::barrier(const protocol::Ba
   sample.frame = arrive.frame;
   sample.version = arrive.version;
   sample.expected = arrive.expected;
+  sample.arrived_at_ns = arrived_at;
   sample.lapsed._buffer = lapsed.data();
   sample.lapsed._length = static_cast<uint32_t>(lapsed.size());
   sample.lapsed._maximum = sample.lapsed._length;
@@ -295,6 +314,7 @@ std::optional<protocol::BarrierRelease> SyncChannels::barrier(const protocol::Ba
     sample.released_frame = mine.released->frame;
     sample.released_version = mine.released->version;
     sample.released_members = mine.released->members;
+    sample.released_present_at_ns = mine.released->present_at_ns;
   }
   write(arrival_.writer, &sample, "writing a barrier arrival");
 
@@ -314,9 +334,10 @@ std::optional<protocol::BarrierRelease> SyncChannels::barrier(const protocol::Ba
                  arrive.group, arrive.frame, decision->members, arrive.expected, timeout.count());
   }
   last_release_[arrive.group] = *decision;
-  // Each member releases on its own; there is no shared instant to stamp, so the
-  // member presents when it has drawn (present_at_ns 0).
-  return protocol::BarrierRelease{arrive.group, decision->frame, decision->version, 0, decision->members};
+  // present_at_ns is on the reference's time base, as a server's release is on the
+  // server's: the caller's clock sync (over this transport) converts it.
+  return protocol::BarrierRelease{arrive.group, decision->frame, decision->version, decision->present_at_ns,
+                                  decision->members};
 }
 
 }  // namespace aquapool::client::dds

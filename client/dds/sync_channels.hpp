@@ -40,6 +40,10 @@ class SyncChannels {
   // A member silent for longer than its allowance (silence_watch.hpp) is not waited
   // for at a barrier: lapsed, re-admitted when it arrives again.
   static constexpr std::chrono::milliseconds kHeartbeatEvery{10};
+  // How long after a barrier's last arrival its frame is presented: aquapoold's
+  // default lead, which covers the arrival reaching every member on a LAN and their
+  // threads waking, as it covers a server's release reaching its members.
+  static constexpr std::chrono::milliseconds kPresentLead{5};
 
   // Topics, readers and writers are made in `participant`, the writers with
   // `credentials` as USER_DATA, and the readers watched by `waitset`. They keep the
@@ -64,6 +68,8 @@ class SyncChannels {
  private:
   void beat();
   void take_heartbeats();
+  // The group's view, made on first use. Call with mutex_ held.
+  BarrierView& group_view(const std::string& group);
   // Lapses the members of `view` that fell silent before arriving at `frame`.
   void lapse_silent(BarrierView& view, const std::string& group, std::uint64_t frame);
   void take_arrivals();
@@ -98,6 +104,9 @@ class SyncChannels {
   std::chrono::steady_clock::time_point last_beat_{};
   std::set<std::string> candidates_;  // participants alive that offer a clock, this one included
   std::string announced_reference_;
+  // The offset to the reference's clock, from the pings this transport's caller makes
+  // (the same samples its own ClockSync gets): arrivals are stamped on that time base.
+  ClockSync reference_clock_;
   std::uint64_t next_sequence_ = 0;
   std::map<std::uint64_t, ClockSample> replies_;  // by sequence, until clock_ping takes them
 };

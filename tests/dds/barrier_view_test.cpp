@@ -9,7 +9,54 @@ namespace {
 
 BarrierArrivalSample at(const std::string& member, std::uint64_t frame, std::uint64_t version = 0,
                         std::uint32_t expected = 3, std::vector<BarrierLapse> lapsed = {}) {
-  return {member, frame, version, expected, std::move(lapsed), std::nullopt};
+  return {member, frame, version, expected, 0, std::move(lapsed), std::nullopt};
+}
+
+BarrierArrivalSample stamped(const std::string& member, std::uint64_t frame, std::int64_t arrived_at_ns) {
+  auto sample = at(member, frame);
+  sample.arrived_at_ns = arrived_at_ns;
+  return sample;
+}
+
+constexpr std::int64_t kLead = 5'000'000;
+
+TEST(BarrierViewTest, AReleasePresentsALeadAfterTheLatestCountedArrival) {
+  BarrierView view("a", kLead);
+  view.arrival(stamped("a", 7, 1'000'000));
+  view.arrival(stamped("b", 7, 3'000'000));
+  view.arrival(stamped("c", 7, 2'000'000));
+  const auto release = view.decide(7);
+  ASSERT_TRUE(release);
+  EXPECT_EQ(release->present_at_ns, 3'000'000 + kLead);
+}
+
+TEST(BarrierViewTest, TheSameArrivalsInAnotherOrderGiveTheSamePresentTime) {
+  // What every member sees, each in its own order: the instant must not depend on it.
+  BarrierView first("a", kLead), second("c", kLead);
+  for (const auto& sample : {stamped("a", 2, 10), stamped("b", 2, 40), stamped("c", 2, 30)}) first.arrival(sample);
+  for (const auto& sample : {stamped("c", 2, 30), stamped("b", 2, 40), stamped("a", 2, 10)}) second.arrival(sample);
+  ASSERT_TRUE(first.decide(2) && second.decide(2));
+  EXPECT_EQ(first.decide(2)->present_at_ns, second.decide(2)->present_at_ns);
+}
+
+TEST(BarrierViewTest, AMemberBehindTakesThePresentTimeOfTheReleaseAheadOfIt) {
+  BarrierView view("a", kLead);
+  view.arrival(stamped("a", 5, 100));
+  auto ahead = stamped("b", 6, 900);
+  ahead.released = BarrierDecision{5, 0, 3, false, 777};
+  view.arrival(ahead);
+  const auto release = view.decide(5);
+  ASSERT_TRUE(release);
+  EXPECT_EQ(release->present_at_ns, 777);
+}
+
+TEST(BarrierViewTest, AReleaseAfterATimeoutHasNoCommonPresentTime) {
+  BarrierView view("a", kLead);
+  view.arrival(stamped("a", 3, 100));
+  view.arrival(stamped("b", 3, 200));
+  const auto release = view.expire(3);
+  EXPECT_TRUE(release.timed_out);
+  EXPECT_EQ(release.present_at_ns, 0);
 }
 
 TEST(BarrierViewTest, ReleasesOnlyOnceEveryExpectedMemberArrivedWithTheSmallestVersion) {

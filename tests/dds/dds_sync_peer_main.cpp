@@ -47,7 +47,7 @@ int run_barrier(client::DdsTransport& transport, const std::string& group, std::
     const auto released = protocol::steady_now_ns();
     if (!release) return 3;
     std::cout << "release " << frame << ' ' << release->frame << ' ' << release->version << ' ' << release->members
-              << ' ' << (released - arrived) / 1000000 << ' ' << released << '\n'
+              << ' ' << (released - arrived) / 1000000 << ' ' << released << ' ' << release->present_at_ns << '\n'
               << std::flush;
     frame = std::max(frame, release->frame);
   }

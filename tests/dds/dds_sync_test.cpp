@@ -45,6 +45,7 @@ struct Release {
   std::uint32_t members = 0;
   std::int64_t elapsed_ms = 0;
   std::int64_t at_ns = 0;
+  std::int64_t present_at_ns = 0;  // on the reference's clock, this host's here
 };
 
 struct Sample {
@@ -131,7 +132,7 @@ class Member {
           arrivals_.push_back(a);
         } else if (kind == "release") {
           Release r;
-          words >> r.asked >> r.frame >> r.version >> r.members >> r.elapsed_ms >> r.at_ns;
+          words >> r.asked >> r.frame >> r.version >> r.members >> r.elapsed_ms >> r.at_ns >> r.present_at_ns;
           releases_.push_back(r);
         } else if (kind == "sample") {
           Sample s;
@@ -248,6 +249,21 @@ TEST(DdsSyncIntegrationTest, ThreeMembersStayInLockStepFor200Frames) {
     }
   }
   EXPECT_EQ(expect_nobody_released_before_all_arrived({&a, &b, &c}, 0), 3 * kFrames);
+
+  // One present time a frame for all three, after the last of them arrived (one host:
+  // the reference's clock is this one's).
+  std::map<std::uint64_t, std::int64_t> last_arrival;
+  for (const auto* member : {&a, &b, &c}) {
+    for (const auto& arrival : member->arrivals()) {
+      last_arrival[arrival.frame] = std::max(last_arrival[arrival.frame], arrival.at_ns);
+    }
+  }
+  for (std::uint64_t frame = 0; frame < kFrames; ++frame) {
+    const auto present_at = a.releases()[frame].present_at_ns;
+    EXPECT_EQ(b.releases()[frame].present_at_ns, present_at) << "frame " << frame;
+    EXPECT_EQ(c.releases()[frame].present_at_ns, present_at) << "frame " << frame;
+    EXPECT_GT(present_at, last_arrival[frame]) << "frame " << frame << " presents before its last arrival";
+  }
 }
 
 TEST(DdsSyncIntegrationTest, AKilledMemberCostsOneTimeoutAndARestartedOneIsReadmitted) {
