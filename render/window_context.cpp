@@ -93,8 +93,13 @@ class GlfwWindow final : public WindowContext {
       }
       monitor = monitors[options.monitor];
       const GLFWvidmode* mode = glfwGetVideoMode(monitor);
-      width = static_cast<std::uint32_t>(mode->width);
-      height = static_cast<std::uint32_t>(mode->height);
+      // The display's pipe element says how many pixels it has: drawn into a screen of
+      // another size, the frame would fill a corner of it (or be cut off).
+      if (static_cast<std::uint32_t>(mode->width) != width || static_cast<std::uint32_t>(mode->height) != height) {
+        throw size_mismatch(width, height, mode->width, mode->height, options.monitor);
+      }
+      fullscreen_ = true;
+      monitor_ = options.monitor;
     }
     glfwDefaultWindowHints();
     // Compatibility GL 2.1, as the off-screen back ends ask.
@@ -146,6 +151,9 @@ class GlfwWindow final : public WindowContext {
 
   void resize(std::uint32_t width, std::uint32_t height) override {
     check_context_size("window", width, height);
+    if (fullscreen_ && (width != width_ || height != height_)) {
+      throw size_mismatch(width, height, static_cast<int>(width_), static_cast<int>(height_), monitor_);
+    }
     if (width != width_ || height != height_) {
       glfwSetWindowSize(window_, static_cast<int>(width), static_cast<int>(height));
       // The X server may take a moment, or refuse: draw into what the window now is.
@@ -204,7 +212,17 @@ class GlfwWindow final : public WindowContext {
     return std::max(shown, asked_at);
   }
 
+  static ContextError size_mismatch(std::uint32_t width, std::uint32_t height, int screen_width, int screen_height,
+                                    int monitor) {
+    return ContextError("fullscreen: the display's pipe element is " + std::to_string(width) + "x" +
+                        std::to_string(height) + " but monitor " + std::to_string(monitor) + " shows " +
+                        std::to_string(screen_width) + "x" + std::to_string(screen_height) +
+                        "; give the pipe element the monitor's size, or use --present window");
+  }
+
   GLFWwindow* window_ = nullptr;
+  bool fullscreen_ = false;
+  int monitor_ = 0;
   Display* display_ = nullptr;
   PFNGLXWAITFORSBCOMLPROC wait_for_sbc_ = nullptr;
   std::uint32_t width_ = 0, height_ = 0;

@@ -77,11 +77,12 @@ class WindowNodeSetUp {
     writer.write_element(fan, 0, pools::encode_floats(angle));
   }
 
-  std::vector<std::string> node_argv(const std::string& display, std::vector<std::string> extra) const {
+  std::vector<std::string> node_argv(const std::string& display, std::vector<std::string> extra,
+                                     const std::string& size = "320x240", const std::string& present = "window") const {
     std::vector<std::string> argv = {"/usr/bin/env", "DISPLAY=" + display, AQUAPOOL_NODE, "--server",
                                      "127.0.0.1:" + std::to_string(server_.port()), "--scene",
-                                     AQUAPOOL_SOURCE_DIR "/scenes/fan.json", "--pipe-pool", "", "--size", "320x240",
-                                     "--present", "window", "--name", "window-node"};
+                                     AQUAPOOL_SOURCE_DIR "/scenes/fan.json", "--pipe-pool", "", "--size", size,
+                                     "--present", present, "--name", "window-node"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return argv;
   }
@@ -121,6 +122,46 @@ TEST(WindowIntegrationTest, AWindowNodeShowsTheFrameItsTapHolds) {
   EXPECT_EQ(node.stop(), 0) << node.output();
   // Xvfb offers no GLX_OML_sync_control: the node says how it stamps instead.
   EXPECT_NE(node.output().find("frames are stamped when the X server took the swap"), std::string::npos)
+      << node.output();
+}
+
+TEST(WindowIntegrationTest, AFullscreenNodeFillsTheScreenWithTheFrameItsTapHolds) {
+  if (!test::Xvfb::installed()) GTEST_SKIP() << test::Xvfb::kMissing;
+  test::Xvfb x("640x480x24");
+  const WindowNodeSetUp room;
+  const std::string tap = node::tap_name(std::to_string(getpid()), "fullscreen");
+  test::Process node({.argv = room.node_argv(x.display(), {"--tap", tap, "--seconds", "60"}, "640x480", "fullscreen")});
+  std::optional<node::TappedFrame> tapped;
+  const bool same = test::eventually(
+      "the screen to show the tap's frame of the written state",
+      [&] {
+        try {
+          tapped = node::FrameTapReader(tap).latest();
+        } catch (const std::runtime_error&) {
+          return false;
+        }
+        if (!tapped || tapped->info.version == 0) return false;
+        const auto shown = window_pixels(x.display(), "aquapool window-node", 640, 480);
+        return shown && *shown == tapped->rgba;
+      },
+      {.time = 60s, .interval = 50ms});
+  ASSERT_TRUE(tapped) << node.output();
+  EXPECT_EQ(tapped->width, 640u);
+  EXPECT_EQ(tapped->height, 480u);
+  EXPECT_TRUE(same) << node.output();
+  EXPECT_EQ(node.stop(), 0) << node.output();
+}
+
+// Drawn into a screen of another size, the frame would fill one corner of it.
+TEST(WindowIntegrationTest, AFullscreenNodeWhosePipeIsNotTheScreensSizeIsRefused) {
+  if (!test::Xvfb::installed()) GTEST_SKIP() << test::Xvfb::kMissing;
+  test::Xvfb x("640x480x24");
+  const WindowNodeSetUp room;
+  test::Process node({.argv = room.node_argv(x.display(), {"--seconds", "60"}, "320x240", "fullscreen")});
+  ASSERT_TRUE(test::eventually("the node to exit", [&] { return !node.running(); }, {.time = 60s}));
+  EXPECT_NE(node.wait(1s), 0);
+  EXPECT_NE(node.output().find("fullscreen: the display's pipe element is 320x240 but monitor 0 shows 640x480"),
+            std::string::npos)
       << node.output();
 }
 
