@@ -12,8 +12,10 @@ endif()
 option(AQUAPOOL_WERROR "Treat compiler warnings as errors" OFF)
 set(AQUAPOOL_SANITIZER "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
+include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
+include(cmake/data_files.cmake)
 
 # Every folder's headers are included by folder name ("protocol/codec.hpp"), so a
 # reader always sees which library a header belongs to.
@@ -28,6 +30,7 @@ add_subdirectory(tracking)
 add_subdirectory(node)
 add_subdirectory(relay)
 add_subdirectory(bench)
+include(cmake/install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,8 +1,14 @@
 # The clock-offset estimate, pure arithmetic: the client's clock sync and the DDS
 # barrier's time base both use it.
 add_library(aquapool_clock_sync STATIC clock_sync.cpp)
-target_include_directories(aquapool_clock_sync PUBLIC ${AQUAPOOL_SOURCE_ROOT})
+target_include_directories(aquapool_clock_sync PUBLIC $<BUILD_INTERFACE:${AQUAPOOL_SOURCE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aquapool>)
 target_link_libraries(aquapool_clock_sync PRIVATE aquapool_warnings)
+
+# Where the data files are (client/data_files.hpp): the client's --dds-config names and
+# the DDS transport's default config, and the benches' default scenes and room.
+add_library(aquapool_data_files STATIC data_files.cpp)
+target_include_directories(aquapool_data_files PUBLIC $<BUILD_INTERFACE:${AQUAPOOL_SOURCE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aquapool>)
+target_link_libraries(aquapool_data_files PRIVATE aquapool_warnings)
 
 add_library(aquapool_client
   client.cpp
@@ -18,10 +24,8 @@ add_library(aquapool_client
   transport_cli.cpp
 )
 target_link_libraries(aquapool_client
-  PUBLIC aquapool_pools aquapool_protocol aquapool_clock_sync Threads::Threads
+  PUBLIC aquapool_pools aquapool_protocol aquapool_clock_sync aquapool_data_files Threads::Threads
   PRIVATE Boost::headers CLI11::CLI11 spdlog::spdlog aquapool_warnings)
-# --dds-config loopback|lan name the files in deploy/ (client/transport_cli.hpp).
-target_compile_definitions(aquapool_client PRIVATE AQUAPOOL_DEPLOY_DIR="${AQUAPOOL_SOURCE_ROOT}/deploy")
 if(CycloneDDS_FOUND)
   add_subdirectory(dds)
 endif()

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "client/data_files.hpp"
 #include "client/server_address.hpp"
 
 namespace aquapool::client {
@@ -29,7 +30,7 @@ void add_transport_choice(CLI::App& app, TransportFlags& flags) {
 
 std::string resolve_dds_config(const std::string& name_or_path) {
   const std::string name = name_or_path.empty() ? "loopback" : name_or_path;
-  if (name == "loopback" || name == "lan") return std::string(AQUAPOOL_DEPLOY_DIR) + "/cyclonedds-" + name + ".xml";
+  if (name == "loopback" || name == "lan") return data_file("deploy/cyclonedds-" + name + ".xml").string();
   if (!std::filesystem::is_regular_file(name)) {
     throw ProtocolError(ErrorCode::InvalidArgument,
                         "--dds-config '" + name + "' is neither loopback, lan nor a readable file");

@@ -38,9 +38,9 @@ void add_transport_choice(CLI::App& app, TransportFlags& flags);
 // known name nor a file, --server with --transport dds (there is no server to reach).
 ClientOptions client_options(const TransportFlags& flags);
 
-// "loopback" and "lan" name deploy/cyclonedds-<name>.xml of the source tree (the
-// project has no install step; binaries run from the build tree); empty means
-// loopback; anything else is a file path and must exist.
+// "loopback" and "lan" name deploy/cyclonedds-<name>.xml of the data directory
+// (client/data_files.hpp); empty means loopback; anything else is a file path and
+// must exist.
 std::string resolve_dds_config(const std::string& name_or_path);
 
 // The same flags as arguments for a child process (the bench's animator and nodes),

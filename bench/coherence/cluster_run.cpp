@@ -7,7 +7,7 @@
 
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/room.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/table.hpp"
 #include "client/transport_cli.hpp"
 
@@ -61,7 +61,7 @@ int run_cluster(const ClusterOptions& o) {
 
 harness::Command add_cluster_command(CLI::App& app) {
   const auto options = std::make_shared<ClusterOptions>();
-  options->config = harness::source_path("deploy/aqua-room.json");
+  options->config = client::data_file("deploy/aqua-room.json");
   auto* command = app.add_subcommand("cluster", "start aquapoold, the animator and one node per display of a cluster config");
   command->add_option("--config", options->config, "cluster config")->check(CLI::ExistingFile)->capture_default_str();
   harness::add_seconds_option(*command, options->seconds, "how long the nodes run");

@@ -14,7 +14,7 @@
 #include "bench/harness/load_average.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/report.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "client/transport_cli.hpp"
 
 namespace aquapool::bench::coherence {
@@ -284,7 +284,7 @@ int run_coherence_bench(const CoherenceOptions& o) {
 harness::Command add_coherence_command(CLI::App& app) {
   const auto options = std::make_shared<CoherenceOptions>();
   const auto quick = std::make_shared<bool>(false);
-  options->scene = harness::source_path("scenes/fan.json");
+  options->scene = client::data_file("scenes/fan.json");
   auto* command = app.add_subcommand("coherence", "the AQUA paper's Tests A, B, C and a scale test S in every sync mode");
   command->add_option("--tests", options->tests,
                       "A (remote server), B (same host), C (object count), S (30 nodes, 10,000 floats)")

@@ -6,7 +6,7 @@
 #include "bench/coherence/run.hpp"
 #include "bench/harness/load_average.hpp"
 #include "bench/harness/report.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 
 namespace aquapool::bench::compare {
 
@@ -48,7 +48,7 @@ bool run_render_coherence(const CompareOptions& options, Report& report) {
       spec.grabs = options.samples;
       spec.fps = options.display_fps;
       spec.latency_budget_ms = static_cast<int>(options.latency_budget_ms);
-      spec.scene = harness::source_path("scenes/fan.json");
+      spec.scene = client::data_file("scenes/fan.json");
       spec.work_dir = options.out_dir / "work" / ("render-" + system + "-" + mode_name);
       spec.transport = transport_for(system, options);
       const auto load = load_average();

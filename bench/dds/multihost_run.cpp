@@ -21,7 +21,7 @@
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/report.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "client/transport_cli.hpp"
 #include "node/frame_tap.hpp"
@@ -369,7 +369,7 @@ int run_multihost(const MultihostOptions& o) {
 
 harness::Command add_multihost_command(CLI::App& app) {
   const auto options = std::make_shared<MultihostOptions>();
-  options->scene = harness::source_path("scenes/fan.json");
+  options->scene = client::data_file("scenes/fan.json");
   auto* command = app.add_subcommand(
       "multihost", "DDS, no server: nodes in namespaces on a bridge; kill one, the others go on; restart it, it rejoins");
   command->add_option("--nodes", options->nodes, "render nodes, one namespace each")->check(CLI::Range(2u, 16u))

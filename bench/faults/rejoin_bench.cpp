@@ -18,7 +18,7 @@
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/stop_on_exit.hpp"
 #include "node/frame_tap.hpp"
@@ -234,7 +234,7 @@ int run_rejoin_bench(const RejoinOptions& options) {
 
 harness::Command add_rejoin_command(CLI::App& app) {
   const auto options = std::make_shared<RejoinOptions>();
-  options->scene = harness::source_path("scenes/fan.json");
+  options->scene = client::data_file("scenes/fan.json");
   auto* command = app.add_subcommand("rejoin", "barrier-mode frames lost when a node dies or hangs and returns");
   command->add_option("--repeats", options->repeats, "runs per kind of loss")->check(CLI::Range(1u, 100u))
       ->capture_default_str();

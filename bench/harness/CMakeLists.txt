@@ -1,6 +1,6 @@
 # What every bench shares: child processes, servers under test, network namespaces,
 # forked members, the room, statistics, the report step (tables, CSV, plots), the
-# options every bench shares and where the source tree's default inputs are.
+# options every bench shares.
 add_library(aquapool_bench_harness
   bridged_hosts.cpp
   child_process.cpp
@@ -13,7 +13,6 @@ add_library(aquapool_bench_harness
   report.cpp
   room.cpp
   server_under_test.cpp
-  source_tree.cpp
   stats.cpp
   table.cpp
 )
@@ -21,4 +20,3 @@ add_library(aquapool_bench_harness
 target_link_libraries(aquapool_bench_harness PUBLIC aquapool_client nlohmann_json::nlohmann_json Threads::Threads
                       CLI11::CLI11 PRIVATE aquapool_warnings)
 
-target_compile_definitions(aquapool_bench_harness PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")

@@ -17,7 +17,7 @@
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/room.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
 #include "client/transport_cli.hpp"
@@ -304,7 +304,7 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
 
 harness::Command add_tracking_command(CLI::App& app) {
   const auto options = std::make_shared<TrackingBenchOptions>();
-  options->config = harness::source_path("deploy/aqua-room.json");
+  options->config = client::data_file("deploy/aqua-room.json");
   auto* command = app.add_subcommand("tracking", "head tracking: motion-to-photon per sync mode, prediction error and cost");
   command->add_option("--config", options->config, "cluster config with a 'tracking' section")
       ->check(CLI::ExistingFile)->capture_default_str();

@@ -15,7 +15,7 @@
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/load_average.hpp"
 #include "bench/harness/report.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/droplet/droplet_simulation.hpp"
 #include "render/effect_registry.hpp"
@@ -289,7 +289,7 @@ int run_droplet_bench(const DropletBenchOptions& o) {
 
 harness::Command add_droplet_command(CLI::App& app) {
   const auto options = std::make_shared<DropletBenchOptions>();
-  options->scene = harness::source_path("scenes/droplet.json");
+  options->scene = client::data_file("scenes/droplet.json");
   auto* command = app.add_subcommand("droplet", "droplet scene: accuracy knobs against step time, frame rate");
   command->add_option("--scene", options->scene, "droplet scene")->check(CLI::ExistingFile)->capture_default_str();
   command->add_option("--paths", options->paths, "droplets per path comparison")->check(CLI::Range(1u, 100000u))

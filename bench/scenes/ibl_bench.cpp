@@ -11,7 +11,7 @@
 
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/ibl/irradiance.hpp"
 #include "render/ibl/latlong.hpp"
@@ -208,7 +208,7 @@ harness::Command add_irradiance_command(CLI::App& app) {
 
 harness::Command add_ibl_command(CLI::App& app) {
   const auto options = std::make_shared<IblBenchOptions>();
-  options->scene = harness::source_path("scenes/lit-object.json");
+  options->scene = client::data_file("scenes/lit-object.json");
   auto* command = app.add_subcommand("ibl", "irradiance methods against brute force; lit-object frame times; subdivision");
   command->add_option("--panoramas", options->panoramas, "panoramas (default: Blender's studio-light worlds)");
   command->add_option("--widths", options->widths, "irradiance map widths")->capture_default_str();

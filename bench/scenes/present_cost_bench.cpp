@@ -13,7 +13,7 @@
 
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
@@ -84,7 +84,7 @@ int run_present_cost_bench(const PresentCostOptions& options) {
   std::vector<std::filesystem::path> scenes = options.scenes;
   if (scenes.empty()) {
     for (const char* name : {"fan.json", "snow.json", "droplet.json", "lit-object.json"}) {
-      scenes.push_back(harness::source_path(std::string("scenes/") + name));
+      scenes.push_back(client::data_file(std::string("scenes/") + name));
     }
   }
   auto offscreen = render::create_offscreen_context(kWidth, kHeight);

@@ -15,7 +15,7 @@
 
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
-#include "bench/harness/source_tree.hpp"
+#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/gl_context.hpp"
 #include "render/objects/street.hpp"
@@ -314,7 +314,7 @@ int run_snow_bench(const SnowBenchOptions& o) {
 
 harness::Command add_snow_command(CLI::App& app) {
   const auto options = std::make_shared<SnowBenchOptions>();
-  options->scene = harness::source_path("scenes/snow.json");
+  options->scene = client::data_file("scenes/snow.json");
   auto* command = app.add_subcommand("snow", "snow scene: normal error against time, flakes against frame time, frame rate");
   command->add_option("--cells", options->cells, "cell sizes, m")->capture_default_str();
   command->add_option("--flakes", options->flakes, "flake counts")->capture_default_str();

@@ -10,6 +10,7 @@
 #include <dds/dds.h>
 #include <spdlog/spdlog.h>
 
+#include "client/data_files.hpp"
 #include "client/dds/commit_assembler.hpp"
 #include "client/dds/dds_call.hpp"
 #include "client/dds/dds_entity.hpp"
@@ -58,7 +59,7 @@ void take_allowed(const dds::Entity& reader, Allowed&& allowed, Each&& each) {
 
 }  // namespace
 
-std::string default_dds_config_path() { return AQUAPOOL_DDS_SOURCE_CONFIG; }
+std::string default_dds_config_path() { return data_file("deploy/cyclonedds-loopback.xml").string(); }
 
 // One subscription: its own readers (so TRANSIENT_LOCAL replays the pool's current
 // state to it alone) and the assembler that turns their samples into commits.

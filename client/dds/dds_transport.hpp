@@ -55,7 +55,7 @@ class DdsTransport final : public Transport {
 };
 
 // The Cyclone DDS XML a transport uses when TransportOptions::dds_config is empty:
-// deploy/cyclonedds-loopback.xml of the source tree.
+// deploy/cyclonedds-loopback.xml of the data directory (client/data_files.hpp).
 std::string default_dds_config_path();
 
 }  // namespace aquapool::client
