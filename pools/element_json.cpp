@@ -95,7 +95,10 @@ void get(const json& j, T& e, const fields::Viewport<T>& f, const std::string& a
   const json& v = j.at(f.name);
   if (!v.is_array() || v.size() != 4) bad_field(name, "must be [x, y, width, height]");
   for (const auto& n : v) {
-    if (!n.is_number_unsigned()) bad_field(name, "must hold non-negative integers");
+    // A value built in code (json::array({800, 0, ...})) holds signed integers.
+    if (!n.is_number_integer() || (!n.is_number_unsigned() && n.get<std::int64_t>() < 0)) {
+      bad_field(name, "must hold non-negative integers");
+    }
   }
   std::size_t i = 0;
   for (auto member : {f.x, f.y, f.width, f.height}) read_int(v[i++], name, e.*member);

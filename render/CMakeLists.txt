@@ -1,5 +1,9 @@
+# The off-axis camera alone (Eigen, no GL), for the renderer and for the room checker
+# (room/), which checks that every channel's projector gives one.
+add_library(aquapool_camera STATIC camera.cpp)
+target_link_libraries(aquapool_camera PUBLIC aquapool_pools Eigen3::Eigen PRIVATE aquapool_warnings)
+
 add_library(aquapool_render
-  camera.cpp
   droplet/bump_map.cpp
   droplet/droplet_physics.cpp
   droplet/droplet_simulation.cpp
@@ -51,7 +55,7 @@ add_library(aquapool_render
 # private: no public header names it; OSMesa and EGL are the two back ends. OpenEXR
 # reads the lit-object scene's panoramas, assimp its meshes.
 target_link_libraries(aquapool_render
-  PUBLIC aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC aquapool_camera aquapool_pools Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW PkgConfig::X11 PkgConfig::OPENEXR PkgConfig::ASSIMP aquapool_warnings)
 
 add_executable(aquapool-render aquapool_render_main.cpp)

@@ -1,3 +1,9 @@
+# The config file's schema alone (pools declared up front, roles), for aquapoold and
+# for the room checker (room/), which checks a room's server section offline.
+add_library(aquapool_server_config STATIC pool_shape.cpp server_config.cpp)
+target_link_libraries(aquapool_server_config PUBLIC aquapool_pools aquapool_protocol nlohmann_json::nlohmann_json
+                      PRIVATE aquapool_warnings)
+
 add_library(aquapool_server
   authenticator.cpp
   barrier.cpp
@@ -9,15 +15,13 @@ add_library(aquapool_server
   metrics.cpp
   metrics_http.cpp
   pool_registry.cpp
-  pool_shape.cpp
   server.cpp
-  server_config.cpp
   session.cpp
   session_manager.cpp
   token_file.cpp
 )
 target_link_libraries(aquapool_server
-  PUBLIC aquapool_pools aquapool_protocol Boost::headers OpenSSL::Crypto spdlog::spdlog nlohmann_json::nlohmann_json
+  PUBLIC aquapool_server_config aquapool_pools aquapool_protocol Boost::headers OpenSSL::Crypto spdlog::spdlog nlohmann_json::nlohmann_json
          Threads::Threads
   PRIVATE aquapool_warnings)
 

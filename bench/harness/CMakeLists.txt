@@ -17,6 +17,6 @@ add_library(aquapool_bench_harness
   table.cpp
 )
 # CLI11 is public: every bench adds its own subcommand (command.hpp).
-target_link_libraries(aquapool_bench_harness PUBLIC aquapool_client nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(aquapool_bench_harness PUBLIC aquapool_client aquapool_room nlohmann_json::nlohmann_json Threads::Threads
                       CLI11::CLI11 PRIVATE aquapool_warnings)
 

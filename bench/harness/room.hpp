@@ -1,5 +1,6 @@
 #pragma once
-// A room brought up from a cluster config (deploy/aqua-room.json) on loopback:
+// A room brought up from a room config (deploy/aqua-room.json, docs/ROOM.md) on
+// loopback, on this one host whatever its hosts say:
 // aquapoold with the config's pools and roles, the pipe and projector pools written,
 // the animator, and — when the config has a "tracking" section — aquapool-tracker
 // walking the users' heads. Render nodes are the caller's: node_spec() says how to
@@ -14,12 +15,11 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "bench/harness/child_process.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "client/client.hpp"
 #include "client/transport_cli.hpp"
+#include "room/room_config.hpp"
 
 namespace aquapool::bench::harness {
 
@@ -32,7 +32,8 @@ struct RoomSpec {
 
 class Room {
  public:
-  // Throws std::runtime_error naming the config file and field that is wrong.
+  // Throws room::RoomConfigError naming the config file and the JSON path that is
+  // wrong (room/room_config.hpp), std::runtime_error when something does not start.
   explicit Room(const RoomSpec& spec);
 
   // Where the pools are: aquapoold's HOST:PORT, or "DDS domain N".
@@ -46,8 +47,7 @@ class Room {
 
  private:
   RoomSpec spec_;
-  nlohmann::json config_;
-  std::filesystem::path scene_;
+  room::RoomConfig config_;
   std::vector<std::string> displays_;
   std::vector<int> display_sensors_;
   std::optional<ServerUnderTest> server_;

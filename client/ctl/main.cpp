@@ -2,6 +2,7 @@
 //   aquapool-ctl --server 127.0.0.1:7400 --token-file token --role admin list
 //   aquapool-ctl --transport dds --dds-domain 3 watch fan
 //   aquapool-ctl ... dump POOL | write POOL INDEX JSON | watch POOL [--count N] [--seconds S] | stats
+//   aquapool-ctl room check FILE      (offline: no server needed)
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -10,6 +11,7 @@
 #include <iostream>
 
 #include "client/ctl/commands.hpp"
+#include "client/ctl/room_check.hpp"
 #include "client/transport_cli.hpp"
 
 namespace {
@@ -47,9 +49,19 @@ int main(int argc, char** argv) {
   watch->add_option("--count", limits.count, "stop after this many updates");
   watch->add_option("--seconds", limits.seconds, "stop after this long");
 
+  auto* room = app.add_subcommand("room", "a room config (docs/ROOM.md)");
+  room->require_subcommand(1);
+  std::string room_file;
+  auto* room_check = room->add_subcommand("check", "check a room config without starting anything");
+  room_check->add_option("FILE", room_file)->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (room_check->parsed()) {
+      aquapool::client::ctl::check_room(room_file, std::cout);
+      return 0;
+    }
     if (write->parsed() && transport.transport == "dds") {
       // Over DDS a pool's state lives in its writer, and ctl exits at once: late
       // joiners would never see the value, and a pool that has a writer would get a

@@ -6,7 +6,8 @@ add_executable(client_integration_test
 )
 target_link_libraries(client_integration_test
   PRIVATE aquapool_client aquapool_test_support nlohmann_json::nlohmann_json GTest::gtest_main aquapool_warnings)
-target_compile_definitions(client_integration_test PRIVATE AQUAPOOL_CTL_PATH="$<TARGET_FILE:aquapool-ctl>")
+target_compile_definitions(client_integration_test PRIVATE AQUAPOOL_CTL_PATH="$<TARGET_FILE:aquapool-ctl>"
+                          AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 add_dependencies(client_integration_test aquapool-ctl)
 # The transport suite's "dds" instantiation, only where the DDS transport is built.
 if(CycloneDDS_FOUND)

@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 
 #include "client/client.hpp"
@@ -107,6 +110,30 @@ TEST_F(CtlIntegrationTest, WatchPrintsUpdatesUntilTheCount) {
     EXPECT_TRUE(line.contains("latency_ms"));
   }
   EXPECT_EQ(updates, 2u) << output;
+}
+
+// Offline: no server is running for these.
+TEST(CtlRoomCheckTest, DescribesTheProjectsRoom) {
+  const auto run = test::run({AQUAPOOL_CTL_PATH, "room", "check", AQUAPOOL_SOURCE_DIR "/deploy/aqua-room.json"});
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("a room of 5 display(s) on 1 host(s)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("corner-1 on localhost: 1600x600, 2 channel(s)"), std::string::npos) << run.output;
+}
+
+TEST(CtlRoomCheckTest, NamesTheFileAndPathOfAnError) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ctl-room-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  auto room = nlohmann::json::parse(test::read_text(AQUAPOOL_SOURCE_DIR "/deploy/aqua-room.json"));
+  room["scene"] = AQUAPOOL_SOURCE_DIR "/scenes/fan.json";  // an absolute path stays as it is
+  room["pipes"][2]["channels"][1]["projector"] = 9;
+  const auto file = dir / "room.json";
+  std::ofstream(file) << room.dump();
+  const auto run = test::run({AQUAPOOL_CTL_PATH, "room", "check", file.string()});
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find(file.string() + ": pipes[2].channels[1].projector: no projector element 9"),
+            std::string::npos)
+      << run.output;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
