@@ -14,6 +14,8 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 # The window test and the coherence bench's screen grabber read the X server's pixels.
 pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
 pkg_check_modules(XEXT REQUIRED IMPORTED_TARGET xext)
+# aquapoold tells systemd when it is ready and that it is alive (sd_notify).
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(GTest REQUIRED)
 # The lit-object scene: HDR panoramas (OpenEXR; .hdr through stb) and meshes (assimp).
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)

@@ -25,11 +25,12 @@ target_link_libraries(aquapool_server
          Threads::Threads
   PRIVATE aquapool_warnings)
 
-add_executable(aquapoold main.cpp)
-target_link_libraries(aquapoold PRIVATE aquapool_server CLI11::CLI11 aquapool_warnings)
+# The systemd notifications (service_notifier.hpp) are aquapoold's, not the library's.
+add_executable(aquapoold main.cpp service_notifier.cpp)
+target_link_libraries(aquapoold PRIVATE aquapool_server PkgConfig::SYSTEMD CLI11::CLI11 aquapool_warnings)
 set_target_properties(aquapoold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # GCC 12 reports a "potential null pointer dereference" inside Boost 1.74's Asio
 # scheduler (scheduler.ipp, compensating_work_started) wherever accept or signal
 # operations are instantiated; the warning is in Boost, not here.
-set_source_files_properties(listener.cpp main.cpp metrics_http.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(listener.cpp main.cpp metrics_http.cpp service_notifier.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -12,6 +12,7 @@
 
 #include "server/server.hpp"
 #include "server/server_config.hpp"
+#include "server/service_notifier.hpp"
 #include "server/token_file.hpp"
 
 namespace {
@@ -103,11 +104,14 @@ int run(int argc, char** argv) {
   Server server(io, options, config);
   if (!metrics_port_file.empty()) write_port_file(metrics_port_file, server.metrics_port());
   if (!port_file.empty()) write_port_file(port_file, server.port());
+  ServiceNotifier service(io);
+  service.ready("listening on " + options.listen_address + ":" + std::to_string(server.port()));
 
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code& ec, int signal) {
     if (ec) return;
     spdlog::info("signal {} received", signal);
+    service.stopping();
     server.stop();
   });
   io.run();

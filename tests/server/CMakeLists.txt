@@ -15,6 +15,7 @@ add_executable(server_integration_tests
   raw_client.cpp
   server_integration_test.cpp
   reply_queue_integration_test.cpp
+  service_notify_integration_test.cpp
 )
 target_link_libraries(server_integration_tests
   PRIVATE aquapool_test_support aquapool_protocol Threads::Threads GTest::gtest_main aquapool_warnings)
