@@ -18,7 +18,8 @@
 
 namespace aquapool::test {
 
-using namespace std::chrono_literals;
+// How long each wait lasts unless a test says otherwise.
+inline constexpr std::chrono::milliseconds kRawClientWait{10'000};
 
 class RawClient {
  public:
@@ -35,12 +36,12 @@ class RawClient {
   void shutdown_send();
 
   // The next message; throws std::runtime_error on timeout, close or a bad frame.
-  protocol::Envelope receive(std::chrono::milliseconds timeout = 10s);
+  protocol::Envelope receive(std::chrono::milliseconds timeout = kRawClientWait);
   template <typename T>
-  T receive_as(std::chrono::milliseconds timeout = 10s);
+  T receive_as(std::chrono::milliseconds timeout = kRawClientWait);
 
   // Reads and discards until the server closes the connection; false on timeout.
-  bool wait_closed(std::chrono::milliseconds timeout = 10s);
+  bool wait_closed(std::chrono::milliseconds timeout = kRawClientWait);
 
   // Challenge, Handshake with a proof from `token`, and the server's answer.
   protocol::Challenge read_challenge();
@@ -50,7 +51,7 @@ class RawClient {
 
   // A request and its reply (an ErrorMessage or the expected reply); pushed
   // messages arriving in between are skipped.
-  protocol::Message call(protocol::Message request, std::chrono::milliseconds timeout = 10s);
+  protocol::Message call(protocol::Message request, std::chrono::milliseconds timeout = kRawClientWait);
 
  private:
   bool fill(std::chrono::steady_clock::time_point deadline);

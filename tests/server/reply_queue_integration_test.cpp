@@ -11,6 +11,8 @@
 namespace aquapool::test {
 namespace {
 
+using namespace std::chrono_literals;
+
 TEST(ReplyQueueIntegrationTest, AClientThatNeverReadsIsThrottledAndCounted) {
   ServerProcess server;
   RawClient greedy(server.port(), 4096);

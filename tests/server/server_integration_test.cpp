@@ -14,6 +14,8 @@
 namespace aquapool::test {
 namespace {
 
+using namespace std::chrono_literals;
+
 using protocol::ErrorCode;
 using protocol::ErrorMessage;
 
