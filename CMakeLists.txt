@@ -30,6 +30,7 @@ add_subdirectory(room)
 add_subdirectory(tracking)
 add_subdirectory(node)
 add_subdirectory(relay)
+add_subdirectory(agent)
 add_subdirectory(bench)
 include(cmake/install.cmake)
 

@@ -1,0 +1,361 @@
+#include "agent/agent_server.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <deque>
+#include <stdexcept>
+
+#include <boost/asio/read_until.hpp>
+#include <boost/asio/streambuf.hpp>
+#include <boost/asio/write.hpp>
+#include <spdlog/spdlog.h>
+
+#include "agent/control_protocol.hpp"
+
+namespace aquapool::agent {
+
+namespace asio = boost::asio;
+using asio::ip::tcp;
+using nlohmann::json;
+
+namespace {
+
+json failure(const std::string& error) { return {{"ok", false}, {"error", error}}; }
+
+const std::string& name_field(const json& request, const std::string& op) {
+  if (!request.contains("name") || !request.at("name").is_string() || request.at("name").get_ref<const std::string&>().empty()) {
+    throw std::invalid_argument(op + ": 'name' must be a non-empty string");
+  }
+  return request.at("name").get_ref<const std::string&>();
+}
+
+}  // namespace
+
+// One caller: the handshake, then one request and its reply at a time.
+class AgentServer::Session : public std::enable_shared_from_this<Session> {
+ public:
+  friend class AgentServer;
+  Session(AgentServer& agent, tcp::socket socket)
+      : agent_(agent), socket_(std::move(socket)), login_timer_(socket_.get_executor()), input_(kMaxLine) {}
+
+  void start() {
+    nonce_ = server::Authenticator::fresh_nonce();
+    login_timer_.expires_after(agent_.options_.login_timeout);
+    login_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
+      if (!ec && !self->logged_in_) self->close();
+    });
+    send(hello(agent_.options_.name, nonce_), false);
+  }
+
+ private:
+  void send(const json& message, bool then_close) {
+    auto line = std::make_shared<std::string>(message.dump() + "\n");
+    asio::async_write(socket_, asio::buffer(*line),
+                      [self = shared_from_this(), line, then_close](const boost::system::error_code& ec, std::size_t) {
+                        if (ec || then_close) return self->close();
+                        self->read();
+                      });
+  }
+
+  void read() {
+    asio::async_read_until(socket_, input_, '\n',
+                           [self = shared_from_this()](const boost::system::error_code& ec, std::size_t size) {
+                             if (ec) {
+                               // Also a line longer than kMaxLine: the buffer is full.
+                               if (ec == asio::error::not_found) self->send(failure("a line longer than 64 KiB"), true);
+                               else self->close();
+                               return;
+                             }
+                             std::string line(asio::buffers_begin(self->input_.data()),
+                                              asio::buffers_begin(self->input_.data()) + static_cast<std::ptrdiff_t>(size));
+                             self->input_.consume(size);
+                             self->line(line);
+                           });
+  }
+
+  void line(const std::string& text) {
+    json message;
+    try {
+      message = json::parse(text);
+    } catch (const json::parse_error& e) {
+      return send(failure(std::string("not JSON: ") + e.what()), !logged_in_);
+    }
+    if (!logged_in_) return check_login(message);
+    send(agent_.handle(message), false);
+  }
+
+  void check_login(const json& message) {
+    std::string error;
+    const auto handshake = parse_login(message, error);
+    if (!handshake) return send(failure(error), true);
+    if (!agent_.authenticator_.verify(*handshake, nonce_)) {
+      spdlog::warn("agent: refused {} ({}): its proof was not made with this agent's token for this connection",
+                   handshake->client_name, remote());
+      return send(failure("auth_failed: the proof does not match this agent's token and this connection's nonce"),
+                  true);
+    }
+    logged_in_ = true;
+    login_timer_.cancel();
+    const auto proof = agent_.authenticator_.welcome_proof(handshake->client_nonce, nonce_);
+    send({{"ok", true}, {"proof", to_hex(proof)}}, false);
+  }
+
+  std::string remote() const {
+    boost::system::error_code ec;
+    const auto peer = socket_.remote_endpoint(ec);
+    return ec ? "?" : peer.address().to_string() + ":" + std::to_string(peer.port());
+  }
+
+  void close() {
+    boost::system::error_code ignored;
+    socket_.shutdown(tcp::socket::shutdown_both, ignored);
+    login_timer_.cancel();
+    socket_.close(ignored);
+  }
+
+  AgentServer& agent_;
+  tcp::socket socket_;
+  asio::steady_timer login_timer_;
+  asio::streambuf input_;
+  protocol::Nonce nonce_{};
+  bool logged_in_ = false;
+};
+
+AgentServer::AgentServer(asio::io_context& io, AgentOptions options)
+    : io_(io),
+      options_(std::move(options)),
+      authenticator_(options_.token),
+      acceptor_(io),
+      children_(io, SIGCHLD),
+      restart_timer_(io),
+      supervisor_(options_.backoff) {
+  if (options_.token.empty()) {
+    throw std::runtime_error("the agent needs a token (--token-file): it starts and stops processes");
+  }
+  if (options_.log_dir.empty()) throw std::runtime_error("the agent needs a log directory (--log-dir)");
+  const tcp::endpoint endpoint(asio::ip::make_address(options_.listen), options_.port);
+  acceptor_.open(endpoint.protocol());
+  acceptor_.set_option(tcp::acceptor::reuse_address(true));
+  boost::system::error_code ec;
+  acceptor_.bind(endpoint, ec);
+  if (ec) throw std::runtime_error("cannot listen on " + options_.listen + ":" + std::to_string(options_.port) + ": " + ec.message());
+  acceptor_.listen();
+  wait_children();
+  accept();
+}
+
+AgentServer::~AgentServer() {
+  for (const auto& [pid, name] : running_) ::kill(-static_cast<pid_t>(pid), SIGKILL);
+}
+
+std::uint16_t AgentServer::port() const { return acceptor_.local_endpoint().port(); }
+
+void AgentServer::accept() {
+  acceptor_.async_accept([this](const boost::system::error_code& ec, tcp::socket socket) {
+    if (ec) return;  // closed: stopping
+    auto session = std::make_shared<Session>(*this, std::move(socket));
+    std::erase_if(sessions_, [](const auto& weak) { return weak.expired(); });
+    sessions_.push_back(session);
+    session->start();
+    accept();
+  });
+}
+
+json AgentServer::handle(const json& request) {
+  if (!request.is_object() || !request.contains("op") || !request.at("op").is_string()) {
+    return failure("a request is an object with an 'op' (start, stop, restart, status, logs, stop_all)");
+  }
+  const auto op = request.at("op").get<std::string>();
+  try {
+    if (op == "status") return status();
+    if (op == "start") {
+      const auto& name = name_field(request, op);
+      std::vector<std::string> argv;
+      if (request.contains("argv") && request.at("argv").is_array()) {
+        for (const auto& arg : request.at("argv")) {
+          if (!arg.is_string()) throw std::invalid_argument("start: 'argv' must be an array of strings");
+          argv.push_back(arg.get<std::string>());
+        }
+      }
+      if (argv.empty()) throw std::invalid_argument("start: 'argv' must be a non-empty array of strings");
+      const auto policy_name = request.value("restart", std::string("on-failure"));
+      const auto policy = restart_policy_from_name(policy_name);
+      if (!policy) throw std::invalid_argument("start: 'restart' is '" + policy_name + "', not always, on-failure or never");
+      if (stopping_) throw std::invalid_argument("start: the agent is stopping");
+      supervisor_.add(name, std::move(argv), *policy);
+      start_due();
+      return {{"ok", true}, {"pid", supervisor_.find(name)->pid}};
+    }
+    if (op == "stop" || op == "restart") {
+      const auto& name = name_field(request, op);
+      if (const auto pid = supervisor_.stop(name)) terminate(*pid);
+      if (op == "restart") {
+        const auto& record = *supervisor_.find(name);
+        supervisor_.add(name, record.argv, record.policy);
+        start_due();
+      }
+      return {{"ok", true}};
+    }
+    if (op == "logs") {
+      const auto& name = name_field(request, op);
+      const auto found = logs_.find(name);
+      if (found == logs_.end()) throw std::invalid_argument("logs: no process '" + name + "'");
+      const auto bytes = request.value("bytes", std::uint64_t{64 * 1024});
+      return {{"ok", true}, {"log", found->second->tail(std::min<std::uint64_t>(bytes, 1 << 20))}};
+    }
+    if (op == "stop_all") {
+      int stopped = 0;
+      for (const auto& [name, record] : supervisor_.processes()) {
+        if (record.state == ProcessState::Stopped || record.state == ProcessState::Exited) continue;
+        if (const auto pid = supervisor_.stop(name)) terminate(*pid);
+        ++stopped;
+      }
+      return {{"ok", true}, {"stopped", stopped}};
+    }
+  } catch (const std::exception& e) {
+    return failure(e.what());
+  }
+  return failure("unknown op '" + op + "' (start, stop, restart, status, logs, stop_all)");
+}
+
+json AgentServer::status() const {
+  json processes = json::array();
+  for (const auto& [name, record] : supervisor_.processes()) {
+    json entry = {{"name", name},
+                  {"state", state_name(record.state)},
+                  {"pid", record.pid},
+                  {"restarts", record.starts > 0 ? record.starts - 1 : 0},
+                  {"restart", restart_policy_name(record.policy)},
+                  {"argv", record.argv}};
+    if (record.last_exit) entry["last_exit"] = *record.last_exit;
+    processes.push_back(std::move(entry));
+  }
+  return {{"ok", true}, {"agent", options_.name}, {"processes", processes}};
+}
+
+void AgentServer::start_due() {
+  for (const auto& name : supervisor_.due(Clock::now())) spawn(name);
+  arm_restart_timer();
+}
+
+void AgentServer::spawn(const std::string& name) {
+  const auto& record = *supervisor_.find(name);
+  auto& log = logs_[name];
+  if (!log) log = std::make_unique<ProcessLog>(options_.log_dir, name, options_.log_limit);
+  int output[2];
+  if (::pipe2(output, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  std::vector<char*> argv;
+  for (const auto& arg : record.argv) argv.push_back(const_cast<char*>(arg.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(output[0]);
+    ::close(output[1]);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    // The child: its own process group (so a stop reaches what it starts too), its
+    // output into the pipe, the agent's signal dispositions reset.
+    ::setpgid(0, 0);
+    ::dup2(output[1], STDOUT_FILENO);
+    ::dup2(output[1], STDERR_FILENO);
+    ::signal(SIGCHLD, SIG_DFL);
+    ::signal(SIGPIPE, SIG_DFL);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::execvp(argv[0], argv.data());
+    const std::string error = "aquapool-agent: cannot run " + record.argv.front() + ": " + std::strerror(errno) + "\n";
+    (void)!::write(STDERR_FILENO, error.data(), error.size());
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  ::close(output[1]);
+  running_[pid] = name;
+  supervisor_.started(name, pid, Clock::now());
+  log->append("--- aquapool-agent: started pid " + std::to_string(pid) + "\n");
+  spdlog::info("agent: started {} (pid {})", name, pid);
+  read_output(pid, std::make_shared<asio::posix::stream_descriptor>(io_, output[0]),
+              std::make_shared<std::array<char, 4096>>());
+}
+
+void AgentServer::read_output(std::int64_t pid, std::shared_ptr<asio::posix::stream_descriptor> pipe,
+                              std::shared_ptr<std::array<char, 4096>> buffer) {
+  pipe->async_read_some(asio::buffer(*buffer), [this, pid, pipe, buffer](const boost::system::error_code& ec,
+                                                                          std::size_t size) {
+    const auto found = running_.find(pid);
+    const std::string name = found != running_.end() ? found->second : std::string();
+    if (size > 0 && !name.empty()) logs_.at(name)->append(std::string_view(buffer->data(), size));
+    if (ec) return;  // end of output: the process (and what it started) closed it
+    read_output(pid, pipe, buffer);
+  });
+}
+
+void AgentServer::wait_children() {
+  children_.async_wait([this](const boost::system::error_code& ec, int) {
+    if (ec) return;
+    reap();
+    if (!stopping_ || !running_.empty()) wait_children();
+  });
+}
+
+void AgentServer::reap() {
+  int status = 0;
+  for (pid_t pid; (pid = ::waitpid(-1, &status, WNOHANG)) > 0;) {
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    const auto found = running_.find(pid);
+    if (found == running_.end()) continue;
+    spdlog::info("agent: {} (pid {}) exited with {}", found->second, pid, code);
+    logs_.at(found->second)->append("--- aquapool-agent: exited with " + std::to_string(code) + "\n");
+    running_.erase(found);
+    if (const auto timer = kill_timers_.find(pid); timer != kill_timers_.end()) {
+      timer->second->cancel();
+      kill_timers_.erase(timer);
+    }
+    supervisor_.exited(pid, code, Clock::now());
+  }
+  if (stopping_) {
+    if (running_.empty()) restart_timer_.cancel();  // nothing is left to wait for
+    return;
+  }
+  arm_restart_timer();
+}
+
+void AgentServer::arm_restart_timer() {
+  const auto next = supervisor_.next_due();
+  if (!next || stopping_) return;
+  restart_timer_.expires_at(*next);
+  restart_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (!ec) start_due();
+  });
+}
+
+void AgentServer::terminate(std::int64_t pid) {
+  ::kill(-static_cast<pid_t>(pid), SIGTERM);
+  auto timer = std::make_shared<asio::steady_timer>(io_, options_.stop_grace);
+  kill_timers_[pid] = timer;
+  timer->async_wait([this, pid](const boost::system::error_code& ec) {
+    if (!ec && running_.contains(pid)) ::kill(-static_cast<pid_t>(pid), SIGKILL);
+  });
+}
+
+void AgentServer::stop() {
+  stopping_ = true;
+  boost::system::error_code ignored;
+  acceptor_.close(ignored);
+  restart_timer_.cancel();
+  for (const auto& weak : sessions_) {
+    if (const auto session = weak.lock()) session->close();
+  }
+  for (const auto& [name, record] : supervisor_.processes()) {
+    if (const auto pid = supervisor_.stop(name)) terminate(*pid);
+  }
+  if (running_.empty()) children_.cancel(ignored);
+}
+
+}  // namespace aquapool::agent

@@ -1,0 +1,262 @@
+// A real aquapool-agent process on 127.0.0.1, driven through AgentClient (and, for the
+// replay, through a raw socket): the token, starting, stopping, restarting, back-off,
+// logs, and stopping everything.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "agent/agent_client.hpp"
+#include "agent/control_protocol.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/process.hpp"
+
+namespace aquapool::agent {
+namespace {
+
+using namespace std::chrono_literals;
+using nlohmann::json;
+
+constexpr const char* kToken = "agent-test-token";
+
+// An agent with its own directory (token, port file, logs), stopped at the end.
+class AgentProcess {
+ public:
+  explicit AgentProcess(std::vector<std::string> extra = {})
+      : dir_(std::filesystem::temp_directory_path() / ("aquapool-agent-test-" + std::to_string(getpid()) + "-" +
+                                                      std::to_string(counter_++))) {
+    std::filesystem::create_directories(dir_);
+    std::ofstream(dir_ / "token") << kToken << "\n";
+    std::vector<std::string> argv = {AQUAPOOL_AGENT, "--port", "0", "--port-file", (dir_ / "port").string(),
+                                     "--token-file", (dir_ / "token").string(), "--log-dir", (dir_ / "logs").string(),
+                                     "--name", "test-agent"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    process_.emplace(test::ProcessOptions{.argv = argv});
+    if (!test::eventually("the agent to listen", [&] { return std::filesystem::exists(dir_ / "port"); }, {.time = 20s})) {
+      throw std::runtime_error("the agent did not start: " + process_->output());
+    }
+    std::ifstream(dir_ / "port") >> port_;
+  }
+  ~AgentProcess() {
+    process_.reset();
+    std::filesystem::remove_all(dir_);
+  }
+
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  std::uint16_t port() const { return port_; }
+  const std::filesystem::path& dir() const { return dir_; }
+  test::Process& process() { return *process_; }
+
+  AgentClient client(const std::string& token = kToken) const { return AgentClient(address(), token, "agent-test"); }
+
+ private:
+  static inline int counter_ = 0;
+  std::filesystem::path dir_;
+  std::optional<test::Process> process_;
+  std::uint16_t port_ = 0;
+};
+
+std::optional<json> process_status(AgentClient& client, const std::string& name) {
+  const auto reply = client.call({{"op", "status"}});  // kept: the loop reads into it
+  for (const auto& p : reply["processes"]) {
+    if (p["name"] == name) return p;
+  }
+  return std::nullopt;
+}
+
+bool alive(std::int64_t pid) { return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) == 0; }
+
+TEST(AgentIntegrationTest, ACallerWithTheWrongTokenIsRefused) {
+  AgentProcess agent;
+  try {
+    (void)agent.client("not-the-token");
+    FAIL() << "the agent admitted a wrong token";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("refused us: auth_failed"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(agent.process().output().find("refused agent-test"), std::string::npos) << agent.process().output();
+}
+
+// A line-based raw connection, for what AgentClient never does.
+class RawConnection {
+ public:
+  explicit RawConnection(std::uint16_t port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(port);
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    timeval tv{10, 0};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
+    if (::connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof(address)) != 0) throw std::runtime_error("connect");
+  }
+  ~RawConnection() { ::close(fd_); }
+  void send(const std::string& line) {
+    const auto data = line + "\n";
+    (void)!::write(fd_, data.data(), data.size());
+  }
+  std::optional<json> receive() {
+    std::string line;
+    char c = 0;
+    while (::recv(fd_, &c, 1, 0) == 1) {
+      if (c == '\n') return json::parse(line);
+      line += c;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  int fd_;
+};
+
+TEST(AgentIntegrationTest, AProofRecordedOnOneConnectionIsRefusedOnTheNext) {
+  AgentProcess agent;
+  std::string recorded;
+  {
+    RawConnection first(agent.port());
+    const auto hello = first.receive();
+    ASSERT_TRUE(hello);
+    const auto nonce = from_hex<protocol::kNonceSize>((*hello)["nonce"].get<std::string>());
+    ASSERT_TRUE(nonce);
+    protocol::Nonce mine{};
+    mine[0] = 7;
+    recorded = login(kToken, "eavesdropped", *nonce, mine).dump();
+    first.send(recorded);
+    EXPECT_TRUE(first.receive().value()["ok"].get<bool>());  // good on its own connection
+  }
+  RawConnection second(agent.port());
+  ASSERT_TRUE(second.receive());
+  second.send(recorded);
+  const auto reply = second.receive();
+  ASSERT_TRUE(reply);
+  EXPECT_FALSE((*reply)["ok"].get<bool>());
+  EXPECT_NE((*reply)["error"].get<std::string>().find("auth_failed"), std::string::npos) << reply->dump();
+  second.send(json{{"op", "status"}}.dump());
+  EXPECT_FALSE(second.receive()) << "the agent answered a request after a refused login";
+}
+
+TEST(AgentIntegrationTest, StartsAndStopsAProcess) {
+  AgentProcess agent;
+  auto client = agent.client();
+  EXPECT_EQ(client.agent_name(), "test-agent");
+  const auto started = client.call({{"op", "start"}, {"name", "sleeper"}, {"argv", {"sleep", "60"}}});
+  const auto pid = started["pid"].get<std::int64_t>();
+  EXPECT_TRUE(alive(pid));
+  EXPECT_EQ(process_status(client, "sleeper").value()["state"], "running");
+  client.call({{"op", "stop"}, {"name", "sleeper"}});
+  std::optional<json> now;
+  ASSERT_TRUE(test::eventually("the agent to see the sleeper exit", [&] {
+    now = process_status(client, "sleeper");
+    return now && now->contains("last_exit");
+  }, {.time = 20s}));
+  EXPECT_EQ((*now)["state"], "stopped");
+  EXPECT_EQ((*now)["last_exit"], -SIGTERM);
+  EXPECT_FALSE(alive(pid));
+}
+
+TEST(AgentIntegrationTest, AKilledProcessIsRestarted) {
+  AgentProcess agent;
+  auto client = agent.client();
+  const auto first = client.call({{"op", "start"}, {"name", "node"}, {"argv", {"sleep", "60"}}})["pid"].get<std::int64_t>();
+  ::kill(static_cast<pid_t>(first), SIGKILL);
+  std::optional<json> now;
+  ASSERT_TRUE(test::eventually("the node to run again", [&] {
+    now = process_status(client, "node");
+    return now && (*now)["state"] == "running" && (*now)["pid"].get<std::int64_t>() != first;
+  }, {.time = 20s}));
+  EXPECT_EQ((*now)["restarts"], 1);
+  EXPECT_EQ((*now)["last_exit"], -SIGKILL);
+  client.call({{"op", "stop_all"}});
+}
+
+TEST(AgentIntegrationTest, AProcessThatExitsAtOnceIsReportedFailingAndKeptInItsLog) {
+  AgentProcess agent;
+  auto client = agent.client();
+  client.call({{"op", "start"}, {"name", "broken"}, {"argv", {"sh", "-c", "echo no config; exit 3"}}});
+  std::optional<json> now;
+  ASSERT_TRUE(test::eventually("the broken process to be failing", [&] {
+    now = process_status(client, "broken");
+    return now && (*now)["state"] == "failing";
+  }, {.time = 30s}));
+  EXPECT_EQ((*now)["last_exit"], 3);
+  // Failing after the third exit in a row; the back-off (0.25 s, 0.5 s, 1 s, ...) holds the
+  // restarts to a handful, however fast the process fails.
+  EXPECT_GE((*now)["restarts"].get<int>(), 2);
+  EXPECT_LE((*now)["restarts"].get<int>(), 4);
+  const auto log = client.call({{"op", "logs"}, {"name", "broken"}})["log"].get<std::string>();
+  EXPECT_NE(log.find("no config"), std::string::npos) << log;
+  EXPECT_NE(log.find("exited with 3"), std::string::npos) << log;
+  client.call({{"op", "stop"}, {"name", "broken"}});
+}
+
+TEST(AgentIntegrationTest, LogsAreBoundedOnDisk) {
+  AgentProcess agent({"--log-bytes", "65536"});
+  auto client = agent.client();
+  client.call({{"op", "start"}, {"name", "chatty"}, {"restart", "never"},
+               {"argv", {"sh", "-c", "yes 'a line of output' | head -c 1000000"}}});
+  ASSERT_TRUE(test::eventually("the chatty process to end", [&] {
+    const auto now = process_status(client, "chatty");
+    return now && (*now)["state"] == "exited";
+  }, {.time = 30s}));
+  // Its output may still be in the pipe for a moment after it exited.
+  ASSERT_TRUE(test::eventually("the log to be rotated", [&] {
+    return std::filesystem::exists(agent.dir() / "logs" / "chatty.log.1");
+  }, {.time = 10s}));
+  EXPECT_LE(std::filesystem::file_size(agent.dir() / "logs" / "chatty.log"), 65536u);
+  EXPECT_LE(std::filesystem::file_size(agent.dir() / "logs" / "chatty.log.1"), 65536u);
+  const auto tail = client.call({{"op", "logs"}, {"name", "chatty"}, {"bytes", 100}})["log"].get<std::string>();
+  EXPECT_EQ(tail.size(), 100u);
+}
+
+TEST(AgentIntegrationTest, BadRequestsAreAnsweredNamingTheField) {
+  AgentProcess agent;
+  auto client = agent.client();
+  const struct {
+    json request;
+    const char* error;
+  } rows[] = {
+      {{{"op", "launch"}}, "unknown op 'launch'"},
+      {{{"name", "x"}}, "a request is an object with an 'op'"},
+      {{{"op", "start"}, {"name", "x"}}, "start: 'argv' must be a non-empty array of strings"},
+      {{{"op", "start"}, {"name", "x"}, {"argv", {1, 2}}}, "start: 'argv' must be an array of strings"},
+      {{{"op", "start"}, {"argv", {"true"}}}, "start: 'name' must be a non-empty string"},
+      {{{"op", "start"}, {"name", "x"}, {"argv", {"true"}}, {"restart", "sometimes"}}, "'restart' is 'sometimes'"},
+      {{{"op", "stop"}, {"name", "nobody"}}, "no process 'nobody'"},
+      {{{"op", "logs"}, {"name", "nobody"}}, "logs: no process 'nobody'"},
+  };
+  for (const auto& row : rows) {
+    const auto reply = client.request(row.request);
+    EXPECT_FALSE(reply["ok"].get<bool>()) << row.request.dump();
+    EXPECT_NE(reply.value("error", std::string()).find(row.error), std::string::npos) << reply.dump();
+  }
+  // Still serving after all of them.
+  EXPECT_TRUE(client.call({{"op", "status"}})["ok"].get<bool>());
+}
+
+TEST(AgentIntegrationTest, SigtermStopsEveryProcessAndTheAgent) {
+  AgentProcess agent;
+  std::vector<std::int64_t> pids;
+  {
+    auto client = agent.client();
+    for (const char* name : {"a", "b", "c"}) {
+      pids.push_back(client.call({{"op", "start"}, {"name", name}, {"argv", {"sleep", "60"}}})["pid"].get<std::int64_t>());
+    }
+  }
+  agent.process().signal(SIGTERM);
+  EXPECT_EQ(agent.process().wait(20s), 0) << agent.process().output();
+  for (const auto pid : pids) EXPECT_FALSE(alive(pid)) << "pid " << pid << " outlived its agent";
+}
+
+TEST(AgentIntegrationTest, WithoutATokenFileTheAgentDoesNotStart) {
+  const auto run = test::run({AQUAPOOL_AGENT, "--log-dir", "/tmp/unused-agent-logs"});
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("--token-file is required"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace aquapool::agent
