@@ -27,6 +27,7 @@ add_subdirectory(render)
 add_subdirectory(tracking)
 add_subdirectory(node)
 add_subdirectory(relay)
+add_subdirectory(console)
 add_subdirectory(bench)
 
 include(CTest)

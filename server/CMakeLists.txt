@@ -10,6 +10,7 @@ add_library(aquapool_server
   metrics_http.cpp
   pool_registry.cpp
   pool_shape.cpp
+  port_file.cpp
   server.cpp
   server_config.cpp
   session.cpp

@@ -12,22 +12,12 @@
 
 #include "server/server.hpp"
 #include "server/server_config.hpp"
+#include "server/port_file.hpp"
 #include "server/token_file.hpp"
 
 namespace {
 
 using namespace aquapool::server;
-
-// Written to a temporary name and renamed, so a reader never sees a partial number.
-void write_port_file(const std::filesystem::path& path, std::uint16_t port) {
-  const auto temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << port << '\n';
-    if (!out.flush()) throw std::runtime_error("cannot write port file " + temporary);
-  }
-  std::filesystem::rename(temporary, path);
-}
 
 int run(int argc, char** argv) {
   CLI::App app{"aquapoold: the aquapool virtual-shared-memory pool server"};

@@ -1,7 +1,10 @@
 #include "bench/coherence/cluster_run.hpp"
 
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -10,12 +13,33 @@
 #include "bench/harness/source_tree.hpp"
 #include "bench/harness/table.hpp"
 #include "client/transport_cli.hpp"
+#include "node/frame_tap.hpp"
 
 namespace aquapool::bench::coherence {
 
 using harness::ChildProcess;
 using harness::Room;
 using harness::Table;
+
+namespace {
+
+// aquapool-console beside the room, on loopback; prints the URL to open.
+ChildProcess start_console(const ClusterOptions& o, const std::string& run_id) {
+  const auto port_file = o.out_dir / "console.port";
+  std::filesystem::remove(port_file);
+  ChildProcess console({.program = harness::executable_dir() + "/aquapool-console",
+                        .args = {"--config", std::filesystem::absolute(o.config).string(), "--port",
+                                 std::to_string(*o.console_port), "--run-id", run_id, "--port-file", port_file.string()},
+                        .env = {},
+                        .netns = {},
+                        .log_file = (o.out_dir / "console.log").string()});
+  const auto port = harness::wait_for_port_file(port_file.string(), std::chrono::seconds(10));
+  std::cout << "aquapool-console: open http://127.0.0.1:" << port << "/ to see the displays live"
+            << (o.seconds > 0 ? "" : " (Ctrl-C stops the room)") << std::endl;
+  return console;
+}
+
+}  // namespace
 
 int run_cluster(const ClusterOptions& o) {
   Room room({.config = o.config, .out_dir = o.out_dir, .update_hz = o.update_hz, .transport = o.transport});
@@ -24,19 +48,25 @@ int run_cluster(const ClusterOptions& o) {
   if (room.head_tracked()) std::cout << "aquapool-tracker walks the users' heads (the config's 'tracking' section)\n";
 
   const auto& names = room.displays();
+  const std::string run_id = o.run_id.empty() ? "cluster-" + std::to_string(getpid()) : o.run_id;
   std::vector<ChildProcess> nodes;
   for (std::size_t i = 0; i < names.size(); ++i) {
     nodes.emplace_back(room.node_spec(i, {"--fps", std::to_string(o.fps), "--seconds", std::to_string(o.seconds),
-                                          "--out", (o.out_dir / "frames" / names[i]).string(), "--out-every", "15"}));
+                                          "--out", (o.out_dir / "frames" / names[i]).string(), "--out-every", "15",
+                                          "--tap", node::tap_name(run_id, names[i])}));
     const int sensor = room.display_sensors().at(i);
     std::cout << "node '" << names[i] << "' shows display " << i
               << (sensor >= 0 ? ", head-tracked by sensor " + std::to_string(sensor) : std::string()) << "\n";
   }
 
+  std::optional<ChildProcess> console;
+  if (o.console_port) console.emplace(start_console(o, run_id));
+
   Table table({"display", "exit", "frames_written", "last_frame"});
   int failures = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const auto status = nodes[i].wait(std::chrono::milliseconds(static_cast<int>(o.seconds * 1000) + 30000));
+    const auto status = o.seconds > 0 ? nodes[i].wait(std::chrono::milliseconds(static_cast<int>(o.seconds * 1000) + 30000))
+                                      : nodes[i].wait(std::chrono::hours(24 * 365));
     const int code = status.value_or(nodes[i].stop());
     std::filesystem::path last;
     std::size_t written = 0;
@@ -64,11 +94,18 @@ harness::Command add_cluster_command(CLI::App& app) {
   options->config = harness::source_path("deploy/aqua-room.json");
   auto* command = app.add_subcommand("cluster", "start aquapoold, the animator and one node per display of a cluster config");
   command->add_option("--config", options->config, "cluster config")->check(CLI::ExistingFile)->capture_default_str();
-  harness::add_seconds_option(*command, options->seconds, "how long the nodes run");
+  auto* seconds = harness::add_seconds_option(*command, options->seconds, "how long the nodes run (0: until Ctrl-C)");
   command->add_option("--fps", options->fps, "node refresh rate")->capture_default_str();
   harness::add_out_option(*command, options->out_dir, "frames, logs and one PNG per display");
   client::add_transport_choice(*command, options->transport);
-  return {command, [options] { return run_cluster(*options); }};
+  command->add_option("--console-port", options->console_port,
+                      "run aquapool-console on 127.0.0.1:PORT beside the room (0: any free port); the room then runs "
+                      "until Ctrl-C unless --seconds is given");
+  command->add_option("--run-id", options->run_id, "names the frame taps aquapool-<run id>-<display> (default: cluster-<pid>)");
+  return {command, [options, seconds] {
+            if (options->console_port && seconds->count() == 0) options->seconds = 0;
+            return run_cluster(*options);
+          }};
 }
 
 }  // namespace aquapool::bench::coherence

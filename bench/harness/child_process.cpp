@@ -149,7 +149,7 @@ unsigned short wait_for_port_file(const std::string& path, std::chrono::millisec
     if (in >> port && port > 0 && port < 65536) return static_cast<unsigned short>(port);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  throw std::runtime_error("aquapoold did not write its port to " + path + " in time");
+  throw std::runtime_error("no port was written to " + path + " in time");
 }
 
 }  // namespace aquapool::bench::harness

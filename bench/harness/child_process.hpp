@@ -47,7 +47,7 @@ void reap_children_on_signal();
 // The directory of the running executable: sibling binaries are found there.
 std::string executable_dir();
 
-// Polls `path` until it holds a port number (written by aquapoold --port-file).
+// Polls `path` until it holds a port number (written by aquapoold or aquapool-console --port-file).
 unsigned short wait_for_port_file(const std::string& path, std::chrono::milliseconds timeout);
 
 }  // namespace aquapool::bench::harness

@@ -1,0 +1,52 @@
+#pragma once
+// The room a console shows, read from a cluster config (deploy/aqua-room.json): the
+// displays in the config's order, each with its pipe's size and its place on the page
+// as the room's geometry says. The config itself is kept as loaded for /api/room.
+//
+// The place comes from the screen of each display's first channel (its projector's
+// corners). When every screen faces the same way (a wall), the screens are laid out
+// as seen from the front; otherwise (a CAVE, the AQUA room's table and corners) as
+// seen from above. Distinct positions along each page axis become grid columns and
+// rows, so the AQUA room is a 3×3 grid with the table in the middle cell. A config
+// without pipes or projectors lays its displays out in one row.
+//
+// Pure values: no I/O except load_console_room's one read of the file.
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace aquapool::console {
+
+// A config the console cannot show; the message names the file and the field.
+class RoomConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct GridPlace {
+  std::uint32_t column = 0, row = 0;  // from 0, left to right and top to bottom
+};
+
+struct ConsoleDisplay {
+  std::string name{};
+  std::uint32_t width = 0, height = 0;  // its pipe's frame size; 0: the config gives none
+  GridPlace place{};
+};
+
+struct ConsoleRoom {
+  std::vector<ConsoleDisplay> displays;
+  std::uint32_t columns = 1, rows = 1;
+  bool plan_view = false;  // laid out from above (screens facing different ways)
+  nlohmann::json config;   // as loaded
+};
+
+// `source` names the config in errors (its path). Throws RoomConfigError.
+ConsoleRoom parse_console_room(const nlohmann::json& config, const std::string& source);
+ConsoleRoom load_console_room(const std::filesystem::path& path);
+
+}  // namespace aquapool::console

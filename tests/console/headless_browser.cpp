@@ -1,0 +1,115 @@
+#include "tests/console/headless_browser.hpp"
+
+#include <openssl/evp.h>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <stdexcept>
+
+#include "tests/console/http_client.hpp"
+
+namespace aquapool::test {
+namespace {
+
+namespace net = boost::asio;
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+using tcp = net::ip::tcp;
+
+}  // namespace
+
+struct HeadlessBrowser::DevTools {
+  net::io_context io;
+  websocket::stream<beast::tcp_stream> ws{io};
+};
+
+HeadlessBrowser::HeadlessBrowser(const std::string& url, const std::string& window)
+    : profile_(make_temp_directory("console-browser")), devtools_(std::make_unique<DevTools>()) {
+  std::string size = window;
+  std::replace(size.begin(), size.end(), 'x', ',');
+  process_ = std::make_unique<Process>(ProcessOptions{
+      .argv = {kPath, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--remote-debugging-port=0",
+               "--user-data-dir=" + profile_.string(), "--window-size=" + size, url},
+      .split_stderr = true});
+  const std::regex listening(R"(DevTools listening on ws://127\.0\.0\.1:(\d+)/)");
+  std::smatch match;
+  std::string port;
+  process_->wait_until("chromium's DevTools port", [&] {
+    const std::string log = process_->errors();
+    if (!std::regex_search(log, match, listening)) return false;
+    port = match[1];
+    return true;
+  });
+  // The page's own DevTools endpoint (the browser's endpoint does not evaluate).
+  std::string page_socket;
+  process_->wait_until("chromium's page target", [&] {
+    const auto targets = nlohmann::json::parse(http_request(static_cast<unsigned short>(std::stoi(port)), "GET", "/json/list").body, nullptr, false);
+    if (!targets.is_array()) return false;
+    for (const auto& t : targets) {
+      if (t.value("type", "") == "page" && t.contains("webSocketDebuggerUrl")) {
+        page_socket = t["webSocketDebuggerUrl"].get<std::string>();
+        return true;
+      }
+    }
+    return false;
+  });
+  const auto path = page_socket.substr(page_socket.find('/', std::string("ws://").size()));
+  tcp::resolver resolver(devtools_->io);
+  beast::get_lowest_layer(devtools_->ws).expires_after(std::chrono::seconds(10));
+  beast::get_lowest_layer(devtools_->ws).connect(resolver.resolve("127.0.0.1", port));
+  devtools_->ws.read_message_max(64 * 1024 * 1024);
+  devtools_->ws.handshake("127.0.0.1:" + port, path);
+}
+
+HeadlessBrowser::~HeadlessBrowser() {
+  beast::error_code ignored;
+  beast::get_lowest_layer(devtools_->ws).socket().close(ignored);
+  process_.reset();
+  std::error_code left_behind;
+  std::filesystem::remove_all(profile_, left_behind);
+}
+
+nlohmann::json HeadlessBrowser::call(const std::string& method, const nlohmann::json& params) {
+  const int id = next_id_++;
+  auto& lowest = beast::get_lowest_layer(devtools_->ws);
+  lowest.expires_after(std::chrono::seconds(30));
+  devtools_->ws.text(true);
+  devtools_->ws.write(net::buffer(nlohmann::json{{"id", id}, {"method", method}, {"params", params}}.dump()));
+  // Events (console messages, ...) may come before the reply; a reply has our id.
+  for (;;) {
+    beast::flat_buffer buffer;
+    devtools_->ws.read(buffer);
+    const auto message = nlohmann::json::parse(beast::buffers_to_string(buffer.data()), nullptr, false);
+    if (!message.is_object() || message.value("id", 0) != id) continue;
+    if (message.contains("error")) throw std::runtime_error("DevTools " + method + ": " + message["error"].dump());
+    return message["result"];
+  }
+}
+
+nlohmann::json HeadlessBrowser::evaluate(const std::string& expression) {
+  const auto result = call("Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}, {"awaitPromise", true}});
+  if (result.contains("exceptionDetails")) {
+    throw std::runtime_error("the page threw evaluating " + expression + ": " + result["exceptionDetails"].dump());
+  }
+  return result["result"].value("value", nlohmann::json());
+}
+
+void HeadlessBrowser::screenshot(const std::filesystem::path& png) {
+  const auto data = call("Page.captureScreenshot", {{"format", "png"}})["data"].get<std::string>();
+  std::string bytes(data.size() / 4 * 3, '\0');
+  const int n = EVP_DecodeBlock(reinterpret_cast<unsigned char*>(bytes.data()),
+                                reinterpret_cast<const unsigned char*>(data.data()), static_cast<int>(data.size()));
+  if (n < 0) throw std::runtime_error("DevTools sent a screenshot that is not base64");
+  // EVP_DecodeBlock counts the padding as bytes.
+  const auto padding = static_cast<std::size_t>(std::count(data.end() - std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(data.size())), data.end(), '='));
+  bytes.resize(static_cast<std::size_t>(n) - padding);
+  std::ofstream(png, std::ios::binary) << bytes;
+}
+
+}  // namespace aquapool::test
