@@ -1,7 +1,7 @@
 # aquapool-console: the room's displays in a browser (docs/CONSOLE.md).
 add_library(aquapool_console console_room.cpp console_server.cpp display_view.cpp http_routes.cpp login_gate.cpp
-            page.cpp room_sampler.cpp step_watch.cpp tap_display_source.cpp thumbnail.cpp websocket_push.cpp)
-# node: the frame tap and the node status; render: the one stb_image_write (the JPEG
+            node_status_feed.cpp page.cpp room_sampler.cpp step_watch.cpp tap_display_source.cpp thumbnail.cpp websocket_push.cpp)
+# node: the frame tap and the node status (and, through it, the client library); render: the one stb_image_write (the JPEG
 # encoder); server: the handshake's Authenticator and the token file.
 target_link_libraries(aquapool_console PUBLIC aquapool_node aquapool_server nlohmann_json::nlohmann_json
                       PRIVATE aquapool_render Boost::headers spdlog::spdlog aquapool_warnings)

@@ -3,11 +3,15 @@
 
 #include <boost/asio/ip/address.hpp>
 #include <iostream>
+#include <map>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "client/server_address.hpp"
 #include "console/console_server.hpp"
+#include "console/node_status_feed.hpp"
 #include "console/room_sampler.hpp"
 #include "console/tap_display_source.hpp"
 #include "server/port_file.hpp"
@@ -23,6 +27,7 @@ int run(int argc, char** argv) {
   console::ConsoleServerOptions server;
   std::string token_file, port_file;
   std::string run_id = "room";
+  std::string pool_server;
   int stale_ms = 1000;
   std::string log_level = "info";
   app.add_option("--config", config, "room (cluster) config, e.g. deploy/aqua-room.json")->required();
@@ -31,6 +36,9 @@ int run(int argc, char** argv) {
   app.add_option("--port", server.port, "HTTP and WebSocket port (0: any free one)")->capture_default_str();
   app.add_option("--token-file", token_file, "the room's token: the page asks for it (login) before it shows the room");
   app.add_option("--run-id", run_id, "display NAME's frames are in the tap aquapool-<run id>-NAME")->capture_default_str();
+  app.add_option("--server", pool_server,
+                 "the room's aquapoold HOST:PORT: the nodes' sync mode, fps and stops (node-status pool), with "
+                 "--token-file's token");
   app.add_option("--stale-after-ms", stale_ms, "a display with no new frame for this long is stale")
       ->check(CLI::Range(1, 600000))->capture_default_str();
   app.add_option("--port-file", port_file, "write the bound port number to this file");
@@ -53,7 +61,21 @@ int run(int argc, char** argv) {
 
   auto room = console::load_console_room(config);
   const auto displays = room.displays.size();
-  console::TapDisplaySource source(run_id);
+  std::unique_ptr<console::NodeStatusFeed> statuses;
+  console::TapDisplaySource::StatusOf status_of;
+  if (!pool_server.empty()) {
+    auto options = client::options_for_server(pool_server, token_file);
+    options.client_name = "aquapool-console";
+    statuses = std::make_unique<console::NodeStatusFeed>(options);
+    // A node's status slot is its display by default (aquapool-node --status-slot).
+    std::map<std::string, std::uint32_t> slots;
+    for (std::uint32_t i = 0; i < room.displays.size(); ++i) slots[room.displays[i].name] = i;
+    status_of = [&statuses, slots](const std::string& display) -> std::optional<node::NodeStatus> {
+      const auto slot = slots.find(display);
+      return slot == slots.end() ? std::nullopt : statuses->status(slot->second);
+    };
+  }
+  console::TapDisplaySource source(run_id, status_of);
   console::RoomSampler sampler(std::move(room), source,
                                {.stale_after = std::chrono::milliseconds(stale_ms)});
   console::ConsoleServer console_server(server, sampler);

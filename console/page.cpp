@@ -14,12 +14,14 @@ constexpr std::string_view kConsolePage = R"html(<!doctype html>
   header h1 { font-size: 15px; margin: 0; }
   #steps.bad { color: #ff9a6b; }
   #link.down { color: #ff6b6b; }
-  #room { display: grid; gap: 10px; padding: 12px; }
-  .display { background: #202328; border: 2px solid #3b7d4f; border-radius: 4px; padding: 4px; min-width: 0; }
+  /* The whole room fits the window: rows share its height, each image keeps its aspect. */
+  #room { display: grid; gap: 10px; padding: 12px; height: calc(100vh - 80px); box-sizing: border-box; }
+  .display { display: flex; flex-direction: column; background: #202328; border: 2px solid #3b7d4f;
+             border-radius: 4px; padding: 4px; min-width: 0; min-height: 0; }
   .display.out-of-step { border-color: #e0a030; }
   .display.stale { border-color: #c04040; }
   .display.stale img { opacity: 0.35; }
-  .display img { display: block; width: 100%; background: #000; min-height: 40px; }
+  .display img { flex: 1; min-height: 0; width: 100%; object-fit: contain; background: #000; }
   .display .name { font-weight: 600; }
   .display .badge { float: right; font-size: 11px; padding: 0 5px; border-radius: 3px; }
   .display .state { background: #3b7d4f; }
@@ -71,6 +73,7 @@ function number(v, digits) { return v === null || v === undefined ? "-" : Number
 function showRoom(m) {
   columns = m.columns;
   room.style.gridTemplateColumns = "repeat(" + m.columns + ", minmax(0, 1fr))";
+  room.style.gridTemplateRows = "repeat(" + m.rows + ", minmax(0, 1fr))";
   for (const d of m.displays) {
     const t = tileFor(d);
     t.el.style.gridColumn = String(d.column + 1);

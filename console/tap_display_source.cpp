@@ -28,10 +28,12 @@ std::optional<std::uint64_t> tap_inode(const std::string& tap) {
 
 }  // namespace
 
-TapDisplaySource::TapDisplaySource(std::string run_id) : run_id_(std::move(run_id)), host_(this_host()) {}
+TapDisplaySource::TapDisplaySource(std::string run_id, StatusOf status_of)
+    : run_id_(std::move(run_id)), status_of_(std::move(status_of)), host_(this_host()) {}
 
 DisplayReading TapDisplaySource::read(const std::string& display) {
   DisplayReading reading{.host = host_};
+  if (status_of_) reading.status = status_of_(display);
   const std::string tap = node::tap_name(run_id_, display);
   const auto inode = tap_inode(tap);
   auto& open = readers_[display];

@@ -15,6 +15,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   redis-server libhiredis-dev libzmq3-dev
   openssl prometheus
+  chromium
 )
 
 missing=()

@@ -24,12 +24,15 @@ using harness::Table;
 namespace {
 
 // aquapool-console beside the room, on loopback; prints the URL to open.
-ChildProcess start_console(const ClusterOptions& o, const std::string& run_id) {
+// Over TCP it also reads the nodes' statuses from aquapoold (over DDS there is none).
+ChildProcess start_console(const ClusterOptions& o, const std::string& run_id, const harness::Room& room) {
   const auto port_file = o.out_dir / "console.port";
   std::filesystem::remove(port_file);
+  std::vector<std::string> args = {"--config", std::filesystem::absolute(o.config).string(), "--port",
+                                   std::to_string(*o.console_port), "--run-id", run_id, "--port-file", port_file.string()};
+  if (o.transport.transport == "tcp") args.insert(args.end(), {"--server", room.address()});
   ChildProcess console({.program = harness::executable_dir() + "/aquapool-console",
-                        .args = {"--config", std::filesystem::absolute(o.config).string(), "--port",
-                                 std::to_string(*o.console_port), "--run-id", run_id, "--port-file", port_file.string()},
+                        .args = args,
                         .env = {},
                         .netns = {},
                         .log_file = (o.out_dir / "console.log").string()});
@@ -60,7 +63,7 @@ int run_cluster(const ClusterOptions& o) {
   }
 
   std::optional<ChildProcess> console;
-  if (o.console_port) console.emplace(start_console(o, run_id));
+  if (o.console_port) console.emplace(start_console(o, run_id, room));
 
   Table table({"display", "exit", "frames_written", "last_frame"});
   int failures = 0;

@@ -1,12 +1,15 @@
 # What every bench shares: child processes, servers under test, network namespaces,
 # forked members, the room, statistics, the report step (tables, CSV, plots), the
-# options every bench shares and where the source tree's default inputs are.
+# options every bench shares, where the source tree's default inputs are, and a
+# headless browser with an HTTP client (the console's bench and tests).
 add_library(aquapool_bench_harness
   bridged_hosts.cpp
   child_process.cpp
   common_options.cpp
   dds_domain.cpp
   forked_members.cpp
+  headless_browser.cpp
+  http_client.cpp
   load_average.cpp
   plot.cpp
   remote_host.cpp
@@ -19,6 +22,8 @@ add_library(aquapool_bench_harness
 )
 # CLI11 is public: every bench adds its own subcommand (command.hpp).
 target_link_libraries(aquapool_bench_harness PUBLIC aquapool_client nlohmann_json::nlohmann_json Threads::Threads
-                      CLI11::CLI11 PRIVATE aquapool_warnings)
+                      CLI11::CLI11 PRIVATE Boost::headers OpenSSL::Crypto aquapool_warnings)
+# GCC 12's "potential null pointer dereference" inside Boost 1.74's Asio scheduler (as in server/).
+set_source_files_properties(headless_browser.cpp http_client.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 target_compile_definitions(aquapool_bench_harness PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")

@@ -6,14 +6,12 @@ gtest_discover_tests(console_test PROPERTIES LABELS "unit")
 
 # A real aquapool-console (and, for the browser, a real one-host room from
 # aquapool-bench cluster) on 127.0.0.1; the browser tests skip where chromium is missing.
-add_executable(console_integration_test console_integration_test.cpp console_browser_integration_test.cpp
-               headless_browser.cpp http_client.cpp)
+add_executable(console_integration_test console_integration_test.cpp console_browser_integration_test.cpp)
 target_link_libraries(console_integration_test
-  PRIVATE aquapool_node aquapool_protocol aquapool_test_support Boost::headers OpenSSL::Crypto
+  PRIVATE aquapool_bench_harness aquapool_node aquapool_protocol aquapool_test_support Boost::headers
           nlohmann_json::nlohmann_json GTest::gtest_main aquapool_warnings)
 target_compile_definitions(console_integration_test PRIVATE AQUAPOOL_CONSOLE="$<TARGET_FILE:aquapool-console>"
   AQUAPOOL_BENCH="$<TARGET_FILE:aquapool-bench>" AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 add_dependencies(console_integration_test aquapool-console aquapool-bench)
-set_source_files_properties(headless_browser.cpp http_client.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 gtest_discover_tests(console_integration_test PROPERTIES LABELS "integration" TIMEOUT 180
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")

@@ -11,11 +11,13 @@
 #include <gtest/gtest.h>
 
 #include "protocol/auth_proof.hpp"
-#include "tests/console/headless_browser.hpp"
+#include "bench/harness/headless_browser.hpp"
 #include "tests/support/process.hpp"
 
 namespace aquapool::test {
 namespace {
+
+using bench::harness::HeadlessBrowser;
 
 // Every display tile as the page shows it.
 constexpr const char* kTiles = R"js(
@@ -52,7 +54,7 @@ pid_t node_writing(const std::string& tap) {
 }
 
 TEST(ConsoleBrowserIntegrationTest, TheAquaRoomMovesLiveAndAStoppedNodeTurnsStale) {
-  if (!HeadlessBrowser::installed()) GTEST_SKIP() << HeadlessBrowser::kMissing;
+  if (!HeadlessBrowser::installed()) GTEST_SKIP() << HeadlessBrowser::kMissing << ": skipped";
   const auto out = make_temp_directory("console-cluster");
   const std::string run_id = "browser-" + std::to_string(getpid());
   Process bench({.argv = {AQUAPOOL_BENCH, "cluster", "--config", std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/aqua-room.json",
@@ -62,7 +64,7 @@ TEST(ConsoleBrowserIntegrationTest, TheAquaRoomMovesLiveAndAStoppedNodeTurnsStal
   const std::string output = bench.output();
   ASSERT_TRUE(std::regex_search(output, url, std::regex(R"(http://127\.0\.0\.1:\d+/)"))) << output;
 
-  HeadlessBrowser browser(url[0], "1280x900");
+  HeadlessBrowser browser(url[0], "1280x900", out);
   nlohmann::json tiles;
   const auto all_live = [&] {
     tiles = browser.evaluate(kTiles);
@@ -99,7 +101,7 @@ TEST(ConsoleBrowserIntegrationTest, TheAquaRoomMovesLiveAndAStoppedNodeTurnsStal
 
 // The login page's own SHA-256 and HMAC make the same proof as the handshake's.
 TEST(ConsoleBrowserIntegrationTest, TheLoginPageSignsAsTheHandshakeDoes) {
-  if (!HeadlessBrowser::installed()) GTEST_SKIP() << HeadlessBrowser::kMissing;
+  if (!HeadlessBrowser::installed()) GTEST_SKIP() << HeadlessBrowser::kMissing << ": skipped";
   const auto dir = make_temp_directory("console-login");
   std::ofstream(dir / "token") << "a room's token\n";
   std::ofstream(dir / "room.json") << R"({"displays": ["left"]})";
@@ -107,7 +109,7 @@ TEST(ConsoleBrowserIntegrationTest, TheLoginPageSignsAsTheHandshakeDoes) {
                             (dir / "port").string(), "--token-file", (dir / "token").string()}});
   console.wait_until("the console's port file", [&] { return std::filesystem::exists(dir / "port"); });
   const std::string port = read_text(dir / "port").substr(0, read_text(dir / "port").find('\n'));
-  HeadlessBrowser browser("http://127.0.0.1:" + port + "/login", "800x600");
+  HeadlessBrowser browser("http://127.0.0.1:" + port + "/login", "800x600", dir);
   ASSERT_TRUE(eventually("the login page", [&] { return browser.evaluate("typeof proof") == "function"; }));
 
   protocol::Nonce server{}, client{};

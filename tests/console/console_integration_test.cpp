@@ -9,12 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "node/frame_tap.hpp"
-#include "tests/console/http_client.hpp"
+#include "bench/harness/http_client.hpp"
 #include "tests/support/process.hpp"
 
 namespace aquapool::test {
 namespace {
 
+using bench::harness::http_request;
 using nlohmann::json;
 
 // A wall of two 64x32 screens side by side, facing the same way.

@@ -1,10 +1,11 @@
 #pragma once
-// A blocking HTTP/1.1 request to 127.0.0.1 (Boost.Beast), for the console's tests:
-// one request per connection, 10 s at most.
+// A blocking HTTP/1.1 request to 127.0.0.1 (Boost.Beast): what the console's bench
+// and tests ask aquapool-console and Chromium's DevTools. One request per connection,
+// 10 s at most.
 
 #include <string>
 
-namespace aquapool::test {
+namespace aquapool::bench::harness {
 
 struct HttpReply {
   unsigned status = 0;
@@ -17,4 +18,4 @@ struct HttpReply {
 HttpReply http_request(unsigned short port, const std::string& method, const std::string& target,
                        const std::string& body = "", const std::string& cookie = "");
 
-}  // namespace aquapool::test
+}  // namespace aquapool::bench::harness

@@ -1,4 +1,4 @@
-#include "tests/console/headless_browser.hpp"
+#include "bench/harness/headless_browser.hpp"
 
 #include <openssl/evp.h>
 
@@ -8,13 +8,19 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <stdexcept>
+#include <thread>
 
-#include "tests/console/http_client.hpp"
+#include <unistd.h>
 
-namespace aquapool::test {
+#include "bench/harness/http_client.hpp"
+
+namespace aquapool::bench::harness {
 namespace {
 
 namespace net = boost::asio;
@@ -29,27 +35,45 @@ struct HeadlessBrowser::DevTools {
   websocket::stream<beast::tcp_stream> ws{io};
 };
 
-HeadlessBrowser::HeadlessBrowser(const std::string& url, const std::string& window)
-    : profile_(make_temp_directory("console-browser")), devtools_(std::make_unique<DevTools>()) {
+HeadlessBrowser::HeadlessBrowser(const std::string& url, const std::string& window,
+                                 const std::filesystem::path& log_dir)
+    : profile_(std::filesystem::temp_directory_path() / ("aquapool-chromium-" + std::to_string(getpid()) + "-" +
+                                                         std::to_string(reinterpret_cast<std::uintptr_t>(this)))),
+      devtools_(std::make_unique<DevTools>()) {
   std::string size = window;
   std::replace(size.begin(), size.end(), 'x', ',');
-  process_ = std::make_unique<Process>(ProcessOptions{
-      .argv = {kPath, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--remote-debugging-port=0",
+  const auto log = log_dir / "chromium.log";
+  std::filesystem::create_directories(log_dir);
+  std::filesystem::remove(log);
+  process_ = std::make_unique<ChildProcess>(ChildSpec{
+      .program = kPath,
+      .args = {"--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--remote-debugging-port=0",
                "--user-data-dir=" + profile_.string(), "--window-size=" + size, url},
-      .split_stderr = true});
+      .env = {},
+      .netns = {},
+      .log_file = log.string()});
   const std::regex listening(R"(DevTools listening on ws://127\.0\.0\.1:(\d+)/)");
-  std::smatch match;
   std::string port;
-  process_->wait_until("chromium's DevTools port", [&] {
-    const std::string log = process_->errors();
-    if (!std::regex_search(log, match, listening)) return false;
+  const auto until = [&](const char* what, const std::function<bool()>& ready) {
+    for (const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30); !ready();) {
+      if (!process_->running()) throw std::runtime_error("chromium ended before " + std::string(what) + "; see " + log.string());
+      if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("no " + std::string(what) + " in 30 s");
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  };
+  until("DevTools port", [&] {
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::smatch match;
+    if (!std::regex_search(text, match, listening)) return false;
     port = match[1];
     return true;
   });
   // The page's own DevTools endpoint (the browser's endpoint does not evaluate).
   std::string page_socket;
-  process_->wait_until("chromium's page target", [&] {
-    const auto targets = nlohmann::json::parse(http_request(static_cast<unsigned short>(std::stoi(port)), "GET", "/json/list").body, nullptr, false);
+  until("page target", [&] {
+    const auto targets = nlohmann::json::parse(
+        http_request(static_cast<unsigned short>(std::stoi(port)), "GET", "/json/list").body, nullptr, false);
     if (!targets.is_array()) return false;
     for (const auto& t : targets) {
       if (t.value("type", "") == "page" && t.contains("webSocketDebuggerUrl")) {
@@ -112,4 +136,4 @@ void HeadlessBrowser::screenshot(const std::filesystem::path& png) {
   std::ofstream(png, std::ios::binary) << bytes;
 }
 
-}  // namespace aquapool::test
+}  // namespace aquapool::bench::harness

@@ -1,11 +1,11 @@
-#include "tests/console/http_client.hpp"
+#include "bench/harness/http_client.hpp"
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <chrono>
 
-namespace aquapool::test {
+namespace aquapool::bench::harness {
 
 HttpReply http_request(unsigned short port, const std::string& method, const std::string& target,
                        const std::string& body, const std::string& cookie) {
@@ -30,4 +30,4 @@ HttpReply http_request(unsigned short port, const std::string& method, const std
           std::string(response[http::field::set_cookie]), response.body()};
 }
 
-}  // namespace aquapool::test
+}  // namespace aquapool::bench::harness
