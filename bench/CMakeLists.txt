@@ -8,11 +8,12 @@ add_subdirectory(faults)
 add_subdirectory(dds)
 add_subdirectory(compare)
 add_subdirectory(scenes)
+add_subdirectory(console)
 
 add_executable(aquapool-bench main.cpp)
 target_link_libraries(aquapool-bench PRIVATE
   aquapool_bench_latency aquapool_bench_coherence aquapool_bench_faults aquapool_bench_dds aquapool_bench_compare
-  aquapool_bench_scenes CLI11::CLI11 aquapool_warnings)
+  aquapool_bench_scenes aquapool_bench_console CLI11::CLI11 aquapool_warnings)
 set_target_properties(aquapool-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The bench starts these from its own directory.
 add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node aquapool-tracker aquapool-relay

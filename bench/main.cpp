@@ -11,6 +11,7 @@
 #include "bench/coherence/cluster_run.hpp"
 #include "bench/coherence/coherence_bench.hpp"
 #include "bench/compare/compare_bench.hpp"
+#include "bench/console/console_cost_bench.hpp"
 #include "bench/dds/dds_depth_bench.hpp"
 #include "bench/dds/ddssync_bench.hpp"
 #include "bench/dds/multihost_run.hpp"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
       compare::add_compare_command(app),
       dds::add_ddssync_command(app),
       dds::add_ddsdepth_command(app),
+      console::add_console_cost_command(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

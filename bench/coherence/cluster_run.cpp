@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/harness/common_options.hpp"
+#include "bench/harness/console_process.hpp"
 #include "bench/harness/room.hpp"
 #include "bench/harness/source_tree.hpp"
 #include "bench/harness/table.hpp"
@@ -21,28 +22,6 @@ using harness::ChildProcess;
 using harness::Room;
 using harness::Table;
 
-namespace {
-
-// aquapool-console beside the room, on loopback; prints the URL to open.
-// Over TCP it also reads the nodes' statuses from aquapoold (over DDS there is none).
-ChildProcess start_console(const ClusterOptions& o, const std::string& run_id, const harness::Room& room) {
-  const auto port_file = o.out_dir / "console.port";
-  std::filesystem::remove(port_file);
-  std::vector<std::string> args = {"--config", std::filesystem::absolute(o.config).string(), "--port",
-                                   std::to_string(*o.console_port), "--run-id", run_id, "--port-file", port_file.string()};
-  if (o.transport.transport == "tcp") args.insert(args.end(), {"--server", room.address()});
-  ChildProcess console({.program = harness::executable_dir() + "/aquapool-console",
-                        .args = args,
-                        .env = {},
-                        .netns = {},
-                        .log_file = (o.out_dir / "console.log").string()});
-  const auto port = harness::wait_for_port_file(port_file.string(), std::chrono::seconds(10));
-  std::cout << "aquapool-console: open http://127.0.0.1:" << port << "/ to see the displays live"
-            << (o.seconds > 0 ? "" : " (Ctrl-C stops the room)") << std::endl;
-  return console;
-}
-
-}  // namespace
 
 int run_cluster(const ClusterOptions& o) {
   Room room({.config = o.config, .out_dir = o.out_dir, .update_hz = o.update_hz, .transport = o.transport});
@@ -62,8 +41,17 @@ int run_cluster(const ClusterOptions& o) {
               << (sensor >= 0 ? ", head-tracked by sensor " + std::to_string(sensor) : std::string()) << "\n";
   }
 
-  std::optional<ChildProcess> console;
-  if (o.console_port) console.emplace(start_console(o, run_id, room));
+  // The console reads the nodes' statuses from aquapoold; over DDS there is none.
+  std::optional<harness::RunningConsole> console;
+  if (o.console_port) {
+    console.emplace(harness::start_console({.config = o.config,
+                                            .port = *o.console_port,
+                                            .run_id = run_id,
+                                            .server = o.transport.transport == "tcp" ? room.address() : "",
+                                            .out_dir = o.out_dir}));
+    std::cout << "aquapool-console: open " << console->url() << " to see the displays live"
+              << (o.seconds > 0 ? "" : " (Ctrl-C stops the room)") << std::endl;
+  }
 
   Table table({"display", "exit", "frames_written", "last_frame"});
   int failures = 0;

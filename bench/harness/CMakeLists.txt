@@ -5,6 +5,7 @@
 add_library(aquapool_bench_harness
   bridged_hosts.cpp
   child_process.cpp
+  console_process.cpp
   common_options.cpp
   dds_domain.cpp
   forked_members.cpp
