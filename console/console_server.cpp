@@ -31,6 +31,7 @@ constexpr std::chrono::milliseconds kTick{100};  // 10 Hz: the page's newest thu
 constexpr std::chrono::seconds kRequestTime{10};
 constexpr std::size_t kRequestLimit = 64 * 1024;
 constexpr std::uint32_t kDefaultWidth = 320;
+constexpr std::chrono::seconds kPageSilence{20};  // a ping after half of it
 
 std::uint32_t width_from(std::string_view text) {
   std::uint32_t width = 0;
@@ -81,7 +82,12 @@ class PageSocket : public std::enable_shared_from_this<PageSocket> {
       : ws_(std::move(socket)), shared_(shared), slot_(std::move(slot)), plan_(width) {}
 
   void start(http::request<http::string_body> request) {
-    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    // Beast's server defaults drop a page that sends nothing for 5 minutes, and a page
+    // only sends when resized; pings make a live page answer, and a gone one go.
+    auto timeouts = websocket::stream_base::timeout::suggested(beast::role_type::server);
+    timeouts.idle_timeout = kPageSilence;
+    timeouts.keep_alive_pings = true;
+    ws_.set_option(timeouts);
     ws_.read_message_max(4096);
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return ended(ec, "websocket accept");

@@ -6,8 +6,8 @@
 // sent next time), so a slow browser never queues more than one tick.
 //
 // Bounded: kMaxConnections at once (HTTP and WebSocket together; more are closed at
-// accept and counted), requests of 64 KiB, 10 s to send a request, Beast's suggested
-// WebSocket timeouts (pings; a silent page is dropped).
+// accept and counted), requests of 64 KiB, 10 s to send a request; a page is pinged
+// and dropped when it has not answered for 20 s.
 //
 // run() blocks until SIGINT or SIGTERM. Beast stays inside console_server.cpp.
 

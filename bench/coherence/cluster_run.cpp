@@ -1,10 +1,14 @@
 #include "bench/coherence/cluster_run.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +25,26 @@ namespace aquapool::bench::coherence {
 using harness::ChildProcess;
 using harness::Room;
 using harness::Table;
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+extern "C" void note_interrupt(int) { interrupted = true; }
+
+// Until Ctrl-C (or SIGTERM): then the caller stops the nodes itself, so each removes
+// its frame tap and the table is printed, instead of the harness's kill-and-exit.
+// A second signal while the room stops takes the harness's way again.
+void wait_for_interrupt() {
+  struct sigaction action {};
+  action.sa_handler = note_interrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  while (!interrupted) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  harness::reap_children_on_signal();
+}
+
+}  // namespace
 
 
 int run_cluster(const ClusterOptions& o) {
@@ -53,11 +77,18 @@ int run_cluster(const ClusterOptions& o) {
               << (o.seconds > 0 ? "" : " (Ctrl-C stops the room)") << std::endl;
   }
 
+  if (o.seconds == 0) {
+    wait_for_interrupt();
+    std::cout << "stopping the room\n";
+    // A Ctrl-C reaches aquapoold too, and a node's last status write to a server
+    // that is going away waits out its request timeout (2 s) before the node exits.
+    for (auto& n : nodes) n.stop(std::chrono::seconds(10));
+  }
+
   Table table({"display", "exit", "frames_written", "last_frame"});
   int failures = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const auto status = o.seconds > 0 ? nodes[i].wait(std::chrono::milliseconds(static_cast<int>(o.seconds * 1000) + 30000))
-                                      : nodes[i].wait(std::chrono::hours(24 * 365));
+    const auto status = nodes[i].wait(std::chrono::milliseconds(static_cast<int>(o.seconds * 1000) + 30000));
     const int code = status.value_or(nodes[i].stop());
     std::filesystem::path last;
     std::size_t written = 0;

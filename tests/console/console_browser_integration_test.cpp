@@ -95,7 +95,9 @@ TEST(ConsoleBrowserIntegrationTest, TheAquaRoomMovesLiveAndAStoppedNodeTurnsStal
   };
   EXPECT_TRUE(eventually("corner-2 stale on the page, the other four not", corner_2_stale)) << tiles.dump(1);
   browser.screenshot("console-browser-test-stale.png");
-  EXPECT_NE(bench.stop(), 137);
+  // SIGTERM: the bench stops its nodes itself, so they remove their taps.
+  EXPECT_EQ(bench.stop(std::chrono::seconds(30)), 0) << bench.output();
+  for (const auto& name : names) EXPECT_FALSE(std::filesystem::exists("/dev/shm/aquapool-" + run_id + "-" + name)) << name;
   std::filesystem::remove_all(out);
 }
 
