@@ -1,18 +1,18 @@
 #include "console/console_server.hpp"
 
+#include <charconv>
+#include <chrono>
+#include <deque>
+#include <optional>
+
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
-#include <charconv>
-#include <chrono>
-#include <deque>
-#include <optional>
-#include <spdlog/spdlog.h>
-
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "console/http_routes.hpp"
 #include "console/websocket_push.hpp"

@@ -1,11 +1,11 @@
 // aquapool-console: a web page that shows, from one seat, what every display of a
 // room shows right now and whether the room is in step (docs/CONSOLE.md).
 
-#include <boost/asio/ip/address.hpp>
 #include <iostream>
 #include <map>
 #include <memory>
 
+#include <boost/asio/ip/address.hpp>
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 

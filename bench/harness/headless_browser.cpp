@@ -1,12 +1,7 @@
 #include "bench/harness/headless_browser.hpp"
 
-#include <openssl/evp.h>
+#include <unistd.h>
 
-#include <boost/asio/connect.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
-#include <boost/beast/websocket.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -16,7 +11,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include <unistd.h>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+#include <openssl/evp.h>
 
 #include "bench/harness/http_client.hpp"
 

@@ -1,9 +1,10 @@
 #include "bench/harness/http_client.hpp"
 
+#include <chrono>
+
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-#include <chrono>
 
 namespace aquapool::bench::harness {
 

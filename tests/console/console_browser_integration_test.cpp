@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "protocol/auth_proof.hpp"
 #include "bench/harness/headless_browser.hpp"
+#include "protocol/auth_proof.hpp"
 #include "tests/support/process.hpp"
 
 namespace aquapool::test {

@@ -1,10 +1,10 @@
 // A real aquapool-console on 127.0.0.1, reading frame taps this test writes as the
 // nodes would: its API against a known room, and the ways it refuses to start.
 
-#include <boost/asio/ip/tcp.hpp>
 #include <filesystem>
 #include <fstream>
 
+#include <boost/asio/ip/tcp.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
