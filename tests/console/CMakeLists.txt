@@ -1,5 +1,5 @@
 add_executable(console_test console_room_test.cpp display_view_test.cpp step_watch_test.cpp thumbnail_test.cpp
-               http_routes_test.cpp login_gate_test.cpp websocket_push_test.cpp)
+               http_routes_test.cpp login_gate_test.cpp tap_display_source_test.cpp websocket_push_test.cpp)
 target_link_libraries(console_test PRIVATE aquapool_console aquapool_render GTest::gtest_main aquapool_warnings)
 target_compile_definitions(console_test PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 gtest_discover_tests(console_test PROPERTIES LABELS "unit")
