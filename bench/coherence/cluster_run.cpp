@@ -57,9 +57,11 @@ int run_cluster(const ClusterOptions& o) {
   const std::string run_id = o.run_id.empty() ? "cluster-" + std::to_string(getpid()) : o.run_id;
   std::vector<ChildProcess> nodes;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    nodes.emplace_back(room.node_spec(i, {"--fps", std::to_string(o.fps), "--seconds", std::to_string(o.seconds),
-                                          "--out", (o.out_dir / "frames" / names[i]).string(), "--out-every", "15",
-                                          "--tap", node::tap_name(run_id, names[i])}));
+    std::vector<std::string> args = {"--fps", std::to_string(o.fps), "--seconds", std::to_string(o.seconds),
+                                     "--out", (o.out_dir / "frames" / names[i]).string(), "--out-every", "15"};
+    // The console reads the frames from the taps; without one, no node copies its frames there.
+    if (o.console_port) args.insert(args.end(), {"--tap", node::tap_name(run_id, names[i])});
+    nodes.emplace_back(room.node_spec(i, args));
     const int sensor = room.display_sensors().at(i);
     std::cout << "node '" << names[i] << "' shows display " << i
               << (sensor >= 0 ? ", head-tracked by sensor " + std::to_string(sensor) : std::string()) << "\n";
@@ -123,7 +125,8 @@ harness::Command add_cluster_command(CLI::App& app) {
   command->add_option("--console-port", options->console_port,
                       "run aquapool-console on 127.0.0.1:PORT beside the room (0: any free port); the room then runs "
                       "until Ctrl-C unless --seconds is given");
-  command->add_option("--run-id", options->run_id, "names the frame taps aquapool-<run id>-<display> (default: cluster-<pid>)");
+  command->add_option("--run-id", options->run_id,
+                      "with a console: names the frame taps aquapool-<run id>-<display> (default: cluster-<pid>)");
   return {command, [options, seconds] {
             if (options->console_port && seconds->count() == 0) options->seconds = 0;
             return run_cluster(*options);

@@ -25,7 +25,7 @@ struct ClusterOptions {
   double fps = 30;
   client::TransportFlags transport;  // dds: no aquapoold; the bench holds the pipe and projector pools
   std::optional<std::uint16_t> console_port;  // run aquapool-console on it (0: any free port)
-  std::string run_id;                         // names the frame taps; empty: cluster-<pid>
+  std::string run_id;                         // with a console: names the frame taps; empty: cluster-<pid>
 };
 
 // Returns 0 when every node ran and wrote frames; the last frame of each display is
