@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <fstream>
 #include <functional>
-#include <regex>
 #include <stdexcept>
 #include <thread>
 
@@ -50,7 +49,6 @@ HeadlessBrowser::HeadlessBrowser(const std::string& url, const std::string& wind
       .env = {},
       .netns = {},
       .log_file = log.string()});
-  const std::regex listening(R"(DevTools listening on ws://127\.0\.0\.1:(\d+)/)");
   std::string port;
   const auto until = [&](const char* what, const std::function<bool()>& ready) {
     for (const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30); !ready();) {
@@ -62,10 +60,13 @@ HeadlessBrowser::HeadlessBrowser(const std::string& url, const std::string& wind
   until("DevTools port", [&] {
     std::ifstream in(log);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::smatch match;
-    if (!std::regex_search(text, match, listening)) return false;
-    port = match[1];
-    return true;
+    // "DevTools listening on ws://127.0.0.1:PORT/devtools/browser/ID"
+    const std::string listening = "DevTools listening on ws://127.0.0.1:";
+    const auto at = text.find(listening);
+    if (at == std::string::npos) return false;
+    const auto digits = at + listening.size();
+    port = text.substr(digits, text.find('/', digits) - digits);
+    return !port.empty();
   });
   // The page's own DevTools endpoint (the browser's endpoint does not evaluate).
   std::string page_socket;

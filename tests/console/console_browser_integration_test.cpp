@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -60,11 +59,13 @@ TEST(ConsoleBrowserIntegrationTest, TheAquaRoomMovesLiveAndAStoppedNodeTurnsStal
   Process bench({.argv = {AQUAPOOL_BENCH, "cluster", "--config", std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/aqua-room.json",
                           "--console-port", "0", "--run-id", run_id, "--fps", "10", "--out", out.string()}});
   bench.wait_for_output("/ to see the displays live");
-  std::smatch url;
+  // "aquapool-console: open http://127.0.0.1:PORT/ to see the displays live"
   const std::string output = bench.output();
-  ASSERT_TRUE(std::regex_search(output, url, std::regex(R"(http://127\.0\.0\.1:\d+/)"))) << output;
+  const auto from = output.find("http://127.0.0.1:");
+  ASSERT_NE(from, std::string::npos) << output;
+  const std::string url = output.substr(from, output.find('/', from + std::string("http://").size()) + 1 - from);
 
-  HeadlessBrowser browser(url[0], "1280x900", out);
+  HeadlessBrowser browser(url, "1280x900", out);
   nlohmann::json tiles;
   const auto all_live = [&] {
     tiles = browser.evaluate(kTiles);
@@ -80,7 +81,7 @@ TEST(ConsoleBrowserIntegrationTest, TheAquaRoomMovesLiveAndAStoppedNodeTurnsStal
   // Nothing the page loaded came from anywhere but the console.
   const auto resources = browser.evaluate(
       "[location.href, ...performance.getEntriesByType('resource').map((e) => e.name)]");
-  for (const auto& r : resources) EXPECT_EQ(r.get<std::string>().rfind(url[0], 0), 0u) << r;
+  for (const auto& r : resources) EXPECT_EQ(r.get<std::string>().rfind(url, 0), 0u) << r;
   browser.screenshot("console-browser-test.png");
   std::cout << "the page: " << std::filesystem::absolute("console-browser-test.png").string() << "\n";
 
