@@ -31,6 +31,7 @@ add_subdirectory(tracking)
 add_subdirectory(node)
 add_subdirectory(relay)
 add_subdirectory(agent)
+add_subdirectory(console)
 add_subdirectory(bench)
 include(cmake/install.cmake)
 

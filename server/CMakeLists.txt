@@ -15,6 +15,7 @@ add_library(aquapool_server
   metrics.cpp
   metrics_http.cpp
   pool_registry.cpp
+  port_file.cpp
   server.cpp
   session.cpp
   session_manager.cpp
