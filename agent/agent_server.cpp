@@ -1,7 +1,9 @@
 #include "agent/agent_server.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -252,7 +254,15 @@ void AgentServer::spawn(const std::string& name) {
   std::vector<char*> argv;
   for (const auto& arg : record.argv) argv.push_back(const_cast<char*>(arg.c_str()));
   argv.push_back(nullptr);
+  // Signals stay blocked from before the fork until the child has reset their handlers:
+  // one that reached the child while it still ran the agent's handlers would go
+  // through Asio's self-pipe, shared with the agent, and the agent would take a stop
+  // meant for the child for its own.
+  sigset_t all, before;
+  sigfillset(&all);
+  ::pthread_sigmask(SIG_SETMASK, &all, &before);
   const pid_t pid = ::fork();
+  if (pid != 0) ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
   if (pid < 0) {
     ::close(output[0]);
     ::close(output[1]);
@@ -262,10 +272,12 @@ void AgentServer::spawn(const std::string& name) {
     // The child: its own process group (so a stop reaches what it starts too), its
     // output into the pipe, the agent's signal dispositions reset.
     ::setpgid(0, 0);
+    // It dies with the agent: a killed agent leaves nothing running unsupervised.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() == 1) ::_exit(126);  // the agent died before the line above
     ::dup2(output[1], STDOUT_FILENO);
     ::dup2(output[1], STDERR_FILENO);
-    ::signal(SIGCHLD, SIG_DFL);
-    ::signal(SIGPIPE, SIG_DFL);
+    for (int s = 1; s < NSIG; ++s) ::signal(s, SIG_DFL);  // SIGKILL and SIGSTOP refuse, harmlessly
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);

@@ -252,6 +252,15 @@ TEST(AgentIntegrationTest, SigtermStopsEveryProcessAndTheAgent) {
   for (const auto pid : pids) EXPECT_FALSE(alive(pid)) << "pid " << pid << " outlived its agent";
 }
 
+TEST(AgentIntegrationTest, AKilledAgentTakesItsProcessesWithIt) {
+  AgentProcess agent;
+  const auto pid = agent.client().call({{"op", "start"}, {"name", "orphan"}, {"argv", {"sleep", "60"}}})["pid"]
+                       .get<std::int64_t>();
+  agent.process().signal(SIGKILL);
+  (void)agent.process().wait(10s);
+  EXPECT_TRUE(test::eventually("the agent's process to end with it", [&] { return !alive(pid); }, {.time = 20s}));
+}
+
 TEST(AgentIntegrationTest, WithoutATokenFileTheAgentDoesNotStart) {
   const auto run = test::run({AQUAPOOL_AGENT, "--log-dir", "/tmp/unused-agent-logs"});
   EXPECT_NE(run.exit_code, 0);
