@@ -5,7 +5,7 @@
 # their data files from their own path (client/data_files.hpp).
 include(CMakePackageConfigHelpers)
 
-install(TARGETS aquapoold aquapool-node aquapool-ctl aquapool-animator aquapool-tracker aquapool-relay
+install(TARGETS aquapoold aquapool-agent aquapool-console aquapool-node aquapool-ctl aquapool-animator aquapool-tracker aquapool-relay
                 aquapool-render aquapool-bench aquapool-compare-peer
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

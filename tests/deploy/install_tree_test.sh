@@ -20,7 +20,7 @@ fail() { echo "install_tree_test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" --strip >"$work/install.log" || { cat "$work/install.log"; fail "cmake --install failed"; }
 
-for path in bin/aquapoold bin/aquapool-node bin/aquapool-ctl bin/aquapool-bench share/aquapool/deploy/cyclonedds-loopback.xml \
+for path in bin/aquapoold bin/aquapool-agent bin/aquapool-console bin/aquapool-node bin/aquapool-ctl bin/aquapool-bench share/aquapool/deploy/cyclonedds-loopback.xml \
             share/aquapool/deploy/aqua-room.json share/aquapool/scenes/fan.json lib/systemd/system/aquapoold.service \
             lib/cmake/aquapool/aquapoolConfig.cmake include/aquapool/client/client.hpp share/doc/aquapool/README.md; do
   [ -e "$prefix/$path" ] || fail "the installed tree lacks $path"
