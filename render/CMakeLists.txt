@@ -15,8 +15,11 @@ add_library(aquapool_render
   effects/snowfall.cpp
   effects/turntable.cpp
   glsl_program.cpp
+  ibl/bright_sources.cpp
+  ibl/cap_irradiance.cpp
   ibl/irradiance.cpp
   ibl/irradiance_cache.cpp
+  ibl/irradiance_error.cpp
   ibl/latlong.cpp
   ibl/panorama.cpp
   ibl/sh9.cpp

@@ -14,6 +14,7 @@
 #include "bench/harness/source_tree.hpp"
 #include "bench/harness/stats.hpp"
 #include "render/ibl/irradiance.hpp"
+#include "render/ibl/irradiance_error.hpp"
 #include "render/ibl/latlong.hpp"
 #include "render/ibl/panorama.hpp"
 
@@ -32,31 +33,6 @@ using render::ibl::IrradianceSettings;
 using render::ibl::Panorama;
 
 const std::filesystem::path kBlenderWorlds = "/usr/share/blender/datafiles/studiolights/world";
-
-double luminance(const Panorama& map, std::uint32_t x, std::uint32_t y) {
-  return 0.2126 * map.at(x, y, 0) + 0.7152 * map.at(x, y, 1) + 0.0722 * map.at(x, y, 2);
-}
-
-struct Error {
-  double rms_percent = 0, max_percent = 0;
-};
-
-// Relative luminance error per normal; RMS weighted by each normal's solid angle.
-Error relative_error(const Panorama& map, const Panorama& reference) {
-  double sum = 0, weight = 0, worst = 0;
-  for (std::uint32_t y = 0; y < map.height; ++y) {
-    const double w = render::ibl::texel_solid_angle(y, map.width, map.height);
-    for (std::uint32_t x = 0; x < map.width; ++x) {
-      const double ref = luminance(reference, x, y);
-      if (!(ref > 0)) continue;
-      const double e = std::abs(luminance(map, x, y) - ref) / ref;
-      sum += w * e * e;
-      weight += w;
-      worst = std::max(worst, e);
-    }
-  }
-  return {100 * std::sqrt(sum / weight), 100 * worst};
-}
 
 struct Timed {
   Panorama map;
@@ -82,6 +58,7 @@ std::vector<IrradianceSettings> knobs(std::uint32_t width) {
   std::vector<IrradianceSettings> all;
   for (std::uint32_t factor : {2u, 4u, 8u, 16u}) all.push_back({IrradianceMethod::Downsampled, width, factor, 1, 1});
   all.push_back({IrradianceMethod::Sh9, width, 1, 1, 1});
+  for (std::uint32_t lights : {256u, 1024u, 4096u}) all.push_back({IrradianceMethod::Sh9Lights, width, 1, 1, 1, lights});
   for (std::uint32_t n : {16u, 64u, 256u, 1024u}) all.push_back({IrradianceMethod::MonteCarlo, width, 1, n, 1});
   return all;
 }
@@ -90,6 +67,7 @@ std::string knob_label(const IrradianceSettings& s) {
   switch (s.method) {
     case IrradianceMethod::Downsampled: return "downsample " + std::to_string(s.downsample);
     case IrradianceMethod::MonteCarlo: return std::to_string(s.samples) + " samples";
+    case IrradianceMethod::Sh9Lights: return std::to_string(s.max_lights) + " lights";
     default: return "-";
   }
 }
@@ -97,7 +75,7 @@ std::string knob_label(const IrradianceSettings& s) {
 }  // namespace
 
 int run_irradiance_command(const IrradianceCommandOptions& o) {
-  IrradianceSettings settings{render::ibl::parse_method(o.method), o.width, o.downsample, o.samples, o.seed};
+  IrradianceSettings settings{render::ibl::parse_method(o.method), o.width, o.downsample, o.samples, o.seed, o.max_lights};
   render::ibl::SanitizeReport report;
   const Panorama radiance = render::ibl::load_panorama(o.panorama, &report);
   const auto start = std::chrono::steady_clock::now();
@@ -117,8 +95,8 @@ void run_irradiance_accuracy(const IblBenchOptions& options, Report& report) {
       panoramas.push_back(kBlenderWorlds / (std::string(name) + ".exr"));
     }
   }
-  Table table({"panorama", "input", "width", "method", "knob", "precompute_ms", "speedup_vs_brute", "rms_rel_err_%",
-               "max_rel_err_%"});
+  Table table({"panorama", "input", "width", "method", "knob", "precompute_ms", "speedup_vs_brute", "mean_rel_err_%",
+               "rms_rel_err_%", "max_rel_err_%"});
   // For the plot: per (method, knob, width) the medians over panoramas.
   std::map<std::string, std::vector<std::pair<double, double>>> cost_and_error;
   std::map<std::string, std::string> series_of;
@@ -128,24 +106,24 @@ void run_irradiance_accuracy(const IblBenchOptions& options, Report& report) {
     for (std::uint32_t width : options.widths) {
       const Timed reference = timed_irradiance(radiance, {IrradianceMethod::Brute, width, 1, 1, 1});
       table.add_row({path.stem().string(), input, std::to_string(width), "brute", "-", fixed(reference.median_ms, 2),
-                     "1", "0", "0"});
+                     "1", "0", "0", "0"});
       for (const auto& settings : knobs(width)) {
         if (settings.method == IrradianceMethod::Downsampled && radiance.height % settings.downsample != 0) continue;
         const Timed t = timed_irradiance(radiance, settings);
-        const Error e = relative_error(t.map, reference.map);
+        const render::ibl::IrradianceError e = render::ibl::relative_error(t.map, reference.map);
         const std::string method(render::ibl::method_name(settings.method));
         table.add_row({path.stem().string(), input, std::to_string(width), method, knob_label(settings),
-                       fixed(t.median_ms, 3), fixed(reference.median_ms / t.median_ms, 0), fixed(e.rms_percent, 3),
-                       fixed(e.max_percent, 3)});
+                       fixed(t.median_ms, 3), fixed(reference.median_ms / t.median_ms, 0), fixed(100 * e.mean, 3),
+                       fixed(100 * e.rms, 3), fixed(100 * e.max, 3)});
         const std::string key = method + " " + knob_label(settings) + " w" + std::to_string(width);
-        cost_and_error[key].push_back({t.median_ms, e.rms_percent});
+        cost_and_error[key].push_back({t.median_ms, 100 * e.mean});
         series_of[key] = method + " w" + std::to_string(width);
       }
       std::cerr << "  " << path.stem().string() << " w" << width << " done\n";
     }
   }
   report.table("irradiance precompute: time and error against brute force at the same map width "
-               "(relative luminance error over the sphere of normals, RMS weighted by solid angle)",
+               "(relative luminance error over the sphere of normals: mean and RMS weighted by solid angle, worst normal)",
                table, "ibl_accuracy.csv");
 
   std::map<std::string, Series> series;
@@ -177,7 +155,7 @@ void run_irradiance_accuracy(const IblBenchOptions& options, Report& report) {
   report.plot("ibl_accuracy.png",
               {.title = "Irradiance map: precompute time against error (median over panoramas)",
                .x_label = "precompute time, ms",
-               .y_label = "RMS relative error against brute force, %",
+               .y_label = "mean relative error against brute force, %",
                .log_x = true,
                .log_y = true},
               lines);
@@ -197,11 +175,14 @@ harness::Command add_irradiance_command(CLI::App& app) {
   auto* command = app.add_subcommand("irradiance", "compute one irradiance map of a panorama, write it as .hdr");
   command->add_option("--panorama", options->panorama, "lat-long .exr or .hdr")->required()
       ->check(CLI::ExistingFile);
-  command->add_option("--method", options->method, "brute, downsampled, sh9, monte_carlo")->capture_default_str();
+  command->add_option("--method", options->method, "brute, downsampled, sh9, monte_carlo, sh9_lights")
+      ->capture_default_str();
   command->add_option("--width", options->width, "map width (height = width / 2)")->capture_default_str();
   command->add_option("--downsample", options->downsample, "downsampled: box factor")->capture_default_str();
   command->add_option("--samples", options->samples, "monte_carlo: samples per normal")->capture_default_str();
   command->add_option("--seed", options->seed, "monte_carlo: seed")->capture_default_str();
+  command->add_option("--max-lights", options->max_lights, "sh9_lights: bright blocks taken out as lights")
+      ->capture_default_str();
   command->add_option("--out", options->out, "the .hdr to write")->required();
   return {command, [options] { return run_irradiance_command(*options); }};
 }

@@ -21,7 +21,7 @@ namespace aquapool::bench::scenes {
 struct IrradianceCommandOptions {
   std::filesystem::path panorama, out;
   std::string method = "sh9";
-  std::uint32_t width = 64, downsample = 4, samples = 256;
+  std::uint32_t width = 64, downsample = 4, samples = 256, max_lights = 64;
   std::uint64_t seed = 1;
 };
 

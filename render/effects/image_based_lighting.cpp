@@ -68,6 +68,7 @@ std::unique_ptr<Effect> make_image_based_lighting(const EffectSpec& spec, const 
   settings.downsample = params.integer("downsample", 1, 64, settings.downsample);
   settings.samples = params.integer("samples", 1, ibl::kMaxMonteCarloSamples, settings.samples);
   settings.seed = params.integer("seed", 0, 0xffffffffu, 1);
+  settings.max_lights = params.integer("max_lights", 0, ibl::kMaxSourceLights, settings.max_lights);
   const std::string mode_name = params.string("mode", "per_vertex");
   if (mode_name != "per_vertex" && mode_name != "per_pixel") {
     params.fail("mode", "must be \"per_vertex\" or \"per_pixel\", got \"" + mode_name + "\"");

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "render/ibl/bright_sources.hpp"
 #include "render/ibl/latlong.hpp"
 #include "render/ibl/sh9.hpp"
 
@@ -89,6 +90,15 @@ Panorama sh9(const Panorama& radiance, const IrradianceSettings& settings) {
   return fill_map(settings, [&](const Eigen::Vector3d& n) { return evaluate_sh9_irradiance(coefficients, n); });
 }
 
+Panorama sh9_lights(const Panorama& radiance, const IrradianceSettings& settings) {
+  const SourceSplit split = extract_bright_sources(radiance, settings.max_lights);
+  const Sh9 coefficients = project_sh9(split.residual);
+  const SourceLights lights(split.sources);
+  return fill_map(settings, [&](const Eigen::Vector3d& n) {
+    return Eigen::Vector3d(evaluate_sh9_irradiance(coefficients, n) + lights.irradiance(n));
+  });
+}
+
 // Cosine-weighted hemisphere samples around n (Malley's method) in the branchless
 // orthonormal basis of Duff et al. 2017; the estimator of E is then π · mean(L).
 Panorama monte_carlo(const Panorama& radiance, const IrradianceSettings& settings) {
@@ -118,23 +128,25 @@ std::string_view method_name(IrradianceMethod method) {
     case IrradianceMethod::Downsampled: return "downsampled";
     case IrradianceMethod::Sh9: return "sh9";
     case IrradianceMethod::MonteCarlo: return "monte_carlo";
+    case IrradianceMethod::Sh9Lights: return "sh9_lights";
   }
   return "?";
 }
 
 IrradianceMethod parse_method(std::string_view name) {
   for (auto m : {IrradianceMethod::Brute, IrradianceMethod::Downsampled, IrradianceMethod::Sh9,
-                 IrradianceMethod::MonteCarlo}) {
+                 IrradianceMethod::MonteCarlo, IrradianceMethod::Sh9Lights}) {
     if (method_name(m) == name) return m;
   }
   throw std::invalid_argument("unknown irradiance method \"" + std::string(name) +
-                              "\" (known: brute, downsampled, sh9, monte_carlo)");
+                              "\" (known: brute, downsampled, sh9, monte_carlo, sh9_lights)");
 }
 
 std::string settings_key(const IrradianceSettings& s) {
   std::string key = std::string(method_name(s.method)) + "-w" + std::to_string(s.width);
   if (s.method == IrradianceMethod::Downsampled) key += "-d" + std::to_string(s.downsample);
   if (s.method == IrradianceMethod::MonteCarlo) key += "-n" + std::to_string(s.samples) + "-s" + std::to_string(s.seed);
+  if (s.method == IrradianceMethod::Sh9Lights) key += "-l" + std::to_string(s.max_lights);
   return key;
 }
 
@@ -147,6 +159,10 @@ void check_settings(const IrradianceSettings& s) {
     throw PanoramaError("monte_carlo samples must be in 1.." + std::to_string(kMaxMonteCarloSamples) + ", got " +
                         std::to_string(s.samples));
   }
+  if (s.method == IrradianceMethod::Sh9Lights && s.max_lights > kMaxSourceLights) {
+    throw PanoramaError("sh9_lights max_lights must be in 0.." + std::to_string(kMaxSourceLights) + ", got " +
+                        std::to_string(s.max_lights));
+  }
 }
 
 Panorama compute_irradiance(const Panorama& radiance, const IrradianceSettings& settings) {
@@ -157,6 +173,7 @@ Panorama compute_irradiance(const Panorama& radiance, const IrradianceSettings& 
     case IrradianceMethod::Downsampled: return brute(downsample(radiance, settings.downsample), settings);
     case IrradianceMethod::Sh9: return sh9(radiance, settings);
     case IrradianceMethod::MonteCarlo: return monte_carlo(radiance, settings);
+    case IrradianceMethod::Sh9Lights: return sh9_lights(radiance, settings);
   }
   return {};
 }

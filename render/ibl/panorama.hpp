@@ -29,6 +29,10 @@ struct Panorama {
   }
 };
 
+// Rec. 709 luminance of linear RGB: what the error measure and the bright-source
+// threshold compare.
+inline double luminance(double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
+
 // How many input values sanitize() replaced, by kind.
 struct SanitizeReport {
   std::size_t nan = 0, positive_inf = 0, negative = 0;  // negative counts -inf too

@@ -35,7 +35,8 @@ float& texel(Panorama& p, std::uint32_t x, std::uint32_t y, std::uint32_t c) {
 
 std::vector<IrradianceSettings> every_method(std::uint32_t width) {
   return {{IrradianceMethod::Brute, width, 4, 256, 1}, {IrradianceMethod::Downsampled, width, 4, 256, 1},
-          {IrradianceMethod::Sh9, width, 4, 256, 1}, {IrradianceMethod::MonteCarlo, width, 4, 64, 1}};
+          {IrradianceMethod::Sh9, width, 4, 256, 1}, {IrradianceMethod::MonteCarlo, width, 4, 64, 1},
+          {IrradianceMethod::Sh9Lights, width, 4, 256, 1, 64}};
 }
 
 std::filesystem::path temp_dir(const std::string& name) {
@@ -218,6 +219,7 @@ TEST(IblTest, ImpossibleSettingsAreRejected) {
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Sh9, 0, 4, 1, 1}), PanoramaError);
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Downsampled, 8, 3, 1, 1}), PanoramaError);
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::MonteCarlo, 8, 4, 0, 1}), PanoramaError);
+  EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Sh9Lights, 8, 4, 1, 1, kMaxSourceLights + 1}), PanoramaError);
   EXPECT_THROW(parse_method("exact"), std::invalid_argument);
   Panorama square{8, 8, std::vector<float>(8 * 8 * 3, 1.0f)};
   EXPECT_THROW(compute_irradiance(square, {}), PanoramaError);
