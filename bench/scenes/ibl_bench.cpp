@@ -81,7 +81,7 @@ int run_irradiance_command(const IrradianceCommandOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const Panorama map = render::ibl::compute_irradiance(radiance, settings);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  render::ibl::write_hdr(map, o.out);
+  render::ibl::write_pfm(map, o.out);
   std::cout << o.panorama.string() << " (" << radiance.width << "x" << radiance.height << ", " << report.total()
             << " NaN/Inf/negative values replaced) -> " << o.out.string() << ": " << render::ibl::settings_key(settings)
             << ", " << map.width << "x" << map.height << " in " << fixed(ms, 1) << " ms\n";
@@ -172,7 +172,7 @@ int run_ibl_bench(const IblBenchOptions& options) {
 
 harness::Command add_irradiance_command(CLI::App& app) {
   const auto options = std::make_shared<IrradianceCommandOptions>();
-  auto* command = app.add_subcommand("irradiance", "compute one irradiance map of a panorama, write it as .hdr");
+  auto* command = app.add_subcommand("irradiance", "compute one irradiance map of a panorama, write it as .pfm (float)");
   command->add_option("--panorama", options->panorama, "lat-long .exr or .hdr")->required()
       ->check(CLI::ExistingFile);
   command->add_option("--method", options->method, "brute, downsampled, sh9, monte_carlo, sh9_lights")
@@ -183,7 +183,7 @@ harness::Command add_irradiance_command(CLI::App& app) {
   command->add_option("--seed", options->seed, "monte_carlo: seed")->capture_default_str();
   command->add_option("--max-lights", options->max_lights, "sh9_lights: bright blocks taken out as lights")
       ->capture_default_str();
-  command->add_option("--out", options->out, "the .hdr to write")->required();
+  command->add_option("--out", options->out, "the .pfm to write")->required();
   return {command, [options] { return run_irradiance_command(*options); }};
 }
 

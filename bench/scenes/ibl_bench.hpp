@@ -1,7 +1,7 @@
 #pragma once
 // The lit-object scene's accuracy knobs against their cost:
 //   irradiance  computes one irradiance map for any panorama and method and writes it
-//               as Radiance .hdr, so anyone can check it against their own reference;
+//               as a float PFM, so anyone can check it against their own reference;
 //   ibl         every method and map resolution against brute force on Blender's
 //               studio-light panoramas (precompute time, RMS and maximum relative error
 //               over the sphere of normals), the 800×600 frame time per vertex, per pixel

@@ -1,5 +1,7 @@
 #include "render/ibl/panorama.hpp"
 
+#include <bit>
+
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -9,7 +11,6 @@
 #include <ImfArray.h>
 #include <ImfRgbaFile.h>
 #include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
 
 #include "render/ibl/latlong.hpp"
 
@@ -119,12 +120,20 @@ Panorama load_panorama(const std::filesystem::path& path, SanitizeReport* report
   return p;
 }
 
-void write_hdr(const Panorama& panorama, const std::filesystem::path& path) {
+void write_pfm(const Panorama& panorama, const std::filesystem::path& path) {
   check_shape(panorama, path.string());
-  if (stbi_write_hdr(path.c_str(), static_cast<int>(panorama.width), static_cast<int>(panorama.height), 3,
-                     panorama.rgb.data()) == 0) {
-    throw PanoramaError(path.string() + ": cannot write the Radiance HDR file");
+  // "PF", the size, and a negative scale for little-endian floats; rows bottom to top.
+  std::string bytes = "PF\n" + std::to_string(panorama.width) + " " + std::to_string(panorama.height) + "\n-1.0\n";
+  bytes.reserve(bytes.size() + panorama.rgb.size() * 4);
+  for (std::uint32_t row = panorama.height; row-- > 0;) {
+    for (std::uint32_t i = 0; i < panorama.width * 3; ++i) {
+      const auto bits = std::bit_cast<std::uint32_t>(panorama.rgb[static_cast<std::size_t>(row) * panorama.width * 3 + i]);
+      for (int shift = 0; shift < 32; shift += 8) bytes.push_back(static_cast<char>((bits >> shift) & 0xffu));
+    }
   }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw PanoramaError(path.string() + ": cannot write the PFM file");
 }
 
 std::uint64_t panorama_load_count() { return g_loads.load(); }

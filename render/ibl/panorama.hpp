@@ -56,9 +56,10 @@ inline constexpr std::uint32_t kMaxPanoramaWidth = 16384;
 // Reads and sanitizes a panorama. Throws PanoramaError.
 Panorama load_panorama(const std::filesystem::path& path, SanitizeReport* report = nullptr);
 
-// Writes a Radiance .hdr (RGBE), readable by load_panorama and common HDR viewers.
-// Throws PanoramaError.
-void write_hdr(const Panorama& panorama, const std::filesystem::path& path);
+// Writes a Portable Float Map (.pfm): 32-bit float RGB, readable by common HDR tools.
+// Not RGBE, whose shared 8-bit mantissa alone is up to ~0.8 % off, more than the error
+// budgets the irradiance maps are checked against. Throws PanoramaError.
+void write_pfm(const Panorama& panorama, const std::filesystem::path& path);
 
 // Panoramas decoded by load_panorama in this process: tests prove with it that a scene
 // which does not declare image_based_lighting loads none.

@@ -213,6 +213,29 @@ TEST(IblTest, BrokenFilesGetAnErrorNamingTheFileAndTheProblem) {
   std::filesystem::remove_all(dir);
 }
 
+// The bytes pinned literally: header, then rows bottom to top, little-endian floats.
+TEST(IblTest, PfmHasTheDocumentedBytes) {
+  const auto dir = temp_dir("pfm");
+  Panorama p = filled(4, 0, 0, 0);  // 4 × 2: the top row stays black
+  for (std::uint32_t x = 0; x < 4; ++x) {
+    for (std::uint32_t c = 0; c < 3; ++c) texel(p, x, 1, c) = x == 0 ? 1.0f : x == 1 ? 0.5f : 0.0f;
+  }
+  texel(p, 3, 1, 0) = 65504.0f;
+  texel(p, 3, 1, 1) = 2.0f;
+  texel(p, 3, 1, 2) = 0.25f;
+  write_pfm(p, dir / "map.pfm");
+  std::ifstream in(dir / "map.pfm", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::string one(std::string("\x00\x00\x80\x3f", 4)), half(std::string("\x00\x00\x00\x3f", 4));
+  const std::string zero(4, '\0');
+  std::string expected = "PF\n4 2\n-1.0\n";
+  expected += one + one + one + half + half + half + zero + zero + zero;  // the bottom row first
+  expected += std::string("\x00\xe0\x7f\x47\x00\x00\x00\x40\x00\x00\x80\x3e", 12);
+  for (int i = 0; i < 12; ++i) expected += zero;  // then the top row
+  EXPECT_EQ(bytes, expected);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(IblTest, ImpossibleSettingsAreRejected) {
   const Panorama p = filled(16, 1, 1, 1);
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Sh9, 7, 4, 1, 1}), PanoramaError);
