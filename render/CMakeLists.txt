@@ -19,6 +19,7 @@ add_library(aquapool_render
   ibl/cap_irradiance.cpp
   ibl/irradiance.cpp
   ibl/irradiance_cache.cpp
+  ibl/error_budget.cpp
   ibl/irradiance_error.cpp
   ibl/latlong.cpp
   ibl/panorama.cpp

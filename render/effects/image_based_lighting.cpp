@@ -1,11 +1,13 @@
 #include "render/effects/image_based_lighting.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "render/effects/ibl_gl.hpp"
 #include "render/error.hpp"
+#include "render/ibl/error_budget.hpp"
 #include "render/ibl/irradiance_cache.hpp"
 #include "render/json_reader.hpp"
 #include "render/objects/mesh_object.hpp"
@@ -57,6 +59,18 @@ std::unique_ptr<Effect> make_image_based_lighting(const EffectSpec& spec, const 
   JsonReader params(spec.params, spec.path);
   const std::string panorama = params.string("panorama");
   ibl::IrradianceSettings settings;
+  // A budget picks the method (render/ibl/error_budget.hpp); a method is then not the
+  // scene's to state.
+  std::optional<double> max_error;
+  if (params.has("max_error")) {
+    if (params.has("method")) params.fail("max_error", "give either max_error or method, not both");
+    max_error = params.number("max_error");
+    try {
+      ibl::check_budget(*max_error);
+    } catch (const ibl::ErrorBudgetError& e) {
+      params.fail("max_error", e.what());
+    }
+  }
   const std::string method = params.string("method", "sh9");
   try {
     settings.method = ibl::parse_method(method);
@@ -85,8 +99,11 @@ std::unique_ptr<Effect> make_image_based_lighting(const EffectSpec& spec, const 
   auto look = std::make_shared<IblLook>();
   look->exposure_scale = std::exp2(exposure);
   try {
-    look->irradiance = ibl::cached_irradiance(panorama, settings, cache_dir).map;
+    look->irradiance = max_error ? ibl::budgeted_irradiance(panorama, settings.width, *max_error, cache_dir).irradiance.map
+                                 : ibl::cached_irradiance(panorama, settings, cache_dir).map;
     if (background == "panorama") look->background = background_of(panorama);
+  } catch (const ibl::ErrorBudgetError& e) {
+    params.fail("max_error", e.what());
   } catch (const ibl::PanoramaError& e) {
     params.fail("panorama", e.what());
   }

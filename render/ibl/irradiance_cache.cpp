@@ -34,21 +34,26 @@ bool read_entry(const std::filesystem::path& file, const IrradianceSettings& set
 }
 
 void write_entry(const std::filesystem::path& file, const Panorama& map) {
+  const std::uint32_t size[2] = {map.width, map.height};
+  std::string bytes(kMagic.data(), kMagic.size());
+  bytes.append(reinterpret_cast<const char*>(size), sizeof size);
+  bytes.append(reinterpret_cast<const char*>(map.rgb.data()), map.rgb.size() * sizeof(float));
+  store_cache_file(file, bytes);
+}
+
+}  // namespace
+
+void store_cache_file(const std::filesystem::path& file, const std::string& bytes) {
   const std::filesystem::path temp = file.string() + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    const std::uint32_t size[2] = {map.width, map.height};
-    out.write(kMagic.data(), kMagic.size());
-    out.write(reinterpret_cast<const char*>(size), sizeof size);
-    out.write(reinterpret_cast<const char*>(map.rgb.data()), static_cast<std::streamsize>(map.rgb.size() * sizeof(float)));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     if (!out) throw PanoramaError(temp.string() + ": cannot write the irradiance cache entry");
   }
   std::error_code error;
   std::filesystem::rename(temp, file, error);
   if (error) throw PanoramaError(file.string() + ": cannot store the irradiance cache entry: " + error.message());
 }
-
-}  // namespace
 
 std::uint64_t content_hash(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -81,11 +86,15 @@ CachedIrradiance cached_irradiance(const std::filesystem::path& panorama_file, c
     return result;
   }
   result.map = compute_irradiance(load_panorama(panorama_file), settings);
+  create_cache_dir(cache_dir);
+  write_entry(result.file, result.map);
+  return result;
+}
+
+void create_cache_dir(const std::filesystem::path& cache_dir) {
   std::error_code error;
   std::filesystem::create_directories(cache_dir, error);
   if (error) throw PanoramaError(cache_dir.string() + ": cannot create the irradiance cache: " + error.message());
-  write_entry(result.file, result.map);
-  return result;
 }
 
 std::filesystem::path default_cache_dir() {

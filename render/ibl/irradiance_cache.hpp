@@ -31,6 +31,13 @@ std::string cache_key(const std::filesystem::path& panorama_file, const Irradian
 CachedIrradiance cached_irradiance(const std::filesystem::path& panorama_file, const IrradianceSettings& settings,
                                    const std::filesystem::path& cache_dir);
 
+// Writes `bytes` to a temporary file beside `file` and renames it into place, so a
+// reader sees the old entry or the new one, never half of one. Throws PanoramaError.
+void store_cache_file(const std::filesystem::path& file, const std::string& bytes);
+
+// Creates the cache directory if missing. Throws PanoramaError.
+void create_cache_dir(const std::filesystem::path& cache_dir);
+
 // $XDG_CACHE_HOME/aquapool/irradiance, else $HOME/.cache/aquapool/irradiance, else
 // ./.aquapool-cache/irradiance.
 std::filesystem::path default_cache_dir();
