@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/accuracy/accuracy_bench.hpp"
 #include "bench/coherence/cluster_run.hpp"
 #include "bench/coherence/coherence_bench.hpp"
 #include "bench/compare/compare_bench.hpp"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
       scenes::add_snow_command(app),
       scenes::add_irradiance_command(app),
       scenes::add_ibl_command(app),
+      accuracy::add_accuracy_command(app),
       faults::add_faults_command(app),
       faults::add_soak_command(app),
       faults::add_badclients_command(app),

@@ -1,3 +1,3 @@
 # snow, droplet, irradiance, ibl: what each scene's accuracy knobs cost in time.
-add_library(aquapool_bench_scenes droplet_bench.cpp ibl_bench.cpp lit_frame_bench.cpp snow_bench.cpp)
+add_library(aquapool_bench_scenes droplet_bench.cpp ibl_bench.cpp lit_frame_bench.cpp snow_bench.cpp torus_deviation.cpp)
 target_link_libraries(aquapool_bench_scenes PUBLIC aquapool_bench_harness PRIVATE aquapool_render aquapool_warnings)

@@ -91,16 +91,6 @@ std::vector<Droplet> starts(const PlaneFrame& plane, std::uint32_t count, bool t
   return out;
 }
 
-struct Knobs {
-  std::string knob, value;
-  std::uint32_t sub_steps = 1, footprint = 1, resolution = 0;
-};
-
-struct Cell {
-  double us_per_step[3] = {0, 0, 0};  // 100, 1,000, 10,000 droplets
-  double deviation_p50_mm = 0, deviation_p90_mm = 0, meander_mm = 0;
-};
-
 constexpr std::uint32_t kCounts[3] = {100, 1000, 10000};
 
 double median_step_us(const BumpMap& bumps, const PlaneFrame& plane, const DropletPhysics& physics, std::uint32_t count,
@@ -164,32 +154,39 @@ double meander_mm(const Paths& paths, const PlaneFrame& plane) {
 
 }  // namespace
 
-int run_droplet_bench(const DropletBenchOptions& o) {
-  Report report(o.out_dir, std::cout);
+DropletKnobSweep measure_droplet_knobs(const DropletBenchOptions& o) {
   const BuiltScene built(render::load_scene(o.scene));
   const render::Image& texture = built.surface->texture();
   const std::shared_ptr<const BumpMap>& full_bumps = built.surface->bumps();
   const PlaneFrame& plane = built.surface->plane();
   const DropletPhysics& physics_of_scene = built.flow->simulation().physics();
-  const std::uint32_t full = full_bumps->width();
-  std::cout << "droplet bench: " << o.scene << ", bump map " << full << "x" << full_bumps->height()
-            << " texels, load " << load_average() << "\n";
+  DropletKnobSweep sweep;
+  const std::uint32_t full = sweep.full_resolution = full_bumps->width();
 
-  std::vector<Knobs> rows{{"paper", "1 step/1 normal/scene map", 1, 1, full}};
-  for (std::uint32_t s : {2u, 4u, 8u, 16u}) rows.push_back({"sub_steps", std::to_string(s), s, 1, full});
-  for (std::uint32_t k : {3u, 5u, 7u}) rows.push_back({"footprint", std::to_string(k) + "x" + std::to_string(k), 1, k, full});
-  for (std::uint32_t r : {50u, 100u, 400u}) rows.push_back({"resolution", std::to_string(r), 1, 1, r});
+  const auto knob = [](std::string name, std::string value, std::uint32_t sub_steps, std::uint32_t footprint,
+                       std::uint32_t resolution) {
+    DropletKnobResult r;
+    r.knob = std::move(name);
+    r.value = std::move(value);
+    r.sub_steps = sub_steps;
+    r.footprint = footprint;
+    r.resolution = resolution;
+    return r;
+  };
+  sweep.rows.push_back(knob("paper", "1 step/1 normal/scene map", 1, 1, full));
+  for (std::uint32_t s : {2u, 4u, 8u, 16u}) sweep.rows.push_back(knob("sub_steps", std::to_string(s), s, 1, full));
+  for (std::uint32_t k : {3u, 5u, 7u}) {
+    sweep.rows.push_back(knob("footprint", std::to_string(k) + "x" + std::to_string(k), 1, k, full));
+  }
+  for (std::uint32_t r : {50u, 100u, 400u}) sweep.rows.push_back(knob("resolution", std::to_string(r), 1, 1, r));
 
   // The reference: the paper's model (one normal, full resolution) at 64 sub-steps.
   DropletPhysics fine = physics_of_scene;
   fine.sub_steps = 64;
   fine.footprint = 1;
   const Paths reference = trace(*full_bumps, plane, fine, o);
-
-  Table table({"knob", "value", "sub_steps", "footprint", "resolution", "us_step_100", "us_step_1000",
-               "us_step_10000", "ns_per_droplet_step", "dev_p50_mm", "dev_p90_mm", "meander_mm"});
-  std::vector<Cell> cells;
-  for (const Knobs& k : rows) {
+  sweep.reference_meander_mm = meander_mm(reference, plane);
+  for (DropletKnobResult& k : sweep.rows) {
     std::cerr << "droplet: " << k.knob << " " << k.value << " ...\n";
     DropletPhysics physics = physics_of_scene;
     physics.sub_steps = k.sub_steps;
@@ -197,30 +194,40 @@ int run_droplet_bench(const DropletBenchOptions& o) {
     const BumpMap bumps = k.resolution == full
                               ? *full_bumps
                               : BumpMap::from_luminance(render::texture_luminance(texture), k.resolution, built.bump_height_m(), plane.size_m);
-    Cell c;
-    for (int i = 0; i < 3; ++i) c.us_per_step[i] = median_step_us(bumps, plane, physics, kCounts[i], o);
+    for (int i = 0; i < 3; ++i) k.us_per_step[i] = median_step_us(bumps, plane, physics, kCounts[i], o);
     const Paths paths = trace(bumps, plane, physics, o);
-    std::tie(c.deviation_p50_mm, c.deviation_p90_mm) = deviation_mm(paths, reference);
-    c.meander_mm = meander_mm(paths, plane);
-    cells.push_back(c);
-    table.add_row({k.knob, k.value, std::to_string(k.sub_steps), std::to_string(k.footprint), std::to_string(k.resolution),
+    std::tie(k.deviation_p50_mm, k.deviation_p90_mm) = deviation_mm(paths, reference);
+    k.meander_mm = meander_mm(paths, plane);
+  }
+  return sweep;
+}
+
+int run_droplet_bench(const DropletBenchOptions& o) {
+  Report report(o.out_dir, std::cout);
+  std::cout << "droplet bench: " << o.scene << ", load " << load_average() << "\n";
+  const DropletKnobSweep sweep = measure_droplet_knobs(o);
+  std::cout << "droplet bench: bump map " << sweep.full_resolution << " texels across\n";
+  Table table({"knob", "value", "sub_steps", "footprint", "resolution", "us_step_100", "us_step_1000",
+               "us_step_10000", "ns_per_droplet_step", "dev_p50_mm", "dev_p90_mm", "meander_mm"});
+  for (const DropletKnobResult& c : sweep.rows) {
+    table.add_row({c.knob, c.value, std::to_string(c.sub_steps), std::to_string(c.footprint), std::to_string(c.resolution),
                    fixed(c.us_per_step[0], 1), fixed(c.us_per_step[1], 1), fixed(c.us_per_step[2], 1),
                    fixed(1000 * c.us_per_step[1] / kCounts[1], 1), fixed(c.deviation_p50_mm, 3),
                    fixed(c.deviation_p90_mm, 3), fixed(c.meander_mm, 2)});
   }
   report.table(text("accuracy against time, ", o.paths, " paths of ", o.path_ticks,
                     " ticks against the paper's model at 64 sub-steps (reference meander ",
-                    fixed(meander_mm(reference, plane), 2), " mm); step time median of ", o.repeats, " runs of ",
+                    fixed(sweep.reference_meander_mm, 2), " mm); step time median of ", o.repeats, " runs of ",
                     o.timing_ticks, " ticks"),
                table, "droplet_accuracy.csv");
 
   std::vector<Series> series;
   for (const std::string knob : {"sub_steps", "footprint", "resolution"}) {
     Series s{.title = knob, .x = {}, .y = {}};
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i].knob != knob && rows[i].knob != "paper") continue;
-      s.x.push_back(cells[i].us_per_step[1]);
-      s.y.push_back(cells[i].deviation_p50_mm);
+    for (const DropletKnobResult& row : sweep.rows) {
+      if (row.knob != knob && row.knob != "paper") continue;
+      s.x.push_back(row.us_per_step[1]);
+      s.y.push_back(row.deviation_p50_mm);
     }
     // Left to right, so each knob's line reads as "more time buys ...".
     std::vector<std::size_t> order(s.x.size());

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "bench/harness/command.hpp"
 
@@ -25,6 +26,25 @@ struct DropletBenchOptions {
 };
 
 int run_droplet_bench(const DropletBenchOptions& options);
+
+// One setting of the accuracy knobs (the paper's model, sub-steps, footprint, bump-map
+// resolution): the median time of one simulation step for 100, 1,000 and 10,000
+// droplets, and how far the droplets' paths stray from the paper's model at 64
+// sub-steps (per droplet the largest distance; median and 90th percentile).
+struct DropletKnobResult {
+  std::string knob, value;
+  std::uint32_t sub_steps = 1, footprint = 1, resolution = 0;
+  double us_per_step[3] = {0, 0, 0};
+  double deviation_p50_mm = 0, deviation_p90_mm = 0, meander_mm = 0;
+};
+struct DropletKnobSweep {
+  std::uint32_t full_resolution = 0;  // the scene's bump map
+  double reference_meander_mm = 0;
+  std::vector<DropletKnobResult> rows;  // the paper's model first
+};
+// Builds the scene of options.scene and sweeps every knob. Throws for a scene without a
+// bump_surface and a droplet_flow.
+DropletKnobSweep measure_droplet_knobs(const DropletBenchOptions& options);
 
 // `aquapool-bench droplet`: adds the subcommand and its options to `app`.
 harness::Command add_droplet_command(CLI::App& app);

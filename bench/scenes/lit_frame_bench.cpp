@@ -12,6 +12,7 @@
 #include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/scenes/ibl_bench.hpp"
+#include "bench/scenes/torus_deviation.hpp"
 #include "render/gl_context.hpp"
 #include "render/mesh/curvilinear.hpp"
 #include "render/mesh/mesh_file.hpp"
@@ -75,33 +76,6 @@ json load_json(const std::filesystem::path& path) {
   return json::parse(in);
 }
 
-// Largest and RMS distance from the analytic torus over the corners, edge midpoints
-// and centroid of every drawn triangle, in units of the minor radius.
-struct Deviation {
-  double max = 0, rms = 0;
-};
-
-Deviation torus_deviation(const render::mesh::TorusShape& shape, const render::mesh::TriangleMesh& mesh) {
-  double worst = 0, sum = 0;
-  std::size_t count = 0;
-  const auto visit = [&](const Eigen::Vector3d& p) {
-    const double d = render::mesh::torus_distance(shape, p) / shape.minor_radius;
-    worst = std::max(worst, d);
-    sum += d * d;
-    ++count;
-  };
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    Eigen::Vector3d corner[3];
-    for (int k = 0; k < 3; ++k) corner[k] = mesh.positions[mesh.indices[3 * t + static_cast<std::size_t>(k)]].cast<double>();
-    for (int k = 0; k < 3; ++k) {
-      visit(corner[k]);
-      visit((corner[k] + corner[(k + 1) % 3]) / 2);
-    }
-    visit((corner[0] + corner[1] + corner[2]) / 3);
-  }
-  return {worst, std::sqrt(sum / static_cast<double>(count))};
-}
-
 }  // namespace
 
 void run_lit_frame_times(const IblBenchOptions& options, Report& report) {
@@ -154,7 +128,7 @@ void run_lit_frame_times(const IblBenchOptions& options, Report& report) {
     const auto start = std::chrono::steady_clock::now();
     const render::mesh::TriangleMesh refined = render::mesh::subdivide_curvilinear(coarse, level);
     const double subdivide_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const Deviation d = torus_deviation(shape, refined);
+    const TorusDeviation d = torus_deviation(shape, refined);
     json scene = load_json(options.scene.parent_path() / "lit-torus.json");
     for (auto& e : scene["effects"]) {
       if (e["type"] == "curvilinear_smoothing") e["level"] = level;

@@ -101,9 +101,9 @@ struct AngularError {
   double mean_deg = 0, max_deg = 0;
 };
 
-AngularError normal_error(const KnownSurface& s, double cell, snow::NormalMethod method) {
+AngularError normal_error(const KnownSurface& s, double cell, snow::NormalMethod method, snow::Pattern pattern) {
   const snow::HeightGrid g = sample(s, cell);
-  const auto normals = snow::vertex_normals(g, method, snow::Pattern::Paper);
+  const auto normals = snow::vertex_normals(g, method, pattern);
   AngularError e;
   for (std::uint32_t r = 0; r < g.rows; ++r) {
     for (std::uint32_t c = 0; c < g.columns; ++c) {
@@ -168,7 +168,7 @@ class FrameTimer {
 };
 
 // Median time to compute the normals of every cover of the street at `cell`.
-double street_normals_ms(double cell, snow::NormalMethod method, std::size_t& points) {
+double street_normals_ms(double cell, snow::NormalMethod method, snow::Pattern pattern, std::size_t& points) {
   const json street_scene = {{"name", "n"}, {"objects", json::array({{{"type", "street"}}})}, {"effects", json::array()}};
   const render::Scene scene = render::parse_scene(street_scene);
   const auto street = render::builtin_objects().create(scene.objects.front(), scene);
@@ -184,7 +184,7 @@ double street_normals_ms(double cell, snow::NormalMethod method, std::size_t& po
   for (int rep = 0; rep < 15; ++rep) {
     const auto start = Clock::now();
     for (const auto& g : grids) {
-      const auto normals = snow::vertex_normals(g, method, snow::Pattern::Paper);
+      const auto normals = snow::vertex_normals(g, method, pattern);
       if (normals.size() != g.size()) throw std::logic_error("vertex_normals returned the wrong count");
     }
     samples.push_back(ms_since(start));
@@ -200,19 +200,17 @@ void accuracy_against_time(const SnowBenchOptions& o, const json& base, FrameTim
     Series by_normals{std::string(snow::normal_method_name(method)), {}, {}};
     Series by_frame = by_normals;
     for (double cell : o.cells) {
-      std::size_t points = 0;
-      const double normals_ms = street_normals_ms(cell, method, points);
+      const SnowNormalsResult n = measure_snow_normals(method, cell);
       json scene = base;
       effect_of(scene, "snow_accumulation")["cell_size"] = cell;
       effect_of(scene, "snow_accumulation")["normals"] = std::string(snow::normal_method_name(method));
       const FrameTimer::Timing t = timer.run(scene);
-      const AngularError ridge = normal_error(kRidge, cell, method), bump = normal_error(kSineBump, cell, method);
-      table.add_row({std::string(snow::normal_method_name(method)), fixed(cell, 2), std::to_string(points),
-                     fixed(normals_ms, 3), fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(t.frame_cpu_ms, 2),
-                     fixed(ridge.mean_deg, 3),
-                     fixed(ridge.max_deg, 2), fixed(bump.mean_deg, 3), fixed(bump.max_deg, 2)});
-      const double mean = (ridge.mean_deg + bump.mean_deg) / 2;
-      by_normals.x.push_back(normals_ms);
+      table.add_row({std::string(snow::normal_method_name(method)), fixed(cell, 2), std::to_string(n.points),
+                     fixed(n.normals_ms, 3), fixed(t.step_ms, 3), fixed(t.frame_ms, 2), fixed(t.frame_cpu_ms, 2),
+                     fixed(n.ridge_mean_deg, 3), fixed(n.ridge_max_deg, 2), fixed(n.bump_mean_deg, 3),
+                     fixed(n.bump_max_deg, 2)});
+      const double mean = (n.ridge_mean_deg + n.bump_mean_deg) / 2;
+      by_normals.x.push_back(n.normals_ms);
       by_normals.y.push_back(mean);
       by_frame.x.push_back(t.frame_cpu_ms);
       by_frame.y.push_back(mean);
@@ -297,6 +295,18 @@ void float_cell(Report& report) {
 }
 
 }  // namespace
+
+SnowNormalsResult measure_snow_normals(snow::NormalMethod method, double cell, snow::Pattern pattern) {
+  SnowNormalsResult r;
+  r.normals_ms = street_normals_ms(cell, method, pattern, r.points);
+  const AngularError ridge = normal_error(kRidge, cell, method, pattern);
+  const AngularError bump = normal_error(kSineBump, cell, method, pattern);
+  r.ridge_mean_deg = ridge.mean_deg;
+  r.ridge_max_deg = ridge.max_deg;
+  r.bump_mean_deg = bump.mean_deg;
+  r.bump_max_deg = bump.max_deg;
+  return r;
+}
 
 int run_snow_bench(const SnowBenchOptions& o) {
   Report report(o.out_dir, std::cout);

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "bench/harness/command.hpp"
+#include "render/snow/normals.hpp"
+#include "render/snow/triangulation.hpp"
 
 namespace aquapool::bench::scenes {
 
@@ -25,6 +27,17 @@ struct SnowBenchOptions {
 };
 
 int run_snow_bench(const SnowBenchOptions& options);
+
+// One normal method at one cell size: the median time to compute the normals of every
+// cover of the default street, and the angular error against the exact normals of a
+// ridge roof and a sine bump sampled at that cell size, triangulated by `pattern`.
+struct SnowNormalsResult {
+  std::size_t points = 0;
+  double normals_ms = 0;
+  double ridge_mean_deg = 0, ridge_max_deg = 0, bump_mean_deg = 0, bump_max_deg = 0;
+};
+SnowNormalsResult measure_snow_normals(render::snow::NormalMethod method, double cell,
+                                       render::snow::Pattern pattern = render::snow::Pattern::Paper);
 
 // `aquapool-bench snow`: adds the subcommand and its options to `app`.
 harness::Command add_snow_command(CLI::App& app);

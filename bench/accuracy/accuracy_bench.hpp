@@ -1,0 +1,27 @@
+#pragma once
+// aquapool-bench accuracy: every accuracy knob the project has a reference for, run
+// against it, as one report (accuracy_report.hpp) under --out: accuracy.csv, a Pareto
+// plot per scene and accuracy.md. --quick runs each knob's cheapest meaningful sweep
+// (about a minute on the development machine); --doc also writes the page to a file
+// with its plots in images/ beside it, which is how docs/ACCURACY.md is regenerated.
+// No server: the knobs that need a running room (sync mode, journal fsync policy) and
+// those without a reference yet are listed in the report as not yet in it.
+
+#include <filesystem>
+
+#include "bench/harness/command.hpp"
+
+namespace aquapool::bench::accuracy {
+
+struct AccuracyOptions {
+  bool quick = false;
+  std::filesystem::path out_dir = "out/accuracy";
+  std::filesystem::path doc;  // empty: no page outside --out
+};
+
+int run_accuracy_bench(const AccuracyOptions& options);
+
+// `aquapool-bench accuracy`: adds the subcommand and its options to `app`.
+harness::Command add_accuracy_command(CLI::App& app);
+
+}  // namespace aquapool::bench::accuracy

@@ -1,0 +1,123 @@
+#include "bench/accuracy/accuracy_report.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "bench/harness/table.hpp"
+
+namespace aquapool::bench::accuracy {
+
+namespace {
+
+using harness::fixed;
+
+// Enough digits to tell 0.004 % from 0.04 %, without printing noise.
+std::string number(double v) {
+  if (v == 0) return "0";
+  const double magnitude = std::abs(v);
+  return fixed(v, magnitude >= 100 ? 0 : magnitude >= 10 ? 1 : magnitude >= 1 ? 2 : magnitude >= 0.1 ? 3 : 4);
+}
+
+std::string knob_of(const std::vector<AccuracyRow>& rows, const std::string& scene, std::string AccuracyRow::*field) {
+  for (const auto& r : rows) {
+    if (r.scene == scene) return r.*field;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::vector<std::string> scenes_of(const std::vector<AccuracyRow>& rows) {
+  std::vector<std::string> scenes;
+  for (const auto& r : rows) {
+    if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
+  }
+  return scenes;
+}
+
+std::string plot_name(const std::string& scene) { return "accuracy-" + scene + ".png"; }
+
+std::string accuracy_markdown(const std::vector<AccuracyRow>& rows, const ReportContext& context) {
+  std::ostringstream md;
+  md << "# What accuracy costs\n\n"
+     << "Every accuracy knob the report covers, per scene: what each setting costs in time and how far it is from\n"
+     << "the knob's reference, with the shipped scene's setting in **bold**. This page is generated:\n"
+     << "`" << context.command << "` writes it as `accuracy.md` with `accuracy.csv` (columns `scene, knob, setting,\n"
+     << "time_ms, error, error_unit, reference, is_default`) and one plot per scene beside it.\n\n"
+     << "Errors are deterministic. Times are medians on the machine that ran it, " << context.load
+     << "; they are not a quiet pass.\n";
+  for (const auto& scene : scenes_of(rows)) {
+    md << "\n## " << scene << "\n\n"
+       << "Error: " << knob_of(rows, scene, &AccuracyRow::error_unit) << ". Reference and time: "
+       << knob_of(rows, scene, &AccuracyRow::reference) << ".\n\n"
+       << "| knob | setting | time ms | error | default |\n| --- | --- | --- | --- | --- |\n";
+    for (const auto& r : rows) {
+      if (r.scene != scene) continue;
+      const std::string bold = r.is_default ? "**" : "";
+      md << "| " << r.knob << " | " << bold << r.setting << bold << " | " << number(r.time_ms) << " | " << number(r.error)
+         << " | " << (r.is_default ? "default" : "") << " |\n";
+    }
+    md << "\n![" << scene << ": time against error](" << context.image_dir << plot_name(scene) << ")\n\n"
+       << "A line per knob, left to right by time; the default is the separate point. Settings with no error (the\n"
+       << "reference itself) are not drawn on the log axes.\n";
+  }
+  if (!context.not_covered.empty()) {
+    md << "\n## Not yet in this report\n\n";
+    for (const auto& line : context.not_covered) md << "- " << line << "\n";
+  }
+  return md.str();
+}
+
+void write_accuracy_report(const std::vector<AccuracyRow>& rows, const ReportContext& context, harness::Report& report) {
+  harness::Table table({"scene", "knob", "setting", "time_ms", "error", "error_unit", "reference", "is_default"});
+  for (const auto& r : rows) {
+    table.add_row({r.scene, r.knob, r.setting, number(r.time_ms), number(r.error), r.error_unit, r.reference,
+                   r.is_default ? "1" : "0"});
+  }
+  report.csv(table, "accuracy.csv");
+  for (const auto& scene : scenes_of(rows)) {
+    std::map<std::string, harness::Series> by_knob;
+    harness::Series chosen{"default", {}, {}};
+    for (const auto& r : rows) {
+      // Log axes: the reference itself (error 0) has no place on them.
+      if (r.scene != scene || !(r.error > 0) || !(r.time_ms > 0)) continue;
+      harness::Series& s = by_knob[r.knob];
+      s.title = r.knob;
+      s.x.push_back(r.time_ms);
+      s.y.push_back(r.error);
+      if (r.is_default) {
+        chosen.x.push_back(r.time_ms);
+        chosen.y.push_back(r.error);
+      }
+    }
+    std::vector<harness::Series> series;
+    for (auto& [knob, s] : by_knob) {
+      // Left to right, so a knob's line reads "more time buys ...".
+      std::vector<std::size_t> order(s.x.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
+      harness::Series sorted{s.title, {}, {}};
+      for (std::size_t i : order) {
+        sorted.x.push_back(s.x[i]);
+        sorted.y.push_back(s.y[i]);
+      }
+      series.push_back(std::move(sorted));
+    }
+    series.push_back(chosen);
+    report.plot(plot_name(scene),
+                {.title = scene + ": time against error (default marked)",
+                 .x_label = "time, ms",
+                 .y_label = "error, " + knob_of(rows, scene, &AccuracyRow::error_unit),
+                 .log_x = true,
+                 .log_y = true},
+                series);
+  }
+  std::ofstream out(report.out_dir() / "accuracy.md");
+  out << accuracy_markdown(rows, context);
+  if (!out) throw std::runtime_error((report.out_dir() / "accuracy.md").string() + ": cannot write");
+}
+
+}  // namespace aquapool::bench::accuracy
