@@ -4,6 +4,8 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
+#include <array>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -160,7 +162,7 @@ void main() {
   vec4 near = inverse_view_projection * vec4(gl_Vertex.xy, -1.0, 1.0);
   vec4 far = inverse_view_projection * vec4(gl_Vertex.xy, 1.0, 1.0);
   direction = far.xyz / far.w - near.xyz / near.w;
-  gl_Position = vec4(gl_Vertex.xy, 0.99999, 1.0);
+  gl_Position = vec4(gl_Vertex.xyz, 1.0);
 }
 )";
 
@@ -182,8 +184,110 @@ std::shared_ptr<const MeshShading> make_per_pixel_shading(std::shared_ptr<const 
   return std::make_shared<PerPixelShading>(std::move(look));
 }
 
+namespace {
+
+// A camera and viewport, as the background shader sees them.
+struct BackgroundView {
+  Eigen::Matrix4f inverse_view_projection;
+  std::array<GLint, 4> viewport{};
+  bool operator==(const BackgroundView& other) const {
+    return viewport == other.viewport && inverse_view_projection == other.inverse_view_projection;
+  }
+};
+
+BackgroundView current_view() {
+  Eigen::Matrix4d projection, modelview;
+  glGetDoublev(GL_PROJECTION_MATRIX, projection.data());
+  glGetDoublev(GL_MODELVIEW_MATRIX, modelview.data());
+  BackgroundView view{(projection * modelview).inverse().cast<float>(), {}};
+  glGetIntegerv(GL_VIEWPORT, view.viewport.data());
+  return view;
+}
+
+// The full-viewport quad at the depth both ways of drawing the background use.
+void draw_far_quad(bool textured) {
+  constexpr float kFar = 0.99999f;
+  glBegin(GL_QUADS);
+  if (textured) glTexCoord2f(0, 0);
+  glVertex3f(-1, -1, kFar);
+  if (textured) glTexCoord2f(1, 0);
+  glVertex3f(1, -1, kFar);
+  if (textured) glTexCoord2f(1, 1);
+  glVertex3f(1, 1, kFar);
+  if (textured) glTexCoord2f(0, 1);
+  glVertex3f(-1, 1, kFar);
+  glEnd();
+}
+
+}  // namespace
+
 struct PanoramaBackground::Gl {
-  GLuint program = 0, texture = 0;
+  GLuint program = 0, texture = 0, framebuffer = 0;
+  struct Cached {
+    BackgroundView view;
+    GLuint texture = 0;
+  };
+  std::vector<Cached> cached;  // oldest first
+
+  void shade(const BackgroundView& view, const IblLook& look) const {
+    glUseProgram(program);
+    bind_latlong(program, "panorama", texture, *look.background, look.exposure_scale);
+    glUniformMatrix4fv(glGetUniformLocation(program, "inverse_view_projection"), 1, GL_FALSE,
+                       view.inverse_view_projection.data());
+    draw_far_quad(/*textured=*/false);
+    glUseProgram(0);
+  }
+
+  // Renders the view's background into a new texture of the viewport's size; 0 where
+  // the context cannot (no complete framebuffer), and the caller shades into the frame
+  // instead.
+  GLuint render_to_texture(const BackgroundView& view, const IblLook& look) {
+    const GLsizei w = view.viewport[2], h = view.viewport[3];
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    GLuint target = 0;
+    glGenTextures(1, &target);
+    glBindTexture(GL_TEXTURE_2D, target);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    if (framebuffer == 0) glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
+    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (complete) {
+      glViewport(0, 0, w, h);
+      glDisable(GL_DEPTH_TEST);
+      shade(view, look);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    glViewport(view.viewport[0], view.viewport[1], w, h);
+    if (!complete) {
+      glDeleteTextures(1, &target);
+      return 0;
+    }
+    return target;
+  }
+
+  void copy(GLuint cached_texture) const {
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, cached_texture);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    draw_far_quad(/*textured=*/true);
+    glDisable(GL_TEXTURE_2D);
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    glPopMatrix();
+  }
 };
 
 PanoramaBackground::PanoramaBackground(std::shared_ptr<const IblLook> look)
@@ -193,28 +297,33 @@ PanoramaBackground::~PanoramaBackground() = default;
 
 void PanoramaBackground::draw() const {
   if (!look_->background) return;
-  if (gl_->program == 0) {
-    gl_->program = link(kBackgroundVertexShader, kBackgroundFragmentShader);
-    gl_->texture = upload_latlong(*look_->background);
+  Gl& gl = *gl_;
+  if (gl.program == 0) {
+    gl.program = link(kBackgroundVertexShader, kBackgroundFragmentShader);
+    gl.texture = upload_latlong(*look_->background);
   }
-  Eigen::Matrix4d projection, modelview;
-  glGetDoublev(GL_PROJECTION_MATRIX, projection.data());
-  glGetDoublev(GL_MODELVIEW_MATRIX, modelview.data());
-  const Eigen::Matrix4f inverse = (projection * modelview).inverse().cast<float>();
+  const BackgroundView view = current_view();
+  const auto cached = std::find_if(gl.cached.begin(), gl.cached.end(), [&](const Gl::Cached& c) { return c.view == view; });
+  GLuint texture = cached != gl.cached.end() ? cached->texture : 0;
+  if (texture == 0) {
+    texture = gl.render_to_texture(view, *look_);
+    if (texture != 0) {
+      if (gl.cached.size() == kCachedBackgroundViews) {
+        glDeleteTextures(1, &gl.cached.front().texture);
+        gl.cached.erase(gl.cached.begin());
+      }
+      gl.cached.push_back({view, texture});
+    }
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_FALSE);
   glDisable(GL_LIGHTING);
-  glUseProgram(gl_->program);
-  bind_latlong(gl_->program, "panorama", gl_->texture, *look_->background, look_->exposure_scale);
-  glUniformMatrix4fv(glGetUniformLocation(gl_->program, "inverse_view_projection"), 1, GL_FALSE, inverse.data());
-  glBegin(GL_QUADS);
-  glVertex2f(-1, -1);
-  glVertex2f(1, -1);
-  glVertex2f(1, 1);
-  glVertex2f(-1, 1);
-  glEnd();
-  glUseProgram(0);
+  if (texture != 0) {
+    gl.copy(texture);
+  } else {
+    gl.shade(view, *look_);
+  }
 }
 
 }  // namespace aquapool::render

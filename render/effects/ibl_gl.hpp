@@ -14,6 +14,8 @@
 
 namespace aquapool::render {
 
+inline constexpr std::size_t kCachedBackgroundViews = 4;
+
 struct IblLook {
   ibl::Panorama irradiance;
   std::optional<ibl::Panorama> background;  // none: the scene's clear colour stays
@@ -28,6 +30,16 @@ std::shared_ptr<const MeshShading> make_per_pixel_shading(std::shared_ptr<const 
 
 // Draws look.background behind everything drawn so far (at the far plane, depth-tested),
 // for the camera loaded on GL_PROJECTION and GL_MODELVIEW.
+//
+// The background depends only on the view and the exposure, and its shader (an acos
+// and an atan per pixel, then the tone map) costs about 10 ms a frame at 800×600 on
+// llvmpipe. So each view (camera and viewport) is shaded once into a texture of the
+// viewport's size, and every frame copies that texture, texel for pixel, at the far
+// plane. Every frame goes through the texture, the first of a view too: the texture and
+// the frame buffer round the shader's output differently in about one pixel in 10,000,
+// and a frame must not depend on whether its view was new. A view that changes every
+// frame (a tracked head) costs the shading plus the copy. The last
+// kCachedBackgroundViews views are kept (stereo, several channels of a pipe).
 class PanoramaBackground {
  public:
   explicit PanoramaBackground(std::shared_ptr<const IblLook> look);

@@ -86,6 +86,32 @@ TEST_F(LitGLTest, FigureIsLitPerVertexAndPerPixelInFrontOfThePanorama) {
   EXPECT_EQ(pixel_difference(vertex, render(per_vertex, 0)), 0u);  // deterministic
 }
 
+// A view's background is shaded into a texture when the view is first drawn and copied
+// from it every frame: every frame the same pixels, for each of two views drawn by one
+// World in turn, and the same as a fresh World's first frame of the view.
+TEST_F(LitGLTest, CachedBackgroundDrawsTheSamePixelsAsItsShader) {
+  const json lit = scene("lit-object.json");
+  json aside = lit;
+  aside["view"]["eye"] = {0.8, 0.3, 2.0};
+  World world(parse_scene(lit));
+  world.step({.tick = 0, .data = {}});
+  const auto pipe = single_channel_pipe(kWidth, kHeight);
+  const pools::ProjectorElement front = projector_for_view(world.scene().view, kWidth, kHeight);
+  const pools::ProjectorElement side = projector_for_view(parse_scene(aside).view, kWidth, kHeight);
+  for (const pools::ProjectorElement* projector : {&front, &side}) {
+    const Image shaded = render_frame(*context_, world, pipe, {projector, 1});
+    for (int frame = 0; frame < 3; ++frame) {
+      EXPECT_EQ(pixel_difference(render_frame(*context_, world, pipe, {projector, 1}), shaded), 0u) << frame;
+    }
+  }
+  World fresh(parse_scene(lit));
+  fresh.step({.tick = 0, .data = {}});
+  const Image cached = render_frame(*context_, world, pipe, {&side, 1});
+  EXPECT_EQ(pixel_difference(render_frame(*context_, fresh, pipe, {&side, 1}), cached), 0u);
+  // Not a blank frame, which would compare equal too: the panorama varies across it.
+  EXPECT_FALSE(same_color(cached.at(2, 2), cached.at(kWidth - 3, kHeight / 2)));
+}
+
 TEST_F(LitGLTest, FigureTurnsWithTheTick) {
   const json lit = scene("lit-object.json");
   const Image at0 = render(lit, 0, "lit-object-tick0.png");
