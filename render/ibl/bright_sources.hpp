@@ -17,7 +17,7 @@
 // that leaves at most `max_lights` blocks above it (which bounds the cost of lighting
 // them). The floor is low on purpose: the residual SH9 must represent is then nearly
 // flat, and on Blender's studio lights a quarter of the mean with 1024 lights measured
-// within 0.4 % mean and 5 % worst of brute force (docs/LIGHTING.md). A black panorama
+// within 0.4 % mean and 4.9 % worst of brute force (docs/LIGHTING.md). A black panorama
 // gives no lights; max_lights = 0 gives none and leaves plain SH9.
 //
 // Pure functions of their inputs; the panorama must be sanitized (finite, ≥ 0), as
@@ -34,6 +34,10 @@ namespace aquapool::render::ibl {
 
 inline constexpr std::uint32_t kSourceBlock = 16;
 inline constexpr double kSourceFloor = 0.25;
+// The residual only feeds nine coefficients, so it is kept box-filtered (by solid
+// angle) to a quarter of the panorama's size per side: SH9 of it then costs a
+// sixteenth, and a 4-texel box changes band 2 by about 10⁻⁴.
+inline constexpr std::uint32_t kResidualDownsample = 4;
 
 struct BrightSource {
   Eigen::Vector3d direction;  // unit, power-weighted
@@ -43,7 +47,8 @@ struct BrightSource {
 
 struct SourceSplit {
   std::vector<BrightSource> sources;
-  Panorama residual;  // the panorama with every texel clipped to the threshold
+  Panorama residual;  // every texel clipped to the threshold, box-filtered by kResidualDownsample
+                      // (less where that does not divide the height into at least 2 rows)
   double threshold = 0;  // luminance
 };
 
@@ -57,12 +62,13 @@ class SourceLights {
   explicit SourceLights(const std::vector<BrightSource>& sources);
 
   // Σ over the sources of their cap irradiance at unit normal n (cap_irradiance.hpp):
-  // a cap wholly above the horizon is a point of its power times π sin²α / Ω, and only
-  // the caps the horizon cuts need the inverse trigonometry.
+  // exact while a cap is wholly above or below the horizon; where the horizon cuts it,
+  // the closed form's small-cap expansion (bright_sources.cpp), which needs no inverse
+  // trigonometry and no branch.
   Eigen::Vector3d irradiance(const Eigen::Vector3d& n) const;
 
  private:
-  std::vector<float> x_, y_, z_, r_, g_, b_, sin_squared_, sin_half_angle_;
+  std::vector<float> x_, y_, z_, r_, g_, b_, sin_half_angle_, inverse_sin_half_angle_;
 };
 
 }  // namespace aquapool::render::ibl

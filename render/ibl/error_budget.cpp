@@ -61,7 +61,9 @@ double estimated_cost(const IrradianceSettings& s, std::uint32_t radiance_width)
     case IrradianceMethod::Downsampled: return in + in / (static_cast<double>(s.downsample) * s.downsample) * out;
     case IrradianceMethod::Sh9: return 9 * in + 9 * out;
     case IrradianceMethod::MonteCarlo: return in + out * s.samples;
-    // The split reads every texel once more than SH9; each light costs every normal.
+    // The split's two passes over the texels (a luminance, a threshold, a block each)
+    // weigh about as much as SH9's projection did; SH9 of the filtered residual is
+    // small; each light costs every normal.
     case IrradianceMethod::Sh9Lights: return 10 * in + out * (9 + s.max_lights);
   }
   return in * out;

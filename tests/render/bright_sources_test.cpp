@@ -29,6 +29,15 @@ void set_texel(Panorama& p, std::uint32_t x, std::uint32_t y, float value) {
   for (std::uint32_t c = 0; c < 3; ++c) p.rgb[(static_cast<std::size_t>(y) * p.width + x) * 3 + c] = value;
 }
 
+// ∫ L dΩ of the red channel over the sphere.
+double energy(const Panorama& p) {
+  double sum = 0;
+  for (std::uint32_t y = 0; y < p.height; ++y) {
+    for (std::uint32_t x = 0; x < p.width; ++x) sum += p.at(x, y, 0) * texel_solid_angle(y, p.width, p.height);
+  }
+  return sum;
+}
+
 // ∫ over a cap of half-angle α around +z of max(0, n·ω) dω, by the midpoint rule in
 // the cap's own polar coordinates.
 double integrated_cap(double alpha, const Eigen::Vector3d& n) {
@@ -77,7 +86,9 @@ TEST(CapIrradianceTest, SourceLightsLightOneCapAsTheClosedForm) {
   for (double beta = 0; beta < kPi; beta += 0.01) {
     const Eigen::Vector3d n(std::sin(beta), std::cos(beta), 0);
     const double expected = cap_irradiance(static_cast<float>(std::cos(beta)), static_cast<float>(cap_sin_squared(omega)));
-    EXPECT_NEAR(lights.irradiance(n).x(), 3 * expected / omega, 1e-5 * 3) << beta;
+    // Where the horizon cuts the cap the lights use the closed form's small-cap
+    // expansion, good to about 10⁻⁴ of the light's power.
+    EXPECT_NEAR(lights.irradiance(n).x(), 3 * expected / omega, 2e-4 * 3) << beta;
   }
 }
 
@@ -91,7 +102,9 @@ TEST(BrightSourcesTest, OneSunTexelBecomesOneLightCarryingItsExcess) {
   EXPECT_LT((sun.direction - texel_direction(40, 20, 128, 64)).norm(), 1e-9);
   EXPECT_NEAR(sun.solid_angle, 0.0, 1e-9);  // one texel is a point, as brute force counts it
   EXPECT_NEAR(sun.power.x(), (1e5 - split.threshold) * omega, 1e-6 * 1e5 * omega);
-  EXPECT_NEAR(p.at(40, 20, 0) * omega, split.residual.at(40, 20, 0) * omega + sun.power.x(), 1e-6 * 1e5 * omega);
+  // The split keeps the energy: residual (box-filtered by solid angle) plus the light.
+  EXPECT_NEAR(energy(split.residual) + sun.power.x(), energy(p), 1e-6 * energy(p));
+  EXPECT_EQ(split.residual.width, 128 / kResidualDownsample);
   for (float v : split.residual.rgb) ASSERT_LE(v, split.threshold * (1 + 1e-6));
 }
 
@@ -102,15 +115,14 @@ TEST(BrightSourcesTest, APanoramaWithoutASourceKeepsItsEnergyInTheSplit) {
   const Panorama black = filled(64, 0.0f);
   const SourceSplit none = extract_bright_sources(black, 64);
   EXPECT_TRUE(none.sources.empty());
-  EXPECT_EQ(none.residual.rgb, black.rgb);
+  EXPECT_EQ(energy(none.residual), 0.0);
   const Panorama even = filled(256, 2.0f);
   const SourceSplit split = extract_bright_sources(even, 1024);
   EXPECT_NEAR(split.threshold, kSourceFloor * 2.0, 1e-5);
   Eigen::Vector3d lights = Eigen::Vector3d::Zero();
   for (const BrightSource& s : split.sources) lights += s.power;
   EXPECT_NEAR(lights.x() + 4 * kPi * split.threshold, 4 * kPi * 2.0, 1e-4);
-  const Panorama unchanged = extract_bright_sources(even, /*max_lights=*/0).residual;
-  EXPECT_EQ(unchanged.rgb, even.rgb);
+  for (float v : extract_bright_sources(even, /*max_lights=*/0).residual.rgb) ASSERT_NEAR(v, 2.0f, 1e-5f);
 }
 
 // The lights and the residual together integrate to what brute force gives the whole

@@ -59,8 +59,12 @@ TEST(IblTest, ConstantEnvironmentGivesPiTimesRadianceForEveryNormalAndMethod) {
     for (std::uint32_t y = 0; y < map.height; ++y) {
       for (std::uint32_t x = 0; x < map.width; ++x) {
         for (std::uint32_t c = 0; c < 3; ++c) {
-          // The down-sampled map integrates a 4× coarser grid of directions.
-          const double tolerance = settings.method == IrradianceMethod::Downsampled ? 1e-3 : 2e-4;
+          // The down-sampled map integrates a 4× coarser grid of directions; sh9_lights
+          // turns this even sky into lights as wide as its 16-texel blocks (22° here),
+          // where its small-cap horizon expansion is good to O(α²).
+          const bool coarse = settings.method == IrradianceMethod::Downsampled ||
+                              settings.method == IrradianceMethod::Sh9Lights;
+          const double tolerance = coarse ? 1e-3 : 2e-4;
           const double expected = kPi * radiance.at(0, 0, c);
           ASSERT_NEAR(map.at(x, y, c), expected, tolerance * expected) << method_name(settings.method) << " at " << x << "," << y;
         }
