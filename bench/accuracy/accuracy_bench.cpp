@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "bench/accuracy/accuracy_report.hpp"
 #include "bench/accuracy/irradiance_knobs.hpp"
@@ -28,10 +29,25 @@ const std::vector<std::string> kNotCovered{
     "sync mode (latency against out-of-sync) and journal fsync policy (commit latency against what a crash can "
     "lose): both need a running aquapoold and nodes (`aquapool-bench coherence`, `aquapool-bench journal`)",
     "PN triangles against the curvilinear patch, and f3 against f1/f2: not built yet",
-    "the papers' own comparisons as pictures (snow figs 2–4, IBL figs 5–6, the droplet paper's vertical wall)",
+    "the papers' own comparisons as pictures (snow figs 2–4 with a measure of their straight-line artefacts, IBL "
+    "figs 5–6); the droplet paper's vertical wall is here as rows, its picture is in docs/DROPLET.md",
     "the lit object's frame time with its background: `aquapool-bench ibl` (`ibl_frames.csv`), a GL frame rate "
     "rather than a knob with a reference",
 };
+
+// scenes/droplet.json with its surface turned vertical and the view in front of it,
+// beside the report (aquapool-render draws it as it is).
+std::filesystem::path write_vertical_wall(const std::filesystem::path& scene, const std::filesystem::path& out_dir) {
+  std::ifstream in(scene);
+  nlohmann::json j = nlohmann::json::parse(in);
+  for (auto& object : j.at("objects")) {
+    if (object.at("type") == "bump_surface") object["tilt_deg"] = 90;
+  }
+  j["view"]["eye"] = {0, 0, 2.0};
+  const auto path = out_dir / "droplet-vertical-wall.json";
+  std::ofstream(path) << j.dump(2) << "\n";
+  return path;
+}
 
 void copy_plots(const std::vector<AccuracyRow>& rows, const std::filesystem::path& from, const std::filesystem::path& to) {
   std::filesystem::create_directories(to);
@@ -64,7 +80,10 @@ int run_accuracy_bench(const AccuracyOptions& o) {
     droplet.repeats = 3;
     droplet.timing_ticks = 5;
   }
-  append(droplet_rows(droplet));
+  append(droplet_rows(droplet, "droplet", /*with_default=*/true));
+  // The droplet paper's other case: the same wall vertical (the scene tilts it 30°).
+  droplet.scene = write_vertical_wall(droplet.scene, o.out_dir).string();
+  append(droplet_rows(droplet, "droplet-vertical-wall", /*with_default=*/false));
   append(curvilinear_rows(o.quick ? 3 : 4));
 
   ReportContext context;

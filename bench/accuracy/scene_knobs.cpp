@@ -57,7 +57,8 @@ std::vector<AccuracyRow> snow_rows(const std::vector<double>& cells) {
   return rows;
 }
 
-std::vector<AccuracyRow> droplet_rows(const scenes::DropletBenchOptions& options) {
+std::vector<AccuracyRow> droplet_rows(const scenes::DropletBenchOptions& options, const std::string& scene,
+                                      bool with_default) {
   const scenes::DropletKnobSweep sweep = scenes::measure_droplet_knobs(options);
   const std::string reference = "the paper's model at 64 sub-steps, " + std::to_string(options.paths) + " paths of " +
                                 std::to_string(options.path_ticks) +
@@ -65,8 +66,8 @@ std::vector<AccuracyRow> droplet_rows(const scenes::DropletBenchOptions& options
                                 "1,000 droplets, median of " + std::to_string(options.repeats);
   std::vector<AccuracyRow> rows;
   for (const auto& r : sweep.rows) {
-    rows.push_back({"droplet", r.knob == "paper" ? "paper's model" : r.knob, r.value, r.us_per_step[1] / 1000,
-                    r.deviation_p50_mm, "mm path deviation", reference, r.knob == "paper"});
+    rows.push_back({scene, r.knob == "paper" ? "paper's model" : r.knob, r.value, r.us_per_step[1] / 1000,
+                    r.deviation_p50_mm, "mm path deviation", reference, with_default && r.knob == "paper"});
   }
   return rows;
 }
