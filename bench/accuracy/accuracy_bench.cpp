@@ -29,8 +29,10 @@ const std::vector<std::string> kNotCovered{
     "sync mode (latency against out-of-sync) and journal fsync policy (commit latency against what a crash can "
     "lose): both need a running aquapoold and nodes (`aquapool-bench coherence`, `aquapool-bench journal`)",
     "PN triangles against the curvilinear patch, and f3 against f1/f2: not built yet",
-    "the papers' own comparisons as pictures (snow figs 2–4 with a measure of their straight-line artefacts, IBL "
-    "figs 5–6); the droplet paper's vertical wall is here as rows, its picture is in docs/DROPLET.md",
+    "the snow paper's triangulation patterns side by side with a measure of their straight-line artefacts (figs "
+    "2–4): the patterns are rows here, measured by their normals' error, not yet by the artefacts; the IBL paper's "
+    "point light and turned model (figs 5–6) are pictures in docs/LIGHTING.md, with no reference to give them a row; "
+    "the droplet paper's vertical wall is here as rows, its picture in docs/DROPLET.md",
     "the lit object's frame time with its background: `aquapool-bench ibl` (`ibl_frames.csv`), a GL frame rate "
     "rather than a knob with a reference",
 };
