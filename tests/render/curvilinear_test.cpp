@@ -97,6 +97,26 @@ double worst_deviation(const TorusShape& shape, const TriangleMesh& mesh) {
 
 // The refined mesh converges to the quadratic patches, not to the torus: each level
 // is closer, and level 3 is under half the flat facets' error.
+// The reference every subdivision is measured against (here and in aquapool-bench
+// accuracy): distances from the torus (axis y) that are known in closed form.
+TEST(CurvilinearTest, TorusDistanceIsExactWhereTheDistanceIsKnown) {
+  const TorusShape shape{0.7, 0.3, 16, 8};
+  const struct {
+    Eigen::Vector3d p;
+    double distance;
+  } cases[] = {
+      {{1.0, 0, 0}, 0.0},                 // outer equator
+      {{0, 0, -0.4}, 0.0},                // inner equator, another azimuth
+      {{0.7, 0.3, 0}, 0.0},               // top of the tube
+      {{0, 0, 0}, 0.4},                   // the centre: 0.7 − 0.3
+      {{0, 0.5, 0}, std::hypot(0.7, 0.5) - 0.3},  // on the axis
+      {{0.7, 0, 0}, 0.3},                 // the tube's core circle
+      {{0.6 * std::cos(1.0), 0, 0.6 * std::sin(1.0)}, 0.2},  // inside the tube
+      {{1.5, 0, 0}, 0.5},                 // outside
+  };
+  for (const auto& c : cases) EXPECT_NEAR(torus_distance(shape, c.p), c.distance, 1e-12) << c.p.transpose();
+}
+
 TEST(CurvilinearTest, SubdividedTorusApproachesTheAnalyticSurface) {
   const TorusShape shape{0.7, 0.3, 16, 8};
   const TriangleMesh coarse = make_torus(shape);
