@@ -19,8 +19,12 @@ add_library(aquapool_render
   effects/snowfall.cpp
   effects/turntable.cpp
   glsl_program.cpp
+  ibl/bright_sources.cpp
+  ibl/cap_irradiance.cpp
   ibl/irradiance.cpp
   ibl/irradiance_cache.cpp
+  ibl/error_budget.cpp
+  ibl/irradiance_error.cpp
   ibl/latlong.cpp
   ibl/panorama.cpp
   ibl/sh9.cpp

@@ -92,11 +92,9 @@ int run(int argc, char** argv) {
 
   boost::asio::io_context io;  // run by this one thread only, see server/server.hpp
   Server server(io, options, config);
-  if (!metrics_port_file.empty()) write_port_file(metrics_port_file, server.metrics_port());
-  if (!port_file.empty()) write_port_file(port_file, server.port());
+  // Stop signals are caught before anyone is told the server is there: a caller that
+  // reads the port file (or systemd its READY=1) and stops it at once gets a clean stop.
   ServiceNotifier service(io);
-  service.ready("listening on " + options.listen_address + ":" + std::to_string(server.port()));
-
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code& ec, int signal) {
     if (ec) return;
@@ -104,6 +102,9 @@ int run(int argc, char** argv) {
     service.stopping();
     server.stop();
   });
+  if (!metrics_port_file.empty()) write_port_file(metrics_port_file, server.metrics_port());
+  if (!port_file.empty()) write_port_file(port_file, server.port());
+  service.ready("listening on " + options.listen_address + ":" + std::to_string(server.port()));
   io.run();
   spdlog::info("stopped: {}", server.metrics().summary());
   return 0;

@@ -3,6 +3,8 @@
 //   aquapool-ctl --transport dds --dds-domain 3 watch fan
 //   aquapool-ctl ... dump POOL | write POOL INDEX JSON | watch POOL [--count N] [--seconds S] | stats
 //   aquapool-ctl room check FILE      (offline: no server needed)
+//   aquapool-ctl --token-file T agent [--agent HOST:PORT] status | start NAME ARGV... | stop NAME | restart NAME
+//                                     | logs NAME [--bytes N] | stop-all
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -10,7 +12,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "client/ctl/agent_commands.hpp"
 #include "client/ctl/commands.hpp"
+#include "client/server_address.hpp"
 #include "client/ctl/room_check.hpp"
 #include "client/transport_cli.hpp"
 
@@ -55,9 +59,34 @@ int main(int argc, char** argv) {
   auto* room_check = room->add_subcommand("check", "check a room config without starting anything");
   room_check->add_option("FILE", room_file)->required();
 
+  aquapool::client::ctl::AgentCommand agent_command;
+  auto* agent = app.add_subcommand("agent", "a host's aquapool-agent (docs/AGENT.md); needs --token-file");
+  agent->require_subcommand(1);
+  agent->add_option("--agent", agent_command.address, "HOST:PORT of the agent")->capture_default_str();
+  agent->add_subcommand("status", "the agent's processes: state, pid, restarts, last exit");
+  auto* agent_start = agent->add_subcommand("start", "start a process: NAME, then its command line");
+  agent_start->add_option("NAME", agent_command.name)->required();
+  agent_start->add_option("ARGV", agent_command.argv, "the command and its arguments")->required();
+  agent_start->add_option("--restart", agent_command.restart, "always | on-failure | never")->capture_default_str();
+  agent_start->prefix_command();  // everything after NAME is the process's, options too
+  for (const char* op : {"stop", "restart"}) {
+    agent->add_subcommand(op, std::string(op) + " a process")->add_option("NAME", agent_command.name)->required();
+  }
+  auto* agent_logs = agent->add_subcommand("logs", "a process's newest output");
+  agent_logs->add_option("NAME", agent_command.name)->required();
+  agent_logs->add_option("--bytes", agent_command.bytes, "at most this much")->capture_default_str();
+  agent->add_subcommand("stop-all", "stop every process the agent runs");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (agent->parsed()) {
+      for (auto* sub : agent->get_subcommands()) agent_command.op = sub->get_name();
+      if (transport.token_file.empty()) throw std::invalid_argument("agent: --token-file is required");
+      aquapool::client::ctl::run_agent_command(agent_command, aquapool::client::read_token_file(transport.token_file),
+                                               std::cout);
+      return 0;
+    }
     if (room_check->parsed()) {
       aquapool::client::ctl::check_room(room_file, std::cout);
       return 0;

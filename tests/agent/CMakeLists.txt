@@ -5,6 +5,7 @@ gtest_discover_tests(agent_unit_test PROPERTIES LABELS "unit")
 # A real aquapool-agent on 127.0.0.1.
 add_executable(agent_integration_test agent_integration_test.cpp)
 target_link_libraries(agent_integration_test PRIVATE aquapool_agent aquapool_test_support GTest::gtest_main aquapool_warnings)
-target_compile_definitions(agent_integration_test PRIVATE AQUAPOOL_AGENT="$<TARGET_FILE:aquapool-agent>")
-add_dependencies(agent_integration_test aquapool-agent)
+target_compile_definitions(agent_integration_test PRIVATE AQUAPOOL_AGENT="$<TARGET_FILE:aquapool-agent>"
+                          AQUAPOOL_CTL="$<TARGET_FILE:aquapool-ctl>")
+add_dependencies(agent_integration_test aquapool-agent aquapool-ctl)
 gtest_discover_tests(agent_integration_test PROPERTIES LABELS "integration" TIMEOUT 120)

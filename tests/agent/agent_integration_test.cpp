@@ -261,6 +261,28 @@ TEST(AgentIntegrationTest, AKilledAgentTakesItsProcessesWithIt) {
   EXPECT_TRUE(test::eventually("the agent's process to end with it", [&] { return !alive(pid); }, {.time = 20s}));
 }
 
+TEST(AgentIntegrationTest, AquapoolCtlDrivesTheAgent) {
+  AgentProcess agent;
+  const auto ctl = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {AQUAPOOL_CTL, "--token-file", (agent.dir() / "token").string(), "agent"});
+    args.insert(args.begin() + 4, {"--agent", agent.address()});
+    return test::run(args);
+  };
+  const auto started = ctl({"start", "sleeper", "sleep", "60"});
+  EXPECT_EQ(started.exit_code, 0) << started.output;
+  EXPECT_NE(started.output.find("sleeper: started, pid "), std::string::npos) << started.output;
+  const auto status = ctl({"status"});
+  EXPECT_EQ(status.exit_code, 0) << status.output;
+  EXPECT_NE(status.output.find("sleeper"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("running"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("sleep 60"), std::string::npos) << status.output;
+  const auto stopped = ctl({"stop-all"});
+  EXPECT_NE(stopped.output.find("1 process(es) stopped"), std::string::npos) << stopped.output;
+  const auto unknown = ctl({"logs", "nobody"});
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("logs: no process 'nobody'"), std::string::npos) << unknown.output;
+}
+
 TEST(AgentIntegrationTest, WithoutATokenFileTheAgentDoesNotStart) {
   const auto run = test::run({AQUAPOOL_AGENT, "--log-dir", "/tmp/unused-agent-logs"});
   EXPECT_NE(run.exit_code, 0);

@@ -35,7 +35,8 @@ float& texel(Panorama& p, std::uint32_t x, std::uint32_t y, std::uint32_t c) {
 
 std::vector<IrradianceSettings> every_method(std::uint32_t width) {
   return {{IrradianceMethod::Brute, width, 4, 256, 1}, {IrradianceMethod::Downsampled, width, 4, 256, 1},
-          {IrradianceMethod::Sh9, width, 4, 256, 1}, {IrradianceMethod::MonteCarlo, width, 4, 64, 1}};
+          {IrradianceMethod::Sh9, width, 4, 256, 1}, {IrradianceMethod::MonteCarlo, width, 4, 64, 1},
+          {IrradianceMethod::Sh9Lights, width, 4, 256, 1, 64}};
 }
 
 std::filesystem::path temp_dir(const std::string& name) {
@@ -58,8 +59,12 @@ TEST(IblTest, ConstantEnvironmentGivesPiTimesRadianceForEveryNormalAndMethod) {
     for (std::uint32_t y = 0; y < map.height; ++y) {
       for (std::uint32_t x = 0; x < map.width; ++x) {
         for (std::uint32_t c = 0; c < 3; ++c) {
-          // The down-sampled map integrates a 4× coarser grid of directions.
-          const double tolerance = settings.method == IrradianceMethod::Downsampled ? 1e-3 : 2e-4;
+          // The down-sampled map integrates a 4× coarser grid of directions; sh9_lights
+          // turns this even sky into lights as wide as its 16-texel blocks (22° here),
+          // where its small-cap horizon expansion is good to O(α²).
+          const bool coarse = settings.method == IrradianceMethod::Downsampled ||
+                              settings.method == IrradianceMethod::Sh9Lights;
+          const double tolerance = coarse ? 1e-3 : 2e-4;
           const double expected = kPi * radiance.at(0, 0, c);
           ASSERT_NEAR(map.at(x, y, c), expected, tolerance * expected) << method_name(settings.method) << " at " << x << "," << y;
         }
@@ -212,12 +217,36 @@ TEST(IblTest, BrokenFilesGetAnErrorNamingTheFileAndTheProblem) {
   std::filesystem::remove_all(dir);
 }
 
+// The bytes pinned literally: header, then rows bottom to top, little-endian floats.
+TEST(IblTest, PfmHasTheDocumentedBytes) {
+  const auto dir = temp_dir("pfm");
+  Panorama p = filled(4, 0, 0, 0);  // 4 × 2: the top row stays black
+  for (std::uint32_t x = 0; x < 4; ++x) {
+    for (std::uint32_t c = 0; c < 3; ++c) texel(p, x, 1, c) = x == 0 ? 1.0f : x == 1 ? 0.5f : 0.0f;
+  }
+  texel(p, 3, 1, 0) = 65504.0f;
+  texel(p, 3, 1, 1) = 2.0f;
+  texel(p, 3, 1, 2) = 0.25f;
+  write_pfm(p, dir / "map.pfm");
+  std::ifstream in(dir / "map.pfm", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::string one(std::string("\x00\x00\x80\x3f", 4)), half(std::string("\x00\x00\x00\x3f", 4));
+  const std::string zero(4, '\0');
+  std::string expected = "PF\n4 2\n-1.0\n";
+  expected += one + one + one + half + half + half + zero + zero + zero;  // the bottom row first
+  expected += std::string("\x00\xe0\x7f\x47\x00\x00\x00\x40\x00\x00\x80\x3e", 12);
+  for (int i = 0; i < 12; ++i) expected += zero;  // then the top row
+  EXPECT_EQ(bytes, expected);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(IblTest, ImpossibleSettingsAreRejected) {
   const Panorama p = filled(16, 1, 1, 1);
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Sh9, 7, 4, 1, 1}), PanoramaError);
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Sh9, 0, 4, 1, 1}), PanoramaError);
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Downsampled, 8, 3, 1, 1}), PanoramaError);
   EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::MonteCarlo, 8, 4, 0, 1}), PanoramaError);
+  EXPECT_THROW(compute_irradiance(p, {IrradianceMethod::Sh9Lights, 8, 4, 1, 1, kMaxSourceLights + 1}), PanoramaError);
   EXPECT_THROW(parse_method("exact"), std::invalid_argument);
   Panorama square{8, 8, std::vector<float>(8 * 8 * 3, 1.0f)};
   EXPECT_THROW(compute_irradiance(square, {}), PanoramaError);
