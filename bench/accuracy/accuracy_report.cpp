@@ -48,7 +48,7 @@ std::string accuracy_markdown(const std::vector<AccuracyRow>& rows, const Report
      << "`" << context.command << "` writes it as `accuracy.md` with `accuracy.csv` (columns `scene, knob, setting,\n"
      << "time_ms, error, error_unit, reference, is_default`) and one plot per scene beside it.\n\n"
      << "Errors are deterministic. Times are medians on the machine that ran it, " << context.load
-     << "; they are not a quiet pass.\n";
+     << "; a time counts only from a run started at a load under 1 with nothing else running.\n";
   for (const auto& scene : scenes_of(rows)) {
     md << "\n## " << scene << "\n\n"
        << "Error: " << knob_of(rows, scene, &AccuracyRow::error_unit) << ". Reference and time: "
