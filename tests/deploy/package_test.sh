@@ -23,6 +23,8 @@ depends=$(dpkg-deb -f "$deb" Depends)
 for library in libosmesa6 libglfw3 libssl3; do
   grep -q "$library" <<<"$depends" || fail "the package does not depend on $library: $depends"
 done
-dpkg-deb --fsys-tarfile "$deb" | tar -xO ./usr/lib/systemd/system/aquapoold.service | grep -q "^ExecStart=/usr/bin/aquapoold " \
-  || fail "the packaged unit does not start /usr/bin/aquapoold"
+# Read whole before it is searched: a grep -q that stops early would break the pipe
+# under dpkg-deb, which pipefail reports as a failure.
+unit=$(dpkg-deb --fsys-tarfile "$deb" | tar -xO ./usr/lib/systemd/system/aquapoold.service)
+grep -q "^ExecStart=/usr/bin/aquapoold " <<<"$unit" || fail "the packaged unit does not start /usr/bin/aquapoold: $unit"
 echo "package_test: $(basename "$deb"), $(wc -l <<<"$contents") entries, Depends: $depends"
