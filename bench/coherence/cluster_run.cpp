@@ -15,8 +15,8 @@
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/console_process.hpp"
 #include "bench/harness/room.hpp"
-#include "client/data_files.hpp"
 #include "bench/harness/table.hpp"
+#include "client/data_files.hpp"
 #include "client/transport_cli.hpp"
 #include "node/frame_tap.hpp"
 

@@ -21,8 +21,8 @@
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/remote_host.hpp"
 #include "bench/harness/report.hpp"
-#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
+#include "client/data_files.hpp"
 #include "client/transport_cli.hpp"
 #include "node/frame_tap.hpp"
 

@@ -18,9 +18,9 @@
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
-#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/stop_on_exit.hpp"
+#include "client/data_files.hpp"
 #include "node/frame_tap.hpp"
 #include "protocol/steady_clock.hpp"
 

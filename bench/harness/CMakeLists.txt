@@ -13,6 +13,7 @@ add_library(aquapool_bench_harness
   http_client.cpp
   load_average.cpp
   plot.cpp
+  process_cpu.cpp
   remote_host.cpp
   report.cpp
   room.cpp

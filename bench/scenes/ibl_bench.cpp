@@ -11,8 +11,8 @@
 
 #include "bench/harness/common_options.hpp"
 #include "bench/harness/report.hpp"
-#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
+#include "client/data_files.hpp"
 #include "render/ibl/irradiance.hpp"
 #include "render/ibl/irradiance_error.hpp"
 #include "render/ibl/latlong.hpp"

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/harness/process_cpu.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/scenes/ibl_bench.hpp"
@@ -38,11 +39,6 @@ using nlohmann::json;
 constexpr std::uint32_t kWidth = 800, kHeight = 600;
 constexpr int kWarmupFrames = 3;
 
-double process_cpu_ms() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
-}
 
 // Median wall and process-CPU milliseconds (llvmpipe's rasterizer thread included) to
 // step and render one 800×600 frame with its pixels read back, as a node does; a new
@@ -59,12 +55,12 @@ FrameCost median_frame_ms(render::OffscreenContext& context, const json& scene, 
   std::vector<double> wall, cpu;
   for (std::uint32_t f = 0; f < frames + kWarmupFrames; ++f) {
     const auto start = std::chrono::steady_clock::now();
-    const double cpu_start = process_cpu_ms();
+    const double cpu_start = harness::process_cpu_ms();
     world.step({.tick = f, .data = {}});
     (void)render::render_frame(context, world, pipe, {&projector, 1});
     if (f >= kWarmupFrames) {
       wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-      cpu.push_back(process_cpu_ms() - cpu_start);
+      cpu.push_back(harness::process_cpu_ms() - cpu_start);
     }
   }
   return {summarize(wall).p50, summarize(cpu).p50};

@@ -12,9 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/harness/common_options.hpp"
+#include "bench/harness/process_cpu.hpp"
 #include "bench/harness/report.hpp"
-#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
+#include "client/data_files.hpp"
 #include "render/gl_context.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_file.hpp"
@@ -29,11 +30,6 @@ namespace {
 constexpr std::uint32_t kWidth = 800, kHeight = 600;
 constexpr int kWarmupFrames = 3;
 
-double process_cpu_ms() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
-}
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -51,7 +47,7 @@ void time_frames(render::OffscreenContext& context, render::WindowContext* windo
   const pools::PipeElement pipe = render::single_channel_pipe(kWidth, kHeight);
   for (std::uint32_t f = 0; f < frames + kWarmupFrames; ++f) {
     const auto start = std::chrono::steady_clock::now();
-    const double cpu_start = process_cpu_ms();
+    const double cpu_start = harness::process_cpu_ms();
     world.step({.tick = tick++, .data = {}});
     (void)render::render_frame(context, world, pipe, {&projector, 1});
     double swap_ms = 0;
@@ -62,7 +58,7 @@ void time_frames(render::OffscreenContext& context, render::WindowContext* windo
     }
     if (f < kWarmupFrames) continue;
     out.wall.push_back(ms_since(start));
-    out.cpu.push_back(process_cpu_ms() - cpu_start);
+    out.cpu.push_back(harness::process_cpu_ms() - cpu_start);
     if (window) out.swap.push_back(swap_ms);
   }
 }

@@ -14,9 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/harness/common_options.hpp"
+#include "bench/harness/process_cpu.hpp"
 #include "bench/harness/report.hpp"
-#include "client/data_files.hpp"
 #include "bench/harness/stats.hpp"
+#include "client/data_files.hpp"
 #include "render/gl_context.hpp"
 #include "render/objects/street.hpp"
 #include "render/renderer.hpp"
@@ -48,13 +49,6 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// CPU time of the whole process (llvmpipe's render thread included): on a shared
-// machine the wall-clock time also counts the waits for a core.
-double process_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
-}
 
 // A known surface over a 6 m square: its height and its exact unit normal.
 struct KnownSurface {
@@ -153,10 +147,10 @@ class FrameTimer {
       world.step({.tick = options_.warm_tick + f, .data = {}});
       steps.push_back(ms_since(start));
       start = Clock::now();
-      const double cpu_start = process_cpu_ms();
+      const double cpu_start = harness::process_cpu_ms();
       render::render_frame(context_, world, pipe_, {&projector, 1});
       frames.push_back(ms_since(start));
-      cpu.push_back(process_cpu_ms() - cpu_start);
+      cpu.push_back(harness::process_cpu_ms() - cpu_start);
     }
     return {summarize(steps).p50, summarize(frames).p50, summarize(cpu).p50};
   }
