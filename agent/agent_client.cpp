@@ -8,11 +8,11 @@
 
 #include <cerrno>
 #include <cstring>
-#include <random>
 #include <stdexcept>
 
 #include "agent/control_protocol.hpp"
 #include "protocol/auth_proof.hpp"
+#include "server/authenticator.hpp"
 
 namespace aquapool::agent {
 
@@ -48,14 +48,6 @@ int connect_to(const std::string& address, std::chrono::milliseconds timeout) {
   return fd;
 }
 
-protocol::Nonce caller_nonce() {
-  // Must not repeat; need not be secret.
-  std::random_device device;
-  protocol::Nonce nonce{};
-  for (auto& byte : nonce) byte = static_cast<std::uint8_t>(device());
-  return nonce;
-}
-
 }  // namespace
 
 AgentClient::AgentClient(const std::string& address, const std::string& token, const std::string& caller,
@@ -69,7 +61,7 @@ AgentClient::AgentClient(const std::string& address, const std::string& token, c
     const auto agent_nonce = from_hex<protocol::kNonceSize>(greeting.at("nonce").get<std::string>());
     if (!agent_nonce) throw std::runtime_error("agent " + address + ": its nonce is not 64 hex digits");
     agent_name_ = greeting.value("agent", std::string());
-    const auto mine = caller_nonce();
+    const auto mine = server::Authenticator::fresh_nonce();
     send_line(login(token, caller, *agent_nonce, mine).dump());
     const auto reply = read_line();
     if (!reply.value("ok", false)) {

@@ -135,6 +135,7 @@ class EglContext final : public OffscreenContext {
       throw ContextError("EGL context: eglMakeCurrent failed (EGL error " + egl_error() + ")");
     }
     if (framebuffer_ != 0) glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    note_made_current(this);
   }
 
   void resize(std::uint32_t width, std::uint32_t height) override {

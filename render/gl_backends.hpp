@@ -20,6 +20,13 @@ void check_context_size(std::string_view what, std::uint32_t width, std::uint32_
 // An image from RGBA8 rows stored bottom row first, as GL keeps them.
 Image image_from_bottom_up(const std::uint8_t* rgba, std::uint32_t width, std::uint32_t height);
 
+// Which back end's context this thread made current last. OSMesa binds its context
+// past GLVND, which then still takes a window's context for the current one; a window
+// that was not the last one bound must release before it binds again. Each back end's
+// make_current notes itself.
+void note_made_current(const OffscreenContext* context);
+const OffscreenContext* last_made_current();
+
 // glFinish, then the current read buffer of the current context, top row first.
 Image read_current_framebuffer(std::uint32_t width, std::uint32_t height);
 

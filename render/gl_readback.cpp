@@ -47,4 +47,11 @@ Image read_current_framebuffer(std::uint32_t width, std::uint32_t height) {
   return image;
 }
 
+namespace {
+thread_local const OffscreenContext* made_current = nullptr;
+}  // namespace
+
+void note_made_current(const OffscreenContext* context) { made_current = context; }
+const OffscreenContext* last_made_current() { return made_current; }
+
 }  // namespace aquapool::render

@@ -57,6 +57,7 @@ class OsMesaContext final : public OffscreenContext {
       throw ContextError("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
                          std::to_string(height_) + " buffer");
     }
+    note_made_current(this);
   }
 
   void resize(std::uint32_t width, std::uint32_t height) override {

@@ -137,16 +137,19 @@ class GlfwWindow final : public WindowContext {
 
   ~GlfwWindow() override {
     if (glfwGetCurrentContext() == window_) glfwMakeContextCurrent(nullptr);
+    if (last_made_current() == this) note_made_current(nullptr);
     glfwDestroyWindow(window_);
   }
 
   void make_current() override {
-    // Released first: an OSMesa context made current in between (a process drawing
-    // with both) bypasses GLVND, which would still take the window's context for the
-    // current one and skip the rebinding.
+    // Bound already: a node's every frame. Another context bound since (a process
+    // drawing with OSMesa too): released first, or GLVND, which OSMesa bypasses, would
+    // take the window's context for the current one and skip the rebinding.
+    if (last_made_current() == this) return;
     glfwMakeContextCurrent(nullptr);
     glfwMakeContextCurrent(window_);
     if (glfwGetCurrentContext() != window_) throw ContextError("window: cannot make its context current: " + glfw_error());
+    note_made_current(this);
   }
 
   void resize(std::uint32_t width, std::uint32_t height) override {
