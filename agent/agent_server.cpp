@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstring>
 #include <deque>
+#include <fstream>
 #include <stdexcept>
 
 #include <boost/asio/read_until.hpp>
@@ -29,11 +30,27 @@ namespace {
 
 json failure(const std::string& error) { return {{"ok", false}, {"error", error}}; }
 
+// A process's name and its files' names become file names: letters, digits, '.', '_'
+// and '-', not starting with '.', so none can reach outside the agent's folder.
+bool plain_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name.front() == '.') return false;
+  return name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
+}
+
 const std::string& name_field(const json& request, const std::string& op) {
-  if (!request.contains("name") || !request.at("name").is_string() || request.at("name").get_ref<const std::string&>().empty()) {
-    throw std::invalid_argument(op + ": 'name' must be a non-empty string");
+  if (!request.contains("name") || !request.at("name").is_string() ||
+      !plain_name(request.at("name").get_ref<const std::string&>())) {
+    throw std::invalid_argument(op + ": 'name' must be 1 to 64 letters, digits, '.', '_' or '-', not starting with '.'");
   }
   return request.at("name").get_ref<const std::string&>();
+}
+
+// Every `variable` in `arg` replaced by `value`.
+std::string substitute(std::string arg, const std::string& variable, const std::string& value) {
+  for (auto at = arg.find(variable); at != std::string::npos; at = arg.find(variable, at + value.size())) {
+    arg.replace(at, variable.size(), value);
+  }
+  return arg;
 }
 
 }  // namespace
@@ -147,7 +164,9 @@ AgentServer::AgentServer(asio::io_context& io, AgentOptions options)
   acceptor_.bind(endpoint, ec);
   if (ec) throw std::runtime_error("cannot listen on " + options_.listen + ":" + std::to_string(options_.port) + ": " + ec.message());
   acceptor_.listen();
+  std::filesystem::create_directories(options_.log_dir);
   wait_children();
+  resume();
   accept();
 }
 
@@ -175,24 +194,7 @@ json AgentServer::handle(const json& request) {
   const auto op = request.at("op").get<std::string>();
   try {
     if (op == "status") return status();
-    if (op == "start") {
-      const auto& name = name_field(request, op);
-      std::vector<std::string> argv;
-      if (request.contains("argv") && request.at("argv").is_array()) {
-        for (const auto& arg : request.at("argv")) {
-          if (!arg.is_string()) throw std::invalid_argument("start: 'argv' must be an array of strings");
-          argv.push_back(arg.get<std::string>());
-        }
-      }
-      if (argv.empty()) throw std::invalid_argument("start: 'argv' must be a non-empty array of strings");
-      const auto policy_name = request.value("restart", std::string("on-failure"));
-      const auto policy = restart_policy_from_name(policy_name);
-      if (!policy) throw std::invalid_argument("start: 'restart' is '" + policy_name + "', not always, on-failure or never");
-      if (stopping_) throw std::invalid_argument("start: the agent is stopping");
-      supervisor_.add(name, std::move(argv), *policy);
-      start_due();
-      return {{"ok", true}, {"pid", supervisor_.find(name)->pid}};
-    }
+    if (op == "start") return start(request);
     if (op == "stop" || op == "restart") {
       const auto& name = name_field(request, op);
       if (const auto pid = supervisor_.stop(name)) terminate(*pid);
@@ -201,15 +203,10 @@ json AgentServer::handle(const json& request) {
         supervisor_.add(name, record.argv, record.policy);
         start_due();
       }
+      save_table();
       return {{"ok", true}};
     }
-    if (op == "logs") {
-      const auto& name = name_field(request, op);
-      const auto found = logs_.find(name);
-      if (found == logs_.end()) throw std::invalid_argument("logs: no process '" + name + "'");
-      const auto bytes = request.value("bytes", std::uint64_t{64 * 1024});
-      return {{"ok", true}, {"log", found->second->tail(std::min<std::uint64_t>(bytes, 1 << 20))}};
-    }
+    if (op == "logs") return logs(request);
     if (op == "stop_all") {
       int stopped = 0;
       for (const auto& [name, record] : supervisor_.processes()) {
@@ -217,12 +214,113 @@ json AgentServer::handle(const json& request) {
         if (const auto pid = supervisor_.stop(name)) terminate(*pid);
         ++stopped;
       }
+      save_table();
       return {{"ok", true}, {"stopped", stopped}};
     }
   } catch (const std::exception& e) {
     return failure(e.what());
   }
   return failure("unknown op '" + op + "' (start, stop, restart, status, logs, stop_all)");
+}
+
+json AgentServer::start(const json& request) {
+  const auto& name = name_field(request, "start");
+  std::vector<std::string> argv;
+  if (request.contains("argv") && request.at("argv").is_array()) {
+    for (const auto& arg : request.at("argv")) {
+      if (!arg.is_string()) throw std::invalid_argument("start: 'argv' must be an array of strings");
+      argv.push_back(arg.get<std::string>());
+    }
+  }
+  if (argv.empty()) throw std::invalid_argument("start: 'argv' must be a non-empty array of strings");
+  const auto policy_name = request.value("restart", std::string("on-failure"));
+  const auto policy = restart_policy_from_name(policy_name);
+  if (!policy) throw std::invalid_argument("start: 'restart' is '" + policy_name + "', not always, on-failure or never");
+  if (stopping_) throw std::invalid_argument("start: the agent is stopping");
+  if (const auto* running = supervisor_.find(name);
+      running && running->state != ProcessState::Stopped && running->state != ProcessState::Exited) {
+    throw std::invalid_argument("start: '" + name + "' is " + state_name(running->state) + "; stop it first");
+  }
+
+  // The process's own folder holds the files it was given (a config that exists only
+  // in the caller's room file); arguments name it as ${FILES}, and the agent's token
+  // file — the room's token, wherever this host keeps it — as ${TOKEN_FILE}.
+  const auto folder = options_.log_dir / "run" / name;
+  if (request.contains("files")) {
+    const auto& files = request.at("files");
+    if (!files.is_object()) throw std::invalid_argument("start: 'files' must be an object of file name to content");
+    for (const auto& [file, content] : files.items()) {
+      if (!plain_name(file)) throw std::invalid_argument("start: files: '" + file + "' is not a plain file name");
+      if (!content.is_string()) throw std::invalid_argument("start: files." + file + ": the content must be a string");
+    }
+    std::filesystem::create_directories(folder);
+    for (const auto& [file, content] : files.items()) {
+      std::ofstream out(folder / file, std::ios::binary | std::ios::trunc);
+      out << content.get_ref<const std::string&>();
+      if (!out.flush()) throw std::runtime_error("start: cannot write " + (folder / file).string());
+    }
+  }
+  for (auto& arg : argv) {
+    arg = substitute(substitute(std::move(arg), "${FILES}", folder.string()), "${TOKEN_FILE}",
+                     options_.token_file.string());
+  }
+  if (argv.front().find('/') == std::string::npos && !options_.program_dir.empty()) {
+    const auto beside = options_.program_dir / argv.front();
+    if (::access(beside.c_str(), X_OK) == 0) argv.front() = beside.string();
+  }
+  supervisor_.add(name, std::move(argv), *policy);
+  start_due();
+  save_table();
+  return {{"ok", true}, {"pid", supervisor_.find(name)->pid}};
+}
+
+json AgentServer::logs(const json& request) const {
+  const auto& name = name_field(request, "logs");
+  const auto found = logs_.find(name);
+  if (found == logs_.end()) throw std::invalid_argument("logs: no process '" + name + "'");
+  const auto& log = *found->second;
+  constexpr std::uint64_t kMost = 1 << 20;
+  auto bytes = request.value("bytes", std::uint64_t{64 * 1024});
+  // A follower names the count it has seen, and gets what came after it (what was
+  // rotated away meanwhile is lost to it).
+  if (request.contains("since")) {
+    const auto since = request.at("since");
+    if (!since.is_number_unsigned()) throw std::invalid_argument("logs: 'since' must be a byte count");
+    bytes = log.written() - std::min(log.written(), since.get<std::uint64_t>());
+  }
+  return {{"ok", true}, {"log", log.tail(std::min(bytes, kMost))}, {"end", log.written()}};
+}
+
+void AgentServer::save_table() const {
+  try {
+    save_process_table(options_.log_dir / "processes.json", wanted_processes(supervisor_));
+  } catch (const ProcessTableError& e) {
+    // Running on is better than refusing the caller; an agent started again would
+    // start an older set of processes, which the warning says.
+    spdlog::warn("agent: {} (a restarted agent would not know the latest processes)", e.what());
+  }
+}
+
+void AgentServer::resume() {
+  const auto file = options_.log_dir / "processes.json";
+  std::vector<WantedProcess> wanted;
+  try {
+    wanted = load_process_table(file);
+  } catch (const ProcessTableError& e) {
+    const auto aside = file.string() + ".unreadable";
+    std::filesystem::rename(file, aside);
+    spdlog::error("agent: {}; moved to {}, starting none of its processes", e.what(), aside);
+    return;
+  }
+  for (auto& p : wanted) {
+    if (!plain_name(p.name)) {
+      spdlog::error("agent: {}: '{}' is not a process name; not started", file.string(), p.name);
+      continue;
+    }
+    spdlog::info("agent: starting {} again, as {} had it", p.name, file.string());
+    supervisor_.add(p.name, std::move(p.argv), p.policy);
+  }
+  start_due();
 }
 
 json AgentServer::status() const {

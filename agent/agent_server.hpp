@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/process_log.hpp"
+#include "agent/process_table_file.hpp"
 #include "agent/supervisor.hpp"
 #include "server/authenticator.hpp"
 
@@ -33,7 +34,11 @@ struct AgentOptions {
   std::string listen = "127.0.0.1";
   std::uint16_t port = 7500;  // 0: an ephemeral one
   std::string token;          // required: nothing controls processes without it
-  std::filesystem::path log_dir;
+  std::filesystem::path token_file;  // where it was read: a process's ${TOKEN_FILE}
+  std::filesystem::path log_dir;  // also holds each process's files and the process table
+  // Where a bare program name (no '/') is looked for first: the agent's own binaries'
+  // folder, so a room's "aquapool-node" is the one installed beside it. Empty: PATH.
+  std::filesystem::path program_dir;
   std::uint64_t log_limit = 1 << 20;  // bytes per log before it rotates
   std::chrono::milliseconds stop_grace{5000};  // SIGTERM, then SIGKILL after this
   std::chrono::milliseconds login_timeout{5000};
@@ -67,6 +72,10 @@ class AgentServer {
   void arm_restart_timer();
   void terminate(std::int64_t pid);
   nlohmann::json status() const;
+  nlohmann::json start(const nlohmann::json& request);
+  nlohmann::json logs(const nlohmann::json& request) const;
+  void save_table() const;
+  void resume();
 
   boost::asio::io_context& io_;
   AgentOptions options_;

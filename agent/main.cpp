@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -14,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/agent_server.hpp"
+#include "server/service_notifier.hpp"
 #include "server/token_file.hpp"
 
 namespace {
@@ -41,7 +43,10 @@ int run(int argc, char** argv) {
 
   spdlog::set_level(spdlog::level::from_str(log_level));
   options.token = aquapool::server::read_token_file(token_file);
+  options.token_file = std::filesystem::absolute(token_file);
   options.stop_grace = std::chrono::milliseconds(grace_ms);
+  std::error_code no_exe;
+  options.program_dir = std::filesystem::read_symlink("/proc/self/exe", no_exe).parent_path();
   // Its children's output goes to their logs; a caller that vanishes must not kill it.
   std::signal(SIGPIPE, SIG_IGN);
   // A parent may have started it with signals blocked (they are inherited): the ones it
@@ -59,10 +64,13 @@ int run(int argc, char** argv) {
   }
   spdlog::info("agent {}: listening on {}:{}, logs in {}", options.name, options.listen, agent.port(),
                options.log_dir.string());
+  aquapool::server::ServiceNotifier service(io);
+  service.ready("listening on " + options.listen + ":" + std::to_string(agent.port()));
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code& ec, int signal) {
     if (ec) return;
     spdlog::info("agent: signal {}: stopping every process", signal);
+    service.stopping();
     agent.stop();
   });
   io.run();

@@ -18,6 +18,9 @@ ProcessLog::ProcessLog(std::filesystem::path dir, std::string name, std::uint64_
     : path_(dir / (name + ".log")), rotated_(dir / (name + ".log.1")), limit_(std::max<std::uint64_t>(limit, 1)) {
   std::filesystem::create_directories(dir);
   open();
+  std::error_code error;
+  const auto rotated = std::filesystem::file_size(rotated_, error);
+  written_ = size_ + (error ? 0 : rotated);
 }
 
 void ProcessLog::open() {
@@ -41,6 +44,7 @@ void ProcessLog::append(std::string_view bytes) {
     out_.write(part.data(), static_cast<std::streamsize>(part.size()));
     out_.flush();
     size_ += part.size();
+    written_ += part.size();
     bytes.remove_prefix(part.size());
   }
 }

@@ -20,6 +20,9 @@ class ProcessLog {
   void append(std::string_view bytes);
   // The newest `bytes` of output at most, across the rotation.
   std::string tail(std::uint64_t bytes) const;
+  // How many bytes were ever written (those kept when the agent started included):
+  // a follower asks for what came after the count it saw last.
+  std::uint64_t written() const { return written_; }
 
   const std::filesystem::path& path() const { return path_; }
 
@@ -29,6 +32,7 @@ class ProcessLog {
   std::filesystem::path path_, rotated_;
   std::uint64_t limit_;
   std::uint64_t size_ = 0;
+  std::uint64_t written_ = 0;
   std::ofstream out_;
 };
 

@@ -29,6 +29,7 @@
 #include "bench/scenes/droplet_bench.hpp"
 #include "bench/scenes/ibl_bench.hpp"
 #include "bench/scenes/present_cost_bench.hpp"
+#include "bench/room/room_bench.hpp"
 #include "bench/scenes/snow_bench.hpp"
 
 int main(int argc, char** argv) {
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
       coherence::add_coherence_command(app),
       coherence::add_cluster_command(app),
       dds::add_multihost_command(app),
+      room::add_room_command(app),
       latency::add_clock_command(app),
       latency::add_tracking_command(app),
       faults::add_journal_command(app),

@@ -30,8 +30,8 @@ if(CycloneDDS_FOUND)
   add_subdirectory(dds)
 endif()
 
-add_executable(aquapool-ctl ctl/main.cpp ctl/agent_commands.cpp ctl/commands.cpp ctl/room_check.cpp)
-target_link_libraries(aquapool-ctl PRIVATE aquapool_client aquapool_room aquapool_agent CLI11::CLI11 spdlog::spdlog
+add_executable(aquapool-ctl ctl/main.cpp ctl/agent_commands.cpp ctl/commands.cpp ctl/room_check.cpp ctl/room_commands.cpp)
+target_link_libraries(aquapool-ctl PRIVATE aquapool_client aquapool_room aquapool_room_control aquapool_agent CLI11::CLI11 spdlog::spdlog
                       aquapool_warnings)
 set_target_properties(aquapool-ctl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

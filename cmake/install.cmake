@@ -42,8 +42,10 @@ install(FILES ${CMAKE_BINARY_DIR}/aquapoolConfig.cmake ${CMAKE_BINARY_DIR}/aquap
 install(CODE "
   set(AQUAPOOL_BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
   set(AQUAPOOL_DOCDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DOCDIR}\")
-  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/deploy/systemd/aquapoold.service.in
-                 \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/system/aquapoold.service\" @ONLY)")
+  foreach(unit aquapoold aquapool-agent)
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/deploy/systemd/\${unit}.service.in
+                   \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/system/\${unit}.service\" @ONLY)
+  endforeach()")
 
 install(FILES README.md ARCHITECTURE.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})

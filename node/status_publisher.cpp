@@ -41,8 +41,10 @@ void StatusPublisher::update(const NodeStatus& status) {
   bool notify = false;
   {
     std::lock_guard lock(mutex_);
+    // The first frame is news too: whoever brings the room up (or back) waits for it.
+    const bool first_frame = status.frames > 0 && (!pending_ || pending_->frames == 0);
     pending_ = status;
-    if (status.grid_multiple != written_multiple_) notify = urgent_ = true;
+    if (status.grid_multiple != written_multiple_ || first_frame) notify = urgent_ = true;
   }
   if (notify) wake_.notify_all();
 }

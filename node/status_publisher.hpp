@@ -1,7 +1,8 @@
 #pragma once
 // Writes this node's NodeStatus to its slot of the node-status pool from a thread of
 // its own, so a slow write never holds up a frame: at once when the grid multiple it
-// needs changes (locked nodes agree on the grid from it), otherwise once a second
+// needs changes (locked nodes agree on the grid from it) and when it has presented
+// its first frame (`room up` waits for that), otherwise once a second
 // (the heartbeat that tells the others it is alive). Allocates the pool if it is not
 // there yet. A write the server refuses is logged once and publishing stops; the
 // node keeps drawing.

@@ -113,6 +113,15 @@ std::vector<Display> parse_displays(const json& room, const std::vector<Host>& h
     } else {
       fail(path, "must be a name or an object with name and host");
     }
+    // A display's name is its node's name on its agent and its log's file name.
+    if (display.name.size() > 64 || display.name.front() == '.' ||
+        display.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
+            std::string::npos) {
+      fail(path, "'" + display.name + "' is not 1 to 64 letters, digits, '.', '_' or '-' (not starting with '.')");
+    }
+    for (const auto reserved : {"aquapoold", "animator", "tracker"}) {
+      if (display.name == reserved) fail(path, "'" + display.name + "' is the name of the room's " + reserved + " process");
+    }
     if (!names.insert(display.name).second) fail(path, "'" + display.name + "' names another display too");
     out.push_back(std::move(display));
   }
@@ -185,13 +194,28 @@ void check_pipe(const pools::PipeElement& pipe, const std::vector<pools::Project
 
 RoomConfig parse_room_config(const json& room, const std::filesystem::path& root) {
   if (!room.is_object()) fail("(room)", "must be a JSON object");
-  check_fields(room, "", {"hosts", "server_host", "server", "displays", "scene", "pipes", "projectors", "tracking"});
+  check_fields(room, "", {"hosts", "server_host", "server_port", "server", "displays", "scene", "sync", "pipes",
+                          "projectors", "tracking"});
 
   RoomConfig config;
   config.hosts = parse_hosts(room);
   config.server_host = room.contains("server_host")
                            ? known_host(config.hosts, string_field(room, "", "server_host"), "server_host")
                            : config.hosts.front().name;
+
+  if (room.contains("server_port")) {
+    const json& port = room.at("server_port");
+    if (!port.is_number_integer() || port.get<std::int64_t>() < 1 || port.get<std::int64_t>() > 65535) {
+      fail("server_port", port.dump() + " is not a port of 1..65535");
+    }
+    config.server_port = static_cast<std::uint16_t>(port.get<std::int64_t>());
+  }
+  if (room.contains("sync")) {
+    config.sync = string_field(room, "", "sync");
+    if (config.sync != "free" && config.sync != "locked" && config.sync != "barrier") {
+      fail("sync", "'" + config.sync + "' is not free, locked or barrier");
+    }
+  }
 
   if (!room.contains("server") || !room.at("server").is_object()) fail("server", "must be aquapoold's config object");
   config.server = room.at("server");

@@ -9,6 +9,7 @@
 // and whatever brings a room up use the same parse.
 
 #include <filesystem>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -46,6 +47,8 @@ struct RoomConfig {
   std::vector<pools::ProjectorElement> projectors;
   nlohmann::json pipes_json, projectors_json;  // as written, for the pools
   std::optional<nlohmann::json> tracking;
+  std::uint16_t server_port = 7400;  // where aquapoold listens on its host
+  std::string sync = "locked";       // every node's --sync: free, locked or barrier
 };
 
 // The host a room config without "hosts" runs on.

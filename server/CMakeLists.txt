@@ -26,9 +26,13 @@ target_link_libraries(aquapool_server
          Threads::Threads
   PRIVATE aquapool_warnings)
 
-# The systemd notifications (service_notifier.hpp) are aquapoold's, not the library's.
-add_executable(aquapoold main.cpp service_notifier.cpp)
-target_link_libraries(aquapoold PRIVATE aquapool_server PkgConfig::SYSTEMD CLI11::CLI11 aquapool_warnings)
+# The systemd notifications (service_notifier.hpp) are the daemons' (aquapoold,
+# aquapool-agent), not the pool library's.
+add_library(aquapool_service_notifier STATIC service_notifier.cpp)
+target_link_libraries(aquapool_service_notifier PUBLIC aquapool_protocol Boost::headers PRIVATE PkgConfig::SYSTEMD spdlog::spdlog aquapool_warnings)
+
+add_executable(aquapoold main.cpp)
+target_link_libraries(aquapoold PRIVATE aquapool_server aquapool_service_notifier CLI11::CLI11 aquapool_warnings)
 set_target_properties(aquapoold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # GCC 12 reports a "potential null pointer dereference" inside Boost 1.74's Asio

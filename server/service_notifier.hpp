@@ -1,7 +1,7 @@
 #pragma once
-// Tells systemd how aquapoold is (a Type=notify unit, deploy/systemd/): READY=1 once it
-// listens, WATCHDOG=1 every half watchdog period from the I/O thread — so an I/O thread
-// that hangs stops the pings and systemd restarts the server — and STOPPING=1 when it
+// Tells systemd how a daemon (aquapoold, aquapool-agent) is (a Type=notify unit,
+// deploy/systemd/): READY=1 once it listens, WATCHDOG=1 every half watchdog period from the I/O thread — so an I/O thread
+// that hangs stops the pings and systemd restarts the daemon — and STOPPING=1 when it
 // shuts down. Outside systemd ($NOTIFY_SOCKET unset) every call does nothing.
 
 #include <chrono>

@@ -5,6 +5,7 @@
 
 #include "client/client.hpp"
 #include "pools/elements.hpp"
+#include "room/room_plan.hpp"
 
 namespace aquapool::bench::harness {
 namespace {
@@ -63,8 +64,9 @@ Room::Room(const RoomSpec& spec) : spec_(spec), config_(room::load_room_config(s
 
   ChildSpec animator;
   animator.program = executable_dir() + "/aquapool-animator";
-  animator.args = {"--rate", std::to_string(spec.update_hz)};
-  animator.args.insert(animator.args.end(), transport_args_.begin(), transport_args_.end());
+  animator.args = transport_args_;
+  const auto rate = room::animator_args(spec.update_hz);
+  animator.args.insert(animator.args.end(), rate.begin(), rate.end());
   animator.log_file = (spec.out_dir / "animator.log").string();
   animator_.emplace(animator);
 
@@ -72,7 +74,8 @@ Room::Room(const RoomSpec& spec) : spec_(spec), config_(room::load_room_config(s
     ChildSpec tracker;
     tracker.program = executable_dir() + "/aquapool-tracker";
     tracker.args = transport_args_;
-    tracker.args.insert(tracker.args.end(), {"walk", "--config", std::filesystem::absolute(path).string()});
+    const auto walk = room::tracker_args(std::filesystem::absolute(path));
+    tracker.args.insert(tracker.args.end(), walk.begin(), walk.end());
     tracker.log_file = (spec.out_dir / "tracker.log").string();
     tracker_.emplace(tracker);
     // Nodes look for the sensor pool once, at start; over DDS it exists only once the
@@ -84,7 +87,7 @@ Room::Room(const RoomSpec& spec) : spec_(spec), config_(room::load_room_config(s
 ChildSpec Room::node_spec(std::size_t display, const std::vector<std::string>& extra) const {
   ChildSpec n;
   n.program = executable_dir() + "/aquapool-node";
-  n.args = {"--display", std::to_string(display), "--scene", config_.scene.string(), "--name", displays_.at(display)};
+  n.args = room::node_args(config_, static_cast<std::uint32_t>(display));
   n.args.insert(n.args.end(), transport_args_.begin(), transport_args_.end());
   n.args.insert(n.args.end(), extra.begin(), extra.end());
   n.log_file = (spec_.out_dir / (displays_.at(display) + ".log")).string();

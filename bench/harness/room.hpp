@@ -4,7 +4,9 @@
 // aquapoold with the config's pools and roles, the pipe and projector pools written,
 // the animator, and — when the config has a "tracking" section — aquapool-tracker
 // walking the users' heads. Render nodes are the caller's: node_spec() says how to
-// start display i. Everything stops when the Room goes away.
+// start display i. Everything stops when the Room goes away. The command lines are the
+// room plan's (room/room_plan.hpp), as `aquapool-ctl room up` starts them through the
+// agents; here the bench starts them itself, on an ephemeral port.
 //
 // Over DDS there is no aquapoold: this process allocates the pipe and projector pools
 // and holds them (a DDS pool's state lives in its writer) for the Room's lifetime.

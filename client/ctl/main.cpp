@@ -3,6 +3,7 @@
 //   aquapool-ctl --transport dds --dds-domain 3 watch fan
 //   aquapool-ctl ... dump POOL | write POOL INDEX JSON | watch POOL [--count N] [--seconds S] | stats
 //   aquapool-ctl room check FILE      (offline: no server needed)
+//   aquapool-ctl --token-file T room up|status|down FILE | logs FILE NAME [--follow] | restart FILE NAME
 //   aquapool-ctl --token-file T agent [--agent HOST:PORT] status | start NAME ARGV... | stop NAME | restart NAME
 //                                     | logs NAME [--bytes N] | stop-all
 
@@ -16,6 +17,7 @@
 #include "client/ctl/commands.hpp"
 #include "client/server_address.hpp"
 #include "client/ctl/room_check.hpp"
+#include "client/ctl/room_commands.hpp"
 #include "client/transport_cli.hpp"
 
 namespace {
@@ -58,6 +60,27 @@ int main(int argc, char** argv) {
   std::string room_file;
   auto* room_check = room->add_subcommand("check", "check a room config without starting anything");
   room_check->add_option("FILE", room_file)->required();
+  aquapool::client::ctl::RoomCommand room_command;
+  std::vector<CLI::App*> room_lifecycle;
+  const auto lifecycle = [&](const char* op, const std::string& what) {
+    auto* sub = room->add_subcommand(op, what + " (through each host's agent; needs --token-file)");
+    sub->add_option("FILE", room_command.file, "the room config")->required();
+    room_lifecycle.push_back(sub);
+    return sub;
+  };
+  auto* room_up = lifecycle("up", "check the room, start aquapoold, then the nodes, and wait until every display draws");
+  room_up->add_option("--timeout", room_command.timeout_s, "seconds to wait for every display")->capture_default_str();
+  room_up->add_option("--rate", room_command.update_hz, "the animator's commits per second")->capture_default_str();
+  lifecycle("status", "one line a process: host, state, restarts, fps, drawn version, missed presents, sync");
+  auto* room_logs = lifecycle("logs", "a process's newest output");
+  room_logs->add_option("NAME", room_command.name, "aquapoold, animator, tracker or a display")->required();
+  room_logs->add_option("--bytes", room_command.bytes, "at most this much of what is there")->capture_default_str();
+  room_logs->add_flag("--follow", room_command.follow, "keep printing what it writes");
+  room_logs->add_option("--seconds", room_command.seconds, "--follow: stop after this long (0: until interrupted)");
+  lifecycle("restart", "stop a process and start it again")
+      ->add_option("NAME", room_command.name, "aquapoold, animator, tracker or a display")->required();
+  lifecycle("down", "stop every process of the room, nodes first, and check that none is left")
+      ->add_option("--timeout", room_command.timeout_s, "seconds to wait for the last one")->capture_default_str();
 
   aquapool::client::ctl::AgentCommand agent_command;
   auto* agent = app.add_subcommand("agent", "a host's aquapool-agent (docs/AGENT.md); needs --token-file");
@@ -86,6 +109,13 @@ int main(int argc, char** argv) {
       aquapool::client::ctl::run_agent_command(agent_command, aquapool::client::read_token_file(transport.token_file),
                                                std::cout);
       return 0;
+    }
+    for (auto* sub : room_lifecycle) {
+      if (!sub->parsed()) continue;
+      room_command.op = sub->get_name();
+      if (transport.token_file.empty()) throw std::invalid_argument("room " + room_command.op + ": --token-file is required");
+      return aquapool::client::ctl::run_room_command(
+          room_command, aquapool::client::read_token_file(transport.token_file), std::cout);
     }
     if (room_check->parsed()) {
       aquapool::client::ctl::check_room(room_file, std::cout);

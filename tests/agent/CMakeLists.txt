@@ -1,4 +1,4 @@
-add_executable(agent_unit_test supervisor_test.cpp process_log_test.cpp)
+add_executable(agent_unit_test supervisor_test.cpp process_log_test.cpp process_table_file_test.cpp)
 target_link_libraries(agent_unit_test PRIVATE aquapool_agent GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(agent_unit_test PROPERTIES LABELS "unit")
 

@@ -14,6 +14,7 @@
 
 #include "agent/agent_client.hpp"
 #include "agent/control_protocol.hpp"
+#include "tests/support/agent_process.hpp"
 #include "tests/support/eventually.hpp"
 #include "tests/support/process.hpp"
 
@@ -23,44 +24,12 @@ namespace {
 using namespace std::chrono_literals;
 using nlohmann::json;
 
-constexpr const char* kToken = "agent-test-token";
+constexpr const char* kToken = test::AgentProcess::kToken;
+using test::AgentProcess;
 
-// An agent with its own directory (token, port file, logs), stopped at the end.
-class AgentProcess {
- public:
-  explicit AgentProcess(std::vector<std::string> extra = {})
-      : dir_(std::filesystem::temp_directory_path() / ("aquapool-agent-test-" + std::to_string(getpid()) + "-" +
-                                                      std::to_string(counter_++))) {
-    std::filesystem::create_directories(dir_);
-    std::ofstream(dir_ / "token") << kToken << "\n";
-    std::vector<std::string> argv = {AQUAPOOL_AGENT, "--port", "0", "--port-file", (dir_ / "port").string(),
-                                     "--token-file", (dir_ / "token").string(), "--log-dir", (dir_ / "logs").string(),
-                                     "--name", "test-agent"};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    process_.emplace(test::ProcessOptions{.argv = argv});
-    if (!test::eventually("the agent to listen", [&] { return std::filesystem::exists(dir_ / "port"); }, {.time = 20s})) {
-      throw std::runtime_error("the agent did not start: " + process_->output());
-    }
-    std::ifstream(dir_ / "port") >> port_;
-  }
-  ~AgentProcess() {
-    process_.reset();
-    std::filesystem::remove_all(dir_);
-  }
-
-  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
-  std::uint16_t port() const { return port_; }
-  const std::filesystem::path& dir() const { return dir_; }
-  test::Process& process() { return *process_; }
-
-  AgentClient client(const std::string& token = kToken) const { return AgentClient(address(), token, "agent-test"); }
-
- private:
-  static inline int counter_ = 0;
-  std::filesystem::path dir_;
-  std::optional<test::Process> process_;
-  std::uint16_t port_ = 0;
-};
+AgentClient client_of(const AgentProcess& agent, const std::string& token = kToken) {
+  return AgentClient(agent.address(), token, "agent-test");
+}
 
 std::optional<json> process_status(AgentClient& client, const std::string& name) {
   const auto reply = client.call({{"op", "status"}});  // kept: the loop reads into it
@@ -75,7 +44,7 @@ bool alive(std::int64_t pid) { return pid > 0 && ::kill(static_cast<pid_t>(pid),
 TEST(AgentIntegrationTest, ACallerWithTheWrongTokenIsRefused) {
   AgentProcess agent;
   try {
-    (void)agent.client("not-the-token");
+    (void)client_of(agent, "not-the-token");
     FAIL() << "the agent admitted a wrong token";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("refused us: auth_failed"), std::string::npos) << e.what();
@@ -142,7 +111,7 @@ TEST(AgentIntegrationTest, AProofRecordedOnOneConnectionIsRefusedOnTheNext) {
 
 TEST(AgentIntegrationTest, StartsAndStopsAProcess) {
   AgentProcess agent;
-  auto client = agent.client();
+  auto client = client_of(agent);
   EXPECT_EQ(client.agent_name(), "test-agent");
   const auto started = client.call({{"op", "start"}, {"name", "sleeper"}, {"argv", {"sleep", "60"}}});
   const auto pid = started["pid"].get<std::int64_t>();
@@ -161,7 +130,7 @@ TEST(AgentIntegrationTest, StartsAndStopsAProcess) {
 
 TEST(AgentIntegrationTest, AKilledProcessIsRestarted) {
   AgentProcess agent;
-  auto client = agent.client();
+  auto client = client_of(agent);
   const auto first = client.call({{"op", "start"}, {"name", "node"}, {"argv", {"sleep", "60"}}})["pid"].get<std::int64_t>();
   ::kill(static_cast<pid_t>(first), SIGKILL);
   std::optional<json> now;
@@ -176,7 +145,7 @@ TEST(AgentIntegrationTest, AKilledProcessIsRestarted) {
 
 TEST(AgentIntegrationTest, AProcessThatExitsAtOnceIsReportedFailingAndKeptInItsLog) {
   AgentProcess agent;
-  auto client = agent.client();
+  auto client = client_of(agent);
   client.call({{"op", "start"}, {"name", "broken"}, {"argv", {"sh", "-c", "echo no config; exit 3"}}});
   std::optional<json> now;
   ASSERT_TRUE(test::eventually("the broken process to be failing", [&] {
@@ -196,7 +165,7 @@ TEST(AgentIntegrationTest, AProcessThatExitsAtOnceIsReportedFailingAndKeptInItsL
 
 TEST(AgentIntegrationTest, LogsAreBoundedOnDisk) {
   AgentProcess agent({"--log-bytes", "65536"});
-  auto client = agent.client();
+  auto client = client_of(agent);
   client.call({{"op", "start"}, {"name", "chatty"}, {"restart", "never"},
                {"argv", {"sh", "-c", "yes 'a line of output' | head -c 1000000"}}});
   ASSERT_TRUE(test::eventually("the chatty process to end", [&] {
@@ -215,7 +184,7 @@ TEST(AgentIntegrationTest, LogsAreBoundedOnDisk) {
 
 TEST(AgentIntegrationTest, BadRequestsAreAnsweredNamingTheField) {
   AgentProcess agent;
-  auto client = agent.client();
+  auto client = client_of(agent);
   const struct {
     json request;
     const char* error;
@@ -224,7 +193,13 @@ TEST(AgentIntegrationTest, BadRequestsAreAnsweredNamingTheField) {
       {{{"name", "x"}}, "a request is an object with an 'op'"},
       {{{"op", "start"}, {"name", "x"}}, "start: 'argv' must be a non-empty array of strings"},
       {{{"op", "start"}, {"name", "x"}, {"argv", {1, 2}}}, "start: 'argv' must be an array of strings"},
-      {{{"op", "start"}, {"argv", {"true"}}}, "start: 'name' must be a non-empty string"},
+      {{{"op", "start"}, {"argv", {"true"}}}, "start: 'name' must be 1 to 64 letters"},
+      {{{"op", "start"}, {"name", "../escape"}, {"argv", {"true"}}}, "start: 'name' must be 1 to 64 letters"},
+      {{{"op", "start"}, {"name", "x"}, {"argv", {"true"}}, {"files", "server.json"}}, "start: 'files' must be an object"},
+      {{{"op", "start"}, {"name", "x"}, {"argv", {"true"}}, {"files", {{"a/b", "c"}}}},
+       "start: files: 'a/b' is not a plain file name"},
+      {{{"op", "start"}, {"name", "x"}, {"argv", {"true"}}, {"files", {{"a", 1}}}},
+       "start: files.a: the content must be a string"},
       {{{"op", "start"}, {"name", "x"}, {"argv", {"true"}}, {"restart", "sometimes"}}, "'restart' is 'sometimes'"},
       {{{"op", "stop"}, {"name", "nobody"}}, "no process 'nobody'"},
       {{{"op", "logs"}, {"name", "nobody"}}, "logs: no process 'nobody'"},
@@ -242,7 +217,7 @@ TEST(AgentIntegrationTest, SigtermStopsEveryProcessAndTheAgent) {
   AgentProcess agent;
   std::vector<std::int64_t> pids;
   {
-    auto client = agent.client();
+    auto client = client_of(agent);
     for (const char* name : {"a", "b", "c"}) {
       pids.push_back(client.call({{"op", "start"}, {"name", name}, {"argv", {"sleep", "60"}}})["pid"].get<std::int64_t>());
     }
@@ -254,11 +229,91 @@ TEST(AgentIntegrationTest, SigtermStopsEveryProcessAndTheAgent) {
 
 TEST(AgentIntegrationTest, AKilledAgentTakesItsProcessesWithIt) {
   AgentProcess agent;
-  const auto pid = agent.client().call({{"op", "start"}, {"name", "orphan"}, {"argv", {"sleep", "60"}}})["pid"]
+  const auto pid = client_of(agent).call({{"op", "start"}, {"name", "orphan"}, {"argv", {"sleep", "60"}}})["pid"]
                        .get<std::int64_t>();
   agent.process().signal(SIGKILL);
   (void)agent.process().wait(10s);
   EXPECT_TRUE(test::eventually("the agent's process to end with it", [&] { return !alive(pid); }, {.time = 20s}));
+}
+
+TEST(AgentIntegrationTest, AnAgentStartedAgainStartsWhatItsCallersHadStarted) {
+  AgentProcess agent;
+  const auto first = client_of(agent).call({{"op", "start"}, {"name", "kept"}, {"argv", {"sleep", "60"}}})["pid"]
+                         .get<std::int64_t>();
+  client_of(agent).call({{"op", "start"}, {"name", "dropped"}, {"argv", {"sleep", "60"}}});
+  client_of(agent).call({{"op", "stop"}, {"name", "dropped"}});
+  agent.crash_and_start_again();
+  auto client = client_of(agent);
+  std::optional<json> kept;
+  ASSERT_TRUE(test::eventually("the kept process to run again", [&] {
+    kept = process_status(client, "kept");
+    return kept && (*kept)["state"] == "running";
+  }, {.time = 20s}));
+  EXPECT_NE((*kept)["pid"].get<std::int64_t>(), first);
+  EXPECT_EQ((*kept)["argv"], json({"sleep", "60"}));
+  EXPECT_FALSE(process_status(client, "dropped").has_value());  // stopped before the crash: not started
+  EXPECT_TRUE(test::eventually("the first one to have died with its agent", [&] { return !alive(first); }, {.time = 20s}));
+  client.call({{"op", "stop_all"}});
+}
+
+TEST(AgentIntegrationTest, AnUnreadableProcessTableIsSetAsideAndNothingStarted) {
+  AgentProcess agent;
+  client_of(agent).call({{"op", "start"}, {"name", "kept"}, {"argv", {"sleep", "60"}}});
+  std::ofstream(agent.dir() / "logs" / "processes.json", std::ios::trunc) << "{\"processes\": [{\"name\": 3}]}";
+  agent.crash_and_start_again();
+  auto client = client_of(agent);
+  EXPECT_TRUE(client.call({{"op", "status"}})["processes"].empty());
+  EXPECT_TRUE(std::filesystem::exists(agent.dir() / "logs" / "processes.json.unreadable"));
+}
+
+TEST(AgentIntegrationTest, AProcessGetsItsFilesItsTokenFileAndBinariesBesideTheAgent) {
+  AgentProcess agent;
+  auto client = client_of(agent);
+  client.call({{"op", "start"}, {"name", "reader"}, {"restart", "never"},
+               {"files", {{"hello.txt", "hello from the room"}}},
+               {"argv", {"sh", "-c", "cat ${FILES}/hello.txt; echo; cat ${TOKEN_FILE}"}}});
+  ASSERT_TRUE(test::eventually("the reader to end", [&] {
+    const auto now = process_status(client, "reader");
+    return now && (*now)["state"] == "exited";
+  }, {.time = 20s}));
+  std::string log;
+  ASSERT_TRUE(test::eventually("its output in the log", [&] {
+    log = client.call({{"op", "logs"}, {"name", "reader"}})["log"].get<std::string>();
+    return log.find(kToken) != std::string::npos;
+  }, {.time = 10s}));
+  EXPECT_NE(log.find("hello from the room"), std::string::npos) << log;
+  EXPECT_TRUE(std::filesystem::exists(agent.dir() / "logs" / "run" / "reader" / "hello.txt"));
+
+  // A bare program name is the one beside the agent (the build's bin/ here), not PATH's.
+  client.call({{"op", "start"}, {"name", "ctl"}, {"restart", "never"}, {"argv", {"aquapool-ctl", "--help"}}});
+  const auto ctl = process_status(client, "ctl").value();
+  EXPECT_EQ(ctl["argv"][0], (std::filesystem::path(AQUAPOOL_AGENT).parent_path() / "aquapool-ctl").string());
+
+  // A running name is refused before its files are touched.
+  client.call({{"op", "start"}, {"name", "sleeper"}, {"argv", {"sleep", "60"}}});
+  const auto again = client.request({{"op", "start"}, {"name", "sleeper"}, {"argv", {"true"}}});
+  EXPECT_NE(again.value("error", std::string()).find("start: 'sleeper' is running; stop it first"), std::string::npos)
+      << again.dump();
+  client.call({{"op", "stop_all"}});
+}
+
+TEST(AgentIntegrationTest, ALogIsFollowedFromTheCountLastSeen) {
+  AgentProcess agent;
+  auto client = client_of(agent);
+  client.call({{"op", "start"}, {"name", "ticker"}, {"argv", {"sh", "-c", "echo one; sleep 1; echo two; sleep 60"}}});
+  std::uint64_t end = 0;
+  ASSERT_TRUE(test::eventually("the first line", [&] {
+    const auto reply = client.call({{"op", "logs"}, {"name", "ticker"}});
+    end = reply["end"].get<std::uint64_t>();
+    return reply["log"].get<std::string>().find("one") != std::string::npos;
+  }, {.time = 20s}));
+  std::string next;
+  ASSERT_TRUE(test::eventually("the second line", [&] {
+    next = client.call({{"op", "logs"}, {"name", "ticker"}, {"since", end}})["log"].get<std::string>();
+    return next.find("two") != std::string::npos;
+  }, {.time = 20s}));
+  EXPECT_EQ(next.find("one"), std::string::npos) << next;  // only what came after
+  client.call({{"op", "stop_all"}});
 }
 
 TEST(AgentIntegrationTest, AquapoolCtlDrivesTheAgent) {

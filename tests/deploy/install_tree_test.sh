@@ -22,6 +22,7 @@ cmake --install "$build" --prefix "$prefix" --strip >"$work/install.log" || { ca
 
 for path in bin/aquapoold bin/aquapool-agent bin/aquapool-console bin/aquapool-node bin/aquapool-ctl bin/aquapool-bench share/aquapool/deploy/cyclonedds-loopback.xml \
             share/aquapool/deploy/aqua-room.json share/aquapool/scenes/fan.json lib/systemd/system/aquapoold.service \
+            lib/systemd/system/aquapool-agent.service \
             lib/cmake/aquapool/aquapoolConfig.cmake include/aquapool/client/client.hpp share/doc/aquapool/README.md; do
   [ -e "$prefix/$path" ] || fail "the installed tree lacks $path"
 done
@@ -31,6 +32,8 @@ fi
 
 grep -qxF "ExecStart=$prefix/bin/aquapoold --journal-dir /var/lib/aquapool --token-file \${CREDENTIALS_DIRECTORY}/token" \
   "$prefix/lib/systemd/system/aquapoold.service" || fail "aquapoold.service does not start the installed aquapoold"
+grep -q "^ExecStart=$prefix/bin/aquapool-agent --token-file " "$prefix/lib/systemd/system/aquapool-agent.service" \
+  || fail "aquapool-agent.service does not start the installed aquapool-agent"
 
 # The installed programs find their data under the prefix, not in the build tree.
 bench_help=$("$prefix/bin/aquapool-bench" cluster --help)

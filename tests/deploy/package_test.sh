@@ -15,6 +15,7 @@ deb=$(ls "$work"/aquapool_*.deb 2>/dev/null | head -1)
 [ -n "$deb" ] || fail "cpack made no aquapool_*.deb"
 contents=$(dpkg-deb -c "$deb" | awk '{print $6}')
 for path in ./usr/bin/aquapoold ./usr/bin/aquapool-node ./usr/bin/aquapool-ctl ./usr/lib/systemd/system/aquapoold.service \
+            ./usr/bin/aquapool-agent ./usr/lib/systemd/system/aquapool-agent.service \
             ./usr/share/aquapool/deploy/cyclonedds-loopback.xml ./usr/share/aquapool/scenes/fan.json \
             ./usr/lib/cmake/aquapool/aquapoolConfig.cmake ./usr/include/aquapool/client/client.hpp; do
   grep -qxF "$path" <<<"$contents" || fail "the package lacks $path"

@@ -58,6 +58,8 @@ TEST(RoomConfigTest, ARoomWithoutHostsRunsOnOneLocalHost) {
   EXPECT_EQ(parsed.hosts[0].name, kDefaultHost);
   EXPECT_EQ(parsed.hosts[0].agent, kDefaultAgent);
   EXPECT_EQ(parsed.server_host, kDefaultHost);
+  EXPECT_EQ(parsed.server_port, 7400);  // the defaults of docs/ROOM.md
+  EXPECT_EQ(parsed.sync, "locked");
 }
 
 TEST(RoomConfigTest, TheProjectsAquaRoomIsValid) {
@@ -122,6 +124,13 @@ const BadRoom kBadRooms[] = {
     {"a host without an agent", [](json& r) { r["hosts"][0].erase("agent"); }, "hosts[0].agent: missing"},
     {"the server on an unknown host", [](json& r) { r["server_host"] = "x"; }, "server_host: no host 'x' in hosts"},
     {"no server", [](json& r) { r.erase("server"); }, "server: must be aquapoold's config object"},
+    {"a display name with a slash", [](json& r) { r["displays"][0] = "../x"; }, "displays[0]: '../x' is not 1 to 64"},
+    {"a display named like the animator", [](json& r) { r["displays"][0] = "animator"; },
+     "displays[0]: 'animator' is the name of the room's animator process"},
+    {"a server port of 0", [](json& r) { r["server_port"] = 0; }, "server_port: 0 is not a port of 1..65535"},
+    {"a server port too high", [](json& r) { r["server_port"] = 70000; }, "server_port: 70000 is not a port"},
+    {"a server port as text", [](json& r) { r["server_port"] = "7400"; }, "server_port: \"7400\" is not a port"},
+    {"an unknown sync mode", [](json& r) { r["sync"] = "lockstep"; }, "sync: 'lockstep' is not free, locked or barrier"},
     {"a bad pool kind in the server config",
      [](json& r) { r["server"]["pools"][2]["kind"] = "sensr"; }, "server: pools[2].kind"},
     {"no pipe pool on the server",
