@@ -8,6 +8,6 @@ target_link_libraries(aquapool_agent
   PRIVATE OpenSSL::Crypto spdlog::spdlog aquapool_warnings)
 
 add_executable(aquapool-agent main.cpp)
-target_link_libraries(aquapool-agent PRIVATE aquapool_agent aquapool_service_notifier CLI11::CLI11 spdlog::spdlog aquapool_warnings)
+target_link_libraries(aquapool-agent PRIVATE aquapool_agent aquapool_service_notifier aquapool_metrics_exporter CLI11::CLI11 spdlog::spdlog aquapool_warnings)
 set_target_properties(aquapool-agent PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set_source_files_properties(agent_server.cpp main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <deque>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 #include <boost/asio/read_until.hpp>
@@ -323,6 +324,34 @@ void AgentServer::resume() {
   start_due();
 }
 
+std::vector<server::Metrics::Sample> AgentServer::metric_samples() const {
+  std::vector<server::Metrics::Sample> samples;
+  std::map<std::string, int> by_state;
+  for (const auto state : {ProcessState::Running, ProcessState::Waiting, ProcessState::Failing, ProcessState::Exited,
+                           ProcessState::Stopped}) {
+    by_state[state_name(state)] = 0;
+  }
+  const auto now = Clock::now();
+  for (const auto& [name, record] : supervisor_.processes()) {
+    ++by_state[state_name(record.state)];
+    const std::string label = "{name=\"" + name + "\"}";
+    samples.push_back({"aquapool_agent_process_up" + label, record.state == ProcessState::Running ? 1.0 : 0.0, false,
+                       "1 while the process runs, 0 while it waits to restart, fails, has exited or was stopped"});
+    samples.push_back({"aquapool_agent_process_restarts_total" + label,
+                       static_cast<double>(record.starts > 0 ? record.starts - 1 : 0), true,
+                       "times the agent started the process again after it exited"});
+    const double uptime = record.state == ProcessState::Running
+                              ? std::chrono::duration<double>(now - record.started).count() : 0.0;
+    samples.push_back({"aquapool_agent_process_uptime_seconds" + label, uptime, false,
+                       "how long the process has run since its last start; 0 unless it runs"});
+  }
+  for (const auto& [state, count] : by_state) {
+    samples.push_back({"aquapool_agent_processes{state=\"" + state + "\"}", static_cast<double>(count), false,
+                       "the agent's processes by state"});
+  }
+  return samples;
+}
+
 json AgentServer::status() const {
   json processes = json::array();
   for (const auto& [name, record] : supervisor_.processes()) {
@@ -375,6 +404,10 @@ void AgentServer::spawn(const std::string& name) {
     if (::getppid() == 1) ::_exit(126);  // the agent died before the line above
     ::dup2(output[1], STDOUT_FILENO);
     ::dup2(output[1], STDERR_FILENO);
+    // Nothing else of the agent's: Asio's sockets are not close-on-exec, and a child
+    // holding the agent's listening socket would keep an agent started again after a
+    // crash from binding its port until that child ended.
+    ::close_range(3, ~0U, 0);
     for (int s = 1; s < NSIG; ++s) ::signal(s, SIG_DFL);  // SIGKILL and SIGSTOP refuse, harmlessly
     sigset_t none;
     sigemptyset(&none);

@@ -26,6 +26,7 @@
 #include "agent/process_table_file.hpp"
 #include "agent/supervisor.hpp"
 #include "server/authenticator.hpp"
+#include "server/metrics.hpp"
 
 namespace aquapool::agent {
 
@@ -58,6 +59,10 @@ class AgentServer {
 
   // One request of a logged-in caller: the reply (docs/AGENT.md).
   nlohmann::json handle(const nlohmann::json& request);
+
+  // Its processes' figures for the Prometheus endpoint (docs/AGENT.md, "Metrics"); on
+  // the I/O thread.
+  std::vector<server::Metrics::Sample> metric_samples() const;
 
  private:
   class Session;

@@ -6,8 +6,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
@@ -15,6 +15,8 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/agent_server.hpp"
+#include "server/metrics_exporter.hpp"
+#include "server/port_file.hpp"
 #include "server/service_notifier.hpp"
 #include "server/token_file.hpp"
 
@@ -38,6 +40,10 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(std::uint64_t{4096}, std::uint64_t{1} << 34))->capture_default_str();
   app.add_option("--stop-grace-ms", grace_ms, "SIGTERM, then SIGKILL after this long")
       ->check(CLI::Range(1u, 600000u))->capture_default_str();
+  std::optional<std::uint16_t> metrics_port;
+  std::string metrics_port_file;
+  app.add_option("--metrics-port", metrics_port, "serve its processes' figures to Prometheus on 127.0.0.1:PORT (0: ephemeral)");
+  app.add_option("--metrics-port-file", metrics_port_file, "write the metrics port number to this file");
   app.add_option("--log-level", log_level, "trace | debug | info | warn | error")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -57,11 +63,11 @@ int run(int argc, char** argv) {
   ::sigprocmask(SIG_UNBLOCK, &wanted, nullptr);
   boost::asio::io_context io;
   aquapool::agent::AgentServer agent(io, options);
-  if (!port_file.empty()) {
-    const auto partial = port_file + ".partial";
-    std::ofstream(partial) << agent.port() << "\n";
-    std::rename(partial.c_str(), port_file.c_str());
-  }
+  if (!metrics_port_file.empty() && !metrics_port) throw std::runtime_error("--metrics-port-file needs --metrics-port");
+  std::optional<aquapool::server::MetricsExporter> exporter;
+  if (metrics_port) exporter.emplace(io, *metrics_port, [&agent] { return agent.metric_samples(); });
+  if (exporter && !metrics_port_file.empty()) aquapool::server::write_port_file(metrics_port_file, exporter->port());
+  if (!port_file.empty()) aquapool::server::write_port_file(port_file, agent.port());
   spdlog::info("agent {}: listening on {}:{}, logs in {}", options.name, options.listen, agent.port(),
                options.log_dir.string());
   aquapool::server::ServiceNotifier service(io);

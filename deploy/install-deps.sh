@@ -14,7 +14,7 @@ packages=(
   gnuplot-nox iproute2 procps ccache
   cyclonedds-dev cyclonedds-tools
   redis-server libhiredis-dev libzmq3-dev
-  openssl prometheus
+  openssl prometheus prometheus-cpp-dev
   chromium
 )
 

@@ -17,7 +17,7 @@ std::unique_ptr<client::Client> connect(const std::string& server, const std::st
       options.token = token;
       options.client_name = "room-status";
       options.role = "node";  // reads every pool, writes none it touches here
-      options.clock_sync = false;
+      // Its clock pings are also what keeps aquapoold from closing an idle watcher.
       options.reconnect = false;
       return std::make_unique<client::Client>(options);
     } catch (const std::exception& e) {

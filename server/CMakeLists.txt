@@ -13,7 +13,6 @@ add_library(aquapool_server
   journal_file.cpp
   listener.cpp
   metrics.cpp
-  metrics_http.cpp
   pool_registry.cpp
   port_file.cpp
   server.cpp
@@ -31,11 +30,16 @@ target_link_libraries(aquapool_server
 add_library(aquapool_service_notifier STATIC service_notifier.cpp)
 target_link_libraries(aquapool_service_notifier PUBLIC aquapool_protocol Boost::headers PRIVATE PkgConfig::SYSTEMD spdlog::spdlog aquapool_warnings)
 
+# The Prometheus endpoint (metrics_exporter.hpp, prometheus-cpp) is the daemons' too.
+add_library(aquapool_metrics_exporter STATIC metrics_exporter.cpp)
+target_link_libraries(aquapool_metrics_exporter PUBLIC aquapool_server Boost::headers PRIVATE prometheus-cpp::pull aquapool_warnings)
+
 add_executable(aquapoold main.cpp)
-target_link_libraries(aquapoold PRIVATE aquapool_server aquapool_service_notifier CLI11::CLI11 aquapool_warnings)
+target_link_libraries(aquapoold PRIVATE aquapool_server aquapool_service_notifier aquapool_metrics_exporter CLI11::CLI11
+                      aquapool_warnings)
 set_target_properties(aquapoold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # GCC 12 reports a "potential null pointer dereference" inside Boost 1.74's Asio
 # scheduler (scheduler.ipp, compensating_work_started) wherever accept or signal
 # operations are instantiated; the warning is in Boost, not here.
-set_source_files_properties(listener.cpp main.cpp metrics_http.cpp service_notifier.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(listener.cpp main.cpp service_notifier.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -13,6 +13,7 @@
 #include "server/server.hpp"
 #include "server/server_config.hpp"
 #include "server/port_file.hpp"
+#include "server/metrics_exporter.hpp"
 #include "server/service_notifier.hpp"
 #include "server/token_file.hpp"
 
@@ -84,7 +85,6 @@ int run(int argc, char** argv) {
   options.barrier_present_lead = std::chrono::milliseconds(present_lead_ms);
   options.fsync = fsync == "always" ? FsyncPolicy::Always : fsync == "never" ? FsyncPolicy::Never : FsyncPolicy::EverySecond;
   options.fsync_interval = std::chrono::milliseconds(fsync_interval_ms);
-  options.metrics_port = metrics_port;
   if (!metrics_port_file.empty() && !metrics_port) throw std::runtime_error("--metrics-port-file needs --metrics-port");
   if (!token_file.empty()) options.token = read_token_file(token_file);
   const ServerConfig config = config_file.empty() ? ServerConfig{} : load_config(config_file, options.max_message_size);
@@ -92,6 +92,9 @@ int run(int argc, char** argv) {
 
   boost::asio::io_context io;  // run by this one thread only, see server/server.hpp
   Server server(io, options, config);
+  // After the server: destroyed before it, while its figures are still there.
+  std::optional<MetricsExporter> exporter;
+  if (metrics_port) exporter.emplace(io, *metrics_port, [&server] { return server.metrics().samples(); });
   // Stop signals are caught before anyone is told the server is there: a caller that
   // reads the port file (or systemd its READY=1) and stops it at once gets a clean stop.
   ServiceNotifier service(io);
@@ -102,7 +105,7 @@ int run(int argc, char** argv) {
     service.stopping();
     server.stop();
   });
-  if (!metrics_port_file.empty()) write_port_file(metrics_port_file, server.metrics_port());
+  if (!metrics_port_file.empty()) write_port_file(metrics_port_file, exporter->port());
   if (!port_file.empty()) write_port_file(port_file, server.port());
   service.ready("listening on " + options.listen_address + ":" + std::to_string(server.port()));
   io.run();

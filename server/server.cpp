@@ -52,7 +52,6 @@ Server::Server(asio::io_context& io, ServerOptions options, const ServerConfig& 
       throw std::runtime_error("pool '" + declared.name + "': " + error->message);
     }
   }
-  if (options_.metrics_port) metrics_http_ = std::make_unique<MetricsHttp>(io, *options_.metrics_port, metrics_);
   listener_.start();
   spdlog::info("aquapoold listening on {}:{} ({} pools declared, {})", options_.listen_address, port(),
                config.pools.size(), authenticator_.has_token() ? "token required" : "no token, loopback only");
@@ -63,7 +62,6 @@ void Server::stop() {
   listener_.stop();
   barriers_.stop();
   sessions_.stop_all();
-  if (metrics_http_) metrics_http_->stop();
   if (journal_) journal_->close();
 }
 

@@ -14,7 +14,6 @@
 #include "server/journal.hpp"
 #include "server/listener.hpp"
 #include "server/metrics.hpp"
-#include "server/metrics_http.hpp"
 #include "server/pool_registry.hpp"
 #include "server/server_config.hpp"
 #include "server/server_context.hpp"
@@ -31,8 +30,6 @@ class Server {
   Server(boost::asio::io_context& io, ServerOptions options, const ServerConfig& config);
 
   std::uint16_t port() const { return listener_.port(); }
-  // The Prometheus endpoint's port; 0 without --metrics-port.
-  std::uint16_t metrics_port() const { return metrics_http_ ? metrics_http_->port() : 0; }
   const Metrics& metrics() const { return metrics_; }
 
   // Stops accepting and closes every session; io_context::run() then returns.
@@ -49,7 +46,6 @@ class Server {
   ServerContext context_;
   Listener listener_;
   std::unique_ptr<Journal> journal_;
-  std::unique_ptr<MetricsHttp> metrics_http_;
 };
 
 }  // namespace aquapool::server

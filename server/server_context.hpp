@@ -45,7 +45,6 @@ struct ServerOptions {
   FsyncPolicy fsync = FsyncPolicy::EverySecond;
   std::chrono::milliseconds fsync_interval{1000};
   std::uint64_t journal_compact_bytes = 64u << 20;  // compact into a snapshot beyond this
-  std::optional<std::uint16_t> metrics_port;        // Prometheus text on 127.0.0.1; 0: ephemeral
 };
 
 struct ServerContext {

@@ -94,7 +94,7 @@ struct Figures {
   double up_s = -1;
   std::vector<double> restart_ms;
   double agent_restart_ms = -1;
-  int leftover = -1;
+  int leftover = 0;
   std::vector<std::string> failures;
 };
 
@@ -106,7 +106,12 @@ class RoomBench {
     std::ofstream(token_file_) << kToken << "\n";
     room_file_ = std::filesystem::absolute(o.out_dir / "room.json");
     std::ofstream(room_file_) << room_config(o, network).dump(1) << "\n";
-    for (std::uint32_t h = 0; h < o.hosts; ++h) agents_.push_back(start_agent(h));
+    for (std::uint32_t h = 0; h < o.hosts; ++h) {
+      // A fresh folder: an agent starts again what its process table holds, and a
+      // previous run's would bring that run's room back.
+      std::filesystem::remove_all(agent_dir(h));
+      agents_.push_back(start_agent(h));
+    }
   }
 
   // The operator's side runs on a thread that entered the first host's namespace:
@@ -122,44 +127,39 @@ class RoomBench {
       }
     });
     operator_thread.join();
-    for (std::uint32_t h = 0; h < o_.hosts && figures.leftover >= 0; ++h) {
+    for (std::uint32_t h = 0; h < o_.hosts; ++h) {
       figures.leftover += leftover_processes(network_.netns(h), agents_[h]->pid());
     }
     return figures;
   }
 
  private:
+  std::filesystem::path agent_dir(std::uint32_t h) const { return o_.out_dir / ("agent-" + host_name(h)); }
+
   std::unique_ptr<ChildProcess> start_agent(std::uint32_t h) {
     ChildSpec agent;
     agent.program = harness::executable_dir() + "/aquapool-agent";
     agent.args = {"--listen", network_.address(h), "--port", std::to_string(kAgentPort), "--token-file",
-                  token_file_.string(), "--log-dir", (o_.out_dir / ("agent-" + host_name(h))).string(), "--name",
+                  token_file_.string(), "--log-dir", agent_dir(h).string(), "--name",
                   host_name(h)};
     agent.netns = network_.netns(h);
-    agent.log_file = (o_.out_dir / "logs" / ("agent-" + host_name(h) + ".log")).string();
+    // A log a start: the agent started again must not overwrite its first life's.
+    const auto log = o_.out_dir / "logs" / ("agent-" + host_name(h) + "." + std::to_string(++starts_[h]) + ".log");
+    agent.log_file = log.string();
     auto process = std::make_unique<ChildProcess>(agent);
-    wait_for_agent(h);
+    wait_for_agent(h, log);
     return process;
   }
 
-  void wait_for_agent(std::uint32_t h) {
-    // The agent says it listens in its log; polling its port from here would need
-    // the namespace.
-    const auto log = o_.out_dir / "logs" / ("agent-" + host_name(h) + ".log");
+  // The agent says it listens in its log; polling its port from here would need the
+  // namespace.
+  static void wait_for_agent(std::uint32_t h, const std::filesystem::path& log) {
     const auto deadline = Clock::now() + std::chrono::seconds(20);
     for (;;) {
       std::ifstream in(log);
       std::stringstream text;
       text << in.rdbuf();
-      // Count "listening on" lines: an agent started again appends to the same log.
-      std::size_t lines = 0;
-      for (auto at = text.str().find("listening on"); at != std::string::npos; at = text.str().find("listening on", at + 1)) {
-        ++lines;
-      }
-      if (lines > starts_[h]) {
-        starts_[h] = lines;
-        return;
-      }
+      if (text.str().find("listening on") != std::string::npos) return;
       if (Clock::now() > deadline) throw std::runtime_error("the agent of " + host_name(h) + " did not start: " + log.string());
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
@@ -204,7 +204,6 @@ class RoomBench {
     for (const auto& left : report.left) figures.failures.push_back("still running after down: " + left);
     for (const auto& host : report.unreachable) figures.failures.push_back("down: host " + host + " unreachable");
     std::cout << "room: down: " << report.stopped << " process(es) stopped\n";
-    figures.leftover = 0;  // counted per namespace once this thread is done
   }
 
   // The newest frame count of `display`: a restarted node counts from 0, so a fresh

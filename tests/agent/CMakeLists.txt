@@ -6,6 +6,11 @@ gtest_discover_tests(agent_unit_test PROPERTIES LABELS "unit")
 add_executable(agent_integration_test agent_integration_test.cpp)
 target_link_libraries(agent_integration_test PRIVATE aquapool_agent aquapool_test_support GTest::gtest_main aquapool_warnings)
 target_compile_definitions(agent_integration_test PRIVATE AQUAPOOL_AGENT="$<TARGET_FILE:aquapool-agent>"
+                          AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}"
                           AQUAPOOL_CTL="$<TARGET_FILE:aquapool-ctl>")
-add_dependencies(agent_integration_test aquapool-agent aquapool-ctl)
+add_dependencies(agent_integration_test aquapool-agent aquapool-ctl aquapoold)
 gtest_discover_tests(agent_integration_test PROPERTIES LABELS "integration" TIMEOUT 120)
+find_program(AQUAPOOL_PROMTOOL promtool)
+if(AQUAPOOL_PROMTOOL)
+  target_compile_definitions(agent_integration_test PRIVATE AQUAPOOL_PROMTOOL_PATH="${AQUAPOOL_PROMTOOL}")
+endif()

@@ -16,6 +16,7 @@
 #include "agent/control_protocol.hpp"
 #include "tests/support/agent_process.hpp"
 #include "tests/support/eventually.hpp"
+#include "tests/support/server_process.hpp"
 #include "tests/support/process.hpp"
 
 namespace aquapool::agent {
@@ -256,6 +257,21 @@ TEST(AgentIntegrationTest, AnAgentStartedAgainStartsWhatItsCallersHadStarted) {
   client.call({{"op", "stop_all"}});
 }
 
+// A process that ignores the SIGTERM its dying agent leaves it (PR_SET_PDEATHSIG)
+// outlives the agent; it must not hold the agent's listening socket, or the agent
+// started again could not bind its port.
+TEST(AgentIntegrationTest, AProcessThatOutlivesItsAgentDoesNotHoldItsPort) {
+  AgentProcess agent;
+  const auto stubborn = client_of(agent)
+                            .call({{"op", "start"}, {"name", "stubborn"}, {"restart", "never"},
+                                   {"argv", {"sh", "-c", "trap '' TERM; sleep 60"}}})["pid"].get<std::int64_t>();
+  const auto port = agent.port();
+  agent.crash_and_start_again(std::vector<std::string>{"--port", std::to_string(port)});
+  EXPECT_EQ(agent.port(), port);
+  EXPECT_TRUE(alive(stubborn));  // it did outlive the first agent
+  ::kill(-static_cast<pid_t>(stubborn), SIGKILL);
+}
+
 TEST(AgentIntegrationTest, AnUnreadableProcessTableIsSetAsideAndNothingStarted) {
   AgentProcess agent;
   client_of(agent).call({{"op", "start"}, {"name", "kept"}, {"argv", {"sleep", "60"}}});
@@ -314,6 +330,101 @@ TEST(AgentIntegrationTest, ALogIsFollowedFromTheCountLastSeen) {
   }, {.time = 20s}));
   EXPECT_EQ(next.find("one"), std::string::npos) << next;  // only what came after
   client.call({{"op", "stop_all"}});
+}
+
+// GET over HTTP/1.0 (one answer, then the exposer closes), the whole response.
+std::string http_get(std::uint16_t port, const std::string& path) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(port);
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  timeval timeout{10, 0};  // a hang guard
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof(timeout));
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) != 0) {
+    ::close(fd);
+    return "";
+  }
+  const std::string request = "GET " + path + " HTTP/1.0\r\n\r\n";
+  (void)!::write(fd, request.data(), request.size());
+  std::string response;
+  char chunk[4096];
+  for (ssize_t n; (n = ::read(fd, chunk, sizeof(chunk))) > 0;) response.append(chunk, static_cast<std::size_t>(n));
+  ::close(fd);
+  return response;
+}
+
+TEST(AgentIntegrationTest, ServesItsProcessesFiguresToPrometheus) {
+  AgentProcess agent({"--metrics-port", "0", "--metrics-port-file", "{dir}/metrics-port"});
+  auto client = client_of(agent);
+  client.call({{"op", "start"}, {"name", "sleeper"}, {"argv", {"sleep", "60"}}});
+  std::uint16_t port = 0;
+  std::ifstream(agent.dir() / "metrics-port") >> port;
+  ASSERT_NE(port, 0);
+  const auto response = http_get(port, "/metrics");
+  EXPECT_NE(response.find("aquapool_agent_process_up{name=\"sleeper\"} 1"), std::string::npos) << response;
+  EXPECT_NE(response.find("aquapool_agent_processes{state=\"running\"} 1"), std::string::npos) << response;
+  EXPECT_NE(response.find("# TYPE aquapool_agent_process_restarts_total counter"), std::string::npos) << response;
+#ifdef AQUAPOOL_PROMTOOL_PATH
+  const auto body = response.find("\r\n\r\n");
+  ASSERT_NE(body, std::string::npos) << response;
+  std::ofstream(agent.dir() / "metrics.txt") << response.substr(body + 4);
+  const auto lint = test::run({"/bin/sh", "-c", std::string(AQUAPOOL_PROMTOOL_PATH) + " check metrics < " +
+                                                    (agent.dir() / "metrics.txt").string()});
+  EXPECT_EQ(lint.exit_code, 0) << lint.output;
+  EXPECT_EQ(lint.output, "") << "promtool's findings:\n" << lint.output;
+#endif
+  client.call({{"op", "stop_all"}});
+}
+
+// Every family deploy/grafana/aquapool-room.json queries is one that aquapoold or the
+// agent serves: a renamed metric cannot leave the dashboard's panels silently empty.
+TEST(AgentIntegrationTest, TheRoomDashboardQueriesOnlyFamiliesTheDaemonsServe) {
+  AgentProcess agent({"--metrics-port", "0", "--metrics-port-file", "{dir}/metrics-port"});
+  client_of(agent).call({{"op", "start"}, {"name", "sleeper"}, {"argv", {"sleep", "60"}}});
+  const auto server_port_file = agent.dir() / "server-metrics-port";
+  test::ServerProcess server({.extra_args = {"--metrics-port", "0", "--metrics-port-file", server_port_file.string()}});
+  std::uint16_t agent_port = 0, server_port = 0;
+  std::ifstream(agent.dir() / "metrics-port") >> agent_port;
+  std::ifstream(server_port_file) >> server_port;
+  {
+    // Bytes that are no message: aquapoold answers with an error, so the errors family
+    // has a sample to show.
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(server.port());
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
+    const std::string junk(64, '\xff');
+    (void)!::write(fd, junk.data(), junk.size());
+    timeval timeout{10, 0};  // a hang guard: aquapoold closes after its error
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof(timeout));
+    char reply[256];
+    while (::read(fd, reply, sizeof(reply)) > 0) {
+    }
+    ::close(fd);
+  }
+  const auto served = http_get(agent_port, "/metrics") + http_get(server_port, "/metrics");
+
+  std::ifstream in(std::string(AQUAPOOL_SOURCE_DIR) + "/deploy/grafana/aquapool-room.json");
+  const auto dashboard = json::parse(in);
+  std::size_t checked = 0;
+  for (const auto& panel : dashboard.at("panels")) {
+    for (const auto& target : panel.at("targets")) {
+      const auto expr = target.at("expr").get<std::string>();
+      for (std::size_t at = expr.find("aquapool_"); at != std::string::npos; at = expr.find("aquapool_", at + 1)) {
+        const auto end = expr.find_first_not_of("abcdefghijklmnopqrstuvwxyz_", at);
+        const auto family = expr.substr(at, end - at);
+        EXPECT_NE(served.find("# TYPE " + family + " "), std::string::npos)
+            << panel.at("title") << ": " << family << " is served by neither daemon";
+        ++checked;
+        at = end == std::string::npos ? expr.size() : end;
+      }
+    }
+  }
+  EXPECT_GE(checked, 10u);
+  client_of(agent).call({{"op", "stop_all"}});
 }
 
 TEST(AgentIntegrationTest, AquapoolCtlDrivesTheAgent) {

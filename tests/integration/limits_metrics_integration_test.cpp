@@ -148,17 +148,19 @@ TEST_F(PrometheusIntegrationTest, ServesTheTextFormatOnLoopback) {
     client.write_element(pool, 0, protocol::Bytes(4));
   }
   const auto response = get("GET /metrics HTTP/1.1\r\nHost: localhost\r\n\r\n");
-  EXPECT_EQ(response.rfind("HTTP/1.0 200 OK\r\n", 0), 0u) << response;
-  EXPECT_NE(response.find("Content-Type: text/plain; version=0.0.4"), std::string::npos) << response;
+  EXPECT_EQ(response.rfind("HTTP/1.1 200 OK\r\n", 0), 0u) << response;
+  EXPECT_NE(response.find("Content-Type: text/plain"), std::string::npos) << response;
   EXPECT_NE(response.find("# TYPE aquapool_commits_total counter\naquapool_commits_total 2\n"), std::string::npos)
       << response;
   EXPECT_NE(response.find("# TYPE aquapool_connections_open gauge\n"), std::string::npos) << response;
 }
 
 TEST_F(PrometheusIntegrationTest, AnswersOtherPathsAndGarbageWithoutCrashing) {
-  EXPECT_EQ(get("GET / HTTP/1.0\r\n\r\n").rfind("HTTP/1.0 404", 0), 0u);
-  EXPECT_EQ(get(std::string(8192, 'x')).rfind("HTTP/1.0 400", 0), 0u);
-  EXPECT_EQ(get("GET /metrics HTTP/1.0\r\n\r\n").rfind("HTTP/1.0 200", 0), 0u);  // still serving
+  // The status code, whichever HTTP version the exposer answers with.
+  const auto status = [](const std::string& response) { return response.substr(response.find(' ') + 1, 3); };
+  EXPECT_EQ(status(get("GET / HTTP/1.0\r\n\r\n")), "404");
+  EXPECT_EQ(status(get(std::string(8192, 'x') + "\r\n\r\n")), "400");
+  EXPECT_EQ(status(get("GET /metrics HTTP/1.0\r\n\r\n")), "200");  // still serving
 }
 
 #ifdef AQUAPOOL_PROMTOOL_PATH

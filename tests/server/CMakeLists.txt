@@ -2,12 +2,14 @@ add_executable(server_unit_tests
   auth_proof_test.cpp
   barrier_test.cpp
   change_history_test.cpp
+  metrics_families_test.cpp
   pool_registry_test.cpp
   pool_registry_restore_test.cpp
   server_config_test.cpp
   token_file_test.cpp
 )
-target_link_libraries(server_unit_tests PRIVATE aquapool_server GTest::gtest_main aquapool_warnings)
+target_link_libraries(server_unit_tests PRIVATE aquapool_server aquapool_metrics_exporter prometheus-cpp::core
+                      GTest::gtest_main aquapool_warnings)
 target_compile_definitions(server_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 gtest_discover_tests(server_unit_tests PROPERTIES LABELS "unit")
 

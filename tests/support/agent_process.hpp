@@ -19,14 +19,16 @@ class AgentProcess {
  public:
   static constexpr const char* kToken = "agent-test-token";
 
-  // `extra`: more agent options. Throws std::runtime_error when it does not listen.
+  // `extra`: more agent options, "{dir}" in one standing for its folder. Throws
+  // std::runtime_error when it does not listen.
   explicit AgentProcess(std::vector<std::string> extra = {});
   ~AgentProcess();
   AgentProcess(const AgentProcess&) = delete;
   AgentProcess& operator=(const AgentProcess&) = delete;
 
-  // SIGKILLs the agent and starts it again in the same folder, as after a crash.
-  void crash_and_start_again();
+  // SIGKILLs the agent and starts it again in the same folder, as after a crash;
+  // `extra` replaces the options given at first.
+  void crash_and_start_again(std::optional<std::vector<std::string>> extra = std::nullopt);
 
   std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
   std::uint16_t port() const { return port_; }
@@ -36,9 +38,11 @@ class AgentProcess {
 
  private:
   void start();
+  void add_extra(std::vector<std::string> extra);
 
   std::filesystem::path dir_;
   std::vector<std::string> argv_;
+  std::size_t fixed_args_ = 0;  // argv_ before the extra options
   std::optional<Process> process_;
   std::uint16_t port_ = 0;
 };
