@@ -27,6 +27,14 @@ if(CycloneDDS_FOUND)
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
 endif()
 
+# A room through agents in three namespace hosts (docs/BENCH.md, "Room lifecycle"): up,
+# two node kills, an agent killed and started again, down with nothing left; its exit
+# code says whether every step did (root and iproute2, else exit 77: skipped).
+add_test(NAME RoomLifecycleBenchTest
+  COMMAND aquapool-bench room --hosts 3 --kills 2 --out ${CMAKE_CURRENT_BINARY_DIR}/room-test)
+set_tests_properties(RoomLifecycleBenchTest PROPERTIES SKIP_RETURN_CODE 77 LABELS "integration" TIMEOUT 300
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${AQUAPOOL_SOURCE_ROOT}/tests/lsan.supp")
+
 add_bench_run_test(coherence_integration_test coherence_integration_test.cpp)
 # The nodes render with OSMesa, whose one bounded leak tests/lsan.supp names.
 gtest_discover_tests(coherence_integration_test PROPERTIES LABELS "integration" TIMEOUT 240
