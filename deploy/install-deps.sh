@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libboost-dev libssl-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libcli11-dev
-  libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0 libglfw3-dev libx11-dev libxext-dev xvfb xauth libstb-dev
+  libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0 libglfw3-dev libx11-dev libxext-dev libxrandr-dev xvfb xauth libstb-dev
   libgtest-dev libgmock-dev libsystemd-dev
   clang libclang-rt-14-dev
   libassimp-dev assimp-testmodels libopenexr-dev blender-data
