@@ -32,6 +32,7 @@ add_library(aquapool_render
   json_reader.cpp
   mesh/curvilinear.cpp
   mesh/mesh_file.cpp
+  mesh/pn_triangles.cpp
   mesh/torus.cpp
   object_registry.cpp
   objects/bump_surface.cpp

@@ -8,6 +8,11 @@
 // singular one. A triangle is the six-point quadratic patch through its corners and
 // its three edge midpoints f3(½) (§3).
 //
+// The paper's two one-sided curves are here too, to compare: f1 (eq. 24) leaves P1
+// along T1 and meets T2 at P2 only as well as least squares allow, f2 (eq. 35) the
+// other way round; f3 is their mean. An edge is taken from its lower vertex index to
+// its higher, so both triangles on it bend it alike whichever curve is used.
+//
 // Fallback, documented and tested: when N1 and N2 are (nearly) parallel or opposite
 // (|T|² < kParallelTolerance), or a normal is zero or non-finite, the edge is the
 // straight line, as the paper prescribes for θ ≈ 0. A zero-length edge gives its point.
@@ -16,16 +21,21 @@
 
 #include <Eigen/Core>
 
+#include "render/mesh/patch_tessellation.hpp"
 #include "render/mesh/triangle_mesh.hpp"
 
 namespace aquapool::render::mesh {
 
 inline constexpr double kParallelTolerance = 1e-10;  // on |T|² = sin²θ
-inline constexpr std::uint32_t kMaxCurvilinearLevel = 5;
+inline constexpr std::uint32_t kMaxCurvilinearLevel = kMaxPatchLevel;
 
-// f3(t) of the edge P1→P2; t in [0, 1].
+enum class EdgeCurve { F1, F2, F3 };
+const char* edge_curve_name(EdgeCurve curve);  // "f1", "f2", "f3"
+
+// f3(t) (or f1, f2) of the edge P1→P2; t in [0, 1].
 Eigen::Vector3d curvilinear_edge_point(const Eigen::Vector3d& p1, const Eigen::Vector3d& n1,
-                                       const Eigen::Vector3d& p2, const Eigen::Vector3d& n2, double t);
+                                       const Eigen::Vector3d& p2, const Eigen::Vector3d& n2, double t,
+                                       EdgeCurve curve = EdgeCurve::F3);
 
 // Whether the edge takes the straight-line fallback.
 bool edge_is_linear(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2);
@@ -34,6 +44,6 @@ bool edge_is_linear(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2);
 // patch; normals are the corners' normals interpolated and renormalized. level 0 returns
 // the mesh unchanged. Throws MeshError for a level above kMaxCurvilinearLevel or a
 // result above kMaxMeshTriangles (mesh_file.hpp).
-TriangleMesh subdivide_curvilinear(const TriangleMesh& mesh, std::uint32_t level);
+TriangleMesh subdivide_curvilinear(const TriangleMesh& mesh, std::uint32_t level, EdgeCurve curve = EdgeCurve::F3);
 
 }  // namespace aquapool::render::mesh

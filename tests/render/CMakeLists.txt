@@ -14,7 +14,8 @@ add_executable(render_unit_tests
   snow_scene_test.cpp
 )
 # The lit-object scene: irradiance, curvilinear triangles, meshes, the scene wiring.
-target_sources(render_unit_tests PRIVATE bright_sources_test.cpp curvilinear_test.cpp error_budget_test.cpp ibl_test.cpp lit_scene_test.cpp mesh_file_test.cpp)
+target_sources(render_unit_tests PRIVATE bright_sources_test.cpp curvilinear_test.cpp error_budget_test.cpp ibl_test.cpp lit_scene_test.cpp mesh_file_test.cpp
+  pn_triangles_test.cpp)
 target_link_libraries(render_unit_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
 target_compile_definitions(render_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
 gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit")

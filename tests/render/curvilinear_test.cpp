@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
+
 #include "render/mesh/curvilinear.hpp"
 #include "render/mesh/torus.hpp"
 
@@ -139,6 +141,38 @@ TEST(CurvilinearTest, LevelZeroIsTheMeshAsLoadedAndTooDeepIsAnError) {
   EXPECT_EQ(same.indices, torus.indices);
   EXPECT_EQ(same.positions.size(), torus.positions.size());
   EXPECT_THROW(subdivide_curvilinear(torus, kMaxCurvilinearLevel + 1), MeshError);
+}
+
+// The paper's one-sided curves (eq. 24, 35): f1 leaves P1 along T1, f2 arrives at P2
+// along T2, both interpolate the ends, and f3 (eq. 38) is their mean.
+TEST(CurvilinearTest, OneSidedCurvesMeetTheirTangentAndAverageToF3) {
+  const Vector3d p1(0.2, 0.1, 0), p2(1, 0.4, 0.3);
+  const Vector3d n1 = Vector3d(0.1, 1, 0.2).normalized(), n2 = Vector3d(-0.4, 0.9, 0.1).normalized();
+  const Vector3d t1 = n2 - n1 * n1.dot(n2), t2 = -n1 + n2 * n1.dot(n2);
+  constexpr double h = 1e-6;
+  const auto at = [&](double t, EdgeCurve curve) { return curvilinear_edge_point(p1, n1, p2, n2, t, curve); };
+  for (EdgeCurve curve : {EdgeCurve::F1, EdgeCurve::F2, EdgeCurve::F3}) {
+    EXPECT_LT((at(0, curve) - p1).norm(), 1e-15) << edge_curve_name(curve);
+    EXPECT_LT((at(1, curve) - p2).norm(), 1e-14) << edge_curve_name(curve);
+  }
+  const Vector3d start_f1 = (at(h, EdgeCurve::F1) - at(0, EdgeCurve::F1)) / h;
+  EXPECT_NEAR(start_f1.normalized().cross(t1.normalized()).norm(), 0, 1e-5);
+  const Vector3d end_f2 = (at(1, EdgeCurve::F2) - at(1 - h, EdgeCurve::F2)) / h;
+  EXPECT_NEAR(end_f2.normalized().cross(t2.normalized()).norm(), 0, 1e-5);
+  for (double t : {0.25, 0.5, 0.8}) {
+    EXPECT_LT(((at(t, EdgeCurve::F1) + at(t, EdgeCurve::F2)) / 2 - at(t, EdgeCurve::F3)).norm(), 1e-14) << t;
+  }
+}
+
+TEST(CurvilinearTest, EveryEdgeCurveStaysCloseToTheTorus) {
+  // f1 and f2 each meet a tangent at one end only; on the torus all three still beat
+  // the flat facets.
+  const TorusShape shape{0.7, 0.3, 16, 8};
+  const TriangleMesh coarse = make_torus(shape);
+  const double flat = worst_deviation(shape, coarse);
+  for (EdgeCurve curve : {EdgeCurve::F1, EdgeCurve::F2, EdgeCurve::F3}) {
+    EXPECT_LT(worst_deviation(shape, subdivide_curvilinear(coarse, 2, curve)), flat) << edge_curve_name(curve);
+  }
 }
 
 TEST(CurvilinearTest, ImpossibleTorusIsAnError) {
