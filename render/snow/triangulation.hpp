@@ -25,4 +25,13 @@ bool splits_on_main_diagonal(Pattern pattern, std::uint32_t column, std::uint32_
 // direction has no triangles.
 std::vector<std::uint32_t> triangulate(std::uint32_t columns, std::uint32_t rows, Pattern pattern);
 
+// The straight-line artefact of a pattern (figure 2): quads split along collinear
+// diagonals make one straight crease that the eye follows in the shading. For every
+// quad, the number of quads in the straight run of diagonals through its own; the mean
+// over quads. Uniform on a square grid of n quads gives Σ L² / Σ L over its diagonal
+// lines of lengths 1..n; a pattern whose neighbours along a diagonal never split alike
+// gives 1. Alternating's zigzag (figure 3) is no straight run and scores 1: this counts
+// straight creases only. 0 for a grid without quads.
+double mean_straight_diagonal_run(std::uint32_t columns, std::uint32_t rows, Pattern pattern);
+
 }  // namespace aquapool::render::snow

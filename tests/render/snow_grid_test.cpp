@@ -66,6 +66,32 @@ TEST(SnowTriangulationTest, ALineOfPointsHasNoTriangles) {
   EXPECT_EQ(triangulate(2, 2, Pattern::Paper).size(), 6u);
 }
 
+// The straight-line artefact measure of the accuracy report's pattern rows.
+TEST(SnowTriangulationTest, StraightDiagonalRunsAreLongOnlyForTheUniformPattern) {
+  struct Case {
+    std::uint32_t columns, rows;
+    Pattern pattern;
+    double mean_run;
+  };
+  const Case cases[] = {
+      // 4x4 quads: one diagonal line of 4, two each of 3, 2, 1: (16 + 18 + 8 + 2) / 16.
+      {5, 5, Pattern::Uniform, 44.0 / 16},
+      {5, 5, Pattern::Alternating, 1},  // a diagonal neighbour always splits the other way
+      // Two quads one way, two the other, rows displaced by one: runs of two, cut to one
+      // at the grid's edges.
+      {5, 5, Pattern::Paper, 1.625},
+      {2, 2, Pattern::Uniform, 1},
+      {9, 2, Pattern::Uniform, 1},     // one row of quads: no run crosses a row
+      {2, 9, Pattern::Alternating, 1},
+      {1, 5, Pattern::Uniform, 0},     // no quads
+      {5, 0, Pattern::Paper, 0},
+  };
+  for (const auto& c : cases) {
+    EXPECT_DOUBLE_EQ(mean_straight_diagonal_run(c.columns, c.rows, c.pattern), c.mean_run)
+        << c.columns << "x" << c.rows << " " << pattern_name(c.pattern);
+  }
+}
+
 TEST(SnowNormalsTest, ATiltedPlaneGetsItsExactNormalEverywhereByEveryMethod) {
   const HeightGrid g = grid_of(6, 4, 0.5, [](double x, double z) { return 0.3 * x - 0.2 * z; });
   const Eigen::Vector3d exact = Eigen::Vector3d(-0.3, 1, 0.2).normalized();
