@@ -4,6 +4,7 @@ add_library(aquapool_tracking
   binding.cpp
   pose.cpp
   prediction.cpp
+  prediction_score.cpp
   replay_file.cpp
   sample_line.cpp
   sensor_history.cpp

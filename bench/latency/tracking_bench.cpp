@@ -7,7 +7,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <random>
 #include <thread>
 
 #include <unistd.h>
@@ -24,6 +23,7 @@
 #include "node/frame_tap.hpp"
 #include "tracking/pose.hpp"
 #include "tracking/prediction.hpp"
+#include "tracking/prediction_score.hpp"
 #include "tracking/tracking_config.hpp"
 
 namespace aquapool::bench::latency {
@@ -175,49 +175,24 @@ struct PredictionRow {
   double cost_ns = 0;
 };
 
-// Scores one predictor at one horizon against user 0's true walk: samples at the
-// tracker's rate with Gaussian noise, each prediction aimed `horizon` past its newest
-// sample, the predicted eye midpoint against the true one.
-PredictionRow score_prediction(const tracking::TrackingConfig& config, const pools::ProjectorElement& projector,
-                               tracking::Prediction method, double horizon_ms, double noise_mm, double walk_seconds) {
+// Scores one predictor at one horizon against user 0's true walk (the tracker's rate,
+// Gaussian noise; tracking/prediction_score.hpp).
+PredictionRow score_walk(const tracking::TrackingConfig& config, const pools::ProjectorElement& projector,
+                         tracking::Prediction method, double horizon_ms, double noise_mm, double walk_seconds) {
   const tracking::SyntheticWalk walk(config.users.at(0));
-  std::mt19937_64 random(config.seed);
-  std::normal_distribution<double> noise(0, noise_mm / 1000);
-  const double period = 1 / config.rate_hz;
-  const auto count = static_cast<std::size_t>(walk_seconds * config.rate_hz);
-  std::vector<tracking::TimedPose> samples(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    samples[k].time_ns = static_cast<std::int64_t>(std::llround(static_cast<double>(k) * period * 1e9));
-    samples[k].pose = walk.at(static_cast<double>(k) * period);
-    samples[k].pose.position += Eigen::Vector3d(noise(random), noise(random), noise(random));
-  }
-  const auto horizon_ns = static_cast<std::int64_t>(horizon_ms * 1e6);
-  std::vector<double> errors;
-  std::vector<Eigen::Vector3d> predicted(count);
-  // The timed loop does only what a node does per head and frame: predict, place the
-  // eyes. The median of several passes: this machine is shared.
-  std::vector<double> pass_ns;
-  for (int pass = 0; pass < kCostPasses; ++pass) {
-    const auto start = Clock::now();
-    for (std::size_t k = 2; k < count; ++k) {
-      const auto pose = tracking::predict(std::span(samples).subspan(k - 2, 3), samples[k].time_ns + horizon_ns, method);
-      predicted[k] = tracking::eyes_of(pose, projector.head_to_eye, projector.eye_separation).centre;
-    }
-    pass_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - start).count());
-  }
-  const double elapsed_ns = summarize(pass_ns).p50;
-  for (std::size_t k = 2; k < count; ++k) {
-    const double t = static_cast<double>(samples[k].time_ns + horizon_ns) * 1e-9;
-    const auto truth = tracking::eyes_of(walk.at(t), projector.head_to_eye, projector.eye_separation).centre;
-    errors.push_back((predicted[k] - truth).norm() * 1000);
-  }
+  const auto score = tracking::score_prediction([&walk](double t) { return walk.at(t); }, projector, method,
+                                                {.rate_hz = config.rate_hz, .noise_mm = noise_mm, .seed = config.seed,
+                                                 .seconds = walk_seconds, .horizon_ms = horizon_ms,
+                                                 .cost_passes = kCostPasses});
   PredictionRow row;
   row.method = std::string(tracking::prediction_name(method));
   row.horizon_ms = horizon_ms;
-  row.error_mm = summarize(errors);
-  row.cost_ns = elapsed_ns / static_cast<double>(count - 2);
+  row.error_mm = summarize(score.errors_mm);
+  row.cost_ns = score.cost_ns;
   return row;
 }
+
+}  // namespace
 
 pools::ProjectorElement first_bound_projector(const std::filesystem::path& config_path) {
   std::ifstream in(config_path);
@@ -232,8 +207,6 @@ pools::ProjectorElement first_bound_projector(const std::filesystem::path& confi
   }
   throw std::runtime_error(config_path.string() + ": no projector is bound to sensor 0");
 }
-
-}  // namespace
 
 int run_tracking_bench(const TrackingBenchOptions& o) {
   Report report(o.out_dir, std::cout);
@@ -279,7 +252,7 @@ int run_tracking_bench(const TrackingBenchOptions& o) {
     for (double h : o.horizons_ms) horizons.emplace_back(h, "sweep");
     for (const auto& m : modes) horizons.emplace_back(m.m2p_ms.p50, m.mode + " p50");
     for (const auto& [h, source] : horizons) {
-      const auto row = score_prediction(config, projector, *method, h, o.noise_mm, o.walk_seconds);
+      const auto row = score_walk(config, projector, *method, h, o.noise_mm, o.walk_seconds);
       prediction.add_row({row.method, fixed(h, 1), source, fixed(row.error_mm.p50, 2), fixed(row.error_mm.p99, 2),
                           fixed(row.cost_ns, 0)});
       if (source == "sweep") {

@@ -16,6 +16,7 @@
 
 #include "bench/harness/command.hpp"
 #include "client/transport_cli.hpp"
+#include "pools/elements.hpp"
 
 namespace aquapool::bench::latency {
 
@@ -35,6 +36,10 @@ struct TrackingBenchOptions {
 };
 
 int run_tracking_bench(const TrackingBenchOptions& options);
+
+// The eye offset and separation of the projector bound to sensor 0 in `config`: the eyes
+// the prediction rows score. Throws std::runtime_error when no projector is bound.
+pools::ProjectorElement first_bound_projector(const std::filesystem::path& config);
 
 // `aquapool-bench tracking`: adds the subcommand and its options to `app`.
 harness::Command add_tracking_command(CLI::App& app);

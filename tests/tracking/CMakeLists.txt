@@ -1,4 +1,5 @@
-add_executable(tracking_test binding_test.cpp feeds_test.cpp pose_test.cpp prediction_test.cpp replay_test.cpp)
+add_executable(tracking_test binding_test.cpp feeds_test.cpp pose_test.cpp prediction_test.cpp prediction_score_test.cpp
+  replay_test.cpp)
 target_link_libraries(tracking_test PRIVATE aquapool_tracking aquapool_render GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(tracking_test PROPERTIES LABELS "unit")
 
