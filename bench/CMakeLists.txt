@@ -19,4 +19,4 @@ target_link_libraries(aquapool-bench PRIVATE
 set_target_properties(aquapool-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The bench starts these from its own directory.
 add_dependencies(aquapool-bench aquapoold aquapool-animator aquapool-node aquapool-tracker aquapool-relay
-  aquapool-compare-peer aquapool-console)
+  aquapool-compare-peer aquapool-console aquapool-render)

@@ -4,8 +4,8 @@
 // plot per scene and accuracy.md. --quick runs each knob's cheapest meaningful sweep
 // (about a minute on the development machine); --doc also writes the page to a file
 // with its plots in images/ beside it, which is how docs/ACCURACY.md is regenerated.
-// No server: the knobs that need a running room (sync mode, journal fsync policy) and
-// those without a reference yet are listed in the report as not yet in it.
+// The sync-mode and journal rows start aquapoold, the animator and render nodes from
+// this binary's directory; knobs without a reference yet are listed in the report.
 
 #include <filesystem>
 

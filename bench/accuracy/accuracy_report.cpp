@@ -1,6 +1,8 @@
 #include "bench/accuracy/accuracy_report.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -17,7 +19,13 @@ using harness::fixed;
 // Enough digits to tell 0.004 % from 0.04 %, without printing noise.
 std::string number(double v) {
   if (v == 0) return "0";
+  if (std::isinf(v)) return v > 0 ? "all" : "-all";
   const double magnitude = std::abs(v);
+  if (magnitude < 0.001) {
+    std::ostringstream small;
+    small << std::setprecision(2) << v;  // 5.1e-05: a nanosecond cost stays readable in ms
+    return small.str();
+  }
   return fixed(v, magnitude >= 100 ? 0 : magnitude >= 10 ? 1 : magnitude >= 1 ? 2 : magnitude >= 0.1 ? 3 : 4);
 }
 
@@ -52,7 +60,9 @@ std::string accuracy_markdown(const std::vector<AccuracyRow>& rows, const Report
   for (const auto& scene : scenes_of(rows)) {
     md << "\n## " << scene << "\n\n"
        << "Error: " << knob_of(rows, scene, &AccuracyRow::error_unit) << ". Reference and time: "
-       << knob_of(rows, scene, &AccuracyRow::reference) << ".\n\n"
+       << knob_of(rows, scene, &AccuracyRow::reference) << "."
+       << (context.scene_load.contains(scene) ? " 1-minute load when these rows were done: " + context.scene_load.at(scene) + "." : "")
+       << "\n\n"
        << "| knob | setting | time ms | error | default |\n| --- | --- | --- | --- | --- |\n";
     for (const auto& r : rows) {
       if (r.scene != scene) continue;
@@ -62,7 +72,16 @@ std::string accuracy_markdown(const std::vector<AccuracyRow>& rows, const Report
     }
     md << "\n![" << scene << ": time against error](" << context.image_dir << plot_name(scene) << ")\n\n"
        << "A line per knob, left to right by time; the default is the separate point. Settings with no error (the\n"
-       << "reference itself) are not drawn on the log axes.\n";
+       << "reference itself) or an unbounded one (all) are not drawn on the log axes.\n";
+  }
+  if (!context.pictures.empty()) {
+    md << "\n## Pictures\n\n" << context.picture_caption << "\n\n|";
+    for (const auto& p : context.pictures) md << " " << p.title << " |";
+    md << "\n|";
+    for (std::size_t i = 0; i < context.pictures.size(); ++i) md << " --- |";
+    md << "\n|";
+    for (const auto& p : context.pictures) md << " ![" << p.title << "](" << context.image_dir << p.file << ") |";
+    md << "\n";
   }
   if (!context.not_covered.empty()) {
     md << "\n## Not yet in this report\n\n";
@@ -82,8 +101,8 @@ void write_accuracy_report(const std::vector<AccuracyRow>& rows, const ReportCon
     std::map<std::string, harness::Series> by_knob;
     harness::Series chosen{"default", {}, {}};
     for (const auto& r : rows) {
-      // Log axes: the reference itself (error 0) has no place on them.
-      if (r.scene != scene || !(r.error > 0) || !(r.time_ms > 0)) continue;
+      // Log axes: the reference itself (error 0) and an unbounded error ("all") have no place on them.
+      if (r.scene != scene || !(r.error > 0) || !std::isfinite(r.error) || !(r.time_ms > 0)) continue;
       harness::Series& s = by_knob[r.knob];
       s.title = r.knob;
       s.x.push_back(r.time_ms);

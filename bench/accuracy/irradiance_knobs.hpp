@@ -14,7 +14,7 @@ namespace aquapool::bench::accuracy {
 
 struct IrradianceKnobOptions {
   std::vector<std::uint32_t> widths{64};
-  bool monte_carlo = false;  // seconds per setting and far off; left out of --quick
+  bool monte_carlo = false;  // the rows of Monte Carlo at 64, 256 and 1024 samples
   double default_budget = 0.01;  // what scenes/lit-object.json states
   std::uint32_t default_width = 64;
 };

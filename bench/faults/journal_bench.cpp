@@ -64,39 +64,6 @@ ServerSpec journaled_server(const std::string& policy, const std::string& dir) {
   return spec;
 }
 
-struct PolicyResult {
-  std::vector<double> latency_us;
-  double commits_per_second = 0;
-  std::uint64_t fsyncs = 0;
-  std::uint64_t journal_bytes = 0;
-};
-
-PolicyResult measure_policy(const std::string& policy, const JournalBenchOptions& options) {
-  const std::string dir = (options.work_dir / policy).string();
-  std::filesystem::remove_all(dir);
-  ServerUnderTest server(journaled_server(policy, dir));
-  client::Client writer(writer_options(server.port()));
-  const auto pool = writer.allocate("journal-bench", protocol::PoolKind::Data, 1, options.floats * 4);
-  std::vector<float> values(options.floats);
-  PolicyResult result;
-  result.latency_us.reserve(options.commits);
-  for (std::uint32_t i = 0; i < options.warmup_commits; ++i) writer.write_element(pool, 0, pools::encode_floats(values));
-  const auto fsyncs_before = count(writer, "aquapool_journal_fsyncs_total");
-  const auto start = Clock::now();
-  for (std::uint32_t i = 0; i < options.commits; ++i) {
-    values[0] = static_cast<float>(i);
-    const auto before = Clock::now();
-    writer.write_element(pool, 0, pools::encode_floats(values));
-    result.latency_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - before).count());
-  }
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  result.commits_per_second = seconds > 0 ? options.commits / seconds : 0;
-  result.fsyncs = count(writer, "aquapool_journal_fsyncs_total") - fsyncs_before;
-  result.journal_bytes = count(writer, "aquapool_journal_size_bytes");
-  std::filesystem::remove_all(dir);
-  return result;
-}
-
 struct RestoreResult {
   double journal_mib = 0;
   double restore_ms = 0;     // as the server measured it
@@ -133,6 +100,32 @@ RestoreResult measure_restore(std::uint32_t commits, const JournalBenchOptions& 
 
 }  // namespace
 
+PolicyResult measure_fsync_policy(const std::string& policy, const JournalBenchOptions& options) {
+  const std::string dir = (options.work_dir / policy).string();
+  std::filesystem::remove_all(dir);
+  ServerUnderTest server(journaled_server(policy, dir));
+  client::Client writer(writer_options(server.port()));
+  const auto pool = writer.allocate("journal-bench", protocol::PoolKind::Data, 1, options.floats * 4);
+  std::vector<float> values(options.floats);
+  PolicyResult result;
+  result.latency_us.reserve(options.commits);
+  for (std::uint32_t i = 0; i < options.warmup_commits; ++i) writer.write_element(pool, 0, pools::encode_floats(values));
+  const auto fsyncs_before = count(writer, "aquapool_journal_fsyncs_total");
+  const auto start = Clock::now();
+  for (std::uint32_t i = 0; i < options.commits; ++i) {
+    values[0] = static_cast<float>(i);
+    const auto before = Clock::now();
+    writer.write_element(pool, 0, pools::encode_floats(values));
+    result.latency_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - before).count());
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  result.commits_per_second = seconds > 0 ? options.commits / seconds : 0;
+  result.fsyncs = count(writer, "aquapool_journal_fsyncs_total") - fsyncs_before;
+  result.journal_bytes = count(writer, "aquapool_journal_size_bytes");
+  std::filesystem::remove_all(dir);
+  return result;
+}
+
 int run_journal_bench(const JournalBenchOptions& options) {
   Report report(options.out_dir, std::cout);
   std::filesystem::create_directories(options.work_dir);
@@ -143,7 +136,7 @@ int run_journal_bench(const JournalBenchOptions& options) {
   double none_p50 = 0;
   for (const auto& policy : options.policies) {
     std::cerr << "journal: " << options.commits << " commits with fsync " << policy << " ...\n";
-    const auto r = measure_policy(policy, options);
+    const auto r = measure_fsync_policy(policy, options);
     const auto s = summarize(r.latency_us);
     if (policy == "none") none_p50 = s.p50;
     latency.add_row({policy, std::to_string(s.count), std::to_string(options.floats * 4), fixed(s.p50, 1),

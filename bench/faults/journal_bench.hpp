@@ -23,6 +23,16 @@ struct JournalBenchOptions {
   std::filesystem::path out_dir = "out/bench";
 };
 
+// One policy's commit latency ("none": no journal): `commits` synchronous writes of
+// `floats` floats after the warm-up, against a fresh aquapoold journaling under work_dir.
+struct PolicyResult {
+  std::vector<double> latency_us;
+  double commits_per_second = 0;
+  std::uint64_t fsyncs = 0;
+  std::uint64_t journal_bytes = 0;
+};
+PolicyResult measure_fsync_policy(const std::string& policy, const JournalBenchOptions& options);
+
 // Runs both measurements, prints the tables, writes journal.csv, journal_restore.csv
 // and their plots; returns 0.
 int run_journal_bench(const JournalBenchOptions& options);
