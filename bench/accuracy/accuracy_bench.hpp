@@ -2,8 +2,9 @@
 // aquapool-bench accuracy: every accuracy knob the project has a reference for, run
 // against it, as one report (accuracy_report.hpp) under --out: accuracy.csv, a Pareto
 // plot per scene and accuracy.md. --quick runs each knob's cheapest meaningful sweep
-// (about a minute on the development machine); --doc also writes the page to a file
-// with its plots in images/ beside it, which is how docs/ACCURACY.md is regenerated.
+// (under two minutes on the shared development machine at load 10); --doc also writes
+// the page to a file with its plots and pictures in images/ beside it, which is how
+// docs/ACCURACY.md is regenerated.
 // The sync-mode and journal rows start aquapoold, the animator and render nodes from
 // this binary's directory; knobs without a reference yet are listed in the report.
 
