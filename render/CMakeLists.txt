@@ -8,6 +8,7 @@ add_library(aquapool_render
   droplet/droplet_physics.cpp
   droplet/droplet_simulation.cpp
   droplet/wet_map.cpp
+  checkpoint.cpp
   effect_registry.cpp
   effects/curvilinear_smoothing.cpp
   effects/droplet_flow.cpp
@@ -50,12 +51,14 @@ add_library(aquapool_render
   snow/normals.cpp
   snow/snow_field.cpp
   snow/snow_mesh.cpp
+  snow/snow_state.cpp
   snow/triangulation.cpp
   view.cpp
   window_context.cpp
   world.cpp
 )
-# pools is used for its element types only (projector, pipe, channel, eye). GL stays
+# pools is used for its element types (projector, pipe, channel, eye) and, with protocol,
+# for the checkpoints' byte encoding and crc32c (checkpoint.hpp). GL stays
 # private: no public header names it; OSMesa and EGL are the two back ends. OpenEXR
 # reads the lit-object scene's panoramas, assimp its meshes.
 target_link_libraries(aquapool_render

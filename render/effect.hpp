@@ -3,10 +3,12 @@
 // deterministic functions of (scene, their parameters, the inputs): every render node
 // steps its own copy from the same tick and pool values and so shows the same picture.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -79,6 +81,19 @@ class Effect {
   // Draws what the effect shows itself (particles, a cover), after the scene's objects,
   // under the contract of DrawContext.
   virtual void draw(const DrawContext& context) const { (void)context; }
+
+  // Checkpoints (render/checkpoint.hpp). An effect whose state depends on every tick
+  // before this one (the snow's covers) returns its seed here and saves and restores
+  // that state, so a node that starts late replays only from a checkpoint's tick.
+  // Effects that are a function of this frame's input alone, or that keep a bounded
+  // window of recent ticks (the droplets), keep these defaults and are not saved.
+  virtual std::optional<std::uint64_t> checkpoint_seed() const { return std::nullopt; }
+  virtual std::vector<std::byte> save_state() const { return {}; }
+  // Throws CheckpointError with a field under `path` and then changes nothing.
+  virtual void restore_state(std::span<const std::byte> state, const std::string& path) {
+    (void)state;
+    (void)path;
+  }
 };
 
 }  // namespace aquapool::render

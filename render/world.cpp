@@ -60,6 +60,45 @@ void World::step(const SimulationInput& input) {
   for (const auto& effect : effects_) effect->apply(state_);
 }
 
+Checkpoint World::checkpoint_identity() const {
+  Checkpoint c{.scene = scene_.name, .parameters = scene_parameters(scene_), .tick = tick_, .sections = {}};
+  for (std::size_t i = 0; i < effects_.size(); ++i) {
+    if (const auto seed = effects_[i]->checkpoint_seed()) {
+      c.sections.push_back({.path = scene_.effects[i].path, .type = scene_.effects[i].type, .seed = *seed, .state = {}});
+    }
+  }
+  return c;
+}
+
+bool World::has_checkpoint_state() const {
+  return std::any_of(effects_.begin(), effects_.end(), [](const auto& e) { return e->checkpoint_seed().has_value(); });
+}
+
+std::vector<std::byte> World::save_checkpoint() const {
+  Checkpoint c = checkpoint_identity();
+  std::size_t section = 0;
+  for (const auto& effect : effects_) {
+    if (effect->checkpoint_seed()) c.sections[section++].state = effect->save_state();
+  }
+  return encode_checkpoint(c);
+}
+
+std::uint64_t World::restore_checkpoint(std::span<const std::byte> bytes) {
+  const Checkpoint found = decode_checkpoint(bytes);
+  check_same_simulation(found, checkpoint_identity());
+  // One stateful effect is all a scene has today (snowfall): with two, a second that
+  // refused its state would leave the first restored. Decoding checks everything
+  // first, so what is left to fail here is a state the decoder let through.
+  std::size_t section = 0;
+  for (const auto& effect : effects_) {
+    if (!effect->checkpoint_seed()) continue;
+    const CheckpointSection& s = found.sections[section++];
+    effect->restore_state(s.state, s.path);
+  }
+  tick_ = found.tick;
+  return found.tick;
+}
+
 void World::draw(const DrawContext& context) const {
   for (const auto& object : objects_) isolated([&] { object->draw(context); });
   for (const auto& effect : effects_) isolated([&] { effect->draw(context); });

@@ -3,10 +3,13 @@
 // and effects the scene declares are constructed, stepped and drawn.
 // Thread safety: none; one World per render thread.
 
+#include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "render/checkpoint.hpp"
 #include "render/effect.hpp"
 #include "render/effect_registry.hpp"
 #include "render/object_registry.hpp"
@@ -32,6 +35,15 @@ class World {
   // and glPopAttrib, with the matrices saved too.
   void draw(const DrawContext& context) const;
 
+  // Checkpoints (render/checkpoint.hpp): whether any effect keeps state across ticks,
+  // that state at tick() as bytes, and loading such bytes. restore_checkpoint() throws
+  // CheckpointError — another scene, seed, parameters or format, a corrupt or cut
+  // checkpoint — and then changes nothing; after it tick() is the checkpoint's and
+  // stepping goes on from there. Returns that tick.
+  bool has_checkpoint_state() const;
+  std::vector<std::byte> save_checkpoint() const;
+  std::uint64_t restore_checkpoint(std::span<const std::byte> bytes);
+
   const Scene& scene() const { return scene_; }
   // The data pools the scene's effects read, each once, in the order first named.
   std::vector<std::string> data_pools() const;
@@ -46,6 +58,9 @@ class World {
   std::vector<std::unique_ptr<Effect>> effects_;
   FrameState state_;
   std::uint64_t tick_ = 0;
+
+  // This world's checkpoint without states: what a loaded one must match.
+  Checkpoint checkpoint_identity() const;
 };
 
 }  // namespace aquapool::render

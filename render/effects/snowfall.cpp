@@ -12,6 +12,7 @@
 #include "render/error.hpp"
 #include "render/json_reader.hpp"
 #include "render/snow/flakes.hpp"
+#include "render/snow/snow_state.hpp"
 
 namespace aquapool::render {
 
@@ -51,6 +52,17 @@ class Snowfall final : public Effect {
 
   void apply(FrameState&) const override {}
   std::vector<std::string> data_pools() const override { return {settings_.pool}; }
+
+  // The flakes and the snow they landed; the accumulation effect keeps no state of
+  // its own that snowfall does not write.
+  std::optional<std::uint64_t> checkpoint_seed() const override { return settings_.flakes.seed; }
+  std::vector<std::byte> save_state() const override {
+    return snow::encode_snow_state(*system_, accumulation_->field());
+  }
+  void restore_state(std::span<const std::byte> state, const std::string& path) override {
+    snow::apply_snow_state(snow::decode_snow_state(state, accumulation_->field(), path), *system_,
+                           accumulation_->field());
+  }
 
   void draw(const DrawContext& context) const override {
     const std::vector<snow::Flake>& flakes = system_->flakes();

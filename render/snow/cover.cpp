@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace aquapool::render::snow {
 
@@ -132,6 +133,16 @@ void SnowCover::set_depth(std::size_t point, float depth) {
     depth_[point] = d;
     ++version_;
   }
+}
+
+void SnowCover::restore(const CoverState& state) {
+  if (state.depth.size() != depth_.size() || state.limit.size() != limit_.size()) {
+    throw std::invalid_argument("snow cover \"" + spec_.name + "\": a state of " + std::to_string(state.depth.size()) +
+                                " points for a cover of " + std::to_string(depth_.size()));
+  }
+  depth_ = state.depth;
+  limit_ = state.limit;
+  ++version_;  // past any version a mesh was built from
 }
 
 HeightGrid SnowCover::surface() const {

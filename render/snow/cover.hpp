@@ -52,6 +52,12 @@ struct CoverSettings {
 // an exhausted memory.
 inline constexpr std::size_t kMaxCoverPoints = 4'000'000;
 
+// The part of a cover that snowfall changes, for a checkpoint (render/snow/snow_state.hpp):
+// every point's depth and limit (the kerb rule lifts limits), in index order.
+struct CoverState {
+  std::vector<float> depth, limit;
+};
+
 class SnowCover {
  public:
   // Throws std::invalid_argument naming the value for a non-finite or non-positive
@@ -96,6 +102,11 @@ class SnowCover {
   void set_limit(std::size_t point, float limit);
   void set_depth(std::size_t point, float depth);
   float max_depth() const { return max_depth_; }
+  // What a checkpoint keeps of this cover, and putting it back exactly (no clamping:
+  // the values came from a cover of the same shape). restore() throws
+  // std::invalid_argument for another point count; the caller checks the values.
+  CoverState state() const { return {depth_, limit_}; }
+  void restore(const CoverState& state);
 
   // The snow's top surface, for triangulation and normals.
   HeightGrid surface() const;

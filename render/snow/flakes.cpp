@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace aquapool::render::snow {
 
@@ -61,6 +62,15 @@ FlakeSystem::~FlakeSystem() { --live_; }
 
 float FlakeSystem::deposit_per_flake(double cell_area) const {
   return static_cast<float>(volume_per_flake_ / cell_area);
+}
+
+void FlakeSystem::restore(FlakeState state) {
+  require(state.flakes.size() <= kMaxFlakes, "state holds " + std::to_string(state.flakes.size()) +
+                                                 " flakes, more than " + std::to_string(kMaxFlakes));
+  tick_ = state.tick;
+  landed_ = state.landed;
+  missed_ = state.missed;
+  flakes_ = std::move(state.flakes);
 }
 
 void FlakeSystem::step(SnowField& field) {

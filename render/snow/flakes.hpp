@@ -42,6 +42,12 @@ struct Flake {
   float phase = 0;  // of the flutter, radians
 };
 
+// What a checkpoint keeps of a flake system: the rest follows from its settings.
+struct FlakeState {
+  std::uint64_t tick = 0, landed = 0, missed = 0;
+  std::vector<Flake> flakes;  // in the order they are stepped: the deposits' order
+};
+
 class FlakeSystem {
  public:
   // Throws std::invalid_argument naming the value: non-finite or non-positive speeds,
@@ -62,6 +68,11 @@ class FlakeSystem {
   std::uint64_t landed() const { return landed_; }
   std::uint64_t missed() const { return missed_; }
   double lifetime_ticks() const { return lifetime_ticks_; }
+
+  // For a checkpoint: the state, and putting it back exactly. restore() throws
+  // std::invalid_argument for more than kMaxFlakes flakes.
+  FlakeState state() const { return {tick_, landed_, missed_, flakes_}; }
+  void restore(FlakeState state);
 
   // How many flake systems exist in this process: lets a test prove that a scene
   // without snowfall builds none.

@@ -89,4 +89,21 @@ void SnowField::settle() {
   }
 }
 
+std::vector<std::vector<bool>> SnowField::joins() const {
+  std::vector<std::vector<bool>> out;
+  for (const Kerb& kerb : kerbs_) out.push_back(kerb.joined);
+  return out;
+}
+
+void SnowField::restore(const std::vector<CoverState>& covers, const std::vector<std::vector<bool>>& joins) {
+  bool fits = covers.size() == covers_.size() && joins.size() == kerbs_.size();
+  for (std::size_t i = 0; fits && i < covers.size(); ++i) {
+    fits = covers[i].depth.size() == static_cast<std::size_t>(covers_[i]->columns()) * covers_[i]->rows() && covers[i].limit.size() == covers[i].depth.size();
+  }
+  for (std::size_t k = 0; fits && k < joins.size(); ++k) fits = joins[k].size() == kerbs_[k].joined.size();
+  if (!fits) throw std::invalid_argument("snow field: a state of another shape (covers, points or kerbs)");
+  for (std::size_t i = 0; i < covers.size(); ++i) covers_[i]->restore(covers[i]);
+  for (std::size_t k = 0; k < joins.size(); ++k) kerbs_[k].joined = joins[k];
+}
+
 }  // namespace aquapool::render::snow

@@ -5,6 +5,7 @@ add_executable(render_unit_tests
   droplet_physics_test.cpp
   droplet_simulation_test.cpp
   camera_test.cpp
+  checkpoint_test.cpp
   effect_registry_test.cpp
   fan_rotation_test.cpp
   image_test.cpp
