@@ -1,5 +1,5 @@
 add_library(aquapool_node
-  barrier_scheduler.cpp duration_window.cpp frame_scheduler.cpp frame_tap.cpp free_scheduler.cpp head_tracking.cpp
+  barrier_scheduler.cpp checkpoint_keeper.cpp duration_window.cpp frame_scheduler.cpp frame_tap.cpp free_scheduler.cpp head_tracking.cpp
   grid_keeper.cpp locked_grid.cpp locked_scheduler.cpp node_status.cpp render_node.cpp status_publisher.cpp sync_mode.cpp)
 target_link_libraries(aquapool_node PUBLIC aquapool_client aquapool_render aquapool_tracking PRIVATE spdlog::spdlog rt aquapool_warnings)
 

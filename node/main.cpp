@@ -86,6 +86,14 @@ int main(int argc, char** argv) {
   int extra_draw_ms = 0;
   app.add_option("--extra-draw-ms", extra_draw_ms, "added to every draw, as a slower machine would take (tests, benches)")
       ->check(CLI::Range(0, 10000))->capture_default_str();
+  std::string checkpoint_pool;
+  auto* checkpoint_pool_option = app.add_option(
+      "--checkpoint-pool", checkpoint_pool,
+      "stateful scenes (snow): pool of the checkpoint loaded on start and written (default: checkpoint.<scene name>; "
+      "\"\": none)");
+  app.add_option("--checkpoint-every", o.checkpoint_every,
+                 "stateful scenes: write a checkpoint every N ticks (0: never; give it to one node of a room)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{100'000'000}))->capture_default_str();
   app.add_option("--tap", o.tap, "frame tap (POSIX shared memory) name");
   app.add_option("--out", o.out_dir, "directory for PNG frames");
   app.add_option("--out-every", o.out_every, "write every n-th frame as PNG")->check(CLI::Range(1u, 1000000u))
@@ -120,6 +128,7 @@ int main(int argc, char** argv) {
     if (grid_count > 0) o.grid_count = grid_count;
     o.latency_budget = std::chrono::milliseconds(budget_ms);
     if (*status_slot_option) o.status_slot = status_slot;
+    if (*checkpoint_pool_option) o.checkpoint_pool = checkpoint_pool;
     if (*free_phase_option) {
       o.free_phase = std::chrono::nanoseconds(static_cast<std::int64_t>(free_phase_ms * 1e6));
     }

@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "node/barrier_scheduler.hpp"
+#include "node/checkpoint_keeper.hpp"
 #include "node/frame_tap.hpp"
 #include "node/duration_window.hpp"
 #include "node/grid_keeper.hpp"
@@ -232,6 +233,14 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     });
   }
   StateHistory* primary = pool_names.empty() ? nullptr : histories.at(pool_names.front()).get();
+  CheckpointKeeper checkpoints(client,
+                               {.pool = o.checkpoint_pool.value_or(default_checkpoint_pool(world.scene().name)),
+                                .every = o.checkpoint_every},
+                               world);
+  if (primary) {
+    const auto newest = primary->newest();
+    checkpoints.restore(world, newest ? newest->version : 0);
+  }
 
   auto first_pipe = display.pipe();
   // A window shows the frame; off screen, "presenting" is the time stamp in the tap.
@@ -316,6 +325,7 @@ std::uint64_t run_render_node(const NodeOptions& o, const std::atomic<bool>& sto
     }
     const std::int64_t draw_start = local_now_ns();
     world.step(input);
+    checkpoints.after_step(world);
     // Heads are predicted to when this frame is shown: its slot when it has one, else
     // one draw time from now.
     const std::int64_t present_server =

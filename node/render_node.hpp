@@ -48,6 +48,10 @@ struct NodeOptions {
   std::optional<std::uint32_t> status_slot;  // element of the node-status pool; default: display
   std::optional<std::chrono::nanoseconds> free_phase;  // free mode's start phase; default: random
   std::chrono::milliseconds extra_draw{0};  // added to every draw, as a slower machine would take
+  // Checkpoints of a stateful scene (node/checkpoint_keeper.hpp): the pool (unset: the
+  // scene's default, "": none) and the ticks between this node's writes (0: none).
+  std::optional<std::string> checkpoint_pool;
+  std::uint64_t checkpoint_every = 0;
   std::uint64_t frames = 0;                 // stop after this many (0: until stopped)
   double seconds = 0;                       // stop after this long (0: until stopped)
 };

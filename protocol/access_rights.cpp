@@ -25,7 +25,7 @@ bool RoleRights::can_allocate(std::string_view pool_name) const { return allocat
 
 AccessRights AccessRights::defaults() {
   const RoleRights everything{{"*"}, {"*"}, true};
-  return AccessRights({{"node", RoleRights{{"*"}, {std::string(kNodeStatusPool), std::string(kNodeGridPool)}, false}}, {"writer", everything}, {"admin", everything}});
+  return AccessRights({{"node", RoleRights{{"*"}, {std::string(kNodeStatusPool), std::string(kNodeGridPool), std::string(kCheckpointPools)}, false}}, {"writer", everything}, {"admin", everything}});
 }
 
 AccessRights::AccessRights(std::map<std::string, RoleRights, std::less<>> roles) : roles_(std::move(roles)) {}

@@ -15,6 +15,9 @@ namespace aquapool::protocol {
 // and where locked nodes keep their common grid (node/locked_grid.hpp).
 inline constexpr std::string_view kNodeStatusPool = "node-status";
 inline constexpr std::string_view kNodeGridPool = "node-grid";
+// Where one node of a room keeps the checkpoints of a stateful scene, for a node that
+// restarts to load (node/checkpoint_keeper.hpp): "checkpoint.<scene name>".
+inline constexpr std::string_view kCheckpointPools = "checkpoint.*";
 
 bool pattern_matches(std::string_view pattern, std::string_view pool_name);
 
@@ -33,7 +36,7 @@ struct RoleRights {
 class AccessRights {
  public:
   // node: read everything, write (and so create) the node-status and node-grid
-  // pools; writer and admin: read, write and allocate everything.
+  // pools and the checkpoint pools; writer and admin: read, write and allocate everything.
   static AccessRights defaults();
 
   explicit AccessRights(std::map<std::string, RoleRights, std::less<>> roles);

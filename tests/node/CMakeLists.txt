@@ -5,7 +5,8 @@ target_link_libraries(node_test PRIVATE aquapool_node aquapool_server aquapool_t
 gtest_discover_tests(node_test PROPERTIES LABELS "unit")
 
 # Real aquapoold and aquapool-node processes on 127.0.0.1.
-add_executable(node_integration_test barrier_integration_test.cpp window_integration_test.cpp)
+add_executable(node_integration_test barrier_integration_test.cpp checkpoint_integration_test.cpp
+               window_integration_test.cpp)
 target_link_libraries(node_integration_test
   PRIVATE aquapool_client aquapool_node aquapool_test_support PkgConfig::X11 GTest::gtest_main aquapool_warnings)
 target_compile_definitions(node_integration_test PRIVATE AQUAPOOL_NODE="$<TARGET_FILE:aquapool-node>"

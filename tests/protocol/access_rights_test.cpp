@@ -39,6 +39,9 @@ TEST(AccessRightsTest, DefaultRolesReadEverythingAndOnlyWritersWrite) {
   EXPECT_TRUE(node->can_write("node-status"));
   EXPECT_TRUE(node->can_allocate("node-status"));
   EXPECT_TRUE(node->can_write("node-grid"));
+  // And the checkpoints of a stateful scene, which one node of a room writes.
+  EXPECT_TRUE(node->can_allocate("checkpoint.snow"));
+  EXPECT_FALSE(node->can_write("checkpoints"));
   EXPECT_FALSE(node->allocate);
   for (const char* role : {"writer", "admin"}) {
     const RoleRights* r = rights.find(role);

@@ -1,5 +1,5 @@
 // Real OSMesa frames of the snow scene: two nodes at the same tick draw identical
-// frames, the street fills with snow as ticks pass, and a preset cover draws snow
+// frames, so does one started from a checkpoint, the street fills with snow as ticks pass, and a preset cover draws snow
 // without any snowfall.
 
 #include <gtest/gtest.h>
@@ -38,11 +38,15 @@ nlohmann::json quick_snow() {
   return scene;
 }
 
+Image draw(OffscreenContext& context, const World& world) {
+  const pools::ProjectorElement projector = projector_for_view(world.scene().view, kWidth, kHeight);
+  return render_frame(context, world, single_channel_pipe(kWidth, kHeight), {&projector, 1});
+}
+
 Image frame_at(OffscreenContext& context, const nlohmann::json& scene, std::uint64_t tick) {
   World world(parse_scene(scene));
   world.step({.tick = tick, .data = {}});
-  const pools::ProjectorElement projector = projector_for_view(world.scene().view, kWidth, kHeight);
-  return render_frame(context, world, single_channel_pipe(kWidth, kHeight), {&projector, 1});
+  return draw(context, world);
 }
 
 // Pixels brighter than anything of the bare street: snow.
@@ -53,6 +57,21 @@ std::size_t white_pixels(const Image& image) {
     if (b[i] > 200 && b[i + 1] > 200 && b[i + 2] > 200) ++count;
   }
   return count;
+}
+
+TEST(SnowGLTest, ANodeStartedFromACheckpointDrawsThePixelsOfOneThatSimulatedFromZero) {
+  auto context = create_offscreen_context(kWidth, kHeight);
+  World writer(parse_scene(quick_snow()));
+  writer.step({.tick = 2800, .data = {}});
+  const auto checkpoint = writer.save_checkpoint();
+
+  World restarted(parse_scene(quick_snow()));
+  restarted.restore_checkpoint(checkpoint);
+  restarted.step({.tick = 3000, .data = {}});
+  const Image from_checkpoint = draw(*context, restarted);
+  const Image from_zero = frame_at(*context, quick_snow(), 3000);
+  EXPECT_GT(white_pixels(from_zero), 1000u);  // there is snow to get wrong
+  EXPECT_TRUE(from_checkpoint.bytes() == from_zero.bytes());
 }
 
 TEST(SnowGLTest, TwoNodesAtTheSameTickDrawIdenticalFrames) {
