@@ -20,6 +20,7 @@
 #include "bench/faults/fault_bench.hpp"
 #include "bench/faults/journal_bench.hpp"
 #include "bench/faults/rejoin_bench.hpp"
+#include "bench/faults/snow_rejoin_bench.hpp"
 #include "bench/faults/soak_bench.hpp"
 #include "bench/harness/child_process.hpp"
 #include "bench/harness/command.hpp"
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
       faults::add_soak_command(app),
       faults::add_badclients_command(app),
       faults::add_rejoin_command(app),
+      faults::add_snow_rejoin_command(app),
       compare::add_compare_command(app),
       dds::add_ddssync_command(app),
       dds::add_ddsdepth_command(app),

@@ -1,4 +1,4 @@
-# faults, soak, badclients, rejoin, journal: what survives network faults, bad clients,
+# faults, soak, badclients, rejoin, snow-rejoin, journal: what survives network faults, bad clients,
 # lost nodes, hours of churn and a restart.
 add_library(aquapool_bench_faults
   bad_client_bench.cpp
@@ -7,6 +7,7 @@ add_library(aquapool_bench_faults
   fault_run.cpp
   journal_bench.cpp
   rejoin_bench.cpp
+  snow_rejoin_bench.cpp
   soak_bench.cpp
 )
 target_link_libraries(aquapool_bench_faults PUBLIC aquapool_bench_harness aquapool_relay
