@@ -96,17 +96,12 @@ void CheckpointKeeper::after_step(const render::World& world) {
   const double save_ms = ms_since(start);
   {
     std::lock_guard lock(mutex_);
-    costs_.save_ms_max = std::max(costs_.save_ms_max, save_ms);
+    save_ms_max_ = std::max(save_ms_max_, save_ms);
     pending_ = std::move(bytes);
     pending_tick_ = tick;
   }
   wake_.notify_all();
   spdlog::debug("node: checkpoint of tick {} serialised in {:.2f} ms on the frame loop", tick, save_ms);
-}
-
-CheckpointCosts CheckpointKeeper::costs() const {
-  std::lock_guard lock(mutex_);
-  return costs_;
 }
 
 void CheckpointKeeper::write_loop() {
@@ -127,8 +122,6 @@ void CheckpointKeeper::send(const std::vector<std::byte>& bytes, std::uint64_t t
   const auto start = Clock::now();
   const auto skip = [&](const std::string& why) {
     spdlog::warn("node: checkpoint of tick {} not written to '{}': {}", tick, settings_.pool, why);
-    std::lock_guard lock(mutex_);
-    ++costs_.skipped;
   };
   try {
     if (!handle_) {
@@ -157,11 +150,9 @@ void CheckpointKeeper::send(const std::vector<std::byte>& bytes, std::uint64_t t
   }
   const double send_ms = ms_since(start);
   std::lock_guard lock(mutex_);
-  ++costs_.written;
-  costs_.send_ms_max = std::max(costs_.send_ms_max, send_ms);
   spdlog::info("node: checkpoint of tick {} written to '{}' ({} bytes, sent in {:.1f} ms beside the frame loop; "
                "serialising took at most {:.2f} ms on it)",
-               tick, settings_.pool, bytes.size(), send_ms, costs_.save_ms_max);
+               tick, settings_.pool, bytes.size(), send_ms, save_ms_max_);
 }
 
 }  // namespace aquapool::node

@@ -30,14 +30,6 @@ struct CheckpointSettings {
 // the default node role write them (protocol/access_rights.hpp).
 std::string default_checkpoint_pool(const std::string& scene_name);
 
-// What writing has cost so far.
-struct CheckpointCosts {
-  std::uint64_t written = 0;   // checkpoints the server acknowledged
-  std::uint64_t skipped = 0;   // not written: too big for the pool, or the server refused
-  double save_ms_max = 0;      // serialising, on the frame loop
-  double send_ms_max = 0;      // writing to the server, on this class's thread
-};
-
 class CheckpointKeeper {
  public:
   CheckpointKeeper(client::Client& client, CheckpointSettings settings, const render::World& world);
@@ -54,20 +46,18 @@ class CheckpointKeeper {
   // multiple of `every` (and on the first call) and hands the bytes to the thread.
   void after_step(const render::World& world);
 
-  CheckpointCosts costs() const;
-
  private:
   client::Client& client_;
   const CheckpointSettings settings_;
   const bool stateful_;
   std::optional<std::uint64_t> last_saved_tick_;
 
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<std::vector<std::byte>> pending_;  // the newest only: an older one is dropped
   std::uint64_t pending_tick_ = 0;
   bool stopping_ = false;
-  CheckpointCosts costs_;
+  double save_ms_max_ = 0;  // the longest serialisation on the frame loop, for the log
   std::optional<client::PoolHandle> handle_;  // the writer thread's
   std::thread writer_;
 

@@ -102,10 +102,9 @@ class SnowCover {
   void set_limit(std::size_t point, float limit);
   void set_depth(std::size_t point, float depth);
   float max_depth() const { return max_depth_; }
-  // What a checkpoint keeps of this cover, and putting it back exactly (no clamping:
-  // the values came from a cover of the same shape). restore() throws
-  // std::invalid_argument for another point count; the caller checks the values.
-  CoverState state() const { return {depth_, limit_}; }
+  // For a checkpoint (snow_state.hpp): putting a state back exactly, with no clamping
+  // (snow_state.cpp checked the values against this cover). Throws
+  // std::invalid_argument for another point count.
   void restore(const CoverState& state);
 
   // The snow's top surface, for triangulation and normals.

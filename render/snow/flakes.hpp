@@ -69,9 +69,8 @@ class FlakeSystem {
   std::uint64_t missed() const { return missed_; }
   double lifetime_ticks() const { return lifetime_ticks_; }
 
-  // For a checkpoint: the state, and putting it back exactly. restore() throws
+  // For a checkpoint (snow_state.hpp): putting a state back exactly. Throws
   // std::invalid_argument for more than kMaxFlakes flakes.
-  FlakeState state() const { return {tick_, landed_, missed_, flakes_}; }
   void restore(FlakeState state);
 
   // How many flake systems exist in this process: lets a test prove that a scene

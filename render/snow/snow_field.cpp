@@ -89,12 +89,6 @@ void SnowField::settle() {
   }
 }
 
-std::vector<std::vector<bool>> SnowField::joins() const {
-  std::vector<std::vector<bool>> out;
-  for (const Kerb& kerb : kerbs_) out.push_back(kerb.joined);
-  return out;
-}
-
 void SnowField::restore(const std::vector<CoverState>& covers, const std::vector<std::vector<bool>>& joins) {
   bool fits = covers.size() == covers_.size() && joins.size() == kerbs_.size();
   for (std::size_t i = 0; fits && i < covers.size(); ++i) {

@@ -51,10 +51,9 @@ class SnowField {
   std::size_t kerb_low_point(std::size_t kerb, std::size_t k) const { return kerbs_[kerb].low_points[k]; }
   std::size_t kerb_high_point(std::size_t kerb, std::size_t k) const { return kerbs_[kerb].high_points[k]; }
 
-  // For a checkpoint: every kerb's joined flags, and putting covers and joins back.
-  // restore() throws std::invalid_argument for another count of covers, kerbs or
-  // kerb points, before changing anything.
-  std::vector<std::vector<bool>> joins() const;
+  // For a checkpoint (snow_state.hpp): putting covers and kerb joins back. Throws
+  // std::invalid_argument for another count of covers, points, kerbs or kerb points,
+  // before changing anything.
   void restore(const std::vector<CoverState>& covers, const std::vector<std::vector<bool>>& joins);
 
  private:
