@@ -68,6 +68,9 @@ RoomPlan plan_room(const RoomConfig& room, const PlanOptions& options) {
     auto rest = node_args(room, display.pipe);
     rest.insert(rest.end(), {"--sync", room.sync});
     if (room.sync == "barrier") rest.insert(rest.end(), {"--barrier-members", std::to_string(room.displays.size())});
+    // One node keeps a stateful scene's checkpoint (snow: docs/SNOW.md), so that any
+    // node restarted late replays only from there; a scene without one writes none.
+    if (display.pipe == 0) rest.insert(rest.end(), {"--checkpoint-every", std::to_string(kCheckpointEveryTicks)});
     plan.processes.push_back(
         {display.name, display.host, ProcessKind::Node, with_transport({"aquapool-node"}, rest), {}, display.pipe});
   }

@@ -50,6 +50,9 @@ struct RoomPlan {
 inline constexpr const char* kFilesVariable = "${FILES}";
 inline constexpr const char* kTokenFileVariable = "${TOKEN_FILE}";
 
+// The first display's node writes a stateful scene's checkpoint this often (ticks).
+inline constexpr std::uint64_t kCheckpointEveryTicks = 1800;
+
 // Throws RoomConfigError naming the field when a path option is not absolute (another
 // host would resolve it against another folder).
 RoomPlan plan_room(const RoomConfig& room, const PlanOptions& options);

@@ -72,6 +72,9 @@ TEST(RoomPlanTest, EachDisplaysNodeRunsOnItsHostAndReachesTheServer) {
   EXPECT_TRUE(has_pair(left.argv, "--scene", std::string(AQUAPOOL_SOURCE_DIR) + "/scenes/fan.json"));
   EXPECT_EQ(p.processes[3].host, "control");
   EXPECT_TRUE(has_pair(p.processes[3].argv, "--display", "1"));
+  // The first display's node alone keeps a stateful scene's checkpoint.
+  EXPECT_TRUE(has_pair(left.argv, "--checkpoint-every", "1800"));
+  EXPECT_EQ(std::count(p.processes[3].argv.begin(), p.processes[3].argv.end(), "--checkpoint-every"), 0);
 }
 
 TEST(RoomPlanTest, AHeadTrackedRoomRunsTheTrackerOnTheRoomFile) {
