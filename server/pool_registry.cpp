@@ -172,10 +172,15 @@ Result<protocol::WriteAck> PoolRegistry::commit(const protocol::WriteBatch& batc
   }
   const std::uint64_t version = e->pool.commit(batch.ranges, commit_time_ns, batch.present_at_ns);
   e->history.record(version, batch.ranges);
-
-  CommitUpdate update(e->pool, batch.ranges);
-  for (Subscriber* s : e->subscribers) s->on_commit(update);
   return protocol::WriteAck{batch.pool_id, version, commit_time_ns};
+}
+
+void PoolRegistry::publish(CommitUpdate& update, const Subscriber* except) {
+  Entry* e = entry(update.pool().info().pool_id);
+  if (e == nullptr) return;
+  for (Subscriber* s : e->subscribers) {
+    if (s != except) s->on_commit(update);
+  }
 }
 
 std::optional<protocol::Resumed> PoolRegistry::resume(const protocol::Resume& request) const {

@@ -88,9 +88,13 @@ class PoolRegistry {
   const pools::Pool* find(std::uint32_t pool_id) const;
   std::vector<protocol::PoolInfo> list() const;
 
-  // Validates and commits the batch as one version, then hands the update to every
-  // subscriber of the pool. Returns the ack or the validation error.
+  // Validates, records (CommitLog) and applies the batch as one version. Returns the
+  // ack or the error; nobody is told yet, so the caller can acknowledge before it
+  // publishes, as Redis replies to the publisher before it fans out.
   Result<protocol::WriteAck> commit(const protocol::WriteBatch& batch, std::int64_t commit_time_ns);
+  // Hands the update of the commit just made (`update`, of that pool and batch) to
+  // every subscriber of its pool but `except`, which the caller served itself.
+  void publish(CommitUpdate& update, const Subscriber* except = nullptr);
 
   // What a subscriber resuming from `request.held_version` starts with: the changes
   // since then, or a full snapshot when this registry's history does not reach back

@@ -302,7 +302,13 @@ void Session::on_write_batch(std::uint32_t request_id, const protocol::WriteBatc
     return send_error(request_id, error->code, std::move(error->message));
   }
   ++context_.metrics.commits;
+  // The commit is journaled; acknowledge before fanning out, so the writer does not
+  // wait for every subscriber's send. A writer subscribed to its own pool still gets
+  // its update before the ack (on_commit does nothing if it is not subscribed).
+  CommitUpdate update(*pool, request.ranges);
+  on_commit(update);
   send(request_id, std::get<protocol::WriteAck>(result));
+  context_.pools.publish(update, this);
 }
 
 void Session::on_stats(std::uint32_t request_id) {

@@ -21,6 +21,17 @@ protocol::PoolInfo allocated(PoolRegistry& registry, const protocol::Allocate& r
   return std::get<protocol::PoolInfo>(result);
 }
 
+// Commits and publishes to everyone, as a session does for a writer that is not subscribed.
+Result<protocol::WriteAck> commit_and_publish(PoolRegistry& registry, const protocol::WriteBatch& batch,
+                                              std::int64_t commit_time_ns) {
+  auto result = registry.commit(batch, commit_time_ns);
+  if (std::holds_alternative<protocol::WriteAck>(result)) {
+    CommitUpdate update(*registry.find(batch.pool_id), batch.ranges);
+    registry.publish(update);
+  }
+  return result;
+}
+
 ErrorCode error_of(const Result<protocol::PoolInfo>& result) {
   return std::holds_alternative<protocol::Error>(result) ? std::get<protocol::Error>(result).code : ErrorCode::Internal;
 }
@@ -60,7 +71,7 @@ TEST(PoolRegistryTest, CommitFansOutOneSharedEncodingToSubscribersOfThatPoolOnly
   registry.subscribe(b.pool_id, other);
   EXPECT_EQ(registry.subscriber_count(a.pool_id), 2u);
 
-  auto result = registry.commit({a.pool_id, 0, {range(3, 2, 8, std::byte{7})}}, 1234);
+  auto result = commit_and_publish(registry, {a.pool_id, 0, {range(3, 2, 8, std::byte{7})}}, 1234);
   ASSERT_TRUE(std::holds_alternative<protocol::WriteAck>(result));
   EXPECT_EQ(std::get<protocol::WriteAck>(result).version, 1u);
   ASSERT_EQ(s1.frames.size(), 1u);
@@ -80,12 +91,33 @@ TEST(PoolRegistryTest, CommitFansOutOneSharedEncodingToSubscribersOfThatPoolOnly
   EXPECT_EQ(update.ranges[0].count, 2u);
 }
 
+// The session acknowledges between commit and publish: committing tells nobody,
+// and the writer, which served itself first, is skipped by publish.
+TEST(PoolRegistryTest, CommitTellsNobodyAndPublishSkipsTheWriter) {
+  PoolRegistry registry(protocol::kDefaultMaxMessageSize);
+  const auto a = allocated(registry, {"a", protocol::PoolKind::Data, 4, 4});
+  RecordingSubscriber writer, other;
+  registry.subscribe(a.pool_id, writer);
+  registry.subscribe(a.pool_id, other);
+  const protocol::WriteBatch batch{a.pool_id, 0, {range(1, 1, 4, std::byte{3})}};
+  ASSERT_TRUE(std::holds_alternative<protocol::WriteAck>(registry.commit(batch, 1)));
+  EXPECT_EQ(registry.find(a.pool_id)->version(), 1u);
+  EXPECT_TRUE(writer.frames.empty());
+  EXPECT_TRUE(other.frames.empty());
+
+  CommitUpdate update(*registry.find(a.pool_id), batch.ranges);
+  registry.publish(update, &writer);
+  EXPECT_TRUE(writer.frames.empty());
+  ASSERT_EQ(other.frames.size(), 1u);
+  EXPECT_EQ(std::get<protocol::Update>(protocol::decode_exact(*other.frames[0]).envelope.message).version, 1u);
+}
+
 TEST(PoolRegistryTest, OverlappingRangesTravelOnceWithTheFinalValues) {
   PoolRegistry registry(protocol::kDefaultMaxMessageSize);
   const auto a = allocated(registry, {"a", protocol::PoolKind::Data, 8, 4});
   RecordingSubscriber s;
   registry.subscribe(a.pool_id, s);
-  registry.commit({a.pool_id, 0, {range(0, 3, 4, std::byte{1}), range(2, 2, 4, std::byte{2})}}, 1);
+  commit_and_publish(registry, {a.pool_id, 0, {range(0, 3, 4, std::byte{1}), range(2, 2, 4, std::byte{2})}}, 1);
   ASSERT_EQ(s.frames.size(), 1u);
   const auto update = std::get<protocol::Update>(protocol::decode_exact(*s.frames[0]).envelope.message);
   ASSERT_EQ(update.ranges.size(), 1u);
@@ -114,7 +146,7 @@ TEST(PoolRegistryTest, UnsubscribedSubscribersHearNothing) {
   RecordingSubscriber s;
   registry.subscribe(a.pool_id, s);
   registry.unsubscribe_all(s);
-  registry.commit({a.pool_id, 0, {range(0, 1, 4, std::byte{1})}}, 1);
+  commit_and_publish(registry, {a.pool_id, 0, {range(0, 1, 4, std::byte{1})}}, 1);
   EXPECT_TRUE(s.frames.empty());
 }
 

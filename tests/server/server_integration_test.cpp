@@ -253,6 +253,31 @@ TEST(ServerIntegrationTest, SubscribeGivesASnapshotThenUpdatesWithIncreasingVers
   EXPECT_LE(times.t2, times.t3);
 }
 
+// The ack goes out before the fan-out to others, but a writer subscribed to its
+// own pool still reads its update first, then the ack: it never sees an ack for a
+// version its replica does not hold yet.
+TEST(ServerIntegrationTest, AWriterSubscribedToItsOwnPoolGetsItsUpdateBeforeTheAck) {
+  ServerProcess server;
+  auto writer = connect_as(server.port(), "", "writer");
+  const auto info = allocate(*writer, "scene", 8, 16);
+  ASSERT_TRUE(std::holds_alternative<protocol::Snapshot>(writer->call(protocol::Subscribe{info.pool_id})));
+  auto node = connect_as(server.port(), "", "node");
+  ASSERT_TRUE(std::holds_alternative<protocol::Snapshot>(node->call(protocol::Subscribe{info.pool_id})));
+
+  for (std::uint32_t i = 1; i <= 20; ++i) {
+    writer->send(100 + i, batch(info.pool_id, i % 8, 16, static_cast<std::byte>(i)));
+    const auto update = writer->receive();
+    EXPECT_EQ(update.request_id, 0u);
+    EXPECT_EQ(std::get<protocol::Update>(update.message).version, i);
+    const auto ack = writer->receive();
+    EXPECT_EQ(ack.request_id, 100 + i);
+    EXPECT_EQ(std::get<protocol::WriteAck>(ack.message).version, i);
+  }
+  std::uint64_t last = 0;
+  while (last < 20) last = std::get<protocol::Update>(node->receive().message).version;
+  EXPECT_EQ(last, 20u);
+}
+
 TEST(ServerIntegrationTest, ASubscriberThatStopsReadingDelaysNobody) {
   ServerProcess server({.extra_args = {"--write-timeout-ms", "1000"}});
   constexpr std::uint32_t kElementSize = 10 * 1024;
