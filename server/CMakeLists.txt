@@ -19,6 +19,7 @@ add_library(aquapool_server
   server.cpp
   session.cpp
   session_manager.cpp
+  timeout_sweep.cpp
   token_file.cpp
 )
 target_link_libraries(aquapool_server

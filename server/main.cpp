@@ -90,7 +90,9 @@ int run(int argc, char** argv) {
   const ServerConfig config = config_file.empty() ? ServerConfig{} : load_config(config_file, options.max_message_size);
   options.server_name = config.server_name;
 
-  boost::asio::io_context io;  // run by this one thread only, see server/server.hpp
+  // Run by this one thread only (server/server.hpp); the hint lets Asio skip the
+  // wake-ups it would owe other threads.
+  boost::asio::io_context io(1);
   Server server(io, options, config);
   // Stop signals are caught before anyone is told the server is there: a caller that
   // reads the port file (or systemd its READY=1) and stops it at once gets a clean stop.

@@ -39,7 +39,8 @@ Server::Server(asio::io_context& io, ServerOptions options, const ServerConfig& 
                   if (Session* session = sessions_.find(member)) session->send_barrier_release(release);
                 }),
       context_{options_, authenticator_, rights_, pools_, barriers_, sessions_, metrics_},
-      listener_(io, listen_endpoint(options_, authenticator_.has_token()), context_) {
+      listener_(io, listen_endpoint(options_, authenticator_.has_token()), context_),
+      sweep_(io, sessions_, sweep_period(options_)) {
   if (!options_.journal_dir.empty()) {
     journal_ = std::make_unique<Journal>(io, options_, metrics_);
     journal_->restore(pools_);
@@ -53,6 +54,7 @@ Server::Server(asio::io_context& io, ServerOptions options, const ServerConfig& 
     }
   }
   if (options_.metrics_port) metrics_http_ = std::make_unique<MetricsHttp>(io, *options_.metrics_port, metrics_);
+  sweep_.start();
   listener_.start();
   spdlog::info("aquapoold listening on {}:{} ({} pools declared, {})", options_.listen_address, port(),
                config.pools.size(), authenticator_.has_token() ? "token required" : "no token, loopback only");
@@ -61,6 +63,7 @@ Server::Server(asio::io_context& io, ServerOptions options, const ServerConfig& 
 void Server::stop() {
   spdlog::info("stopping: closing {} sessions", sessions_.size());
   listener_.stop();
+  sweep_.stop();
   barriers_.stop();
   sessions_.stop_all();
   if (metrics_http_) metrics_http_->stop();

@@ -19,6 +19,7 @@
 #include "server/server_config.hpp"
 #include "server/server_context.hpp"
 #include "server/session_manager.hpp"
+#include "server/timeout_sweep.hpp"
 
 namespace aquapool::server {
 
@@ -48,6 +49,7 @@ class Server {
   BarrierService barriers_;
   ServerContext context_;
   Listener listener_;
+  TimeoutSweep sweep_;
   std::unique_ptr<Journal> journal_;
   std::unique_ptr<MetricsHttp> metrics_http_;
 };

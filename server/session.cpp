@@ -1,5 +1,6 @@
 #include "server/session.hpp"
 
+#include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
 #include <cstring>
 #include <spdlog/spdlog.h>
@@ -31,6 +32,8 @@ constexpr std::size_t kMaxQueuedMessages = 2;  // of the max message size
 constexpr std::chrono::milliseconds kLinger{2000};
 constexpr std::size_t kMaxErrorText = 1024;
 
+std::int64_t ns(std::chrono::milliseconds ms) { return std::chrono::nanoseconds(ms).count(); }
+
 std::string type_name(const protocol::Message& message) {
   return std::string(protocol::message_type_name(protocol::type_of(message)));
 }
@@ -38,12 +41,7 @@ std::string type_name(const protocol::Message& message) {
 }  // namespace
 
 Session::Session(asio::ip::tcp::socket socket, ServerContext& context, std::uint64_t id)
-    : socket_(std::move(socket)),
-      context_(context),
-      id_(id),
-      handshake_timer_(socket_.get_executor()),
-      idle_timer_(socket_.get_executor()),
-      write_timer_(socket_.get_executor()) {
+    : socket_(std::move(socket)), context_(context), id_(id) {
   boost::system::error_code ec;
   const auto endpoint = socket_.remote_endpoint(ec);
   peer_ = ec ? std::string("(unknown peer)") : endpoint.address().to_string() + ":" + std::to_string(endpoint.port());
@@ -53,8 +51,12 @@ void Session::start() {
   ++context_.metrics.connections_open;
   spdlog::info("session {} opened from {}", id_, peer_);
   server_nonce_ = Authenticator::fresh_nonce();
+  // Sync sends (send_now) must return would_block rather than wait.
+  boost::system::error_code ec;
+  socket_.non_blocking(true, ec);
+  if (ec) return fail_later(ec, "making the socket non-blocking");
+  handshake_deadline_ns_ = protocol::steady_now_ns() + ns(context_.options.handshake_timeout);
   send(0, protocol::Challenge{server_nonce_, context_.options.server_name});
-  arm(handshake_timer_, context_.options.handshake_timeout, &Session::on_handshake_timeout);
   do_read();
 }
 
@@ -63,7 +65,7 @@ void Session::start() {
 void Session::do_read() {
   if (in_.size() < in_end_ + kReadChunk) in_.resize(in_end_ + kReadChunk);
   reading_ = true;
-  if (state_ != State::Closing) arm(idle_timer_, context_.options.idle_timeout, &Session::on_idle_timeout);
+  read_since_ns_ = protocol::steady_now_ns();
   socket_.async_read_some(asio::buffer(in_.data() + in_end_, in_.size() - in_end_),
                           [self = shared_from_this()](const boost::system::error_code& ec, std::size_t bytes) {
                             self->on_read(ec, bytes);
@@ -73,7 +75,6 @@ void Session::do_read() {
 void Session::on_read(const boost::system::error_code& ec, std::size_t bytes) {
   reading_ = false;
   if (state_ == State::Stopped) return;
-  disarm(idle_timer_);
   if (state_ == State::Closing) {
     // Only draining what the peer still sends, so that closing does not reset.
     if (ec) {
@@ -165,7 +166,7 @@ void Session::handle_handshake(std::uint32_t request_id, const protocol::Handsha
     return;
   }
   state_ = State::Ready;
-  disarm(handshake_timer_);
+  handshake_deadline_ns_ = 0;
   spdlog::info("session {} ({}) authenticated", id_, who());
   send(request_id,
        protocol::Welcome{id_, context_.authenticator.welcome_proof(handshake.client_nonce, server_nonce_)});
@@ -357,8 +358,7 @@ void Session::begin_close(std::string reason) {
   if (state_ == State::Closing || state_ == State::Stopped) return;
   state_ = State::Closing;
   close_reason_ = std::move(reason);
-  disarm(handshake_timer_);
-  disarm(idle_timer_);
+  handshake_deadline_ns_ = 0;
   context_.pools.unsubscribe_all(*this);
   dirty_.clear();
   if (!writing_) finish_close();
@@ -376,31 +376,49 @@ void Session::queue(Outgoing outgoing) {
 }
 
 void Session::do_write() {
-  SharedBytes frame;
-  if (!replies_.empty()) {
-    Outgoing next = std::move(replies_.front());
-    replies_.pop_front();
-    if (next.frame) queued_bytes_ -= next.frame->size();
-    if (next.pong) {
-      std::get<protocol::ClockPong>(next.pong->message).t3 = protocol::steady_now_ns();
-      next.frame = std::make_shared<const protocol::Bytes>(protocol::encode(*next.pong));
-    }
-    frame = std::move(next.frame);
-  } else {
-    frame = take_dirty_update();
+  writing_ = true;  // on_commit marks dirty sets while the loop below runs (no re-entry)
+  while (SharedBytes frame = next_frame()) {
+    if (!send_now(std::move(frame))) return;
   }
-  if (!frame) {
-    writing_ = false;
-    if (state_ == State::Closing) finish_close();
-    return;
-  }
-  start_write(std::move(frame));
+  writing_ = false;
+  if (state_ == State::Closing) finish_close();
 }
 
-void Session::start_write(SharedBytes frame) {
+SharedBytes Session::next_frame() {
+  if (replies_.empty()) return take_dirty_update();
+  Outgoing next = std::move(replies_.front());
+  replies_.pop_front();
+  if (next.frame) queued_bytes_ -= next.frame->size();
+  if (next.pong) {
+    std::get<protocol::ClockPong>(next.pong->message).t3 = protocol::steady_now_ns();
+    next.frame = std::make_shared<const protocol::Bytes>(protocol::encode(*next.pong));
+  }
+  return std::move(next.frame);
+}
+
+bool Session::send_now(SharedBytes frame) {
   writing_ = true;
-  arm(write_timer_, context_.options.write_timeout, &Session::on_write_timeout);
-  const auto buffer = asio::buffer(*frame);
+  boost::system::error_code ec;
+  std::size_t sent = socket_.send(asio::buffer(*frame), 0, ec);
+  if (ec == asio::error::would_block || ec == asio::error::try_again) {
+    ec = {};
+    sent = 0;
+  }
+  if (ec) {
+    fail_later(ec, "write");
+    return false;
+  }
+  context_.metrics.bytes_out += sent;
+  if (sent == frame->size()) return true;
+  // A short write: the rest waits for the socket, and later updates coalesce in the
+  // dirty sets until it is out.
+  start_async_write(std::move(frame), sent);
+  return false;
+}
+
+void Session::start_async_write(SharedBytes frame, std::size_t offset) {
+  write_since_ns_ = protocol::steady_now_ns();
+  const auto buffer = asio::buffer(*frame) + offset;
   asio::async_write(socket_, buffer,
                     [self = shared_from_this(), frame = std::move(frame)](const boost::system::error_code& ec,
                                                                           std::size_t bytes) {
@@ -409,8 +427,8 @@ void Session::start_write(SharedBytes frame) {
 }
 
 void Session::on_write(const boost::system::error_code& ec, std::size_t bytes) {
+  write_since_ns_ = 0;
   if (state_ == State::Stopped) return;
-  disarm(write_timer_);
   if (ec) {
     fail(ec, "write");
     return;
@@ -429,7 +447,7 @@ void Session::on_commit(CommitUpdate& update) {
   if (it == dirty_.end()) return;
   if (!writing_) {
     ++context_.metrics.updates_shared;
-    start_write(update.frame());
+    if (send_now(update.frame())) writing_ = false;
   } else {
     it->second.mark(update.ranges());
   }
@@ -464,7 +482,7 @@ void Session::finish_close() {
     stop(close_reason_);
     return;
   }
-  arm(write_timer_, kLinger, &Session::on_linger_timeout);
+  linger_deadline_ns_ = protocol::steady_now_ns() + ns(kLinger);
   if (!reading_) {
     in_end_ = 0;
     do_read();
@@ -473,17 +491,18 @@ void Session::finish_close() {
 
 // --- timers and failures --------------------------------------------------------
 
-void Session::arm(asio::steady_timer& timer, std::chrono::milliseconds after, void (Session::*on_expiry)()) {
-  timer.expires_after(after);
-  timer.async_wait([self = shared_from_this(), &timer, on_expiry](const boost::system::error_code& ec) {
-    if (ec || self->state_ == State::Stopped) return;
-    // A wait that completed just before the timer was re-armed or disarmed is stale.
-    if (timer.expiry() > asio::steady_timer::clock_type::now()) return;
-    ((*self).*on_expiry)();
-  });
+void Session::check_timeouts(std::int64_t now_ns) {
+  if (state_ == State::Stopped) return;
+  if (linger_deadline_ns_ != 0 && now_ns >= linger_deadline_ns_) return on_linger_timeout();
+  if (write_since_ns_ != 0 && now_ns - write_since_ns_ >= ns(context_.options.write_timeout)) {
+    return on_write_timeout();
+  }
+  if (handshake_deadline_ns_ != 0 && now_ns >= handshake_deadline_ns_) return on_handshake_timeout();
+  // A paused reader (reply queue full) is waiting for its own writes, not idle.
+  if (state_ != State::Closing && reading_ && now_ns - read_since_ns_ >= ns(context_.options.idle_timeout)) {
+    on_idle_timeout();
+  }
 }
-
-void Session::disarm(asio::steady_timer& timer) { timer.expires_at(asio::steady_timer::time_point::max()); }
 
 void Session::on_handshake_timeout() {
   context_.metrics.count_breach("handshake_timeout_ms");
@@ -517,14 +536,18 @@ void Session::fail(const boost::system::error_code& ec, std::string_view what) {
   }
 }
 
+void Session::fail_later(const boost::system::error_code& ec, std::string_view what) {
+  writing_ = true;  // nothing more is sent; updates until then only mark dirty sets
+  asio::post(socket_.get_executor(), [self = shared_from_this(), ec, what = std::string(what)] {
+    if (self->state_ != State::Stopped) self->fail(ec, what);
+  });
+}
+
 void Session::stop(std::string_view reason) {
   if (state_ == State::Stopped) return;
   const auto self = shared_from_this();  // the manager's reference goes below
   state_ = State::Stopped;
   boost::system::error_code ec;
-  handshake_timer_.cancel();
-  idle_timer_.cancel();
-  write_timer_.cancel();
   socket_.close(ec);
   context_.pools.unsubscribe_all(*this);
   dirty_.clear();

@@ -1,18 +1,25 @@
 #pragma once
 // One client connection, shaped like the Asio HTTP server example: do_read/on_read
-// and do_write/on_write pairs, one failure sink, a timeout on every wait.
+// and do_write/on_write pairs, one failure sink, a deadline on every wait.
 //
-// Output is one message in flight at a time. Replies wait in a short queue (while it
+// Output goes out the way Redis writes to a client: while nothing is in flight, a
+// message is sent at once with one non-blocking send; only the rest of a short
+// write waits for the socket in an asynchronous write, and it is the one message in
+// flight. Replies wait in a short queue (while it
 // is full the session stops reading, so a client that never reads cannot grow it);
 // pool updates for a busy connection are not queued at all but marked in that
 // pool's DirtySet and sent as one coalesced Update when the connection drains. So a
 // session holds at most one in-flight message, a few replies and one bit per
 // subscribed element, however slow its peer is, and never delays anyone else.
 //
+// Nothing here arms a timer: the waits' deadlines are checked by one periodic sweep
+// over all sessions (check_timeouts, driven by server/timeout_sweep.hpp), so a read
+// or a write costs no timer-heap work or timerfd call.
+//
 // All methods run on the server's one I/O thread.
 
 #include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/steady_timer.hpp>
+#include <boost/system/error_code.hpp>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -45,6 +52,9 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
 
   void send_barrier_release(const protocol::BarrierRelease& release);
   void on_commit(CommitUpdate& update) override;
+  // Acts on the wait that passed its deadline by `now_ns` (steady clock): handshake,
+  // idle input, a write in flight, or the linger of a closing connection.
+  void check_timeouts(std::int64_t now_ns);
 
  private:
   enum class State { AwaitingHandshake, Ready, Closing, Stopped };
@@ -83,20 +93,27 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   void begin_close(std::string reason);
   bool replies_full() const;
   void queue(Outgoing outgoing);
+  // Sends what is queued until the socket would block; the rest goes asynchronously.
   void do_write();
-  void start_write(SharedBytes frame);
+  SharedBytes next_frame();
+  // Sends the frame now; false when (the rest of) it is left in flight, or the send
+  // failed, which is handled after the caller returns (see fail_later).
+  bool send_now(SharedBytes frame);
+  void start_async_write(SharedBytes frame, std::size_t offset);
   void on_write(const boost::system::error_code& ec, std::size_t bytes);
   SharedBytes take_dirty_update();
   void finish_close();
 
-  void arm(boost::asio::steady_timer& timer, std::chrono::milliseconds after, void (Session::*on_expiry)());
-  static void disarm(boost::asio::steady_timer& timer);
   void on_handshake_timeout();
   void on_idle_timeout();
   void on_write_timeout();
   void on_linger_timeout();
 
   void fail(const boost::system::error_code& ec, std::string_view what);
+  // fail(), from a handler of its own: a send fails inside on_commit (while the
+  // registry walks its subscribers) or inside the input loop, where stopping now
+  // would pull the session from under its caller.
+  void fail_later(const boost::system::error_code& ec, std::string_view what);
   std::string who() const;
 
   boost::asio::ip::tcp::socket socket_;
@@ -117,6 +134,7 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   bool reading_ = false;
   bool input_paused_ = false;  // reply queue full: resumes when a write completes
   std::int64_t last_read_ns_ = 0;
+  std::int64_t read_since_ns_ = 0;  // when the read in progress began (idle timeout)
 
   std::deque<Outgoing> replies_;
   std::size_t queued_bytes_ = 0;
@@ -125,9 +143,10 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
   bool writing_ = false;  // invariant: when false, replies_ and every dirty set are empty
   bool lingering_ = false;
 
-  boost::asio::steady_timer handshake_timer_;
-  boost::asio::steady_timer idle_timer_;
-  boost::asio::steady_timer write_timer_;
+  // Deadlines and start times on the steady clock (ns); 0 is none.
+  std::int64_t handshake_deadline_ns_ = 0;
+  std::int64_t write_since_ns_ = 0;  // an asynchronous write is in flight since then
+  std::int64_t linger_deadline_ns_ = 0;
 };
 
 }  // namespace aquapool::server

@@ -17,6 +17,8 @@ class SessionManager {
   void remove(std::uint64_t id);
   Session* find(std::uint64_t id) const;
   std::size_t size() const { return sessions_.size(); }
+  // Session::check_timeouts on each (server/timeout_sweep.hpp).
+  void check_timeouts(std::int64_t now_ns);
   void stop_all();
 
  private:

@@ -5,6 +5,7 @@ add_executable(server_unit_tests
   pool_registry_test.cpp
   pool_registry_restore_test.cpp
   server_config_test.cpp
+  timeout_sweep_test.cpp
   token_file_test.cpp
 )
 target_link_libraries(server_unit_tests PRIVATE aquapool_server GTest::gtest_main aquapool_warnings)

@@ -333,6 +333,41 @@ TEST(ServerIntegrationTest, ASubscriberThatStopsReadingDelaysNobody) {
   }
 }
 
+// A subscriber that does not read: the first sends go straight into its socket,
+// then one is cut short and its rest waits for the socket while later commits
+// coalesce. Once it reads, the stream is well framed, the versions rise and it ends
+// at the last commit's values.
+TEST(ServerIntegrationTest, AShortWriteFinishesLaterAndTheCommitsBehindItCoalesce) {
+  ServerProcess server;
+  constexpr std::uint32_t kElements = 64;
+  constexpr std::uint32_t kElementSize = 8 * 1024;  // 512 KiB per commit of the whole pool
+  constexpr std::uint32_t kCommits = 40;            // far more than two socket buffers
+  auto writer = connect_as(server.port(), "", "writer", "writer");
+  const auto info = allocate(*writer, "bulk", kElements, kElementSize);
+  auto slow = connect_as(server.port(), "", "node", "slow", 4096);
+  ASSERT_TRUE(std::holds_alternative<protocol::Snapshot>(slow->call(protocol::Subscribe{info.pool_id})));
+
+  for (std::uint32_t i = 1; i <= kCommits; ++i) {
+    const protocol::WriteBatch whole{
+        info.pool_id, 0, {{0, kElements, protocol::Bytes(std::size_t{kElements} * kElementSize, std::byte(i))}}};
+    ASSERT_TRUE(std::holds_alternative<protocol::WriteAck>(writer->call(whole)));
+  }
+  std::uint64_t version = 0;
+  std::uint32_t updates = 0;
+  while (version < kCommits) {
+    const auto update = slow->receive_as<protocol::Update>();
+    EXPECT_GT(update.version, version);
+    version = update.version;
+    ++updates;
+    if (version == kCommits) {
+      ASSERT_EQ(update.ranges.size(), 1u);
+      EXPECT_EQ(update.ranges[0].bytes.back(), std::byte(kCommits));
+    }
+  }
+  EXPECT_LT(updates, kCommits);
+  EXPECT_GE(server_stat(*writer, "aquapool_updates_coalesced_total"), 1u);
+}
+
 TEST(ServerIntegrationTest, AStuckSubscriberIsDisconnectedByTheWriteTimeout) {
   ServerProcess server({.extra_args = {"--write-timeout-ms", "200"}});
   constexpr std::uint32_t kElementSize = 10 * 1024;
