@@ -25,10 +25,13 @@ class ByteWriter {
   void integer(T value) {
     using U = std::make_unsigned_t<T>;
     auto bits = static_cast<U>(value);
+    // Built on the stack and appended once: one capacity check per field, not per byte.
+    std::array<std::byte, sizeof(T)> bytes;
     for (std::size_t i = 0; i < sizeof(T); ++i) {
-      out_.push_back(static_cast<std::byte>(bits & 0xffu));
+      bytes[i] = static_cast<std::byte>(bits & 0xffu);
       if constexpr (sizeof(T) > 1) bits = static_cast<U>(bits >> 8);
     }
+    raw(bytes);
   }
 
   void f32(float value) { integer(std::bit_cast<std::uint32_t>(value)); }

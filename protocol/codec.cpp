@@ -125,6 +125,23 @@ void put(ByteWriter& w, const Resumed& m) {
   put(w, m.update);
 }
 
+// Room enough for a frame of `message`: its bulk bytes exactly, a generous margin for
+// the fields. Reserved before encoding, a big payload is copied once into a buffer of
+// the right size instead of into one that reallocates and copies as it grows.
+std::size_t size_hint(const Message& message) {
+  constexpr std::size_t kFields = 128;
+  const auto ranges = [](const std::vector<ElementRange>& rs) {
+    std::size_t n = 0;
+    for (const auto& r : rs) n += 12 + r.bytes.size();
+    return n;
+  };
+  if (const auto* m = std::get_if<Update>(&message)) return kFields + ranges(m->ranges);
+  if (const auto* m = std::get_if<WriteBatch>(&message)) return kFields + ranges(m->ranges);
+  if (const auto* m = std::get_if<Resumed>(&message)) return kFields + ranges(m->update.ranges);
+  if (const auto* m = std::get_if<Snapshot>(&message)) return kFields + m->pool.name.size() + m->data.size();
+  return kFields;
+}
+
 // --- payload decoders -------------------------------------------------------------
 
 constexpr std::size_t kMaxErrorText = 4096;
@@ -336,6 +353,7 @@ void encode(const Envelope& envelope, std::vector<std::byte>& out) {
 
 Bytes encode(const Envelope& envelope) {
   Bytes out;
+  out.reserve(kHeaderSize + size_hint(envelope.message));
   encode(envelope, out);
   return out;
 }
