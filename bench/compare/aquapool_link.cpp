@@ -91,6 +91,7 @@ class AquapoolReceivingSide : public ReceivingSide {
   }
 
   void poll(std::chrono::milliseconds timeout) override { std::this_thread::sleep_for(timeout); }
+  bool delivers_on_its_own_thread() const override { return true; }
 
  private:
   std::unique_ptr<client::Client> client_;

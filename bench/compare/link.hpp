@@ -59,6 +59,10 @@ class ReceivingSide {
   // Takes what arrives within `timeout` and hands it to the handler. A system that
   // delivers on its own thread (aquapool's Client) just waits here.
   virtual void poll(std::chrono::milliseconds timeout) = 0;
+  // True when the handler runs on a thread of the system's own (aquapool's Client):
+  // a caller that only waits for the end then needs no poll() loop, whose timeouts
+  // would wake it every slice with nothing to take.
+  virtual bool delivers_on_its_own_thread() const { return false; }
 };
 
 // Connects to the system at `address` and subscribes. Throws std::runtime_error

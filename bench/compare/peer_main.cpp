@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <condition_variable>
 #include <deque>
 #include <fstream>
 #include <iostream>
@@ -65,7 +66,10 @@ class Inbox {
       ready_ = true;
     }
     if (header->phase == ComparePhase::Measured) measured_.push_back({header->sequence, received_ns - header->sent_ns});
-    if (header->phase == ComparePhase::End) end_ = true;
+    if (header->phase == ComparePhase::End) {
+      end_ = true;
+      ended_.notify_all();
+    }
     history_.push_back(*header);
     if (history_.size() > kHistoryDepth) history_.pop_front();
   }
@@ -73,6 +77,13 @@ class Inbox {
   bool ended() const {
     std::lock_guard lock(mutex_);
     return end_;
+  }
+
+  // Sleeps until the End phase arrives or `deadline_ns` (steady clock) passes.
+  void wait_ended(std::int64_t deadline_ns) const {
+    std::unique_lock lock(mutex_);
+    const std::chrono::steady_clock::time_point deadline{std::chrono::nanoseconds(deadline_ns)};
+    ended_.wait_until(lock, deadline, [this] { return end_; });
   }
 
   // The newest state sent at or before `latest_sent_ns`; nullopt when none is held.
@@ -97,6 +108,7 @@ class Inbox {
  private:
   PeerOptions options_;
   mutable std::mutex mutex_;
+  mutable std::condition_variable ended_;
   std::vector<std::byte> state_;
   std::deque<PayloadHeader> history_;
   std::vector<Delivery> measured_;
@@ -110,7 +122,11 @@ int run_peer(const PeerOptions& options) {
   auto receiver = connect_receiver(options.link, options.address, [&inbox](std::span<const std::byte> p) { inbox.take(p); });
 
   if (options.role == "subscriber") {
-    while (!inbox.ended() && aquapool::protocol::steady_now_ns() < deadline) receiver->poll(kPollSlice);
+    if (receiver->delivers_on_its_own_thread()) {
+      inbox.wait_ended(deadline);
+    } else {
+      while (!inbox.ended() && aquapool::protocol::steady_now_ns() < deadline) receiver->poll(kPollSlice);
+    }
     receiver.reset();
     write_subscriber_result(options.result_file, inbox.subscriber_result());
     return inbox.ended() ? 0 : 3;
