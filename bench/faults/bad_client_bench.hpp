@@ -13,7 +13,7 @@
 namespace aquapool::bench::faults {
 
 struct BadClientBenchOptions {
-  double seconds = 5;  // per condition
+  double seconds = 20;  // per condition: 2,000 samples at 100 Hz, so p99 is the 20th largest, not the 5th
   double rate_hz = 100;
   std::filesystem::path out_dir = "out/badclients";
 };
