@@ -489,7 +489,7 @@ void Session::finish_close() {
   }
 }
 
-// --- timers and failures --------------------------------------------------------
+// --- deadlines and failures -----------------------------------------------------
 
 void Session::check_timeouts(std::int64_t now_ns) {
   if (state_ == State::Stopped) return;
