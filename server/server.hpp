@@ -18,6 +18,7 @@
 #include "server/server_config.hpp"
 #include "server/server_context.hpp"
 #include "server/session_manager.hpp"
+#include "server/timeout_sweep.hpp"
 
 namespace aquapool::server {
 
@@ -45,6 +46,7 @@ class Server {
   BarrierService barriers_;
   ServerContext context_;
   Listener listener_;
+  TimeoutSweep sweep_;
   std::unique_ptr<Journal> journal_;
 };
 

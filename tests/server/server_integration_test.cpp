@@ -253,6 +253,31 @@ TEST(ServerIntegrationTest, SubscribeGivesASnapshotThenUpdatesWithIncreasingVers
   EXPECT_LE(times.t2, times.t3);
 }
 
+// The ack goes out before the fan-out to others, but a writer subscribed to its
+// own pool still reads its update first, then the ack: it never sees an ack for a
+// version its replica does not hold yet.
+TEST(ServerIntegrationTest, AWriterSubscribedToItsOwnPoolGetsItsUpdateBeforeTheAck) {
+  ServerProcess server;
+  auto writer = connect_as(server.port(), "", "writer");
+  const auto info = allocate(*writer, "scene", 8, 16);
+  ASSERT_TRUE(std::holds_alternative<protocol::Snapshot>(writer->call(protocol::Subscribe{info.pool_id})));
+  auto node = connect_as(server.port(), "", "node");
+  ASSERT_TRUE(std::holds_alternative<protocol::Snapshot>(node->call(protocol::Subscribe{info.pool_id})));
+
+  for (std::uint32_t i = 1; i <= 20; ++i) {
+    writer->send(100 + i, batch(info.pool_id, i % 8, 16, static_cast<std::byte>(i)));
+    const auto update = writer->receive();
+    EXPECT_EQ(update.request_id, 0u);
+    EXPECT_EQ(std::get<protocol::Update>(update.message).version, i);
+    const auto ack = writer->receive();
+    EXPECT_EQ(ack.request_id, 100 + i);
+    EXPECT_EQ(std::get<protocol::WriteAck>(ack.message).version, i);
+  }
+  std::uint64_t last = 0;
+  while (last < 20) last = std::get<protocol::Update>(node->receive().message).version;
+  EXPECT_EQ(last, 20u);
+}
+
 TEST(ServerIntegrationTest, ASubscriberThatStopsReadingDelaysNobody) {
   ServerProcess server({.extra_args = {"--write-timeout-ms", "1000"}});
   constexpr std::uint32_t kElementSize = 10 * 1024;
@@ -306,6 +331,41 @@ TEST(ServerIntegrationTest, ASubscriberThatStopsReadingDelaysNobody) {
   } else {
     EXPECT_LT(updates, kCommits);
   }
+}
+
+// A subscriber that does not read: the first sends go straight into its socket,
+// then one is cut short and its rest waits for the socket while later commits
+// coalesce. Once it reads, the stream is well framed, the versions rise and it ends
+// at the last commit's values.
+TEST(ServerIntegrationTest, AShortWriteFinishesLaterAndTheCommitsBehindItCoalesce) {
+  ServerProcess server;
+  constexpr std::uint32_t kElements = 64;
+  constexpr std::uint32_t kElementSize = 8 * 1024;  // 512 KiB per commit of the whole pool
+  constexpr std::uint32_t kCommits = 40;            // far more than two socket buffers
+  auto writer = connect_as(server.port(), "", "writer", "writer");
+  const auto info = allocate(*writer, "bulk", kElements, kElementSize);
+  auto slow = connect_as(server.port(), "", "node", "slow", 4096);
+  ASSERT_TRUE(std::holds_alternative<protocol::Snapshot>(slow->call(protocol::Subscribe{info.pool_id})));
+
+  for (std::uint32_t i = 1; i <= kCommits; ++i) {
+    const protocol::WriteBatch whole{
+        info.pool_id, 0, {{0, kElements, protocol::Bytes(std::size_t{kElements} * kElementSize, std::byte(i))}}};
+    ASSERT_TRUE(std::holds_alternative<protocol::WriteAck>(writer->call(whole)));
+  }
+  std::uint64_t version = 0;
+  std::uint32_t updates = 0;
+  while (version < kCommits) {
+    const auto update = slow->receive_as<protocol::Update>();
+    EXPECT_GT(update.version, version);
+    version = update.version;
+    ++updates;
+    if (version == kCommits) {
+      ASSERT_EQ(update.ranges.size(), 1u);
+      EXPECT_EQ(update.ranges[0].bytes.back(), std::byte(kCommits));
+    }
+  }
+  EXPECT_LT(updates, kCommits);
+  EXPECT_GE(server_stat(*writer, "aquapool_updates_coalesced_total"), 1u);
 }
 
 TEST(ServerIntegrationTest, AStuckSubscriberIsDisconnectedByTheWriteTimeout) {
