@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -71,8 +72,9 @@ std::string accuracy_markdown(const std::vector<AccuracyRow>& rows, const Report
          << " | " << (r.is_default ? "default" : "") << " |\n";
     }
     md << "\n![" << scene << ": time against error](" << context.image_dir << plot_name(scene) << ")\n\n"
-       << "A line per knob, left to right by time; the default is the separate point. Settings with no error (the\n"
-       << "reference itself) or an unbounded one (all) are not drawn on the log axes.\n";
+       << "A line per knob, left to right by time; the default is the separate point. A setting with no error (the\n"
+       << "reference itself, or none measured: 0 grabs out of sync, nothing a crash loses) is drawn at the bottom,\n"
+       << "a tenth of the scene's smallest error, as a log axis has no 0; an unbounded one (all) is not drawn.\n";
   }
   if (!context.pictures.empty()) {
     md << "\n## Pictures\n\n" << context.picture_caption << "\n\n|";
@@ -100,16 +102,23 @@ void write_accuracy_report(const std::vector<AccuracyRow>& rows, const ReportCon
   for (const auto& scene : scenes_of(rows)) {
     std::map<std::string, harness::Series> by_knob;
     harness::Series chosen{"default", {}, {}};
+    // A log axis has no 0: no error is drawn a decade below the smallest one there is.
+    double smallest = std::numeric_limits<double>::infinity();
     for (const auto& r : rows) {
-      // Log axes: the reference itself (error 0) and an unbounded error ("all") have no place on them.
-      if (r.scene != scene || !(r.error > 0) || !std::isfinite(r.error) || !(r.time_ms > 0)) continue;
+      if (r.scene == scene && r.error > 0 && std::isfinite(r.error)) smallest = std::min(smallest, r.error);
+    }
+    const double floor = std::isfinite(smallest) ? smallest / 10 : 1;
+    for (const auto& r : rows) {
+      // An unbounded error ("all") has no place on the axis.
+      if (r.scene != scene || !(r.error >= 0) || !std::isfinite(r.error) || !(r.time_ms > 0)) continue;
+      const double error = r.error > 0 ? r.error : floor;
       harness::Series& s = by_knob[r.knob];
       s.title = r.knob;
       s.x.push_back(r.time_ms);
-      s.y.push_back(r.error);
+      s.y.push_back(error);
       if (r.is_default) {
         chosen.x.push_back(r.time_ms);
-        chosen.y.push_back(r.error);
+        chosen.y.push_back(error);
       }
     }
     std::vector<harness::Series> series;
