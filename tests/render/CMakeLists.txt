@@ -19,7 +19,8 @@ target_sources(render_unit_tests PRIVATE bright_sources_test.cpp curvilinear_tes
   pn_triangles_test.cpp)
 target_link_libraries(render_unit_tests PRIVATE aquapool_render GTest::gtest_main aquapool_warnings)
 target_compile_definitions(render_unit_tests PRIVATE AQUAPOOL_SOURCE_DIR="${AQUAPOOL_SOURCE_ROOT}")
-gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit")
+# TIMEOUT: the ten-thousand-droplet stability run takes minutes under ASan on a busy machine.
+gtest_discover_tests(render_unit_tests PROPERTIES LABELS "unit" TIMEOUT 900)
 
 add_executable(render_gl_tests
   droplet_gl_test.cpp
