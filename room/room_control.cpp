@@ -39,6 +39,12 @@ std::map<std::string, json> agent_processes(agent::AgentClient& agent) {
   return by_name;
 }
 
+// The caller logged in at `host`'s agent; throws std::runtime_error naming the agent.
+std::unique_ptr<agent::AgentClient> connect(const RoomConfig& room, const ControlOptions& options,
+                                            const std::string& host) {
+  return std::make_unique<agent::AgentClient>(agent_address(room, host), options.token, options.caller);
+}
+
 std::string last_lines(const std::string& text, std::size_t lines) {
   std::size_t at = text.size();
   for (std::size_t n = 0; n <= lines && at > 0; ++n) at = text.rfind('\n', at - 1);
@@ -74,7 +80,7 @@ double RoomControl::up(std::ostream& out) {
   const auto deadline = start + options_.draw_timeout;
   const auto agent_of = [&](const std::string& host) {
     try {
-      return std::make_unique<agent::AgentClient>(agent_address(config_, host), options_.token, options_.caller);
+      return connect(config_, options_, host);
     } catch (const std::exception& e) {
       throw RoomControlError("host " + host + ": " + e.what());
     }
@@ -169,8 +175,7 @@ std::vector<ProcessStatus> RoomControl::status() const {
   std::set<std::string> unreachable;
   for (const auto& host : plan_hosts(plan_)) {
     try {
-      agent::AgentClient agent(agent_address(config_, host), options_.token, options_.caller);
-      by_host[host] = agent_processes(agent);
+      by_host[host] = agent_processes(*connect(config_, options_, host));
     } catch (const std::exception&) {
       unreachable.insert(host);
     }
@@ -206,10 +211,10 @@ std::pair<std::string, std::uint64_t> RoomControl::logs(const std::string& name,
                                                         std::optional<std::uint64_t> since) const {
   const auto& p = process(name);
   try {
-    agent::AgentClient agent(agent_address(config_, p.host), options_.token, options_.caller);
+    const auto agent = connect(config_, options_, p.host);
     json request = {{"op", "logs"}, {"name", name}, {"bytes", bytes}};
     if (since) request["since"] = *since;
-    const auto reply = agent.call(request);
+    const auto reply = agent->call(request);
     return {reply.at("log").get<std::string>(), reply.at("end").get<std::uint64_t>()};
   } catch (const std::exception& e) {
     throw RoomControlError(name + " on host " + p.host + ": " + e.what());
@@ -219,10 +224,10 @@ std::pair<std::string, std::uint64_t> RoomControl::logs(const std::string& name,
 void RoomControl::restart(const std::string& name) const {
   const auto& p = process(name);
   try {
-    agent::AgentClient agent(agent_address(config_, p.host), options_.token, options_.caller);
-    const auto running = agent_processes(agent);
+    const auto agent = connect(config_, options_, p.host);
+    const auto running = agent_processes(*agent);
     if (!running.contains(name)) throw RoomControlError("it was never started: `room up` first");
-    agent.call({{"op", "restart"}, {"name", name}});
+    agent->call({{"op", "restart"}, {"name", name}});
   } catch (const std::exception& e) {
     throw RoomControlError(name + " on host " + p.host + ": " + e.what());
   }
@@ -234,7 +239,7 @@ DownReport RoomControl::down() const {
   std::map<std::string, std::unique_ptr<agent::AgentClient>> agents;
   for (const auto& host : hosts) {
     try {
-      agents[host] = std::make_unique<agent::AgentClient>(agent_address(config_, host), options_.token, options_.caller);
+      agents[host] = connect(config_, options_, host);
     } catch (const std::exception&) {
       report.unreachable.push_back(host);
     }
