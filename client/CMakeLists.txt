@@ -17,6 +17,7 @@ add_library(aquapool_client
   server_address.cpp
   tcp/client_handshake.cpp
   tcp/connection.cpp
+  tcp/direct_calls.cpp
   tcp/ready_gate.cpp
   tcp/request_table.cpp
   tcp/resync.cpp

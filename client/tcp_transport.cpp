@@ -6,7 +6,6 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <future>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -14,6 +13,7 @@
 
 #include "client/tcp/client_handshake.hpp"
 #include "client/tcp/connection.hpp"
+#include "client/tcp/direct_calls.hpp"
 #include "client/tcp/ready_gate.hpp"
 #include "client/tcp/request_table.hpp"
 #include "client/tcp/resync.hpp"
@@ -46,19 +46,6 @@ protocol::Nonce random_nonce() {
 std::string type_name(const Message& message) {
   return std::string(protocol::message_type_name(protocol::type_of(message)));
 }
-
-// One reply slot: set once, on the I/O thread, by the reply, a failure or the close;
-// the caller waits on the future.
-struct Waiter {
-  std::promise<Message> promise;
-  bool done = false;
-
-  void finish(Message message) {
-    if (done) return;
-    done = true;
-    promise.set_value(std::move(message));
-  }
-};
 
 // A timer's wait that completed just before the timer was re-armed or disarmed is
 // stale (as in server/session.cpp).
@@ -107,30 +94,26 @@ class TcpTransport::Session {
 
   void connect() {
     check_not_io_thread("connect");
-    auto waiter = std::make_shared<Waiter>();
-    auto future = waiter->promise.get_future();
-    asio::post(io_, [this, waiter] {
-      connect_waiter_ = waiter;
+    auto reply = std::make_shared<tcp::Reply>();
+    asio::post(io_, [this, reply] {
+      connect_reply_ = reply;
       start_attempt();
     });
     // The I/O thread bounds each phase itself; this is only a hang guard.
-    if (future.wait_for(options_.connect_timeout + options_.request_timeout + kIoThreadGrace) !=
-        std::future_status::ready) {
-      throw ProtocolError(ErrorCode::Timeout, "no answer while connecting to " + peer_);
-    }
-    const auto outcome = future.get();
-    if (const auto* error = std::get_if<ErrorMessage>(&outcome)) throw ProtocolError(error->code, error->message);
+    const auto outcome =
+        reply->wait_until(Clock::now() + options_.connect_timeout + options_.request_timeout + kIoThreadGrace);
+    if (!outcome) throw ProtocolError(ErrorCode::Timeout, "no answer while connecting to " + peer_);
+    if (const auto* error = std::get_if<ErrorMessage>(&*outcome)) throw ProtocolError(error->code, error->message);
   }
 
   void close() {
     if (!gate_.close()) return;
     if (std::this_thread::get_id() == thread_.get_id()) return;
-    auto waiter = std::make_shared<Waiter>();
-    auto future = waiter->promise.get_future();
-    asio::post(io_, [this, waiter] { shut_down(waiter); });
+    auto reply = std::make_shared<tcp::Reply>();
+    asio::post(io_, [this, reply] { shut_down(reply); });
     // A peer that stops reading must not hold the close up: past this, the
     // destructor stops the I/O context anyway.
-    future.wait_for(std::chrono::milliseconds(500));
+    reply->wait_until(Clock::now() + std::chrono::milliseconds(500));
   }
 
   bool connected() const { return gate_.is_open(); }
@@ -210,6 +193,16 @@ class TcpTransport::Session {
 
   // Shared with caller threads.
   tcp::ReadyGate gate_;
+  tcp::DirectCalls direct_calls_;
+  // Where a caller sends a request itself: the ready connection, and the ids its pools
+  // have on it, learnt from the first request to each through the I/O thread. Empty
+  // while not ready; ids die with the connection they were given on.
+  struct DirectRoute {
+    std::shared_ptr<tcp::Connection> connection;
+    std::unordered_map<std::string, std::uint32_t> pool_ids;
+  };
+  std::mutex route_mutex_;
+  DirectRoute route_;
   std::mutex handler_mutex_;
   std::function<void(const ConnectionEvent&)> connection_handler_;
 
@@ -217,7 +210,7 @@ class TcpTransport::Session {
   Phase phase_ = Phase::Idle;
   bool ever_connected_ = false;
   std::chrono::milliseconds backoff_;
-  std::shared_ptr<Waiter> connect_waiter_;
+  std::shared_ptr<tcp::Reply> connect_reply_;
   std::shared_ptr<tcp::Connection> connection_;  // the current attempt's
   std::optional<tcp::ClientHandshake> handshake_;
   tcp::RequestTable requests_;
@@ -251,49 +244,100 @@ class TcpTransport::Session {
     check_not_io_thread(what);
     const auto started = Clock::now();
     gate_.wait(started + options_.request_timeout, options_.request_timeout, what);
-    auto waiter = std::make_shared<Waiter>();
-    auto future = waiter->promise.get_future();
-    asio::post(io_, [this, what, started, timeout, waiter, request = std::move(request), pool = std::move(pool),
+    if (!on_reply && !release) {
+      if (auto reply = call_directly(request, pool, what, started, timeout)) return checked(std::move(*reply));
+    }
+    auto reply = std::make_shared<tcp::Reply>();
+    asio::post(io_, [this, what, started, timeout, reply, request = std::move(request), pool = std::move(pool),
                      on_reply = std::move(on_reply), release = std::move(release)]() mutable {
       if (phase_ != Phase::Ready) {
-        waiter->finish(
-            ErrorMessage{ErrorCode::ConnectionClosed, "connection to " + peer_ + " lost before the request"});
+        reply->set(ErrorMessage{ErrorCode::ConnectionClosed, "connection to " + peer_ + " lost before the request"});
         return;
       }
-      if (pool && !fill_pool_id(request, *pool, *waiter)) return;
+      if (pool && !fill_pool_id(request, *pool, *reply)) return;
       // t1 is taken here, on the thread that sends, as t4 is on the thread that
       // receives: a stamp on the caller's thread would add the hand-over to the I/O
       // thread to one leg only and skew the offset by half of it.
       if (auto* ping = std::get_if<protocol::ClockPing>(&request)) ping->t1 = protocol::steady_now_ns();
-      auto done = [this, waiter, on_reply = std::move(on_reply)](const Message& reply) {
-        if (on_reply) run_handler("reply handler", [&] { on_reply(reply); });
-        waiter->finish(reply);
+      auto done = [this, reply, on_reply = std::move(on_reply)](const Message& message) {
+        if (on_reply) run_handler("reply handler", [&] { on_reply(message); });
+        reply->set(message);
       };
       const auto id = requests_.add({what, timeout, std::move(done), std::move(release)}, started);
       connection_->send({id, std::move(request)});
       schedule_expiry();
     });
-    if (future.wait_until(started + timeout + kIoThreadGrace) != std::future_status::ready) {
-      throw ProtocolError(ErrorCode::Timeout, "no reply to " + what + " from " + peer_ + " within " +
-                                                  std::to_string(timeout.count()) + " ms");
+    auto message = reply->wait_until(started + timeout + kIoThreadGrace);
+    if (!message) throw timed_out(what, timeout);
+    return checked(std::move(*message));
+  }
+
+  // The fast way for a request nothing on the I/O thread needs to see: the caller
+  // sends it itself (tcp::Connection::send_now) and the I/O thread only hands the
+  // reply over, one wake-up instead of two. Nothing when it cannot go this way (the
+  // route is down, the pool's id is not known yet, a write is in flight): then the
+  // request goes through the I/O thread, in order behind what is queued there.
+  std::optional<Message> call_directly(Message& request, const std::optional<std::string>& pool,
+                                       const std::string& what, Clock::time_point started,
+                                       std::chrono::milliseconds timeout) {
+    std::shared_ptr<tcp::Connection> connection;
+    std::uint32_t pool_id = 0;
+    {
+      std::lock_guard lock(route_mutex_);
+      if (!route_.connection) return std::nullopt;
+      if (pool) {
+        const auto it = route_.pool_ids.find(*pool);
+        if (it == route_.pool_ids.end()) return std::nullopt;
+        pool_id = it->second;
+      }
+      connection = route_.connection;
     }
-    auto reply = future.get();
+    if (pool) set_pool_id(request, pool_id);
+    auto reply = std::make_shared<tcp::Reply>();
+    protocol::Envelope envelope{direct_calls_.add(reply), std::move(request)};
+    auto frame = protocol::encode(envelope);
+    if (!connection->send_now(frame) && direct_calls_.forget(envelope.request_id)) {
+      request = std::move(envelope.message);
+      return std::nullopt;
+    }
+    // Sent, or failed with the connection meanwhile: either way the reply comes.
+    auto message = reply->wait_until(started + timeout);
+    if (!message && direct_calls_.forget(envelope.request_id)) throw timed_out(what, timeout);
+    // Taken just as the deadline passed: it is being set.
+    if (!message) message = reply->wait_until(Clock::now() + kIoThreadGrace);
+    if (!message) throw timed_out(what, timeout);
+    return message;
+  }
+
+  ProtocolError timed_out(const std::string& what, std::chrono::milliseconds timeout) const {
+    return ProtocolError(ErrorCode::Timeout, "no reply to " + what + " from " + peer_ + " within " +
+                                                 std::to_string(timeout.count()) + " ms");
+  }
+
+  static Message checked(Message reply) {
     if (const auto* error = std::get_if<ErrorMessage>(&reply)) throw ProtocolError(error->code, error->message);
     return reply;
   }
 
-  bool fill_pool_id(Message& request, const std::string& pool, Waiter& waiter) {
+  static void set_pool_id(Message& request, std::uint32_t pool_id) {
+    std::visit(
+        [&](auto& message) {
+          if constexpr (requires { message.pool_id; }) message.pool_id = pool_id;
+        },
+        request);
+  }
+
+  bool fill_pool_id(Message& request, const std::string& pool, tcp::Reply& reply) {
     const auto pool_id = resync_.pool_id(pool);
     if (!pool_id) {
       const auto why = "pool '" + pool + "' is not attached on this connection; attach or allocate it first";
-      waiter.finish(ErrorMessage{ErrorCode::UnknownPool, why});
+      reply.set(ErrorMessage{ErrorCode::UnknownPool, why});
       return false;
     }
-    std::visit(
-        [&](auto& message) {
-          if constexpr (requires { message.pool_id; }) message.pool_id = *pool_id;
-        },
-        request);
+    set_pool_id(request, *pool_id);
+    // Later requests to this pool may take the direct route.
+    std::lock_guard lock(route_mutex_);
+    if (route_.connection == connection_) route_.pool_ids.emplace(pool, *pool_id);
     return true;
   }
 
@@ -362,6 +406,10 @@ class TcpTransport::Session {
       return;
     }
     if (const auto* release = std::get_if<protocol::BarrierRelease>(&envelope.message)) requests_.release(*release);
+    if (tcp::DirectCalls::owns(envelope.request_id)) {
+      direct_calls_.resolve(envelope.request_id, envelope.message);
+      return;
+    }
     if (envelope.request_id == 0) {
       if (const auto* error = std::get_if<ErrorMessage>(&envelope.message)) {
         spdlog::warn("aquapool client '{}': server error: {}: {}", options_.client_name,
@@ -404,6 +452,7 @@ class TcpTransport::Session {
     if (phase_ == Phase::Closed) return;
     const bool was_ready = phase_ == Phase::Ready;
     phase_ = Phase::Idle;
+    close_route();
     connection_->close();
     disarm(phase_timer_);
     disarm(pool_retry_timer_);
@@ -411,12 +460,14 @@ class TcpTransport::Session {
     // machine next, so that the failed resync requests change nothing.
     gate_.shut(why, /*gave_up=*/!ever_connected_ || !options_.reconnect);
     resync_.closed();
-    requests_.fail_all(ErrorMessage{ErrorCode::ConnectionClosed,
-                                    "connection to " + peer_ + " lost before the reply (" + why.message + ")"});
+    const ErrorMessage lost{ErrorCode::ConnectionClosed,
+                            "connection to " + peer_ + " lost before the reply (" + why.message + ")"};
+    requests_.fail_all(lost);
+    direct_calls_.fail_all(lost);
     if (!ever_connected_) {
       // The first attempt reports to connect(); the caller decides what to do.
       phase_ = Phase::Closed;
-      if (connect_waiter_) connect_waiter_->finish(ErrorMessage{why.code, why.message});
+      if (connect_reply_) connect_reply_->set(ErrorMessage{why.code, why.message});
       return;
     }
     if (was_ready) {
@@ -439,12 +490,16 @@ class TcpTransport::Session {
     backoff_ = options_.backoff_initial;
     const bool reconnected = ever_connected_;
     ever_connected_ = true;
+    {
+      std::lock_guard lock(route_mutex_);
+      route_ = {connection_, {}};
+    }
     gate_.open();
     if (reconnected) spdlog::info("aquapool client '{}': reconnected to {}", options_.client_name, peer_);
     emit({ConnectionState::Connected, "connected to " + peer_, reconnected});
-    if (connect_waiter_) {
-      connect_waiter_->finish(protocol::Ack{});
-      connect_waiter_.reset();
+    if (connect_reply_) {
+      connect_reply_->set(protocol::Ack{});
+      connect_reply_.reset();
     }
   }
 
@@ -467,16 +522,24 @@ class TcpTransport::Session {
     }
   }
 
-  void shut_down(const std::shared_ptr<Waiter>& waiter) {
+  void close_route() {
+    std::lock_guard lock(route_mutex_);
+    route_ = {};
+  }
+
+  void shut_down(const std::shared_ptr<tcp::Reply>& reply) {
     const bool open = phase_ == Phase::Ready || phase_ == Phase::Resyncing;
     phase_ = Phase::Closed;
+    close_route();
     for (auto* timer : {&phase_timer_, &backoff_timer_, &pool_retry_timer_, &request_timer_}) disarm(*timer);
     resync_.closed();
-    requests_.fail_all(ErrorMessage{ErrorCode::ShuttingDown, "the client is closing"});
-    if (connect_waiter_) connect_waiter_->finish(ErrorMessage{ErrorCode::ShuttingDown, "the client is closing"});
-    auto closed = [this, waiter] {
+    const ErrorMessage closing{ErrorCode::ShuttingDown, "the client is closing"};
+    requests_.fail_all(closing);
+    direct_calls_.fail_all(closing);
+    if (connect_reply_) connect_reply_->set(closing);
+    auto closed = [this, reply] {
       work_.reset();
-      waiter->finish(protocol::Ack{});
+      reply->set(protocol::Ack{});
     };
     if (connection_ && open) return connection_->finish({0, protocol::Bye{}}, std::move(closed));
     if (connection_) connection_->close();

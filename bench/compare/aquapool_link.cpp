@@ -69,6 +69,10 @@ class AquapoolPublishingSide : public PublishingSide {
 
   std::string address() const override { return address_; }
   void publish(std::span<const std::byte> payload) override { writer_->write_element(*pool_, 0, payload); }
+  std::optional<int> server_pid() const override {
+    if (!server_) return std::nullopt;
+    return server_->pid();
+  }
 
  private:
   std::string pool_name_;

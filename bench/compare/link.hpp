@@ -35,6 +35,9 @@ class PublishingSide {
   // Sends one payload to every receiver; blocks at most as long as the system's own
   // send does (aquapool over TCP and Redis wait for their server's reply).
   virtual void publish(std::span<const std::byte> payload) = 0;
+  // The system's server process, whose CPU time per message the bench reports
+  // (aquapoold, redis-server); nothing for a system without one.
+  virtual std::optional<int> server_pid() const { return std::nullopt; }
 };
 
 struct LinkOptions {

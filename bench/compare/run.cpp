@@ -9,6 +9,7 @@
 #include "bench/compare/link.hpp"
 #include "bench/compare/payload.hpp"
 #include "bench/harness/child_process.hpp"
+#include "bench/harness/process_cpu.hpp"
 #include "protocol/steady_clock.hpp"
 
 namespace aquapool::bench::compare {
@@ -119,8 +120,11 @@ RunOutcome run_with_peers(const RunPlan& plan) {
   RunOutcome outcome;
   outcome.first_measured_sequence = sequence + 1;
   std::int64_t last_sent_ns = 0;
+  const auto server_pid = side->server_pid();
+  std::optional<std::int64_t> server_cpu_before;
   for (std::uint64_t i = 0; i < plan.measured_messages; ++i) {
     pacer.wait();
+    if (i == 0 && server_pid) server_cpu_before = harness::process_cpu_ns(*server_pid);
     const auto before_ns = protocol::steady_now_ns();
     send(ComparePhase::Measured);
     last_sent_ns = protocol::steady_now_ns();
@@ -131,11 +135,18 @@ RunOutcome run_with_peers(const RunPlan& plan) {
 
   // End is repeated: on a system that may drop messages, one End could be lost.
   const auto end_deadline = std::chrono::steady_clock::now() + kEndTimeout;
-  for (;;) {
+  for (bool first_end = true;; first_end = false) {
     bool any_running = false;
     for (auto& peer : peers) any_running = peer.process.running() || any_running;
     if (!any_running || std::chrono::steady_clock::now() > end_deadline) break;
     pacer.wait();
+    // A slot after the last measured send: its fan-out is counted too.
+    if (first_end && server_cpu_before) {
+      if (const auto after = harness::process_cpu_ns(*server_pid); after && plan.measured_messages > 0) {
+        outcome.server_cpu_us_per_message =
+            static_cast<double>(*after - *server_cpu_before) / 1000.0 / static_cast<double>(plan.measured_messages);
+      }
+    }
     send(ComparePhase::End);
   }
   for (auto& peer : peers) {

@@ -5,6 +5,7 @@
 // collect the peers' result files.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct RunOutcome {
   double measured_seconds = 0;   // first to last measured send
   std::uint32_t peers_stopped = 0;  // peers that did not end by themselves in time
   std::vector<double> publish_us;   // how long each measured publish call took in the writer
+  // CPU time the system's server used from the first measured message until the
+  // first End, per measured message, µs; nothing without a server.
+  std::optional<double> server_cpu_us_per_message;
 };
 
 // Throws std::runtime_error naming the system and the step that failed (a server

@@ -1,7 +1,10 @@
 #include "client/tcp/connection.hpp"
 
 #include <algorithm>
+#include <sys/socket.h>
+
 #include <boost/asio/connect.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
 #include <span>
 #include <utility>
@@ -32,6 +35,10 @@ void Connection::start() {
                               boost::system::error_code ignored;
                               self->socket_.set_option(tcp::no_delay(true), ignored);
                               self->state_ = State::Open;
+                              {
+                                std::lock_guard lock(self->send_mutex_);
+                                self->sendable_ = true;
+                              }
                               self->do_read();
                               self->handlers_.on_connected();
                             });
@@ -40,8 +47,28 @@ void Connection::start() {
 
 void Connection::send(const protocol::Envelope& envelope) {
   if (state_ != State::Open) return;
+  std::lock_guard lock(send_mutex_);
   protocol::encode(envelope, write_queue_.emplace_back());
   if (!writing_) do_write();
+}
+
+bool Connection::send_now(std::vector<std::byte>& frame) {
+  std::lock_guard lock(send_mutex_);
+  if (!sendable_ || writing_) return false;
+  const auto sent = ::send(socket_.native_handle(), frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+  if (sent <= 0) return false;
+  if (static_cast<std::size_t>(sent) == frame.size()) return true;
+  // A short send: the rest goes next, from the I/O thread; until then writing_ keeps
+  // every other frame behind it.
+  frame.erase(frame.begin(), frame.begin() + sent);
+  write_queue_.push_back(std::move(frame));
+  writing_ = true;
+  asio::post(socket_.get_executor(), [self = shared_from_this()] {
+    if (self->state_ == State::Closed) return;
+    std::lock_guard relock(self->send_mutex_);
+    self->do_write();
+  });
+  return true;
 }
 
 void Connection::finish(const protocol::Envelope& last, std::function<void()> done) {
@@ -52,6 +79,8 @@ void Connection::finish(const protocol::Envelope& last, std::function<void()> do
   }
   state_ = State::Finishing;
   finished_ = std::move(done);
+  std::lock_guard lock(send_mutex_);
+  sendable_ = false;
   protocol::encode(last, write_queue_.emplace_back());
   if (!writing_) do_write();
 }
@@ -106,11 +135,14 @@ void Connection::do_write() {
 }
 
 void Connection::on_write(const boost::system::error_code& ec) {
-  writing_ = false;
   if (state_ == State::Closed) return;
   if (ec && state_ == State::Open) return fail(ec, Step::Write);
-  write_queue_.pop_front();
-  if (!ec && !write_queue_.empty()) return do_write();
+  {
+    std::lock_guard lock(send_mutex_);
+    writing_ = false;
+    write_queue_.pop_front();
+    if (!ec && !write_queue_.empty()) return do_write();
+  }
   if (state_ == State::Finishing) {
     // Everything up to the last frame is written (or cannot be): close, and say so.
     close();
@@ -141,6 +173,9 @@ void Connection::fail(const protocol::Error& why) {
 
 void Connection::close_socket() {
   resolver_.cancel();
+  // Under the lock: a caller in send_now() must not send to a closed (or reused) fd.
+  std::lock_guard lock(send_mutex_);
+  sendable_ = false;
   boost::system::error_code ignored;
   socket_.shutdown(tcp::socket::shutdown_both, ignored);
   socket_.close(ignored);

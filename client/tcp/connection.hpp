@@ -12,8 +12,8 @@
 // object runs again (except finish()'s `done`), so a dropped connection's late
 // completions cannot reach the next one.
 //
-// Not thread-safe: create it, call it and get its handlers on the io_context's one
-// thread. Asio stays in client/tcp/ and client/tcp_transport.cpp; no header outside
+// Not thread-safe, but for send_now(): create it, call it and get its handlers on the
+// io_context's one thread. Asio stays in client/tcp/ and client/tcp_transport.cpp; no header outside
 // them includes this one.
 
 #include <boost/asio/io_context.hpp>
@@ -23,6 +23,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,13 @@ class Connection : public std::enable_shared_from_this<Connection> {
   void start();
   // Queues a frame; dropped unless the connection is up.
   void send(const protocol::Envelope& envelope);
+  // Any thread: sends an encoded frame at once, with one non-blocking send, when the
+  // connection is up and no write is queued or in flight, so that a caller's request
+  // does not wait for the I/O thread to wake. Whatever a short send leaves goes out
+  // from the I/O thread, in order (`frame` is taken then). False when nothing was
+  // sent: then the caller queues the request through the I/O thread instead (a failed
+  // socket is found there).
+  bool send_now(std::vector<std::byte>& frame);
   // Sends `last` after what is queued and then closes; `done` runs once the socket is
   // closed (at once when the connection is not up, also when the write fails).
   void finish(const protocol::Envelope& last, std::function<void()> done);
@@ -70,7 +78,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   void on_read(const boost::system::error_code& ec, std::size_t bytes);
   // Hands every complete frame in the buffer to on_message; false once closed.
   bool drain_frames();
-  void do_write();
+  void do_write();  // with send_mutex_ held
   void on_write(const boost::system::error_code& ec);
   // The failure sink: closes and reports `why` once.
   void fail(const boost::system::error_code& ec, Step step);
@@ -85,9 +93,13 @@ class Connection : public std::enable_shared_from_this<Connection> {
   State state_ = State::Starting;
   std::vector<std::byte> read_buffer_;
   std::size_t read_filled_ = 0;
+  std::function<void()> finished_;
+
+  // The write side, shared with send_now()'s callers.
+  std::mutex send_mutex_;
+  bool sendable_ = false;  // open, and not finishing: send_now() may use the socket
   std::deque<std::vector<std::byte>> write_queue_;
   bool writing_ = false;
-  std::function<void()> finished_;
 };
 
 }  // namespace aquapool::client::tcp

@@ -5,8 +5,10 @@
 namespace aquapool::client::tcp {
 
 std::uint32_t RequestTable::next_id() {
-  // After 2^32 requests the ids wrap; one still in flight then is skipped.
-  while (next_id_ == 0 || requests_.contains(next_id_)) ++next_id_;
+  // After 2^31 requests the ids wrap; one still in flight then is skipped.
+  while (next_id_ == 0 || next_id_ >= kFirstDirectId || requests_.contains(next_id_)) {
+    next_id_ = next_id_ >= kFirstDirectId ? 1 : next_id_ + 1;
+  }
   return next_id_++;
 }
 

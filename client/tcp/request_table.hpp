@@ -26,6 +26,10 @@
 
 namespace aquapool::client::tcp {
 
+// Request ids from here up belong to the calls a caller thread sends itself
+// (client/tcp/direct_calls.hpp); the table's own stay below.
+inline constexpr std::uint32_t kFirstDirectId = 0x8000'0000;
+
 class RequestTable {
  public:
   using Clock = std::chrono::steady_clock;
@@ -48,7 +52,8 @@ class RequestTable {
   // `peer` names the server in messages: "127.0.0.1:7400".
   explicit RequestTable(std::string peer) : peer_(std::move(peer)) {}
 
-  // A fresh request id, never 0 (0 marks the server's pushes) and never one in flight.
+  // A fresh request id, never 0 (0 marks the server's pushes), never one in flight,
+  // always below kFirstDirectId.
   // add() takes its own; this is for a request no reply of which the table tracks.
   std::uint32_t next_id();
 

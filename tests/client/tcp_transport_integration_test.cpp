@@ -11,11 +11,13 @@
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
 #include <functional>
+#include <future>
 #include <thread>
 
 #include "protocol/auth_proof.hpp"
 #include "protocol/byte_io.hpp"
 #include "protocol/codec.hpp"
+#include "client/tcp/request_table.hpp"
 
 namespace aquapool::client {
 namespace {
@@ -30,8 +32,11 @@ using protocol::ProtocolError;
 // its own thread.
 class FakeServer {
  public:
-  explicit FakeServer(std::function<void(tcp::socket&)> script)
-      : acceptor_(io_, {asio::ip::make_address("127.0.0.1"), 0}), thread_([this, script = std::move(script)] {
+  // `receive_buffer` (bytes, 0 for the system's default) is set on the listening
+  // socket, so the accepted one has it from the start: a small one makes the client's
+  // big frames go out in parts.
+  explicit FakeServer(std::function<void(tcp::socket&)> script, int receive_buffer = 0)
+      : acceptor_(listening(io_, receive_buffer)), thread_([this, script = std::move(script)] {
           try {
             tcp::socket socket(io_);
             acceptor_.accept(socket);
@@ -47,6 +52,16 @@ class FakeServer {
   std::uint16_t port() const { return acceptor_.local_endpoint().port(); }
 
  private:
+  static tcp::acceptor listening(asio::io_context& io, int receive_buffer) {
+    tcp::acceptor acceptor(io);
+    const tcp::endpoint endpoint{asio::ip::make_address("127.0.0.1"), 0};
+    acceptor.open(endpoint.protocol());
+    if (receive_buffer > 0) acceptor.set_option(asio::socket_base::receive_buffer_size(receive_buffer));
+    acceptor.bind(endpoint);
+    acceptor.listen();
+    return acceptor;
+  }
+
   asio::io_context io_;
   tcp::acceptor acceptor_;
   std::thread thread_;  // last: starts once the acceptor listens
@@ -56,14 +71,14 @@ void send(tcp::socket& socket, std::uint32_t request_id, protocol::Message messa
   asio::write(socket, asio::buffer(protocol::encode({request_id, std::move(message)})));
 }
 
-protocol::Envelope receive(tcp::socket& socket) {
+protocol::Envelope receive(tcp::socket& socket, std::uint32_t max_message_size = protocol::kDefaultMaxMessageSize) {
   protocol::Bytes frame(protocol::kHeaderSize);
   asio::read(socket, asio::buffer(frame));
   protocol::ByteReader header(frame);
   header.fixed<12>("magic, version, type and request id");
   frame.resize(protocol::kHeaderSize + header.integer<std::uint32_t>("payload_length"));
   asio::read(socket, asio::buffer(frame.data() + protocol::kHeaderSize, frame.size() - protocol::kHeaderSize));
-  return protocol::decode_exact(frame).envelope;
+  return protocol::decode_exact(frame, {max_message_size}).envelope;
 }
 
 // The server's side of the handshake for a client with the empty token.
@@ -119,6 +134,105 @@ TEST(TcpTransportIntegrationTest, ARequestPendingWhenTheServerClosesFailsWithCon
   const auto after = error_of([&] { transport.list_pools(); });
   EXPECT_EQ(after.code(), ErrorCode::ConnectionClosed) << after.what();
   EXPECT_TRUE(mentions(after, "disconnected from 127.0.0.1:" + std::to_string(server.port()))) << after.what();
+}
+
+// The server's side of an Attach of a one-element data pool `name`, id 7.
+void attach_reply(tcp::socket& socket, std::uint32_t element_size) {
+  const auto attach = receive(socket);
+  const auto& name = std::get<protocol::Attach>(attach.message).name;
+  send(socket, attach.request_id, protocol::PoolInfo{7, name, protocol::PoolKind::Data, element_size, 1, 0});
+}
+
+bool sent_by_the_caller(std::uint32_t request_id) { return request_id >= client::tcp::kFirstDirectId; }
+
+TEST(TcpTransportIntegrationTest, ACallersRequestGoesStraightToTheSocketOnceItsPoolsIdIsKnown) {
+  FakeServer server([](tcp::socket& socket) {
+    welcome(socket);
+    attach_reply(socket, 4);
+    // The first write to the pool goes through the I/O thread, which knows its id...
+    const auto first = receive(socket);
+    EXPECT_FALSE(sent_by_the_caller(first.request_id)) << first.request_id;
+    EXPECT_EQ(std::get<protocol::WriteBatch>(first.message).pool_id, 7u);
+    send(socket, first.request_id, protocol::WriteAck{7, 1, 0});
+    // ...and the next one the caller sends itself, as it does a request with no pool.
+    const auto second = receive(socket);
+    EXPECT_TRUE(sent_by_the_caller(second.request_id)) << second.request_id;
+    EXPECT_EQ(std::get<protocol::WriteBatch>(second.message).pool_id, 7u);
+    send(socket, second.request_id, protocol::WriteAck{7, 2, 0});
+    const auto list = receive(socket);
+    EXPECT_TRUE(sent_by_the_caller(list.request_id)) << list.request_id;
+    send(socket, list.request_id, protocol::PoolList{{protocol::PoolInfo{7, "p", protocol::PoolKind::Data, 4, 1, 2}}});
+    receive(socket);  // Bye
+  });
+  TcpTransport transport(options_for(server.port()));
+  transport.connect();
+  transport.attach("p");
+  const protocol::Bytes element{std::byte{1}, std::byte{2}, std::byte{3}, std::byte{4}};
+  EXPECT_EQ(transport.write("p", 0, {{0, 1, element}}).version, 1u);
+  EXPECT_EQ(transport.write("p", 0, {{0, 1, element}}).version, 2u);
+  const auto pools = transport.list_pools();
+  ASSERT_EQ(pools.size(), 1u);
+  EXPECT_EQ(pools[0].version, 2u);
+  transport.close();
+}
+
+TEST(TcpTransportIntegrationTest, ADirectRequestNobodyAnswersTimesOutAndItsLateReplyIsDropped) {
+  std::promise<void> timed_out;
+  auto client_timed_out = timed_out.get_future();
+  FakeServer server([&client_timed_out](tcp::socket& socket) {
+    welcome(socket);
+    const auto unanswered = receive(socket);
+    EXPECT_TRUE(sent_by_the_caller(unanswered.request_id)) << unanswered.request_id;
+    client_timed_out.wait();
+    send(socket, unanswered.request_id, protocol::PoolList{{protocol::PoolInfo{1, "late", protocol::PoolKind::Data, 4, 1, 0}}});
+    const auto next = receive(socket);
+    send(socket, next.request_id, protocol::PoolList{{protocol::PoolInfo{2, "fresh", protocol::PoolKind::Data, 4, 1, 0}}});
+    receive(socket);  // Bye
+  });
+  auto options = options_for(server.port());
+  options.request_timeout = 300ms;  // the server never answers in time: no race with it
+  TcpTransport transport(options);
+  transport.connect();
+  const auto failed = error_of([&] { transport.list_pools(); });
+  EXPECT_EQ(failed.code(), ErrorCode::Timeout) << failed.what();
+  EXPECT_TRUE(mentions(failed, "no reply to ListPools from 127.0.0.1:")) << failed.what();
+  timed_out.set_value();
+  const auto pools = transport.list_pools();
+  ASSERT_EQ(pools.size(), 1u);
+  EXPECT_EQ(pools[0].name, "fresh");
+  transport.close();
+}
+
+TEST(TcpTransportIntegrationTest, AFrameTheSocketTakesOnlyInPartsArrivesWholeBeforeTheNextOne) {
+  // More than the client's send buffer holds (on loopback it grows to about 1.3 MB)
+  // and the server's 4 KB window: the send takes only part of it.
+  constexpr std::uint32_t kElementSize = 4 * 1024 * 1024;
+  auto pattern = [](std::uint32_t salt) {
+    protocol::Bytes bytes(kElementSize);
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::byte>((i * 7 + salt) % 251);
+    return bytes;
+  };
+  FakeServer server(
+      [&pattern](tcp::socket& socket) {
+        welcome(socket);
+        attach_reply(socket, kElementSize);
+        for (std::uint32_t salt = 0; salt < 3; ++salt) {
+          const auto write = receive(socket, 2 * kElementSize);
+          const auto& batch = std::get<protocol::WriteBatch>(write.message);
+          ASSERT_EQ(batch.ranges.size(), 1u);
+          EXPECT_TRUE(batch.ranges[0].bytes == pattern(salt)) << "write " << salt << " arrived changed";
+          send(socket, write.request_id, protocol::WriteAck{7, salt + 1, 0});
+        }
+        receive(socket);  // Bye
+      },
+      4096);
+  TcpTransport transport(options_for(server.port()));
+  transport.connect();
+  transport.attach("big");
+  for (std::uint32_t salt = 0; salt < 3; ++salt) {
+    EXPECT_EQ(transport.write("big", 0, {{0, 1, pattern(salt)}}).version, salt + 1);
+  }
+  transport.close();
 }
 
 TEST(TcpTransportIntegrationTest, AServerThatClosesDuringTheHandshakeFailsTheConnectWithConnectionClosed) {

@@ -74,6 +74,7 @@ class RedisServer {
   }
 
   std::uint16_t port() const { return port_; }
+  int pid() const { return process_->pid(); }
 
  private:
   std::uint16_t port_ = 0;
@@ -102,6 +103,7 @@ class RedisPublishingSide : public PublishingSide {
   }
 
   std::string address() const override { return std::to_string(server_.port()); }
+  std::optional<int> server_pid() const override { return server_.pid(); }
 
   void publish(std::span<const std::byte> payload) override {
     const auto reply = command_reply(redisCommand(context_.get(), "PUBLISH %s %b", kChannel, payload.data(), payload.size()));
