@@ -14,7 +14,7 @@ pools::Pool pool_from(const protocol::Snapshot& snapshot) {
 
 }  // namespace
 
-Replica::Replica(const protocol::Snapshot& snapshot) : working_(pool_from(snapshot)), published_(working_) {}
+Replica::Replica(const protocol::Snapshot& snapshot) : working_(pool_from(snapshot)), published_(Slot{working_, 0}) {}
 
 bool Replica::apply_update(const protocol::Update& update) {
   if (!working_.apply_update(update)) return false;
@@ -25,14 +25,21 @@ bool Replica::apply_update(const protocol::Update& update) {
 bool Replica::apply_snapshot(const protocol::Snapshot& snapshot) {
   const bool epoch_changed = snapshot.pool.version < working_.version();
   working_.apply_snapshot(snapshot);
+  history_ += 1;
   publish();
   return epoch_changed;
 }
 
 void Replica::publish() {
-  // The back slot is two publications old; a whole copy is simpler than replaying
-  // what it missed, and the pool size limit keeps it small.
-  published_.back() = working_;
+  // The back slot is one or more publications old: within one history it takes only
+  // the elements it missed (a sparse commit to a big pool copies a few bytes).
+  auto& back = published_.back();
+  if (back.history == history_) {
+    back.pool.catch_up_to(working_);
+  } else {
+    back.pool = working_;
+    back.history = history_;
+  }
   published_.publish();
 }
 

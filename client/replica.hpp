@@ -5,6 +5,9 @@
 // Threading contract:
 //  - The transport's I/O thread is the only writer: it applies snapshots and updates
 //    to its own working copy and publishes a complete copy through a triple buffer.
+//    The slot it fills is older than the working copy; it copies only the elements
+//    that changed since that slot's version, or the whole pool when a snapshot came
+//    between (element versions compare only within one history).
 //  - ONE reader thread per replica pool calls ReplicaReader::acquire(). It gets the
 //    newest published state; the reference stays valid and unchanged until that
 //    reader's next acquire(). Client::reader() hands out one ReplicaReader per pool
@@ -37,13 +40,19 @@ class Replica {
   const pools::Pool& working() const { return working_; }
 
   // --- reader (one thread) ---
-  const pools::Pool& acquire() { return published_.acquire(); }
+  const pools::Pool& acquire() { return published_.acquire().pool; }
   bool claim_reader() { return !reader_claimed_.exchange(true); }
   void release_reader() { reader_claimed_.store(false); }
 
  private:
+  struct Slot {
+    pools::Pool pool;
+    std::uint64_t history = 0;  // the snapshots applied before it was filled
+  };
+
   pools::Pool working_;
-  TripleBuffer<pools::Pool> published_;
+  std::uint64_t history_ = 0;  // snapshots applied since the first
+  TripleBuffer<Slot> published_;
   std::atomic<bool> reader_claimed_{false};
 
   void publish();

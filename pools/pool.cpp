@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <stdexcept>
 
 #include "pools/elements.hpp"
 
@@ -147,6 +148,32 @@ void Pool::apply_snapshot(const protocol::Snapshot& snapshot) {
   present_at_ns_ = snapshot.present_at_ns;
   data_ = snapshot.data;
   std::fill(element_versions_.begin(), element_versions_.end(), snapshot.pool.version);
+}
+
+void Pool::catch_up_to(const Pool& newer) {
+  if (newer.info_.element_size != info_.element_size || newer.info_.element_count != info_.element_count ||
+      newer.info_.version < info_.version) {
+    throw std::logic_error("pool '" + info_.name + "' at version " + std::to_string(info_.version) +
+                           " cannot catch up to a copy of another shape or an older version");
+  }
+  const auto since = info_.version;
+  const std::size_t size = info_.element_size;
+  const auto& versions = newer.element_versions_;
+  for (std::size_t first = 0; first < versions.size();) {
+    if (versions[first] <= since) {
+      ++first;
+      continue;
+    }
+    std::size_t end = first + 1;  // one copy per run of changed elements
+    while (end < versions.size() && versions[end] > since) ++end;
+    std::memcpy(data_.data() + first * size, newer.data_.data() + first * size, (end - first) * size);
+    std::copy(versions.begin() + static_cast<std::ptrdiff_t>(first), versions.begin() + static_cast<std::ptrdiff_t>(end),
+              element_versions_.begin() + static_cast<std::ptrdiff_t>(first));
+    first = end;
+  }
+  info_ = newer.info_;
+  commit_time_ns_ = newer.commit_time_ns_;
+  present_at_ns_ = newer.present_at_ns_;
 }
 
 protocol::Snapshot Pool::snapshot() const {

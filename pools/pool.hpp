@@ -62,6 +62,11 @@ class Pool {
   // version not newer than the pool's are ignored (returns false).
   bool apply_update(const protocol::Update& update);
   void apply_snapshot(const protocol::Snapshot& snapshot);
+  // Replica side: makes this pool equal to `newer`, a later state of the same history
+  // (no snapshot between the two), copying only the elements whose version is newer
+  // than this pool's. Throws std::logic_error when the shapes differ or `newer` is
+  // older: the caller copies the whole pool then.
+  void catch_up_to(const Pool& newer);
 
   protocol::Snapshot snapshot() const;
 

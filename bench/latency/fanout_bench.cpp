@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/harness/common_options.hpp"
+#include "bench/harness/process_cpu.hpp"
 #include "bench/harness/report.hpp"
 #include "bench/harness/server_under_test.hpp"
 #include "bench/harness/stats.hpp"
@@ -51,6 +52,7 @@ struct ConfigResult {
   std::uint64_t commits = 0;
   std::uint64_t coalesced = 0;
   double server_cpu_percent = 0;
+  double bench_cpu_us_per_commit = 0;  // this process: the writer and every subscriber client
   bool all_final = true;
 };
 
@@ -68,7 +70,11 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
   std::optional<ServerUnderTest> server;
   if (options.transport.transport != "dds") server.emplace(ServerSpec{});
   client::Client writer(client_options(options, server, "fanout-writer", "writer"));
-  const auto pool = writer.allocate("fanout", protocol::PoolKind::Data, 1, floats * 4);
+  // With more than one element each commit writes one of them, in turn: the sparse
+  // commit of a big pool, where a subscriber's replica copies only what changed.
+  const std::uint32_t elements = options.elements;
+  const std::uint32_t element_floats = floats / elements;
+  const auto pool = writer.allocate("fanout", protocol::PoolKind::Data, elements, element_floats * 4);
 
   std::vector<std::unique_ptr<SubscriberLog>> logs;
   std::vector<std::unique_ptr<client::Client>> subscribers;
@@ -88,27 +94,31 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
     });
   }
 
-  std::vector<float> values(floats);
+  std::vector<float> values(element_floats);
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.rate_hz));
   const auto total = options.warmup_commits + static_cast<std::uint64_t>(options.seconds * options.rate_hz);
   auto next = Clock::now();
   double cpu_before = 0;
+  double bench_cpu_before_ms = 0;
   auto wall_before = Clock::now();
   std::uint64_t last_version = 0;
   for (std::uint64_t i = 0; i < total; ++i) {
     std::this_thread::sleep_until(next);
     next += period;
     for (auto& v : values) v = static_cast<float>(i);
-    const auto ack = writer.write_element(pool, 0, pools::encode_floats(values));
+    const auto ack =
+        writer.write_element(pool, static_cast<std::uint32_t>(i % elements), pools::encode_floats(values));
     last_version = ack.version;
     if (i + 1 == options.warmup_commits) {
       measure_from = ack.version + 1;
       cpu_before = server ? server->cpu_seconds() : 0;
+      bench_cpu_before_ms = harness::process_cpu_ms();
       wall_before = Clock::now();
     }
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_before).count();
   const double cpu = server ? server->cpu_seconds() - cpu_before : 0;
+  const double bench_cpu_ms = harness::process_cpu_ms() - bench_cpu_before_ms;
 
   // Let the last updates arrive (bounded), then collect.
   const auto deadline = Clock::now() + std::chrono::seconds(5);
@@ -133,6 +143,7 @@ ConfigResult run_config(std::uint32_t subscriber_count, std::uint32_t floats, co
   result.latency = summarize(std::move(all));
   result.commits = total - options.warmup_commits;
   result.server_cpu_percent = server && wall > 0 ? 100.0 * cpu / wall : -1;
+  result.bench_cpu_us_per_commit = result.commits > 0 ? bench_cpu_ms * 1000.0 / static_cast<double>(result.commits) : 0;
   return result;
 }
 
@@ -149,21 +160,22 @@ int run_fanout_bench(const FanoutOptions& options) {
             << fixed(rtt.p99, 1) << " us; at " << options.rate_hz << " Hz RTT p50 " << fixed(paced.p50, 1)
             << " us, p99 " << fixed(paced.p99, 1) << " us (one-way floor = RTT/2)\n\n";
 
-  Table table({"subscribers", "floats", "commits", "samples", "p50_us", "p99_us", "max_us", "server_cpu_%",
-               "coalesced", "all_final"});
-  table.add_row({"raw-pingpong/2", "16", "5000", std::to_string(rtt.count), fixed(rtt.p50 / 2, 1),
-                 fixed(rtt.p99 / 2, 1), fixed(rtt.max / 2, 1), "-", "-", "-"});
-  table.add_row({"raw-paced/2", "16", std::to_string(paced.count), std::to_string(paced.count), fixed(paced.p50 / 2, 1),
-                 fixed(paced.p99 / 2, 1), fixed(paced.max / 2, 1), "-", "-", "-"});
+  Table table({"subscribers", "floats", "elements", "commits", "samples", "p50_us", "p99_us", "max_us",
+               "server_cpu_%", "bench_cpu_us_per_commit", "coalesced", "all_final"});
+  table.add_row({"raw-pingpong/2", "16", "1", "5000", std::to_string(rtt.count), fixed(rtt.p50 / 2, 1),
+                 fixed(rtt.p99 / 2, 1), fixed(rtt.max / 2, 1), "-", "-", "-", "-"});
+  table.add_row({"raw-paced/2", "16", "1", std::to_string(paced.count), std::to_string(paced.count),
+                 fixed(paced.p50 / 2, 1), fixed(paced.p99 / 2, 1), fixed(paced.max / 2, 1), "-", "-", "-", "-"});
   for (auto floats : options.floats) {
     for (auto subscribers : options.subscribers) {
       std::cerr << "fanout: " << subscribers << " subscribers x " << floats << " floats at " << options.rate_hz
                 << " Hz ...\n";
       const auto r = run_config(subscribers, floats, options);
-      table.add_row({std::to_string(subscribers), std::to_string(floats), std::to_string(r.commits),
-                     std::to_string(r.latency.count), fixed(r.latency.p50, 1), fixed(r.latency.p99, 1),
-                     fixed(r.latency.max, 1), r.server_cpu_percent < 0 ? "-" : fixed(r.server_cpu_percent, 1), std::to_string(r.coalesced),
-                     r.all_final ? "yes" : "NO"});
+      table.add_row({std::to_string(subscribers), std::to_string(floats), std::to_string(options.elements),
+                     std::to_string(r.commits), std::to_string(r.latency.count), fixed(r.latency.p50, 1),
+                     fixed(r.latency.p99, 1), fixed(r.latency.max, 1),
+                     r.server_cpu_percent < 0 ? "-" : fixed(r.server_cpu_percent, 1),
+                     fixed(r.bench_cpu_us_per_commit, 1), std::to_string(r.coalesced), r.all_final ? "yes" : "NO"});
     }
   }
   report.table(text("fan-out latency over ", options.transport.transport, ", commit stamp to subscriber callback, ",
@@ -178,12 +190,24 @@ harness::Command add_fanout_command(CLI::App& app) {
   const auto options = std::make_shared<FanoutOptions>();
   auto* command = app.add_subcommand("fanout", "commit-to-callback latency for 1..30 subscribers");
   command->add_option("--subscribers", options->subscribers, "subscriber counts")->capture_default_str();
-  command->add_option("--floats", options->floats, "floats per commit")->capture_default_str();
+  command->add_option("--floats", options->floats, "floats in the pool")->capture_default_str();
+  command->add_option("--elements", options->elements,
+                      "elements the pool's floats are split into; each commit writes one of them, in turn")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1u << 20));
   command->add_option("--rate", options->rate_hz, "commits per second")->capture_default_str();
   harness::add_seconds_option(*command, options->seconds, "measured seconds per configuration");
   harness::add_out_option(*command, options->out_dir, "where the CSV goes");
   client::add_transport_choice(*command, options->transport);
-  return {command, [options] { return run_fanout_bench(*options); }};
+  return {command, [options] {
+            for (const auto floats : options->floats) {
+              if (floats % options->elements != 0) {
+                throw CLI::ValidationError("--elements", std::to_string(floats) + " floats do not split into " +
+                                                             std::to_string(options->elements) + " equal elements");
+              }
+            }
+            return run_fanout_bench(*options);
+          }};
 }
 
 }  // namespace aquapool::bench::latency

@@ -16,7 +16,8 @@ namespace aquapool::bench::latency {
 
 struct FanoutOptions {
   std::vector<std::uint32_t> subscribers{1, 10, 30};
-  std::vector<std::uint32_t> floats{100, 10000, 100000};
+  std::vector<std::uint32_t> floats{100, 10000, 100000};  // in the pool
+  std::uint32_t elements = 1;  // the pool's floats split into; a commit writes one
   double rate_hz = 60;
   double seconds = 4;       // per configuration, after warm-up
   std::uint32_t warmup_commits = 20;

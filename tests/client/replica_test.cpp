@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <thread>
@@ -88,6 +89,45 @@ TEST(ReplicaTest, SnapshotOfAnotherShapeIsRefused) {
   } catch (const protocol::ProtocolError& e) {
     EXPECT_EQ(e.code(), ErrorCode::WrongElementSize);
   }
+}
+
+// A commit that sets one element to `value`.
+protocol::Update sparse_update(std::uint64_t version, std::uint32_t element, float value) {
+  protocol::Update u;
+  u.pool_id = 7;
+  u.version = version;
+  std::vector<float> floats(kFloats, value);
+  u.ranges.push_back({element, 1, pools::encode_floats(floats)});
+  return u;
+}
+
+// The published slots are filled by catching up on what each missed; a reader that
+// takes the state now and then, across a snapshot from another history (versions
+// going back), always sees exactly the working copy.
+TEST(ReplicaTest, EveryPublishedStateIsTheWorkingCopyAcrossSparseUpdatesAndSnapshots) {
+  Replica replica(empty_snapshot(0));
+  auto expect_published_is_working = [&](std::uint64_t step) {
+    SCOPED_TRACE(step);
+    const auto& published = replica.acquire();
+    const auto& working = replica.working();
+    EXPECT_EQ(published.version(), working.version());
+    EXPECT_TRUE(std::ranges::equal(published.data(), working.data()));
+    EXPECT_TRUE(std::ranges::equal(published.element_versions(), working.element_versions()));
+  };
+  std::uint64_t version = 0;
+  for (std::uint64_t step = 1; step <= 200; ++step) {
+    if (step == 90) {
+      auto restarted = empty_snapshot(7);  // another server's history, older than this one
+      for (auto& byte : restarted.data) byte = std::byte{0x5a};
+      replica.apply_snapshot(restarted);
+      version = 7;
+    } else {
+      replica.apply_update(sparse_update(++version, static_cast<std::uint32_t>((step * 37) % kElements),
+                                         static_cast<float>(step)));
+    }
+    if (step % 7 == 0 || step % 11 == 0 || (step >= 88 && step <= 92)) expect_published_is_working(step);
+  }
+  expect_published_is_working(0);
 }
 
 TEST(ReplicaTest, OnlyOneReaderAtATime) {

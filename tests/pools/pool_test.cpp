@@ -179,6 +179,33 @@ TEST(PoolTest, SnapshotMovesTheWholePoolToAReplica) {
   EXPECT_EQ(element_versions(replica), (std::vector<std::uint64_t>{2, 2, 2, 2}));
 }
 
+TEST(PoolTest, CatchingUpCopiesWhatChangedSinceItsVersionAndEndsEqual) {
+  Pool newer = make_pool();
+  newer.commit(std::vector{range(0, 4, 0x11)}, 1, 1);
+  Pool older = newer;  // at version 1
+  newer.commit(std::vector{range(1, 1, 0x22)}, 2, 2);
+  newer.commit(std::vector{range(3, 1, 0x33), range(2, 1, 0x44)}, 3, 4);
+  older.catch_up_to(newer);
+  EXPECT_EQ(older.version(), 3u);
+  EXPECT_EQ(older.commit_time_ns(), 3);
+  EXPECT_EQ(older.present_at_ns(), 4);
+  EXPECT_EQ(data_of(older), data_of(newer));
+  EXPECT_EQ(element_versions(older), (std::vector<std::uint64_t>{1, 2, 3, 3}));
+  older.catch_up_to(newer);  // nothing newer: nothing changes
+  EXPECT_EQ(data_of(older), data_of(newer));
+}
+
+TEST(PoolTest, CatchingUpToAnOlderCopyOrAnotherShapeIsRefused) {
+  Pool newer = make_pool();
+  newer.commit(std::vector{range(0, 1, 0x11)}, 1, 1);
+  Pool older = make_pool();
+  EXPECT_THROW(older.catch_up_to(Pool(PoolInfo{.pool_id = 3, .name = "scene", .kind = PoolKind::Data,
+                                                .element_size = kSize, .element_count = kCount + 1})),
+               std::logic_error);
+  EXPECT_THROW(newer.catch_up_to(older), std::logic_error);
+  EXPECT_EQ(newer.version(), 1u);
+}
+
 TEST(PoolTest, SnapshotOfAnotherShapeIsRejected) {
   const Pool server = make_pool();
   const struct {
