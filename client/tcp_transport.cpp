@@ -10,6 +10,7 @@
 #include <optional>
 #include <random>
 #include <thread>
+#include <unordered_map>
 
 #include "client/tcp/client_handshake.hpp"
 #include "client/tcp/connection.hpp"
