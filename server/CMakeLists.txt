@@ -12,6 +12,7 @@ add_library(aquapool_server
   journal.cpp
   journal_file.cpp
   listener.cpp
+  refusal_log.cpp
   metrics.cpp
   pool_registry.cpp
   port_file.cpp

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "protocol/codec.hpp"
+#include "protocol/steady_clock.hpp"
 #include "server/metrics.hpp"
 #include "server/session.hpp"
 #include "server/session_manager.hpp"
@@ -60,7 +61,7 @@ void Listener::refuse(tcp::socket socket) {
   context_.metrics.count_breach("max_connections");
   const std::string message = "the server already has " + std::to_string(context_.options.max_connections) +
                               " connections, the limit of --max-connections";
-  spdlog::warn("refused a connection: {}", message);
+  if (const auto line = refusal_log_.refused(protocol::steady_now_ns(), message)) spdlog::warn("{}", *line);
   auto shared_socket = std::make_shared<tcp::socket>(std::move(socket));
   auto frame = std::make_shared<const protocol::Bytes>(
       protocol::encode(protocol::Envelope{0, protocol::ErrorMessage{protocol::ErrorCode::LimitExceeded, message}}));

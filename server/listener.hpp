@@ -7,6 +7,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <cstdint>
 
+#include "server/refusal_log.hpp"
 #include "server/server_context.hpp"
 
 namespace aquapool::server {
@@ -31,6 +32,7 @@ class Listener {
   ServerContext& context_;
   std::uint16_t port_ = 0;
   bool stopped_ = false;
+  RefusalLog refusal_log_;
 };
 
 }  // namespace aquapool::server

@@ -5,6 +5,7 @@ add_executable(server_unit_tests
   metrics_families_test.cpp
   pool_registry_test.cpp
   pool_registry_restore_test.cpp
+  refusal_log_test.cpp
   server_config_test.cpp
   timeout_sweep_test.cpp
   token_file_test.cpp

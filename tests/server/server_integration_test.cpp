@@ -4,6 +4,9 @@
 #include <atomic>
 #include <fstream>
 #include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "protocol/auth_proof.hpp"
@@ -454,6 +457,32 @@ TEST(ServerIntegrationTest, ConnectionsBeyondTheLimitAreRefused) {
   RawClient second(server.port());
   EXPECT_EQ(error_code(second.receive().message), ErrorCode::LimitExceeded);
   EXPECT_TRUE(second.wait_closed());
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t count = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++count;
+  return count;
+}
+
+TEST(ServerIntegrationTest, AFloodOfRefusedConnectionsIsCountedNotLoggedLineByLine) {
+  ServerProcess server({.extra_args = {"--max-connections", "1"}});
+  auto first = connect_as(server.port(), "", "node");
+  constexpr int kFlood = 40;
+  const auto started = std::chrono::steady_clock::now();
+  for (int i = 0; i < kFlood; ++i) {
+    RawClient refused(server.port());
+    ASSERT_EQ(error_code(refused.receive().message), ErrorCode::LimitExceeded) << "connection " << i;
+    EXPECT_TRUE(refused.wait_closed());
+  }
+  const auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(server.stop(), 0);
+  const auto log = server.log();
+  // Every refusal is counted. The log says the first at once, then at most one line a
+  // second: the bound follows the time the flood took, however fast or slow it went.
+  EXPECT_NE(log.find("connections_refused=" + std::to_string(kFlood)), std::string::npos) << log;
+  EXPECT_EQ(log.find("refused "), log.find("refused a connection: ")) << log;
+  EXPECT_LE(count_of(log, "refused "), 1 + static_cast<std::size_t>(std::ceil(seconds))) << log;
 }
 
 TEST(ServerIntegrationTest, SigtermStopsCleanlyWithExitZero) {
