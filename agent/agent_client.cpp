@@ -12,7 +12,7 @@
 
 #include "agent/control_protocol.hpp"
 #include "protocol/auth_proof.hpp"
-#include "server/authenticator.hpp"
+#include "protocol/hex.hpp"
 
 namespace aquapool::agent {
 
@@ -58,16 +58,16 @@ AgentClient::AgentClient(const std::string& address, const std::string& token, c
     if (!greeting.is_object() || !greeting.contains("nonce") || !greeting.at("nonce").is_string()) {
       throw std::runtime_error("agent " + address + ": its greeting is not an agent's");
     }
-    const auto agent_nonce = from_hex<protocol::kNonceSize>(greeting.at("nonce").get<std::string>());
+    const auto agent_nonce = protocol::from_hex<protocol::kNonceSize>(greeting.at("nonce").get<std::string>());
     if (!agent_nonce) throw std::runtime_error("agent " + address + ": its nonce is not 64 hex digits");
     agent_name_ = greeting.value("agent", std::string());
-    const auto mine = server::Authenticator::fresh_nonce();
+    const auto mine = protocol::fresh_nonce();
     send_line(login(token, caller, *agent_nonce, mine).dump());
     const auto reply = read_line();
     if (!reply.value("ok", false)) {
       throw std::runtime_error("agent " + address + " refused us: " + reply.value("error", std::string("no reason")));
     }
-    const auto proof = from_hex<protocol::kProofSize>(reply.value("proof", std::string()));
+    const auto proof = protocol::from_hex<protocol::kProofSize>(reply.value("proof", std::string()));
     const auto expected = protocol::server_proof(token, mine, *agent_nonce);
     if (!proof || CRYPTO_memcmp(proof->data(), expected.data(), expected.size()) != 0) {
       throw std::runtime_error("agent " + address + " does not hold our token (its proof does not match)");

@@ -20,6 +20,8 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/control_protocol.hpp"
+#include "protocol/auth_proof.hpp"
+#include "protocol/hex.hpp"
 
 namespace aquapool::agent {
 
@@ -64,7 +66,7 @@ class AgentServer::Session : public std::enable_shared_from_this<Session> {
       : agent_(agent), socket_(std::move(socket)), login_timer_(socket_.get_executor()), input_(kMaxLine) {}
 
   void start() {
-    nonce_ = server::Authenticator::fresh_nonce();
+    nonce_ = protocol::fresh_nonce();
     login_timer_.expires_after(agent_.options_.login_timeout);
     login_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
       if (!ec && !self->logged_in_) self->close();
@@ -122,7 +124,7 @@ class AgentServer::Session : public std::enable_shared_from_this<Session> {
     logged_in_ = true;
     login_timer_.cancel();
     const auto proof = agent_.authenticator_.welcome_proof(handshake->client_nonce, nonce_);
-    send({{"ok", true}, {"proof", to_hex(proof)}}, false);
+    send({{"ok", true}, {"proof", protocol::to_hex(proof)}}, false);
   }
 
   std::string remote() const {

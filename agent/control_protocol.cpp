@@ -1,41 +1,12 @@
 #include "agent/control_protocol.hpp"
 
 #include "protocol/auth_proof.hpp"
+#include "protocol/hex.hpp"
 
 namespace aquapool::agent {
 
-namespace {
-constexpr char kDigits[] = "0123456789abcdef";
-
-int digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-}  // namespace
-
-std::string to_hex(std::span<const std::uint8_t> bytes) {
-  std::string out;
-  for (const auto b : bytes) {
-    out += kDigits[b >> 4];
-    out += kDigits[b & 15];
-  }
-  return out;
-}
-
-template <std::size_t N>
-std::optional<std::array<std::uint8_t, N>> from_hex(std::string_view hex) {
-  if (hex.size() != 2 * N) return std::nullopt;
-  std::array<std::uint8_t, N> out{};
-  for (std::size_t i = 0; i < N; ++i) {
-    const int high = digit(hex[2 * i]), low = digit(hex[2 * i + 1]);
-    if (high < 0 || low < 0) return std::nullopt;
-    out[i] = static_cast<std::uint8_t>(high * 16 + low);
-  }
-  return out;
-}
-template std::optional<protocol::Nonce> from_hex<protocol::kNonceSize>(std::string_view);
+using protocol::from_hex;
+using protocol::to_hex;
 
 nlohmann::json hello(const std::string& agent_name, const protocol::Nonce& agent_nonce) {
   return {{"agent", agent_name}, {"nonce", to_hex(agent_nonce)}};

@@ -27,11 +27,6 @@ inline constexpr std::string_view kControlRole = "agent-control";
 // A line longer than this is a protocol error (a start request with its argv fits).
 inline constexpr std::size_t kMaxLine = 64 * 1024;
 
-std::string to_hex(std::span<const std::uint8_t> bytes);
-// nullopt unless `hex` is exactly 2·N hex digits.
-template <std::size_t N>
-std::optional<std::array<std::uint8_t, N>> from_hex(std::string_view hex);
-
 nlohmann::json hello(const std::string& agent_name, const protocol::Nonce& agent_nonce);
 nlohmann::json login(std::string_view token, const std::string& caller, const protocol::Nonce& agent_nonce,
                      const protocol::Nonce& caller_nonce);

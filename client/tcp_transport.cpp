@@ -8,7 +8,6 @@
 #include <boost/asio/steady_timer.hpp>
 #include <mutex>
 #include <optional>
-#include <random>
 #include <thread>
 #include <unordered_map>
 
@@ -18,6 +17,7 @@
 #include "client/tcp/ready_gate.hpp"
 #include "client/tcp/request_table.hpp"
 #include "client/tcp/resync.hpp"
+#include "protocol/auth_proof.hpp"
 #include "protocol/clock_domain.hpp"
 #include "protocol/steady_clock.hpp"
 
@@ -35,14 +35,6 @@ namespace {
 // How long past its deadline a caller waits for the I/O thread to end its request:
 // only a handler that blocks the I/O thread makes a caller wait that long.
 constexpr std::chrono::milliseconds kIoThreadGrace{1000};
-
-protocol::Nonce random_nonce() {
-  // A client nonce must not repeat, it need not be secret: random_device suffices.
-  std::random_device device;
-  protocol::Nonce nonce{};
-  for (auto& byte : nonce) byte = static_cast<std::uint8_t>(device());
-  return nonce;
-}
 
 std::string type_name(const Message& message) {
   return std::string(protocol::message_type_name(protocol::type_of(message)));
@@ -386,7 +378,7 @@ class TcpTransport::Session {
   }
 
   void on_challenge(const Message& message) {
-    handshake_.emplace(options_.client_name, options_.role, options_.token, random_nonce(), peer_);
+    handshake_.emplace(options_.client_name, options_.role, options_.token, protocol::fresh_nonce(), peer_);
     auto answer = handshake_->answer(message);
     if (const auto* refused = std::get_if<protocol::Error>(&answer)) return connection_failed(*refused);
     phase_ = Phase::AwaitWelcome;

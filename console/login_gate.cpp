@@ -2,40 +2,15 @@
 
 #include <algorithm>
 
+#include "protocol/auth_proof.hpp"
+#include "protocol/hex.hpp"
+
 namespace aquapool::console {
 namespace {
 
-std::string to_hex(const std::uint8_t* bytes, std::size_t n) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string out;
-  for (std::size_t i = 0; i < n; ++i) {
-    out += kDigits[bytes[i] >> 4];
-    out += kDigits[bytes[i] & 15];
-  }
-  return out;
-}
+using protocol::from_hex;
 
-template <std::size_t N>
-std::optional<std::array<std::uint8_t, N>> from_hex(std::string_view hex) {
-  if (hex.size() != 2 * N) return std::nullopt;
-  const auto digit = [](char c) -> int {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    return -1;
-  };
-  std::array<std::uint8_t, N> out{};
-  for (std::size_t i = 0; i < N; ++i) {
-    const int hi = digit(hex[2 * i]), lo = digit(hex[2 * i + 1]);
-    if (hi < 0 || lo < 0) return std::nullopt;
-    out[i] = static_cast<std::uint8_t>(hi * 16 + lo);
-  }
-  return out;
-}
-
-std::string fresh_hex() {
-  const auto nonce = server::Authenticator::fresh_nonce();
-  return to_hex(nonce.data(), nonce.size());
-}
+std::string fresh_hex() { return protocol::to_hex(protocol::fresh_nonce()); }
 
 }  // namespace
 

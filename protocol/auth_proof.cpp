@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 #include <openssl/hmac.h>
+#include <openssl/rand.h>
 
 #include <stdexcept>
 
@@ -50,6 +51,14 @@ Proof server_proof(std::string_view token, const Nonce& client_nonce, const Nonc
   w.fixed(client_nonce);
   w.fixed(server_nonce);
   return hmac_sha256(token, message);
+}
+
+Nonce fresh_nonce() {
+  Nonce nonce{};
+  if (RAND_bytes(nonce.data(), static_cast<int>(nonce.size())) != 1) {
+    throw std::runtime_error("RAND_bytes could not produce a nonce");
+  }
+  return nonce;
 }
 
 }  // namespace aquapool::protocol

@@ -21,4 +21,8 @@ Proof client_proof(std::string_view token, const Nonce& server_nonce, const Nonc
 
 Proof server_proof(std::string_view token, const Nonce& client_nonce, const Nonce& server_nonce);
 
+// A nonce for one handshake, from OpenSSL's RAND_bytes (both sides' nonces must never
+// repeat); throws std::runtime_error if the generator fails.
+Nonce fresh_nonce();
+
 }  // namespace aquapool::protocol

@@ -1,21 +1,10 @@
 #include "server/authenticator.hpp"
 
 #include <openssl/crypto.h>
-#include <openssl/rand.h>
-
-#include <stdexcept>
 
 #include "protocol/auth_proof.hpp"
 
 namespace aquapool::server {
-
-protocol::Nonce Authenticator::fresh_nonce() {
-  protocol::Nonce nonce{};
-  if (RAND_bytes(nonce.data(), static_cast<int>(nonce.size())) != 1) {
-    throw std::runtime_error("RAND_bytes could not produce a nonce");
-  }
-  return nonce;
-}
 
 bool Authenticator::verify(const protocol::Handshake& handshake, const protocol::Nonce& server_nonce) const {
   const protocol::Proof expected =

@@ -1,6 +1,7 @@
 #pragma once
 // The server side of the challenge–response handshake (docs/PROTOCOL.md "Session").
-// Holds the shared token; hands out fresh nonces and checks proofs in constant time.
+// Holds the shared token and checks proofs in constant time; the nonces come from
+// protocol::fresh_nonce().
 
 #include <string>
 
@@ -13,9 +14,6 @@ class Authenticator {
   explicit Authenticator(std::string token) : token_(std::move(token)) {}
 
   bool has_token() const { return !token_.empty(); }
-
-  // 32 bytes from OpenSSL's RAND_bytes; throws if the generator fails.
-  static protocol::Nonce fresh_nonce();
 
   // Whether the handshake's proof was made with our token for this server nonce.
   bool verify(const protocol::Handshake& handshake, const protocol::Nonce& server_nonce) const;

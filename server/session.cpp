@@ -8,6 +8,7 @@
 #include "protocol/byte_io.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/access_rights.hpp"
+#include "protocol/auth_proof.hpp"
 #include "protocol/steady_clock.hpp"
 #include "server/authenticator.hpp"
 #include "server/barrier_service.hpp"
@@ -50,7 +51,7 @@ Session::Session(asio::ip::tcp::socket socket, ServerContext& context, std::uint
 void Session::start() {
   ++context_.metrics.connections_open;
   spdlog::info("session {} opened from {}", id_, peer_);
-  server_nonce_ = Authenticator::fresh_nonce();
+  server_nonce_ = protocol::fresh_nonce();
   // Sync sends (send_now) must return would_block rather than wait.
   boost::system::error_code ec;
   socket_.non_blocking(true, ec);

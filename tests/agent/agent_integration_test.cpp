@@ -14,6 +14,7 @@
 
 #include "agent/agent_client.hpp"
 #include "agent/control_protocol.hpp"
+#include "protocol/hex.hpp"
 #include "tests/support/agent_process.hpp"
 #include "tests/support/eventually.hpp"
 #include "tests/support/server_process.hpp"
@@ -91,7 +92,7 @@ TEST(AgentIntegrationTest, AProofRecordedOnOneConnectionIsRefusedOnTheNext) {
     RawConnection first(agent.port());
     const auto hello = first.receive();
     ASSERT_TRUE(hello);
-    const auto nonce = from_hex<protocol::kNonceSize>((*hello)["nonce"].get<std::string>());
+    const auto nonce = protocol::from_hex<protocol::kNonceSize>((*hello)["nonce"].get<std::string>());
     ASSERT_TRUE(nonce);
     protocol::Nonce mine{};
     mine[0] = 7;

@@ -9,6 +9,7 @@ add_executable(protocol_test
   stream_decode_test.cpp
   malformed_test.cpp
   error_test.cpp
+  hex_test.cpp
   wire_types_test.cpp
   clock_domain_test.cpp
   rate_grid_test.cpp

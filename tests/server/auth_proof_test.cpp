@@ -53,11 +53,11 @@ TEST(AuthProofTest, EveryInputChangesTheProof) {
 
 TEST(AuthenticatorTest, VerifiesOnlyProofsMadeWithItsTokenForItsNonce) {
   const server::Authenticator authenticator("s3cret");
-  const auto server_nonce = server::Authenticator::fresh_nonce();
+  const auto server_nonce = protocol::fresh_nonce();
   protocol::Handshake handshake{"node-1", "node", filled(7), {}};
   handshake.proof = protocol::client_proof("s3cret", server_nonce, handshake.client_nonce, "node-1", "node");
   EXPECT_TRUE(authenticator.verify(handshake, server_nonce));
-  EXPECT_FALSE(authenticator.verify(handshake, server::Authenticator::fresh_nonce()));  // a replay elsewhere
+  EXPECT_FALSE(authenticator.verify(handshake, protocol::fresh_nonce()));  // a replay elsewhere
   handshake.proof = protocol::client_proof("guess", server_nonce, handshake.client_nonce, "node-1", "node");
   EXPECT_FALSE(authenticator.verify(handshake, server_nonce));
 }
@@ -72,7 +72,7 @@ TEST(AuthenticatorTest, WithoutATokenTheEmptyKeyIsUsed) {
 }
 
 TEST(AuthenticatorTest, NoncesAreFresh) {
-  EXPECT_NE(server::Authenticator::fresh_nonce(), server::Authenticator::fresh_nonce());
+  EXPECT_NE(protocol::fresh_nonce(), protocol::fresh_nonce());
 }
 
 }  // namespace
