@@ -66,13 +66,14 @@ std::optional<std::uint64_t> CheckpointKeeper::restore(render::World& world, std
   }
   const auto start = Clock::now();
   try {
-    const std::uint64_t loaded = render::decode_checkpoint(bytes).tick;
+    const render::Checkpoint found = render::decode_checkpoint(bytes);
+    const std::uint64_t loaded = found.tick;
     if (loaded > tick) {
       spdlog::warn("node: the checkpoint in '{}' is of tick {}, past tick {} to draw (the tick went back); replaying from 0",
                    settings_.pool, loaded, tick);
       return std::nullopt;
     }
-    world.restore_checkpoint(bytes);
+    world.restore_checkpoint(found);
     spdlog::info("node: loaded the checkpoint of tick {} from '{}' (a pool of {} bytes, {:.1f} ms); replaying ticks {} to {}",
                  loaded, settings_.pool, bytes.size(), ms_since(start), loaded, tick);
     return loaded;

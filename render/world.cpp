@@ -84,7 +84,10 @@ std::vector<std::byte> World::save_checkpoint() const {
 }
 
 std::uint64_t World::restore_checkpoint(std::span<const std::byte> bytes) {
-  const Checkpoint found = decode_checkpoint(bytes);
+  return restore_checkpoint(decode_checkpoint(bytes));
+}
+
+std::uint64_t World::restore_checkpoint(const Checkpoint& found) {
   check_same_simulation(found, checkpoint_identity());
   // One stateful effect is all a scene has today (snowfall): with two, a second that
   // refused its state would leave the first restored. Decoding checks everything

@@ -39,10 +39,12 @@ class World {
   // that state at tick() as bytes, and loading such bytes. restore_checkpoint() throws
   // CheckpointError — another scene, seed, parameters or format, a corrupt or cut
   // checkpoint — and then changes nothing; after it tick() is the checkpoint's and
-  // stepping goes on from there. Returns that tick.
+  // stepping goes on from there. Returns that tick. A caller that decoded the bytes
+  // already (to look at the tick first) passes what decode_checkpoint() gave.
   bool has_checkpoint_state() const;
   std::vector<std::byte> save_checkpoint() const;
   std::uint64_t restore_checkpoint(std::span<const std::byte> bytes);
+  std::uint64_t restore_checkpoint(const Checkpoint& found);
 
   const Scene& scene() const { return scene_; }
   // The data pools the scene's effects read, each once, in the order first named.

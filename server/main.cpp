@@ -24,9 +24,10 @@ using namespace aquapool::server;
 int run(int argc, char** argv) {
   CLI::App app{"aquapoold: the aquapool virtual-shared-memory pool server"};
   ServerOptions options;
-  std::string config_file, token_file, port_file, metrics_port_file, log_level = "info", fsync = "everysec";
+  std::string config_file, token_file, port_file, metrics_port_file, log_level = "info",
+              fsync = fsync_policy_name(options.fsync);
   std::uint32_t handshake_ms = 5000, write_ms = 10000, idle_ms = 30000, barrier_ms = 1000, present_lead_ms = 5;
-  std::uint32_t fsync_interval_ms = 1000;
+  auto fsync_interval_ms = static_cast<std::uint32_t>(options.fsync_interval.count());
   std::optional<std::uint16_t> metrics_port;
   app.add_option("--listen", options.listen_address, "address to listen on")->capture_default_str();
   app.add_option("--port", options.port, "TCP port; 0 picks an ephemeral one")->capture_default_str();

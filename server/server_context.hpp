@@ -28,6 +28,16 @@ struct Metrics;
 // Every policy survives a crash of aquapoold; only `always` survives a power loss.
 enum class FsyncPolicy { Always, EverySecond, Never };
 
+// The policy's name on aquapoold's command line (--fsync).
+constexpr const char* fsync_policy_name(FsyncPolicy policy) {
+  switch (policy) {
+    case FsyncPolicy::Always: return "always";
+    case FsyncPolicy::EverySecond: return "everysec";
+    case FsyncPolicy::Never: return "never";
+  }
+  return "?";
+}
+
 struct ServerOptions {
   std::string listen_address = "127.0.0.1";
   std::uint16_t port = 7400;  // 0: an ephemeral port, see Server::port()

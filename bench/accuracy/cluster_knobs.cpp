@@ -1,5 +1,6 @@
 #include "bench/accuracy/cluster_knobs.hpp"
 
+#include <chrono>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -8,16 +9,13 @@
 #include "bench/faults/journal_bench.hpp"
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
+#include "node/render_node.hpp"
+#include "server/server_context.hpp"
 
 namespace aquapool::bench::accuracy {
 
 namespace {
 
-// What aquapool-node and aquapoold run with unless told (--sync, --fsync) and
-// aquapoold's --fsync-interval-ms.
-constexpr node::SyncMode kNodeSync = node::SyncMode::Free;
-constexpr const char* kServerFsync = "everysec";
-constexpr double kFsyncIntervalSeconds = 1.0;
 constexpr double kTestBRateHz = 30;
 
 // A centisecond count from /proc, or `fallback` when the file is missing or unreadable.
@@ -35,6 +33,7 @@ double kernel_writeback_bound_seconds(const std::filesystem::path& proc_vm) {
 }
 
 std::vector<AccuracyRow> sync_mode_rows(const SyncKnobOptions& o) {
+  const node::SyncMode node_default = node::NodeOptions{}.sync;  // what aquapool-node runs unless told (--sync)
   const std::string reference =
       "the AQUA paper's Test B (aquapoold, animator and 2 render nodes on this host, one fan at " +
       harness::fixed(kTestBRateHz, 0) + " Hz, 800x600, 60 fps), " + std::to_string(o.grabs) +
@@ -53,7 +52,7 @@ std::vector<AccuracyRow> sync_mode_rows(const SyncKnobOptions& o) {
     rows.push_back({"sync", "sync mode",
                     std::string(node::sync_mode_name(mode)) + (o.quick ? " (quick: " + std::to_string(r.grabs) +
                                                                              " grabs)" : ""),
-                    r.commit_to_present_ms.p50, out_of_sync, "% grabs out of sync", reference, mode == kNodeSync});
+                    r.commit_to_present_ms.p50, out_of_sync, "% grabs out of sync", reference, mode == node_default});
   }
   return rows;
 }
@@ -65,10 +64,14 @@ std::vector<AccuracyRow> journal_rows(const JournalKnobOptions& o) {
   bench.work_dir = o.work_dir;
   std::filesystem::create_directories(o.work_dir);
   const double never_seconds = kernel_writeback_bound_seconds();
+  // What aquapoold runs unless told (--fsync, --fsync-interval-ms).
+  const server::ServerOptions server_defaults;
+  const std::string default_policy = server::fsync_policy_name(server_defaults.fsync);
+  const double interval_seconds = std::chrono::duration<double>(server_defaults.fsync_interval).count();
   const std::string reference =
       "one synchronous writer of 1 KiB commits against aquapoold, " + std::to_string(o.commits) +
       " commits (error: the seconds of acknowledged commits a machine crash can lose: 0 for always, one " +
-      harness::fixed(kFsyncIntervalSeconds, 0) + " s interval for everysec, the kernel's write-back bound for never "
+      harness::fixed(interval_seconds, 0) + " s interval for everysec, the kernel's write-back bound for never "
       "(vm.dirty_expire_centisecs plus one vm.dirty_writeback_centisecs period: " + harness::fixed(never_seconds, 0) +
       " s here), all of them without a journal, where a crash of aquapoold alone loses everything); time: commit "
       "latency, median";
@@ -77,13 +80,13 @@ std::vector<AccuracyRow> journal_rows(const JournalKnobOptions& o) {
     const auto r = faults::measure_fsync_policy(policy, bench);
     const double at_risk = policy == "none"       ? std::numeric_limits<double>::infinity()
                            : policy == "always"   ? 0
-                           : policy == "everysec" ? kFsyncIntervalSeconds
+                           : policy == "everysec" ? interval_seconds
                                                   : never_seconds;
     rows.push_back({"journal", "fsync policy",
                     policy + " (" + harness::fixed(r.commits_per_second, 0) + " commits/s" +
                         (policy == "none" ? ", no journal" : "") + ")",
                     harness::summarize(r.latency_us).p50 / 1000, at_risk, "s of commits a machine crash can lose",
-                    reference, policy == kServerFsync});
+                    reference, policy == default_policy});
   }
   std::filesystem::remove_all(o.work_dir);
   return rows;
