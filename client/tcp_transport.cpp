@@ -266,8 +266,9 @@ class TcpTransport::Session {
   }
 
   // The fast way for a request nothing on the I/O thread needs to see: the caller
-  // sends it itself (tcp::Connection::send_now) and the I/O thread only hands the
-  // reply over, one wake-up instead of two. Nothing when it cannot go this way (the
+  // sends it itself (tcp::Connection::send_now) and reads its reply itself
+  // (tcp::Connection::lead_read), or the I/O thread hands the reply over when it was
+  // the one reading. Nothing when it cannot go this way (the
   // route is down, the pool's id is not known yet, a write is in flight): then the
   // request goes through the I/O thread, in order behind what is queued there.
   std::optional<Message> call_directly(Message& request, const std::optional<std::string>& pool,
@@ -293,8 +294,17 @@ class TcpTransport::Session {
       request = std::move(envelope.message);
       return std::nullopt;
     }
-    // Sent, or failed with the connection meanwhile: either way the reply comes.
-    auto message = reply->wait_until(started + timeout);
+    // Sent, or failed with the connection meanwhile: either way the reply comes. The
+    // caller reads it itself unless another thread is reading: one wake-up, not two.
+    const auto deadline = started + timeout;
+    connection->lead_read(
+        [this](protocol::Envelope& arrived) {
+          if (!tcp::DirectCalls::owns(arrived.request_id)) return false;
+          direct_calls_.resolve(arrived.request_id, std::move(arrived.message));
+          return true;
+        },
+        [&reply] { return reply->is_set(); }, deadline);
+    auto message = reply->wait_until(deadline);
     if (!message && direct_calls_.forget(envelope.request_id)) throw timed_out(what, timeout);
     // Taken just as the deadline passed: it is being set.
     if (!message) message = reply->wait_until(Clock::now() + kIoThreadGrace);

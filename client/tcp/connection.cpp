@@ -1,7 +1,11 @@
 #include "client/tcp/connection.hpp"
 
-#include <algorithm>
+#include <poll.h>
 #include <sys/socket.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/post.hpp>
@@ -36,10 +40,11 @@ void Connection::start() {
                               self->socket_.set_option(tcp::no_delay(true), ignored);
                               self->state_ = State::Open;
                               {
-                                std::lock_guard lock(self->send_mutex_);
+                                std::scoped_lock lock(self->read_mutex_, self->send_mutex_);
+                                self->readable_ = true;
                                 self->sendable_ = true;
                               }
-                              self->do_read();
+                              self->wait_readable();
                               self->handlers_.on_connected();
                             });
       });
@@ -90,35 +95,103 @@ void Connection::close() {
   close_socket();
 }
 
-void Connection::do_read() {
-  static constexpr std::size_t kReadChunk = 64 * 1024;
-  if (read_buffer_.size() < read_filled_ + kReadChunk) read_buffer_.resize(read_filled_ + kReadChunk);
-  socket_.async_read_some(asio::buffer(read_buffer_.data() + read_filled_, read_buffer_.size() - read_filled_),
-                          [self = shared_from_this()](const boost::system::error_code& ec, std::size_t bytes) {
-                            self->on_read(ec, bytes);
-                          });
+void Connection::lead_read(const Take& take, const std::function<bool()>& done,
+                           std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock lock(read_mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) return;
+  const auto handed_over = [this] { return !readable_ || read_failure_ || !inbox_.empty(); };
+  while (!handed_over() && !done()) {
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::steady_clock::duration::zero()) return;
+    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(left);
+    const timespec wait{static_cast<time_t>(seconds.count()),
+                        static_cast<long>(std::chrono::nanoseconds(left - seconds).count())};
+    pollfd readable{socket_.native_handle(), POLLIN, 0};
+    if (::ppoll(&readable, 1, &wait, nullptr) <= 0) continue;  // the deadline, or a signal
+    if (!read_locked()) break;
+    // The caller's own frames, and any other it can handle here; the rest stay queued
+    // for the I/O thread, in order.
+    std::erase_if(inbox_, [&take](protocol::Envelope& envelope) { return take(envelope); });
+  }
+  // What this caller leaves in the inbox, and a read failure, are the I/O thread's to
+  // deliver and report. Its wait may not fire for them: epoll checks the socket again
+  // when it hands an event over, and drops the event when this caller has emptied the
+  // socket first.
+  if (read_failure_ || !inbox_.empty()) {
+    asio::post(socket_.get_executor(), [self = shared_from_this()] { self->pump(); });
+  }
 }
 
-void Connection::on_read(const boost::system::error_code& ec, std::size_t bytes) {
+void Connection::wait_readable() {
+  if (waiting_) return;
+  waiting_ = true;
+  socket_.async_wait(tcp::socket::wait_read,
+                     [self = shared_from_this()](const boost::system::error_code& ec) { self->on_readable(ec); });
+}
+
+void Connection::on_readable(const boost::system::error_code& ec) {
+  waiting_ = false;
   if (state_ != State::Open) return;
   if (ec) return fail(ec, Step::Read);
-  read_filled_ += bytes;
-  if (drain_frames()) do_read();
+  {
+    std::lock_guard lock(read_mutex_);
+    if (readable_ && !read_failure_) read_locked();
+  }
+  pump();
 }
 
-bool Connection::drain_frames() {
+void Connection::pump() {
+  while (state_ == State::Open) {
+    std::deque<protocol::Envelope> frames;
+    std::optional<protocol::Error> failure;
+    {
+      std::lock_guard lock(read_mutex_);
+      if (inbox_.empty() && !read_failure_) return wait_readable();
+      frames.swap(inbox_);
+      failure = read_failure_;
+    }
+    for (auto& envelope : frames) {
+      handlers_.on_message(std::move(envelope));
+      if (state_ != State::Open) return;
+    }
+    if (failure) return fail(*failure);
+  }
+}
+
+bool Connection::read_locked() {
+  static constexpr std::size_t kReadChunk = 64 * 1024;
+  while (true) {
+    if (read_buffer_.size() < read_filled_ + kReadChunk) read_buffer_.resize(read_filled_ + kReadChunk);
+    const auto room = read_buffer_.size() - read_filled_;
+    const auto got = ::recv(socket_.native_handle(), read_buffer_.data() + read_filled_, room, MSG_DONTWAIT);
+    if (got > 0) {
+      read_filled_ += static_cast<std::size_t>(got);
+      if (!decode_locked()) return false;
+      // A full buffer may have left more behind; a short read took what there was.
+      if (static_cast<std::size_t>(got) < room) return true;
+      continue;
+    }
+    if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;  // another reader took it
+    if (got < 0 && errno == EINTR) continue;
+    read_failure_ = got == 0 ? protocol::Error{ErrorCode::ConnectionClosed, "the server closed the connection"}
+                             : protocol::Error{ErrorCode::ConnectionClosed,
+                                               std::string("read failed: ") + std::strerror(errno)};
+    return false;
+  }
+}
+
+bool Connection::decode_locked() {
   std::size_t offset = 0;
   const protocol::DecodeLimits limits{target_.max_message_size};
   while (true) {
     auto result = protocol::decode(std::span(read_buffer_.data() + offset, read_filled_ - offset), limits);
     if (result.status == protocol::DecodeStatus::NeedMore) break;
     if (result.status == protocol::DecodeStatus::Bad) {
-      fail({result.error.code, "the server sent a bad frame: " + result.error.message});
+      read_failure_ = protocol::Error{result.error.code, "the server sent a bad frame: " + result.error.message};
       return false;
     }
     offset += result.consumed;
-    handlers_.on_message(std::move(result.envelope));
-    if (state_ != State::Open) return false;
+    inbox_.push_back(std::move(result.envelope));
   }
   std::copy(read_buffer_.begin() + static_cast<std::ptrdiff_t>(offset),
             read_buffer_.begin() + static_cast<std::ptrdiff_t>(read_filled_), read_buffer_.begin());
@@ -173,11 +246,15 @@ void Connection::fail(const protocol::Error& why) {
 
 void Connection::close_socket() {
   resolver_.cancel();
-  // Under the lock: a caller in send_now() must not send to a closed (or reused) fd.
-  std::lock_guard lock(send_mutex_);
-  sendable_ = false;
   boost::system::error_code ignored;
+  // The shutdown first, outside the locks: it ends the wait of a caller reading in
+  // lead_read(), which then lets go of the read lock.
   socket_.shutdown(tcp::socket::shutdown_both, ignored);
+  // Under both locks: a caller in send_now() or lead_read() must not use a closed (or
+  // reused) fd.
+  std::scoped_lock lock(read_mutex_, send_mutex_);
+  readable_ = false;
+  sendable_ = false;
   socket_.close(ignored);
 }
 

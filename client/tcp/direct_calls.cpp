@@ -15,6 +15,11 @@ bool Reply::set(protocol::Message message) {
   return true;
 }
 
+bool Reply::is_set() {
+  std::lock_guard lock(mutex_);
+  return message_.has_value();
+}
+
 std::optional<protocol::Message> Reply::wait_until(std::chrono::steady_clock::time_point deadline) {
   std::unique_lock lock(mutex_);
   if (!set_.wait_until(lock, deadline, [this] { return message_.has_value(); })) return std::nullopt;

@@ -1,15 +1,16 @@
 #pragma once
 // Requests a caller thread sent itself, straight into the socket, so that a blocking
 // call (a write, above all) does not first wait for the I/O thread to wake up and
-// send it. The I/O thread still reads the reply: it hands it over here by request id,
-// and the caller, waiting on its Reply, wakes once.
+// send it. Whichever thread reads the reply (the caller itself, reading in the I/O
+// thread's place, or the I/O thread) hands it over here by request id, and the
+// caller, waiting on its Reply, wakes once.
 //
 // Their ids have the top bit set (kFirstDirectId and up); the RequestTable's ids stay
 // below it, so a reply's id says which table it belongs to. A caller bounds its own
 // wait (no timer on the I/O thread) and forgets its id when the deadline passes; a
 // reply to a forgotten id is dropped like any late reply.
 //
-// Thread-safe: callers add and forget, the I/O thread resolves and fails.
+// Thread-safe: callers add, forget and resolve, the I/O thread resolves and fails.
 
 #include <condition_variable>
 #include <cstdint>
@@ -28,6 +29,7 @@ class Reply {
  public:
   // False when it was set already.
   bool set(protocol::Message message);
+  bool is_set();
   // The message once set, or nothing when `deadline` passed first.
   std::optional<protocol::Message> wait_until(std::chrono::steady_clock::time_point deadline);
 

@@ -12,6 +12,7 @@
 #include <boost/asio/write.hpp>
 #include <functional>
 #include <future>
+#include <mutex>
 #include <thread>
 
 #include "protocol/auth_proof.hpp"
@@ -201,6 +202,97 @@ TEST(TcpTransportIntegrationTest, ADirectRequestNobodyAnswersTimesOutAndItsLateR
   ASSERT_EQ(pools.size(), 1u);
   EXPECT_EQ(pools[0].name, "fresh");
   transport.close();
+}
+
+// Frames sent back to back in one write, so that whoever reads the socket next reads
+// them all at once.
+void send_together(tcp::socket& socket, const std::vector<protocol::Envelope>& envelopes) {
+  protocol::Bytes bytes;
+  for (const auto& envelope : envelopes) {
+    const auto frame = protocol::encode(envelope);
+    bytes.insert(bytes.end(), frame.begin(), frame.end());
+  }
+  asio::write(socket, asio::buffer(bytes));
+}
+
+TEST(TcpTransportIntegrationTest, AnUpdateReadAlongWithACallersReplyStillReachesItsHandlerOnTheIoThread) {
+  const protocol::Bytes element{std::byte{1}, std::byte{2}, std::byte{3}, std::byte{4}};
+  FakeServer server([&element](tcp::socket& socket) {
+    welcome(socket);
+    attach_reply(socket, 4);
+    const auto resume = receive(socket);
+    protocol::Resumed resumed{protocol::ResumeMode::FullSnapshot, 1, 0, protocol::Update{7, 1, 0, 0, 1, {{0, 1, element}}}};
+    send(socket, resume.request_id, resumed);
+    // The subscribe taught the client the pool's id: the write comes from the caller,
+    // which waits for its reply reading the socket itself. Another writer's update
+    // comes before the reply in the same read, and the caller's own after it.
+    const auto write = receive(socket);
+    EXPECT_TRUE(sent_by_the_caller(write.request_id)) << write.request_id;
+    send_together(socket, {{0, protocol::Update{7, 2, 0, 0, 1, {{0, 1, element}}}},
+                           {write.request_id, protocol::WriteAck{7, 3, 0}},
+                           {0, protocol::Update{7, 3, 0, 0, 1, {{0, 1, element}}}}});
+    receive(socket);  // Bye
+  });
+  TcpTransport transport(options_for(server.port()));
+  transport.connect();
+  transport.attach("p");
+  std::mutex mutex;
+  std::vector<std::uint64_t> versions;
+  std::vector<std::thread::id> threads;
+  std::promise<void> both;
+  transport.subscribe("p", {[](const protocol::Snapshot&, bool) {},
+                            [&](const protocol::Update& update) {
+                              std::lock_guard lock(mutex);
+                              versions.push_back(update.version);
+                              threads.push_back(std::this_thread::get_id());
+                              if (versions.size() == 2) both.set_value();
+                            }});
+  EXPECT_EQ(transport.write("p", 0, {{0, 1, element}}).version, 3u);
+  ASSERT_EQ(both.get_future().wait_for(30s), std::future_status::ready) << "the updates never reached the handler";
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(versions, (std::vector<std::uint64_t>{2, 3}));
+  for (const auto& thread : threads) EXPECT_NE(thread, std::this_thread::get_id()) << "a handler ran on the caller";
+  transport.close();
+}
+
+TEST(TcpTransportIntegrationTest, ABadFrameInPlaceOfACallersReplyFailsTheConnectionSayingSo) {
+  FakeServer server([](tcp::socket& socket) {
+    welcome(socket);
+    receive(socket);  // the caller's request; what comes back is no frame
+    const std::string garbage = "this is not an aquapool frame at all";
+    asio::write(socket, asio::buffer(garbage));
+    boost::system::error_code ignored;
+    protocol::Bytes rest(1);
+    asio::read(socket, asio::buffer(rest), ignored);  // until the client closes
+  });
+  TcpTransport transport(options_for(server.port()));
+  transport.connect();
+  const auto failed = error_of([&] { transport.list_pools(); });
+  EXPECT_EQ(failed.code(), ErrorCode::ConnectionClosed) << failed.what();
+  EXPECT_TRUE(mentions(failed, "the server sent a bad frame")) << failed.what();
+}
+
+TEST(TcpTransportIntegrationTest, ClosingTheTransportEndsACallWaitingForItsReply) {
+  std::promise<void> received;
+  FakeServer server([&received](tcp::socket& socket) {
+    welcome(socket);
+    receive(socket);  // never answered
+    received.set_value();
+    boost::system::error_code ignored;
+    protocol::Bytes rest(64);
+    while (!ignored) asio::read(socket, asio::buffer(rest), ignored);  // the Bye, then the close
+  });
+  auto options = options_for(server.port());
+  // Longer than ctest lets a test run: a call that only its own deadline ends fails
+  // the test by hanging it.
+  options.request_timeout = std::chrono::hours(1);
+  TcpTransport transport(options);
+  transport.connect();
+  auto call = std::async(std::launch::async, [&] { return error_of([&] { transport.list_pools(); }); });
+  received.get_future().wait();
+  transport.close();
+  const auto failed = call.get();
+  EXPECT_EQ(failed.code(), ErrorCode::ShuttingDown) << failed.what();
 }
 
 TEST(TcpTransportIntegrationTest, AFrameTheSocketTakesOnlyInPartsArrivesWholeBeforeTheNextOne) {
