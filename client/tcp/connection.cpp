@@ -142,18 +142,19 @@ void Connection::on_readable(const boost::system::error_code& ec) {
 
 void Connection::pump() {
   while (state_ == State::Open) {
-    std::deque<protocol::Envelope> frames;
     std::optional<protocol::Error> failure;
     {
       std::lock_guard lock(read_mutex_);
       if (inbox_.empty() && !read_failure_) return wait_readable();
-      frames.swap(inbox_);
+      delivering_.swap(inbox_);
       failure = read_failure_;
     }
-    for (auto& envelope : frames) {
+    for (auto& envelope : delivering_) {
       handlers_.on_message(std::move(envelope));
-      if (state_ != State::Open) return;
+      if (state_ != State::Open) break;
     }
+    // Cleared, not freed: the two vectors trade their storage from frame to frame.
+    delivering_.clear();
     if (failure) return fail(*failure);
   }
 }

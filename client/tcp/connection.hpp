@@ -116,6 +116,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   Handlers handlers_;
   State state_ = State::Starting;
   bool waiting_ = false;  // a wait for readability is armed (I/O thread only)
+  std::vector<protocol::Envelope> delivering_;  // the inbox taken, being handed to on_message (I/O thread only)
   std::function<void()> finished_;
 
   // The read side, shared with lead_read()'s callers.
@@ -123,7 +124,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   bool readable_ = false;  // open: lead_read() may use the socket
   std::vector<std::byte> read_buffer_;
   std::size_t read_filled_ = 0;
-  std::deque<protocol::Envelope> inbox_;  // decoded, for on_message
+  std::vector<protocol::Envelope> inbox_;  // decoded, for on_message
   std::optional<protocol::Error> read_failure_;
 
   // The write side, shared with send_now()'s callers.
