@@ -99,7 +99,10 @@ void Connection::lead_read(const Take& take, const std::function<bool()>& done,
                            std::chrono::steady_clock::time_point deadline) {
   std::unique_lock lock(read_mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;
-  const auto handed_over = [this] { return !readable_ || read_failure_ || !inbox_.empty(); };
+  // Frames the I/O thread has read but not yet handed on may hold this caller's reply:
+  // then the caller waits for it as it would have, or it would sleep in ppoll while
+  // the I/O thread sets the reply beside it.
+  const auto handed_over = [this] { return !readable_ || read_failure_ || !inbox_.empty() || delivering_now_; };
   while (!handed_over() && !done()) {
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::steady_clock::duration::zero()) return;
@@ -145,8 +148,10 @@ void Connection::pump() {
     std::optional<protocol::Error> failure;
     {
       std::lock_guard lock(read_mutex_);
+      delivering_now_ = false;
       if (inbox_.empty() && !read_failure_) return wait_readable();
       delivering_.swap(inbox_);
+      delivering_now_ = !delivering_.empty();
       failure = read_failure_;
     }
     for (auto& envelope : delivering_) {

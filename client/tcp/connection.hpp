@@ -125,6 +125,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   std::vector<std::byte> read_buffer_;
   std::size_t read_filled_ = 0;
   std::vector<protocol::Envelope> inbox_;  // decoded, for on_message
+  bool delivering_now_ = false;            // the I/O thread is handing frames it took from the inbox on
   std::optional<protocol::Error> read_failure_;
 
   // The write side, shared with send_now()'s callers.
