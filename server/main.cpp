@@ -26,8 +26,11 @@ int run(int argc, char** argv) {
   ServerOptions options;
   std::string config_file, token_file, port_file, metrics_port_file, log_level = "info",
               fsync = fsync_policy_name(options.fsync);
-  std::uint32_t handshake_ms = 5000, write_ms = 10000, idle_ms = 30000, barrier_ms = 1000, present_lead_ms = 5;
-  auto fsync_interval_ms = static_cast<std::uint32_t>(options.fsync_interval.count());
+  // The flags count milliseconds; their defaults are ServerOptions's.
+  const auto in_ms = [](std::chrono::milliseconds duration) { return static_cast<std::uint32_t>(duration.count()); };
+  std::uint32_t handshake_ms = in_ms(options.handshake_timeout), write_ms = in_ms(options.write_timeout),
+                idle_ms = in_ms(options.idle_timeout), barrier_ms = in_ms(options.barrier_timeout),
+                present_lead_ms = in_ms(options.barrier_present_lead), fsync_interval_ms = in_ms(options.fsync_interval);
   std::optional<std::uint16_t> metrics_port;
   app.add_option("--listen", options.listen_address, "address to listen on")->capture_default_str();
   app.add_option("--port", options.port, "TCP port; 0 picks an ephemeral one")->capture_default_str();
