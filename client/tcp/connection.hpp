@@ -73,9 +73,10 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // Any thread but the I/O thread: reads the socket itself until `done()` holds, the
   // deadline passes, or a frame comes that `take` declines (those go to on_message on
   // the I/O thread, in order). `take` handles a frame on this thread and says whether
-  // it did. Returns at once when another thread is reading or the connection cannot
-  // be read: then the I/O thread reads. A read failure found here is reported by the
-  // I/O thread. Either way the caller then waits as it would have.
+  // it did. Returns at once when another thread is reading, when the I/O thread holds
+  // frames it has not handed on yet (the caller's reply may be one), or when the
+  // connection cannot be read: then the I/O thread reads. A read failure found here is
+  // reported by the I/O thread. Either way the caller then waits as it would have.
   using Take = std::function<bool(protocol::Envelope& envelope)>;
   void lead_read(const Take& take, const std::function<bool()>& done, std::chrono::steady_clock::time_point deadline);
   // Sends `last` after what is queued and then closes; `done` runs once the socket is
