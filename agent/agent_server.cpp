@@ -20,6 +20,7 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/control_protocol.hpp"
+#include "agent/plain_name.hpp"
 #include "protocol/auth_proof.hpp"
 #include "protocol/hex.hpp"
 
@@ -33,16 +34,9 @@ namespace {
 
 json failure(const std::string& error) { return {{"ok", false}, {"error", error}}; }
 
-// A process's name and its files' names become file names: letters, digits, '.', '_'
-// and '-', not starting with '.', so none can reach outside the agent's folder.
-bool plain_name(const std::string& name) {
-  if (name.empty() || name.size() > 64 || name.front() == '.') return false;
-  return name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
-}
-
 const std::string& name_field(const json& request, const std::string& op) {
   if (!request.contains("name") || !request.at("name").is_string() ||
-      !plain_name(request.at("name").get_ref<const std::string&>())) {
+      !is_plain_name(request.at("name").get_ref<const std::string&>())) {
     throw std::invalid_argument(op + ": 'name' must be 1 to 64 letters, digits, '.', '_' or '-', not starting with '.'");
   }
   return request.at("name").get_ref<const std::string&>();
@@ -253,7 +247,7 @@ json AgentServer::start(const json& request) {
     const auto& files = request.at("files");
     if (!files.is_object()) throw std::invalid_argument("start: 'files' must be an object of file name to content");
     for (const auto& [file, content] : files.items()) {
-      if (!plain_name(file)) throw std::invalid_argument("start: files: '" + file + "' is not a plain file name");
+      if (!is_plain_name(file)) throw std::invalid_argument("start: files: '" + file + "' is not a plain file name");
       if (!content.is_string()) throw std::invalid_argument("start: files." + file + ": the content must be a string");
     }
     std::filesystem::create_directories(folder);
@@ -316,7 +310,7 @@ void AgentServer::resume() {
     return;
   }
   for (auto& p : wanted) {
-    if (!plain_name(p.name)) {
+    if (!is_plain_name(p.name)) {
       spdlog::error("agent: {}: '{}' is not a process name; not started", file.string(), p.name);
       continue;
     }

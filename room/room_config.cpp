@@ -4,6 +4,7 @@
 #include <set>
 #include <string_view>
 
+#include "agent/plain_name.hpp"
 #include "pools/element_json.hpp"
 #include "protocol/error.hpp"
 #include "render/camera.hpp"
@@ -114,9 +115,7 @@ std::vector<Display> parse_displays(const json& room, const std::vector<Host>& h
       fail(path, "must be a name or an object with name and host");
     }
     // A display's name is its node's name on its agent and its log's file name.
-    if (display.name.size() > 64 || display.name.front() == '.' ||
-        display.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
-            std::string::npos) {
+    if (!agent::is_plain_name(display.name)) {
       fail(path, "'" + display.name + "' is not 1 to 64 letters, digits, '.', '_' or '-' (not starting with '.')");
     }
     for (const auto reserved : {"aquapoold", "animator", "tracker"}) {
