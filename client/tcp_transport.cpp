@@ -298,12 +298,8 @@ class TcpTransport::Session {
     // caller reads it itself unless another thread is reading: one wake-up, not two.
     const auto deadline = started + timeout;
     connection->lead_read(
-        [this](protocol::Envelope& arrived) {
-          if (!tcp::DirectCalls::owns(arrived.request_id)) return false;
-          direct_calls_.resolve(arrived.request_id, std::move(arrived.message));
-          return true;
-        },
-        [&reply] { return reply->is_set(); }, deadline);
+        [this](protocol::Envelope& arrived) { return take_direct_reply(arrived); }, [&reply] { return reply->is_set(); },
+        deadline);
     auto message = reply->wait_until(deadline);
     if (!message && direct_calls_.forget(envelope.request_id)) throw timed_out(what, timeout);
     // Taken just as the deadline passed: it is being set.
@@ -402,17 +398,22 @@ class TcpTransport::Session {
     apply(resync_.connected());
   }
 
-  void on_session_message(const protocol::Envelope& envelope) {
+  // Any thread that read it: the reply to a request a caller sent itself goes to that
+  // caller. False for every other frame.
+  bool take_direct_reply(protocol::Envelope& envelope) {
+    if (!tcp::DirectCalls::owns(envelope.request_id)) return false;
+    direct_calls_.resolve(envelope.request_id, std::move(envelope.message));
+    return true;
+  }
+
+  void on_session_message(protocol::Envelope& envelope) {
     if (const auto* update = std::get_if<protocol::Update>(&envelope.message)) {
       const auto handlers = resync_.pushed(*update);
       if (handlers) run_handler("update handler", [&] { handlers->on_update(*update); });
       return;
     }
     if (const auto* release = std::get_if<protocol::BarrierRelease>(&envelope.message)) requests_.release(*release);
-    if (tcp::DirectCalls::owns(envelope.request_id)) {
-      direct_calls_.resolve(envelope.request_id, envelope.message);
-      return;
-    }
+    if (take_direct_reply(envelope)) return;
     if (envelope.request_id == 0) {
       if (const auto* error = std::get_if<ErrorMessage>(&envelope.message)) {
         spdlog::warn("aquapool client '{}': server error: {}: {}", options_.client_name,

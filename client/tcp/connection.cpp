@@ -138,7 +138,7 @@ void Connection::on_readable(const boost::system::error_code& ec) {
   if (ec) return fail(ec, Step::Read);
   {
     std::lock_guard lock(read_mutex_);
-    if (readable_ && !read_failure_) read_locked();
+    if (!read_failure_) read_locked();  // open (state_), so readable_ holds
   }
   pump();
 }
@@ -237,7 +237,7 @@ void Connection::fail(const boost::system::error_code& ec, Step step) {
     case Step::Connect:
       return fail({ErrorCode::Unreachable, "cannot connect to " + peer_ + ": " + ec.message()});
     case Step::Read:
-      if (ec == asio::error::eof) return fail({ErrorCode::ConnectionClosed, "the server closed the connection"});
+      // The wait's own error; an end of stream is found by the read (read_locked).
       return fail({ErrorCode::ConnectionClosed, "read failed: " + ec.message()});
     case Step::Write:
       return fail({ErrorCode::ConnectionClosed, "write failed: " + ec.message()});
