@@ -266,11 +266,10 @@ class TcpTransport::Session {
   }
 
   // The fast way for a request nothing on the I/O thread needs to see: the caller
-  // sends it itself (tcp::Connection::send_now) and reads its reply itself
-  // (tcp::Connection::lead_read), or the I/O thread hands the reply over when it was
-  // the one reading. Nothing when it cannot go this way (the
-  // route is down, the pool's id is not known yet, a write is in flight): then the
-  // request goes through the I/O thread, in order behind what is queued there.
+  // sends it itself and reads its reply itself (tcp::Connection::call_now), or the I/O
+  // thread hands the reply over when it was the one reading. Nothing when it cannot go
+  // this way (the route is down, the pool's id is not known yet, a write is held up):
+  // then the request goes through the I/O thread, in order behind what is queued there.
   std::optional<Message> call_directly(Message& request, const std::optional<std::string>& pool,
                                        const std::string& what, Clock::time_point started,
                                        std::chrono::milliseconds timeout) {
@@ -290,16 +289,17 @@ class TcpTransport::Session {
     auto reply = std::make_shared<tcp::Reply>();
     protocol::Envelope envelope{direct_calls_.add(reply), std::move(request)};
     auto frame = protocol::encode(envelope);
-    if (!connection->send_now(frame) && direct_calls_.forget(envelope.request_id)) {
+    // The caller reads its reply itself unless another thread is reading: one wake-up,
+    // not two.
+    const auto deadline = started + timeout;
+    const bool sent = connection->call_now(
+        frame, [this](protocol::Envelope& arrived) { return take_direct_reply(arrived); },
+        [&reply] { return reply->is_set(); }, deadline);
+    if (!sent && direct_calls_.forget(envelope.request_id)) {
       request = std::move(envelope.message);
       return std::nullopt;
     }
-    // Sent, or failed with the connection meanwhile: either way the reply comes. The
-    // caller reads it itself unless another thread is reading: one wake-up, not two.
-    const auto deadline = started + timeout;
-    connection->lead_read(
-        [this](protocol::Envelope& arrived) { return take_direct_reply(arrived); }, [&reply] { return reply->is_set(); },
-        deadline);
+    // Sent, or failed with the connection meanwhile: either way the reply comes.
     auto message = reply->wait_until(deadline);
     if (!message && direct_calls_.forget(envelope.request_id)) throw timed_out(what, timeout);
     // Taken just as the deadline passed: it is being set.

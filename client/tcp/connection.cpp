@@ -1,7 +1,9 @@
 #include "client/tcp/connection.hpp"
 
 #include <poll.h>
+#include <sys/epoll.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -9,7 +11,6 @@
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/post.hpp>
-#include <boost/asio/write.hpp>
 #include <span>
 #include <utility>
 
@@ -20,11 +21,17 @@ using tcp = asio::ip::tcp;
 using protocol::ErrorCode;
 
 Connection::Connection(asio::io_context& io, Target target, Handlers handlers)
-    : socket_(io),
+    : io_(io),
+      socket_(io),
       resolver_(io),
+      readiness_(io),
       target_(std::move(target)),
       peer_(target_.host + ":" + std::to_string(target_.port)),
       handlers_(std::move(handlers)) {}
+
+Connection::~Connection() {
+  if (fd_ >= 0) ::close(fd_);
+}
 
 void Connection::start() {
   resolver_.async_resolve(
@@ -36,43 +43,77 @@ void Connection::start() {
                             [self](const boost::system::error_code& error, const tcp::endpoint&) {
                               if (self->state_ != State::Starting) return;
                               if (error) return self->fail(error, Step::Connect);
-                              boost::system::error_code ignored;
-                              self->socket_.set_option(tcp::no_delay(true), ignored);
+                              if (!self->take_socket()) return;
                               self->state_ = State::Open;
-                              {
-                                std::scoped_lock lock(self->read_mutex_, self->send_mutex_);
-                                self->readable_ = true;
-                                self->sendable_ = true;
-                              }
-                              self->wait_readable();
+                              self->wait_ready();
                               self->handlers_.on_connected();
                             });
       });
 }
 
+bool Connection::take_socket() {
+  boost::system::error_code ignored;
+  socket_.set_option(tcp::no_delay(true), ignored);
+  const auto set = ::epoll_create1(EPOLL_CLOEXEC);
+  const auto socket = socket_.release(ignored);
+  epoll_event watch{};
+  watch.events = EPOLLIN | EPOLLRDHUP;
+  watch.data.fd = socket;
+  if (set < 0 || ::epoll_ctl(set, EPOLL_CTL_ADD, socket, &watch) != 0) {
+    const auto why = std::string(std::strerror(errno));
+    if (set >= 0) ::close(set);
+    ::close(socket);
+    fail({ErrorCode::Unreachable, "cannot watch the connection to " + peer_ + ": " + why});
+    return false;
+  }
+  readiness_.assign(set);
+  std::scoped_lock lock(read_mutex_, send_mutex_, interest_mutex_);
+  fd_ = socket;
+  interest_ = static_cast<std::uint32_t>(Interest::Read);
+  readable_ = true;
+  sendable_ = true;
+  return true;
+}
+
+void Connection::set_interest(Interest which, bool on) {
+  std::lock_guard lock(interest_mutex_);
+  const auto bit = static_cast<std::uint32_t>(which);
+  auto wanted = on ? interest_ | bit : interest_ & ~bit;
+  if (reads_ended_) wanted &= ~static_cast<std::uint32_t>(Interest::Read);
+  if (wanted == interest_ || fd_ < 0) return;
+  interest_ = wanted;
+  epoll_event watch{};
+  if ((interest_ & static_cast<std::uint32_t>(Interest::Read)) != 0) watch.events |= EPOLLIN | EPOLLRDHUP;
+  if ((interest_ & static_cast<std::uint32_t>(Interest::Write)) != 0) watch.events |= EPOLLOUT;
+  watch.data.fd = fd_;
+  // Cannot fail for a socket in the set; a closed one is found by the next read or send.
+  ::epoll_ctl(readiness_.native_handle(), EPOLL_CTL_MOD, fd_, &watch);
+}
+
 void Connection::send(const protocol::Envelope& envelope) {
   if (state_ != State::Open) return;
-  std::lock_guard lock(send_mutex_);
-  protocol::encode(envelope, write_queue_.emplace_back());
-  if (!writing_) do_write();
+  {
+    std::lock_guard lock(send_mutex_);
+    const bool idle = write_queue_.empty();
+    protocol::encode(envelope, write_queue_.emplace_back());
+    if (!idle) return;  // behind a held-up write, which readiness_ watches
+  }
+  // Sent from the I/O thread's next turn, not from inside the caller's: a failure
+  // then reaches on_failed outside whatever the owner was doing when it sent.
+  asio::post(io_, [self = shared_from_this()] { self->write_queued(); });
 }
 
 bool Connection::send_now(std::vector<std::byte>& frame) {
   std::lock_guard lock(send_mutex_);
-  if (!sendable_ || writing_) return false;
-  const auto sent = ::send(socket_.native_handle(), frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+  if (!sendable_ || !write_queue_.empty()) return false;
+  const auto sent = ::send(fd_, frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
   if (sent <= 0) return false;
   if (static_cast<std::size_t>(sent) == frame.size()) return true;
-  // A short send: the rest goes next, from the I/O thread; until then writing_ keeps
-  // every other frame behind it.
-  frame.erase(frame.begin(), frame.begin() + sent);
+  // A short send: the rest goes next, from the I/O thread once the socket takes more;
+  // until then the queue keeps every other frame behind it.
   write_queue_.push_back(std::move(frame));
-  writing_ = true;
-  asio::post(socket_.get_executor(), [self = shared_from_this()] {
-    if (self->state_ == State::Closed) return;
-    std::lock_guard relock(self->send_mutex_);
-    self->do_write();
-  });
+  write_offset_ = static_cast<std::size_t>(sent);
+  set_interest(Interest::Write, true);
   return true;
 }
 
@@ -84,10 +125,19 @@ void Connection::finish(const protocol::Envelope& last, std::function<void()> do
   }
   state_ = State::Finishing;
   finished_ = std::move(done);
-  std::lock_guard lock(send_mutex_);
-  sendable_ = false;
-  protocol::encode(last, write_queue_.emplace_back());
-  if (!writing_) do_write();
+  {
+    std::lock_guard lock(send_mutex_);
+    sendable_ = false;  // so no caller sends, nor reads, from now on
+    protocol::encode(last, write_queue_.emplace_back());
+  }
+  {
+    // Nothing is read while finishing, so the set must not wake for reads either, not
+    // even when a caller that was reading turns them back on.
+    std::lock_guard lock(interest_mutex_);
+    reads_ended_ = true;
+  }
+  set_interest(Interest::Read, false);
+  write_queued();
 }
 
 void Connection::close() {
@@ -95,50 +145,72 @@ void Connection::close() {
   close_socket();
 }
 
-void Connection::lead_read(const Take& take, const std::function<bool()>& done,
-                           std::chrono::steady_clock::time_point deadline) {
+bool Connection::call_now(std::vector<std::byte>& frame, const Take& take, const std::function<bool()>& done,
+                          std::chrono::steady_clock::time_point deadline) {
   std::unique_lock lock(read_mutex_, std::try_to_lock);
-  if (!lock.owns_lock()) return;
-  // Frames the I/O thread has read but not yet handed on may hold this caller's reply:
+  if (!lock.owns_lock() || !readable_ || !handed_over()) {
+    if (lock.owns_lock()) lock.unlock();
+    return send_now(frame);
+  }
+  // Off before the send, so that the reply cannot wake the I/O thread as well.
+  set_interest(Interest::Read, false);
+  const bool sent = send_now(frame);
+  if (sent) read_own_reply(take, done, deadline);
+  set_interest(Interest::Read, true);
+  lock.unlock();
+  // What this caller leaves in the inbox, and a read failure, are the I/O thread's to
+  // deliver and report; the socket may have nothing left to wake it for them.
+  if (!handed_over()) asio::post(io_, [self = shared_from_this()] { self->pump(); });
+  return sent;
+}
+
+bool Connection::handed_over() {
+  // Frames the I/O thread has read but not yet handed on may hold a caller's reply:
   // then the caller waits for it as it would have, or it would sleep in ppoll while
   // the I/O thread sets the reply beside it.
-  const auto handed_over = [this] { return !readable_ || read_failure_ || !inbox_.empty() || delivering_now_; };
-  while (!handed_over() && !done()) {
+  std::lock_guard lock(inbox_mutex_);
+  return inbox_.empty() && !read_failure_ && !delivering_now_;
+}
+
+void Connection::read_own_reply(const Take& take, const std::function<bool()>& done,
+                                std::chrono::steady_clock::time_point deadline) {
+  while (handed_over() && !done()) {
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::steady_clock::duration::zero()) return;
     const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(left);
     const timespec wait{static_cast<time_t>(seconds.count()),
                         static_cast<long>(std::chrono::nanoseconds(left - seconds).count())};
-    pollfd readable{socket_.native_handle(), POLLIN, 0};
+    pollfd readable{fd_, POLLIN, 0};
     if (::ppoll(&readable, 1, &wait, nullptr) <= 0) continue;  // the deadline, or a signal
-    if (!read_locked()) break;
+    if (!read_locked()) return;
     // The caller's own frames, and any other it can handle here; the rest stay queued
     // for the I/O thread, in order.
+    std::lock_guard inbox_lock(inbox_mutex_);
     std::erase_if(inbox_, [&take](protocol::Envelope& envelope) { return take(envelope); });
   }
-  // What this caller leaves in the inbox, and a read failure, are the I/O thread's to
-  // deliver and report. Its wait may not fire for them: epoll checks the socket again
-  // when it hands an event over, and drops the event when this caller has emptied the
-  // socket first.
-  if (read_failure_ || !inbox_.empty()) {
-    asio::post(socket_.get_executor(), [self = shared_from_this()] { self->pump(); });
-  }
 }
 
-void Connection::wait_readable() {
+void Connection::wait_ready() {
   if (waiting_) return;
   waiting_ = true;
-  socket_.async_wait(tcp::socket::wait_read,
-                     [self = shared_from_this()](const boost::system::error_code& ec) { self->on_readable(ec); });
+  readiness_.async_wait(asio::posix::stream_descriptor::wait_read,
+                        [self = shared_from_this()](const boost::system::error_code& ec) { self->on_ready(ec); });
 }
 
-void Connection::on_readable(const boost::system::error_code& ec) {
+void Connection::on_ready(const boost::system::error_code& ec) {
   waiting_ = false;
-  if (state_ != State::Open) return;
+  if (state_ != State::Open && state_ != State::Finishing) return;
   if (ec) return fail(ec, Step::Read);
+  write_queued();
+  if (state_ == State::Finishing) return wait_ready();  // only the queue is left to send
+  if (state_ != State::Open) return;
   {
-    std::lock_guard lock(read_mutex_);
-    if (!read_failure_) read_locked();  // open (state_), so readable_ holds
+    // Held for a moment by a caller deciding whether to read, or for as long as its
+    // reply takes by one that reads: this thread does not wait for either. What woke
+    // it is then read by that caller, or wakes this thread's next wait again, as the
+    // set reports a socket that still holds data on every wait.
+    std::unique_lock lock(read_mutex_, std::try_to_lock);
+    if (lock.owns_lock() && !read_failure_) read_locked();  // open (state_), so readable_ holds
   }
   pump();
 }
@@ -147,9 +219,9 @@ void Connection::pump() {
   while (state_ == State::Open) {
     std::optional<protocol::Error> failure;
     {
-      std::lock_guard lock(read_mutex_);
+      std::lock_guard lock(inbox_mutex_);
       delivering_now_ = false;
-      if (inbox_.empty() && !read_failure_) return wait_readable();
+      if (inbox_.empty() && !read_failure_) return wait_ready();
       delivering_.swap(inbox_);
       delivering_now_ = !delivering_.empty();
       failure = read_failure_;
@@ -169,7 +241,7 @@ bool Connection::read_locked() {
   while (true) {
     if (read_buffer_.size() < read_filled_ + kReadChunk) read_buffer_.resize(read_filled_ + kReadChunk);
     const auto room = read_buffer_.size() - read_filled_;
-    const auto got = ::recv(socket_.native_handle(), read_buffer_.data() + read_filled_, room, MSG_DONTWAIT);
+    const auto got = ::recv(fd_, read_buffer_.data() + read_filled_, room, MSG_DONTWAIT);
     if (got > 0) {
       read_filled_ += static_cast<std::size_t>(got);
       if (!decode_locked()) return false;
@@ -179,9 +251,10 @@ bool Connection::read_locked() {
     }
     if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;  // another reader took it
     if (got < 0 && errno == EINTR) continue;
-    read_failure_ = got == 0 ? protocol::Error{ErrorCode::ConnectionClosed, "the server closed the connection"}
-                             : protocol::Error{ErrorCode::ConnectionClosed,
-                                               std::string("read failed: ") + std::strerror(errno)};
+    auto why = got == 0 ? protocol::Error{ErrorCode::ConnectionClosed, "the server closed the connection"}
+                        : protocol::Error{ErrorCode::ConnectionClosed, std::string("read failed: ") + std::strerror(errno)};
+    std::lock_guard lock(inbox_mutex_);
+    read_failure_ = std::move(why);
     return false;
   }
 }
@@ -189,6 +262,7 @@ bool Connection::read_locked() {
 bool Connection::decode_locked() {
   std::size_t offset = 0;
   const protocol::DecodeLimits limits{target_.max_message_size};
+  std::lock_guard lock(inbox_mutex_);
   while (true) {
     auto result = protocol::decode(std::span(read_buffer_.data() + offset, read_filled_ - offset), limits);
     if (result.status == protocol::DecodeStatus::NeedMore) break;
@@ -205,28 +279,41 @@ bool Connection::decode_locked() {
   return true;
 }
 
-void Connection::do_write() {
-  writing_ = true;
-  asio::async_write(socket_, asio::buffer(write_queue_.front()),
-                    [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) {
-                      self->on_write(ec);
-                    });
-}
-
-void Connection::on_write(const boost::system::error_code& ec) {
-  if (state_ == State::Closed) return;
-  if (ec && state_ == State::Open) return fail(ec, Step::Write);
+void Connection::write_queued() {
+  if (state_ != State::Open && state_ != State::Finishing) return;
+  int error = 0;
+  bool sent_all = false;
   {
     std::lock_guard lock(send_mutex_);
-    writing_ = false;
-    write_queue_.pop_front();
-    if (!ec && !write_queue_.empty()) return do_write();
+    error = flush_locked();
+    sent_all = write_queue_.empty();
   }
-  if (state_ == State::Finishing) {
-    // Everything up to the last frame is written (or cannot be): close, and say so.
+  if (error != 0) return fail(boost::system::error_code(error, boost::system::system_category()), Step::Write);
+  if (state_ == State::Finishing && sent_all) {
+    // Everything up to the last frame is written: close, and say so.
     close();
     if (finished_) std::exchange(finished_, nullptr)();
   }
+}
+
+int Connection::flush_locked() {
+  while (!write_queue_.empty()) {
+    const auto& front = write_queue_.front();
+    const auto sent = ::send(fd_, front.data() + write_offset_, front.size() - write_offset_, MSG_DONTWAIT | MSG_NOSIGNAL);
+    if (sent < 0 && errno == EINTR) continue;
+    if (sent < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      set_interest(Interest::Write, true);  // readiness_ wakes the I/O thread once the socket takes more
+      return 0;
+    }
+    if (sent < 0) return errno;
+    write_offset_ += static_cast<std::size_t>(sent);
+    if (write_offset_ == front.size()) {
+      write_queue_.pop_front();
+      write_offset_ = 0;
+    }
+  }
+  set_interest(Interest::Write, false);
+  return 0;
 }
 
 void Connection::fail(const boost::system::error_code& ec, Step step) {
@@ -245,6 +332,12 @@ void Connection::fail(const boost::system::error_code& ec, Step step) {
 }
 
 void Connection::fail(const protocol::Error& why) {
+  if (state_ == State::Finishing) {
+    // What was left unsent cannot go: the connection closes as finish() promised.
+    close();
+    if (finished_) std::exchange(finished_, nullptr)();
+    return;
+  }
   if (state_ != State::Starting && state_ != State::Open) return;
   close();
   handlers_.on_failed(why);
@@ -252,16 +345,18 @@ void Connection::fail(const protocol::Error& why) {
 
 void Connection::close_socket() {
   resolver_.cancel();
-  boost::system::error_code ignored;
   // The shutdown first, outside the locks: it ends the wait of a caller reading in
-  // lead_read(), which then lets go of the read lock.
-  socket_.shutdown(tcp::socket::shutdown_both, ignored);
-  // Under both locks: a caller in send_now() or lead_read() must not use a closed (or
-  // reused) fd.
-  std::scoped_lock lock(read_mutex_, send_mutex_);
+  // call_now(), which then lets go of the read lock. fd_ changes on this thread only.
+  if (fd_ >= 0) ::shutdown(fd_, SHUT_RDWR);
+  // Under the locks: a caller in call_now() must not use a closed (or reused) fd.
+  std::scoped_lock lock(read_mutex_, send_mutex_, interest_mutex_);
   readable_ = false;
   sendable_ = false;
+  boost::system::error_code ignored;
   socket_.close(ignored);
+  readiness_.close(ignored);  // ends the I/O thread's wait
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
 }
 
 }  // namespace aquapool::client::tcp

@@ -4,12 +4,24 @@
 // flight at a time) and decodes the frames it reads. What the messages mean is its
 // owner's business (client/tcp_transport.cpp).
 //
-// Reading is shared. The I/O thread reads whenever the socket is readable; a caller
-// thread that waits for the reply to a request it sent itself may read in its place
-// (lead_read), so that the reply wakes the caller directly instead of waking the I/O
-// thread, which then wakes the caller. Whoever reads does so under one lock and
-// decodes in the socket's order; frames the caller does not take go to on_message on
-// the I/O thread, in that order, and the caller stops reading at the first of them.
+// The socket is this object's own once connected, not Asio's: Asio waits on a small
+// epoll set of the connection's (readiness_), which holds the socket. That is what lets
+// a caller keep the reply to its own request from waking the I/O thread: it takes the
+// socket out of the set's read interest while it reads the socket itself (call_now),
+// so that the reply wakes the caller alone, and the I/O thread sleeps on. And an Asio
+// wait on a socket re-arms it with epoll_ctl each time, with the write interest it once
+// had, so that every wait returned at once for writability: the set never wants
+// writes but while a write is held up.
+//
+// Reading is shared. The I/O thread reads whenever the set says the socket is
+// readable; a caller thread that waits for the reply to a request it sent itself may
+// read in its place. Whoever reads does so under one lock and decodes in the socket's
+// order; frames the caller does not take go to on_message on the I/O thread, in that
+// order, and the caller stops reading at the first of them.
+//
+// Writing: a frame goes out with one non-blocking send, from the I/O thread (send) or
+// a caller (call_now), when nothing is queued before it; what the socket does not take
+// waits in the queue until the set says the socket takes more.
 //
 // One object per connection attempt, kept alive by its own pending operations.
 // Every failure goes through one sink, which closes the socket and reports once
@@ -19,12 +31,13 @@
 // object runs again (except finish()'s `done`), so a dropped connection's late
 // completions cannot reach the next one.
 //
-// Not thread-safe, but for send_now() and lead_read(): create it, call it and get its
-// handlers on the io_context's one thread. Asio stays in client/tcp/ and client/tcp_transport.cpp; no header outside
-// them includes this one.
+// Not thread-safe, but for call_now(): create it, call it and get its handlers on the
+// io_context's one thread. Asio stays in client/tcp/ and client/tcp_transport.cpp; no
+// header outside them includes this one.
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -56,6 +69,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   };
 
   Connection(boost::asio::io_context& io, Target target, Handlers handlers);
+  ~Connection();
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;
 
@@ -63,22 +77,23 @@ class Connection : public std::enable_shared_from_this<Connection> {
   void start();
   // Queues a frame; dropped unless the connection is up.
   void send(const protocol::Envelope& envelope);
-  // Any thread: sends an encoded frame at once, with one non-blocking send, when the
-  // connection is up and no write is queued or in flight, so that a caller's request
-  // does not wait for the I/O thread to wake. Whatever a short send leaves goes out
-  // from the I/O thread, in order (`frame` is taken then). False when nothing was
-  // sent: then the caller queues the request through the I/O thread instead (a failed
-  // socket is found there).
-  bool send_now(std::vector<std::byte>& frame);
-  // Any thread but the I/O thread: reads the socket itself until `done()` holds, the
-  // deadline passes, or a frame comes that `take` declines (those go to on_message on
-  // the I/O thread, in order). `take` handles a frame on this thread and says whether
-  // it did. Returns at once when another thread is reading, when the I/O thread holds
-  // frames it has not handed on yet (the caller's reply may be one), or when the
-  // connection cannot be read: then the I/O thread reads. A read failure found here is
-  // reported by the I/O thread. Either way the caller then waits as it would have.
+  // Any thread but the I/O thread: the direct way for a request whose reply the caller
+  // waits for. Sends the encoded `frame` at once, with one non-blocking send, when the
+  // connection is up and nothing is queued, so that the request does not wait for the
+  // I/O thread to wake; what a short send leaves goes out from the I/O thread, in order
+  // (`frame` is taken then). False when nothing was sent: then the caller queues the
+  // request through the I/O thread instead (a failed socket is found there).
+  //
+  // Once sent, the caller reads the socket itself until `done()` holds, the deadline
+  // passes, or a frame comes that `take` declines (those go to on_message on the I/O
+  // thread, in order). `take` handles a frame on this thread and says whether it did.
+  // It does not read when another thread is reading, when the I/O thread holds frames
+  // it has not handed on yet (the caller's reply may be one), or when the connection
+  // cannot be read: then the I/O thread reads. A read failure found here is reported by
+  // the I/O thread. Either way the caller then waits as it would have.
   using Take = std::function<bool(protocol::Envelope& envelope)>;
-  void lead_read(const Take& take, const std::function<bool()>& done, std::chrono::steady_clock::time_point deadline);
+  bool call_now(std::vector<std::byte>& frame, const Take& take, const std::function<bool()>& done,
+                std::chrono::steady_clock::time_point deadline);
   // Sends `last` after what is queued and then closes; `done` runs once the socket is
   // closed (at once when the connection is not up, also when the write fails).
   void finish(const protocol::Envelope& last, std::function<void()> done);
@@ -91,10 +106,23 @@ class Connection : public std::enable_shared_from_this<Connection> {
  private:
   enum class State { Starting, Open, Finishing, Closed };
   enum class Step { Resolve, Connect, Read, Write };
+  enum class Interest : std::uint32_t { Read = 1, Write = 2 };
 
-  // I/O thread: waits for the socket to be readable, unless a wait is armed already.
-  void wait_readable();
-  void on_readable(const boost::system::error_code& ec);
+  // I/O thread, on connect: takes the socket from Asio into readiness_. False (and
+  // failed) when the set cannot be made.
+  bool take_socket();
+  // Turns one interest of readiness_ on or off (any thread; a no-op once closed).
+  void set_interest(Interest which, bool on);
+  bool send_now(std::vector<std::byte>& frame);
+  // Whether the I/O thread has handed on all it read (and no read failed): only then
+  // may a caller read in its place.
+  bool handed_over();
+  // A caller that sent its request, with read_mutex_ held and the read interest off.
+  void read_own_reply(const Take& take, const std::function<bool()>& done,
+                      std::chrono::steady_clock::time_point deadline);
+  // I/O thread: waits for readiness_, unless a wait is armed already.
+  void wait_ready();
+  void on_ready(const boost::system::error_code& ec);
   // I/O thread: hands the inbox to on_message until it stays empty, then waits again.
   // A caller that leaves frames or a failure behind posts it.
   void pump();
@@ -103,37 +131,53 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // says why).
   bool read_locked();
   bool decode_locked();
-  void do_write();  // with send_mutex_ held
-  void on_write(const boost::system::error_code& ec);
-  // The failure sink: closes and reports `why` once.
+  // I/O thread: sends what is queued, and acts on the outcome (a failure, or the last
+  // frame of a finishing connection gone).
+  void write_queued();
+  // With send_mutex_ held: sends until the queue is empty or the socket would block;
+  // the errno of a failed send, else 0.
+  int flush_locked();
+  // The failure sink: closes and reports `why` once (a finishing connection just
+  // closes, and says it is done).
   void fail(const boost::system::error_code& ec, Step step);
   void fail(const protocol::Error& why);
   void close_socket();
 
-  boost::asio::ip::tcp::socket socket_;
+  boost::asio::io_context& io_;
+  boost::asio::ip::tcp::socket socket_;  // until connected; then fd_
   boost::asio::ip::tcp::resolver resolver_;
+  boost::asio::posix::stream_descriptor readiness_;  // the epoll set holding fd_
+  int fd_ = -1;  // the connected socket; set and closed on the I/O thread under both locks
   Target target_;
   std::string peer_;
   Handlers handlers_;
   State state_ = State::Starting;
-  bool waiting_ = false;  // a wait for readability is armed (I/O thread only)
+  bool waiting_ = false;  // a wait on readiness_ is armed (I/O thread only)
   std::vector<protocol::Envelope> delivering_;  // the inbox taken, being handed to on_message (I/O thread only)
   std::function<void()> finished_;
 
-  // The read side, shared with lead_read()'s callers.
+  std::mutex interest_mutex_;
+  std::uint32_t interest_ = 0;  // what readiness_ watches fd_ for (Interest bits)
+  bool reads_ended_ = false;    // finishing: the read interest stays off
+
+  // The read side, shared with call_now()'s callers: who reads the socket, and into
+  // what. Held by a caller for as long as its reply takes.
   std::mutex read_mutex_;
-  bool readable_ = false;  // open: lead_read() may use the socket
+  bool readable_ = false;  // open: call_now() may read the socket
   std::vector<std::byte> read_buffer_;
   std::size_t read_filled_ = 0;
-  std::vector<protocol::Envelope> inbox_;  // decoded, for on_message
-  bool delivering_now_ = false;            // the I/O thread is handing frames it took from the inbox on
-  std::optional<protocol::Error> read_failure_;
 
-  // The write side, shared with send_now()'s callers.
+  // What was read, for the I/O thread; held for moments only, never across a wait.
+  std::mutex inbox_mutex_;
+  std::vector<protocol::Envelope> inbox_;        // decoded, for on_message
+  bool delivering_now_ = false;                  // the I/O thread is handing frames it took from the inbox on
+  std::optional<protocol::Error> read_failure_;  // set with read_mutex_ held as well
+
+  // The write side, shared with call_now()'s callers.
   std::mutex send_mutex_;
-  bool sendable_ = false;  // open, and not finishing: send_now() may use the socket
+  bool sendable_ = false;  // open, and not finishing: call_now() may send
   std::deque<std::vector<std::byte>> write_queue_;
-  bool writing_ = false;
+  std::size_t write_offset_ = 0;  // of the queue's front, sent already
 };
 
 }  // namespace aquapool::client::tcp
