@@ -10,9 +10,12 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
+#include <array>
+#include <atomic>
 #include <functional>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "protocol/auth_proof.hpp"
@@ -252,6 +255,76 @@ TEST(TcpTransportIntegrationTest, AnUpdateReadAlongWithACallersReplyStillReaches
   std::lock_guard lock(mutex);
   EXPECT_EQ(versions, (std::vector<std::uint64_t>{2, 3}));
   for (const auto& thread : threads) EXPECT_NE(thread, std::this_thread::get_id()) << "a handler ran on the caller";
+  transport.close();
+}
+
+TEST(TcpTransportIntegrationTest, CallersOnSeveralThreadsEachGetTheReplyToTheirOwnRequest) {
+  // One caller at a time reads the socket; the others' replies reach them through it
+  // or through the I/O thread. Each write names its caller and its turn in its bytes,
+  // and the stand-in server answers with that as the version, now and then two
+  // replies in one send with an update between them, so that a reader also meets a
+  // reply that is not its own and a frame it leaves to the I/O thread.
+  static constexpr int kCallers = 4;
+  static constexpr int kWrites = 150;
+  const protocol::Bytes element{std::byte{1}, std::byte{2}, std::byte{3}, std::byte{4}};
+  const auto version_of = [](const protocol::Bytes& bytes) {
+    return std::uint64_t{1000} * std::to_integer<std::uint8_t>(bytes[0]) + std::to_integer<std::uint8_t>(bytes[1]) +
+           std::uint64_t{256} * std::to_integer<std::uint8_t>(bytes[2]);
+  };
+  std::atomic<std::uint64_t> updates_sent{0};
+  FakeServer server([&](tcp::socket& socket) {
+    welcome(socket);
+    attach_reply(socket, 4);
+    const auto resume = receive(socket);
+    send(socket, resume.request_id,
+         protocol::Resumed{protocol::ResumeMode::FullSnapshot, 1, 0, protocol::Update{7, 1, 0, 0, 1, {{0, 1, element}}}});
+    std::array<int, kCallers> left;
+    left.fill(kWrites);
+    std::optional<protocol::Envelope> held;
+    for (int received = 0; received < kCallers * kWrites; ++received) {
+      const auto write = receive(socket);
+      const auto& bytes = std::get<protocol::WriteBatch>(write.message).ranges.at(0).bytes;
+      const auto caller = std::to_integer<std::size_t>(bytes[0]);
+      left.at(caller) -= 1;
+      protocol::Envelope reply{write.request_id, protocol::WriteAck{7, version_of(bytes), 0}};
+      if (held) {
+        const auto version = 2 + updates_sent++;
+        send_together(socket, {*held, {0, protocol::Update{7, version, 0, 0, 1, {{0, 1, element}}}}, reply});
+        held.reset();
+        continue;
+      }
+      // Held back only while another caller is sure to send again.
+      bool another_comes = false;
+      for (std::size_t other = 0; other < left.size(); ++other) another_comes |= other != caller && left[other] > 0;
+      if (received % 3 == 0 && another_comes) held = std::move(reply);
+      else send_together(socket, {reply});
+    }
+    receive(socket);  // Bye
+  });
+  TcpTransport transport(options_for(server.port()));
+  transport.connect();
+  transport.attach("p");
+  std::atomic<std::uint64_t> updates_received{0};
+  transport.subscribe("p", {[](const protocol::Snapshot&, bool) {},
+                            [&updates_received](const protocol::Update&) { updates_received += 1; }});
+  std::vector<std::future<int>> callers;
+  for (int caller = 0; caller < kCallers; ++caller) {
+    callers.push_back(std::async(std::launch::async, [&, caller] {
+      int wrong = 0;
+      for (int turn = 0; turn < kWrites; ++turn) {
+        const protocol::Bytes bytes{static_cast<std::byte>(caller), static_cast<std::byte>(turn % 256),
+                                    static_cast<std::byte>(turn / 256), std::byte{0}};
+        if (transport.write("p", 0, {{0, 1, bytes}}).version != version_of(bytes)) wrong += 1;
+      }
+      return wrong;
+    }));
+  }
+  for (std::size_t caller = 0; caller < callers.size(); ++caller) EXPECT_EQ(callers[caller].get(), 0) << "caller " << caller;
+  // Every update went out before the reply beside it, so all are sent by now.
+  EXPECT_GT(updates_sent.load(), 0u) << "no two replies ever went out together";
+  const auto patience = std::chrono::steady_clock::now() + 30s;
+  while (updates_received < updates_sent && std::chrono::steady_clock::now() < patience) std::this_thread::sleep_for(1ms);
+  EXPECT_EQ(updates_received.load(), updates_sent.load()) << "updates read by a caller never reached their handler";
   transport.close();
 }
 
