@@ -45,9 +45,12 @@ struct FanoutRow {
   std::uint64_t sent = 0, delivered = 0, lost = 0;
   Summary latency_us, publish_us;
   double updates_per_s = 0, mb_per_s = 0;
-  std::optional<double> server_cpu_us;  // per message, of the system's server
+  // CPU per message, µs: the system's server's, the writer's, and one subscriber's.
+  std::optional<double> server_cpu_us, writer_cpu_us, subscriber_cpu_us;
   std::string load;
 };
+
+std::string optional_fixed(const std::optional<double>& value) { return value ? fixed(*value, 1) : "-"; }
 
 FanoutRow run_fanout_row(const std::string& system, std::uint32_t floats, std::uint32_t subscribers,
                          const CompareOptions& options) {
@@ -92,6 +95,8 @@ FanoutRow run_fanout_row(const std::string& system, std::uint32_t floats, std::u
   row.latency_us = summarize(std::move(latencies));
   row.publish_us = summarize(outcome.publish_us);
   row.server_cpu_us = outcome.server_cpu_us_per_message;
+  row.writer_cpu_us = outcome.writer_cpu_us_per_message;
+  row.subscriber_cpu_us = outcome.peer_cpu_us_per_message;
   if (outcome.measured_seconds > 0) {
     row.updates_per_s = static_cast<double>(row.delivered) / outcome.measured_seconds;
     row.mb_per_s = row.updates_per_s * static_cast<double>(floats * sizeof(float)) / 1e6;
@@ -216,8 +221,8 @@ int run_compare_bench(const CompareOptions& options) {
       }
     }
     Table table({"system", "floats", "subscribers", "sent", "delivered", "lost", "p50_us", "p99_us", "max_us",
-                 "updates_per_s", "MB_per_s", "publish_p50_us", "publish_p99_us", "server_cpu_us_per_msg", "load_1m",
-                 "note"});
+                 "updates_per_s", "MB_per_s", "publish_p50_us", "publish_p99_us", "server_cpu_us_per_msg",
+                 "writer_cpu_us_per_msg", "subscriber_cpu_us_per_msg", "load_1m", "note"});
     for (const auto& r : rows) {
       const bool ran = r.note.empty() || r.sent > 0;
       table.add_row({r.system, std::to_string(r.floats), std::to_string(r.subscribers), ran ? std::to_string(r.sent) : "-",
@@ -225,8 +230,8 @@ int run_compare_bench(const CompareOptions& options) {
                      ran ? fixed(r.latency_us.p50, 1) : "-", ran ? fixed(r.latency_us.p99, 1) : "-",
                      ran ? fixed(r.latency_us.max, 1) : "-", ran ? fixed(r.updates_per_s, 1) : "-",
                      ran ? fixed(r.mb_per_s, 3) : "-", ran ? fixed(r.publish_us.p50, 1) : "-",
-                     ran ? fixed(r.publish_us.p99, 1) : "-", r.server_cpu_us ? fixed(*r.server_cpu_us, 1) : "-",
-                     r.load, r.note});
+                     ran ? fixed(r.publish_us.p99, 1) : "-", optional_fixed(r.server_cpu_us),
+                     optional_fixed(r.writer_cpu_us), optional_fixed(r.subscriber_cpu_us), r.load, r.note});
     }
     report.table(text("fan-out, publish to receive (CLOCK_MONOTONIC in the payload), ", fixed(options.rate_hz, 0),
                       " Hz, ", options.seconds, " s per row, one writer, subscriber processes"),

@@ -1,7 +1,10 @@
 #include "bench/compare/run.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -60,6 +63,48 @@ class Pacer {
 struct Peer {
   ChildProcess process;
   std::string ready_file, result_file, log_file;
+};
+
+// The CPU time of the server, this process and the peers over the measured messages.
+class CpuMeter {
+ public:
+  CpuMeter(std::optional<int> server_pid, const std::vector<Peer>& peers) : server_pid_(server_pid), peers_(peers) {}
+
+  void start() { before_ = sample(); }
+
+  void stop(std::uint64_t messages, RunOutcome& outcome) const {
+    const auto after = sample();
+    const auto per_message = [messages](std::int64_t from, std::int64_t to, std::size_t processes) -> std::optional<double> {
+      if (from < 0 || to < 0 || messages == 0 || processes == 0) return std::nullopt;
+      return static_cast<double>(to - from) / 1000.0 / static_cast<double>(messages) / static_cast<double>(processes);
+    };
+    outcome.server_cpu_us_per_message = per_message(before_.server, after.server, 1);
+    outcome.writer_cpu_us_per_message = per_message(before_.writer, after.writer, 1);
+    outcome.peer_cpu_us_per_message = per_message(before_.peers, after.peers, peers_.size());
+  }
+
+ private:
+  struct Sample {
+    std::int64_t server = -1, writer = -1, peers = -1;  // ns; -1: not known (peers: one is gone)
+  };
+
+  Sample sample() const {
+    Sample s;
+    if (server_pid_) s.server = harness::process_cpu_ns(*server_pid_).value_or(-1);
+    s.writer = harness::process_cpu_ns(getpid()).value_or(-1);
+    std::int64_t sum = 0;
+    for (const auto& peer : peers_) {
+      const auto used = harness::process_cpu_ns(peer.process.pid());
+      if (!used) return s;
+      sum += *used;
+    }
+    s.peers = sum;
+    return s;
+  }
+
+  std::optional<int> server_pid_;
+  const std::vector<Peer>& peers_;
+  Sample before_;  // at start(); stop() without it gives nothing
 };
 
 }  // namespace
@@ -121,10 +166,10 @@ RunOutcome run_with_peers(const RunPlan& plan) {
   outcome.first_measured_sequence = sequence + 1;
   std::int64_t last_sent_ns = 0;
   const auto server_pid = side->server_pid();
-  std::optional<std::int64_t> server_cpu_before;
+  CpuMeter meter(server_pid, peers);
   for (std::uint64_t i = 0; i < plan.measured_messages; ++i) {
     pacer.wait();
-    if (i == 0 && server_pid) server_cpu_before = harness::process_cpu_ns(*server_pid);
+    if (i == 0) meter.start();
     const auto before_ns = protocol::steady_now_ns();
     send(ComparePhase::Measured);
     last_sent_ns = protocol::steady_now_ns();
@@ -141,12 +186,7 @@ RunOutcome run_with_peers(const RunPlan& plan) {
     if (!any_running || std::chrono::steady_clock::now() > end_deadline) break;
     pacer.wait();
     // A slot after the last measured send: its fan-out is counted too.
-    if (first_end && server_cpu_before) {
-      if (const auto after = harness::process_cpu_ns(*server_pid); after && plan.measured_messages > 0) {
-        outcome.server_cpu_us_per_message =
-            static_cast<double>(*after - *server_cpu_before) / 1000.0 / static_cast<double>(plan.measured_messages);
-      }
-    }
+    if (first_end) meter.stop(plan.measured_messages, outcome);
     send(ComparePhase::End);
   }
   for (auto& peer : peers) {

@@ -34,9 +34,13 @@ struct RunOutcome {
   double measured_seconds = 0;   // first to last measured send
   std::uint32_t peers_stopped = 0;  // peers that did not end by themselves in time
   std::vector<double> publish_us;   // how long each measured publish call took in the writer
-  // CPU time the system's server used from the first measured message until the
-  // first End, per measured message, µs; nothing without a server.
+  // CPU time used from the first measured message until the first End, per measured
+  // message, µs: the system's server's (nothing without a server), the writer's (this
+  // process's, whose other threads sleep meanwhile) and one peer's (the peers' sum ÷
+  // their number), so that a row shows where each message's CPU goes.
   std::optional<double> server_cpu_us_per_message;
+  std::optional<double> writer_cpu_us_per_message;
+  std::optional<double> peer_cpu_us_per_message;
 };
 
 // Throws std::runtime_error naming the system and the step that failed (a server
