@@ -160,7 +160,12 @@ void Client::ping(std::size_t count) {
 void Client::clock_loop() {
   std::unique_lock lock(clock_mutex_);
   while (!stopping_) {
-    clock_cv_.wait_for(lock, options_.clock_interval, [this] { return stopping_ || clock_burst_due_; });
+    const auto woken = [this] { return stopping_ || clock_burst_due_; };
+    // A server on this process's clock needs no pings: the offset is exactly 0. The
+    // thread then sleeps until a reconnect asks for a burst (the server may be another
+    // one by then); the transport keeps the connection alive meanwhile.
+    if (clock_.estimate().same_clock) clock_cv_.wait(lock, woken);
+    else clock_cv_.wait_for(lock, options_.clock_interval, woken);
     if (stopping_) break;
     const auto count = clock_burst_due_ ? options_.clock_burst : std::size_t{1};
     clock_burst_due_ = false;

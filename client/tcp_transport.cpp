@@ -70,6 +70,7 @@ class TcpTransport::Session {
         backoff_timer_(io_),
         pool_retry_timer_(io_),
         request_timer_(io_),
+        keepalive_timer_(io_),
         gate_(peer_),
         backoff_(options_.backoff_initial),
         requests_(peer_),
@@ -183,6 +184,7 @@ class TcpTransport::Session {
   asio::steady_timer backoff_timer_;
   asio::steady_timer pool_retry_timer_;
   asio::steady_timer request_timer_;
+  asio::steady_timer keepalive_timer_;
 
   // Shared with caller threads.
   tcp::ReadyGate gate_;
@@ -208,6 +210,8 @@ class TcpTransport::Session {
   std::optional<tcp::ClientHandshake> handshake_;
   tcp::RequestTable requests_;
   std::optional<Clock::time_point> request_timer_at_;
+  // A third of the idle timeout the server's Welcome gave; zero: it has none.
+  std::chrono::milliseconds keepalive_every_{0};
   tcp::Resync resync_;
 
   std::thread thread_;  // last: starts once everything above exists
@@ -395,7 +399,27 @@ class TcpTransport::Session {
     if (const auto refused = handshake_->check(message)) return connection_failed(*refused);
     phase_ = Phase::Resyncing;
     arm_phase_timer(options_.request_timeout, "re-attaching pools on " + peer_);
+    keepalive_every_ = std::chrono::milliseconds(std::get<protocol::Welcome>(message).idle_timeout_ms / 3);
+    keep_alive();
     apply(resync_.connected());
+  }
+
+  // The server closes a client that sends nothing for its idle timeout. A client that
+  // writes, pings its clock or asks anything now and then never meets it; one that only
+  // listens (a node on a server with its clock, which needs no pings) sends a ping
+  // once it has been silent for a third of it. The pong ends in the request table.
+  void keep_alive() {
+    if (keepalive_every_ <= std::chrono::milliseconds::zero()) return;
+    const auto due = connection_->last_sent() + keepalive_every_;
+    if (Clock::now() < due) {
+      arm(keepalive_timer_, due, [this] { keep_alive(); });
+      return;
+    }
+    const auto id = requests_.add({"keep-alive ClockPing", options_.request_timeout, [](const Message&) {}, std::nullopt},
+                                  Clock::now());
+    connection_->send({id, protocol::ClockPing{protocol::steady_now_ns()}});
+    schedule_expiry();
+    arm(keepalive_timer_, Clock::now() + keepalive_every_, [this] { keep_alive(); });
   }
 
   // Any thread that read it: the reply to a request a caller sent itself goes to that
@@ -460,6 +484,7 @@ class TcpTransport::Session {
     connection_->close();
     disarm(phase_timer_);
     disarm(pool_retry_timer_);
+    disarm(keepalive_timer_);
     // The gate first, so that a caller woken by its failed request finds it shut; the
     // machine next, so that the failed resync requests change nothing.
     gate_.shut(why, /*gave_up=*/!ever_connected_ || !options_.reconnect);
@@ -535,7 +560,9 @@ class TcpTransport::Session {
     const bool open = phase_ == Phase::Ready || phase_ == Phase::Resyncing;
     phase_ = Phase::Closed;
     close_route();
-    for (auto* timer : {&phase_timer_, &backoff_timer_, &pool_retry_timer_, &request_timer_}) disarm(*timer);
+    for (auto* timer : {&phase_timer_, &backoff_timer_, &pool_retry_timer_, &request_timer_, &keepalive_timer_}) {
+      disarm(*timer);
+    }
     resync_.closed();
     const ErrorMessage closing{ErrorCode::ShuttingDown, "the client is closing"};
     requests_.fail_all(closing);

@@ -24,6 +24,7 @@ void put(ByteWriter& w, const Handshake& m) {
 void put(ByteWriter& w, const Welcome& m) {
   w.integer(m.session_id);
   w.fixed(m.server_proof);
+  w.integer(m.idle_timeout_ms);
 }
 void put(ByteWriter& w, const Allocate& m) {
   w.string(m.name);
@@ -165,6 +166,7 @@ void get(ByteReader& r, Handshake& m) {
 void get(ByteReader& r, Welcome& m) {
   m.session_id = r.integer<std::uint64_t>("session id");
   m.server_proof = r.fixed<kProofSize>("server proof");
+  m.idle_timeout_ms = r.integer<std::uint32_t>("idle timeout");
 }
 void get(ByteReader& r, Allocate& m) {
   m.name = r.string("pool name", kMaxNameLength);

@@ -23,7 +23,7 @@
 namespace aquapool::protocol {
 
 inline constexpr std::uint32_t kMagic = 0x4c505141;  // bytes 'A' 'Q' 'P' 'L'
-inline constexpr std::uint16_t kProtocolVersion = 3;  // 2: Stats values are f64; 3: ClockPong names its clock
+inline constexpr std::uint16_t kProtocolVersion = 4;  // 2: Stats values are f64; 3: ClockPong names its clock; 4: Welcome gives the idle timeout
 inline constexpr std::size_t kHeaderSize = 16;
 inline constexpr std::uint32_t kDefaultMaxMessageSize = 1u << 20;
 inline constexpr std::size_t kMaxNameLength = 128;
@@ -98,6 +98,9 @@ struct Welcome {
   static constexpr std::string_view kName = "Welcome";
   std::uint64_t session_id = 0;
   Proof server_proof{};
+  // How long the server lets a client send nothing before it closes the connection;
+  // the client keeps it alive within that. 0: never.
+  std::uint32_t idle_timeout_ms = 0;
 
   bool operator==(const Welcome&) const = default;
 };

@@ -2,7 +2,9 @@
 
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
+#include <algorithm>
 #include <cstring>
+#include <limits>
 #include <spdlog/spdlog.h>
 
 #include "protocol/byte_io.hpp"
@@ -34,6 +36,12 @@ constexpr std::chrono::milliseconds kLinger{2000};
 constexpr std::size_t kMaxErrorText = 1024;
 
 std::int64_t ns(std::chrono::milliseconds ms) { return std::chrono::nanoseconds(ms).count(); }
+
+// For the Welcome: the timeout is positive (the flag says so), and beyond 49 days it is
+// as good as never.
+std::uint32_t idle_timeout_ms(std::chrono::milliseconds timeout) {
+  return static_cast<std::uint32_t>(std::clamp<std::int64_t>(timeout.count(), 0, std::numeric_limits<std::uint32_t>::max()));
+}
 
 std::string type_name(const protocol::Message& message) {
   return std::string(protocol::message_type_name(protocol::type_of(message)));
@@ -170,7 +178,8 @@ void Session::handle_handshake(std::uint32_t request_id, const protocol::Handsha
   handshake_deadline_ns_ = 0;
   spdlog::info("session {} ({}) authenticated", id_, who());
   send(request_id,
-       protocol::Welcome{id_, context_.authenticator.welcome_proof(handshake.client_nonce, server_nonce_)});
+       protocol::Welcome{id_, context_.authenticator.welcome_proof(handshake.client_nonce, server_nonce_),
+                         idle_timeout_ms(context_.options.idle_timeout)});
 }
 
 void Session::handle_request(std::uint32_t request_id, protocol::Message& message) {

@@ -108,7 +108,10 @@ bool Connection::send_now(std::vector<std::byte>& frame) {
   if (!sendable_ || !write_queue_.empty()) return false;
   const auto sent = ::send(fd_, frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
   if (sent <= 0) return false;
-  if (static_cast<std::size_t>(sent) == frame.size()) return true;
+  if (static_cast<std::size_t>(sent) == frame.size()) {
+    last_sent_ = std::chrono::steady_clock::now().time_since_epoch().count();
+    return true;
+  }
   // A short send: the rest goes next, from the I/O thread once the socket takes more;
   // until then the queue keeps every other frame behind it.
   write_queue_.push_back(std::move(frame));
@@ -310,6 +313,7 @@ int Connection::flush_locked() {
     if (write_offset_ == front.size()) {
       write_queue_.pop_front();
       write_offset_ = 0;
+      last_sent_ = std::chrono::steady_clock::now().time_since_epoch().count();
     }
   }
   set_interest(Interest::Write, false);

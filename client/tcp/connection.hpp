@@ -38,6 +38,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/posix/stream_descriptor.hpp>
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -102,6 +103,10 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
   // "host:port", for messages.
   const std::string& peer() const { return peer_; }
+  // When a frame last went out whole (steady clock); the epoch before the first.
+  std::chrono::steady_clock::time_point last_sent() const {
+    return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(last_sent_.load()));
+  }
 
  private:
   enum class State { Starting, Open, Finishing, Closed };
@@ -178,6 +183,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   bool sendable_ = false;  // open, and not finishing: call_now() may send
   std::deque<std::vector<std::byte>> write_queue_;
   std::size_t write_offset_ = 0;  // of the queue's front, sent already
+  std::atomic<std::chrono::steady_clock::rep> last_sent_{0};
 };
 
 }  // namespace aquapool::client::tcp

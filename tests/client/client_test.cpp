@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <map>
+#include <thread>
 
 #include "pools/elements.hpp"
 
@@ -24,7 +26,8 @@ class FakeTransport final : public Transport {
   std::map<std::string, protocol::Snapshot> snapshots;
   std::vector<protocol::WriteBatch> writes;
   std::optional<protocol::Error> fail_writes;
-  int pings = 0;
+  std::atomic<int> pings = 0;
+  bool same_clock = false;  // the pongs say the server runs on this process's clock
 
   void connect() override {}
   void close() override {}
@@ -59,11 +62,11 @@ class FakeTransport final : public Transport {
     return {pools.at(pool).pool_id, writes.size(), 1234};
   }
   ClockSample clock_ping() override {
-    ++pings;
+    const std::int64_t ping = ++pings;
     // A slow first leg on every other ping; the fast ones reveal the true offset.
-    const std::int64_t t1 = 1'000'000'000 + pings * 10'000'000;
-    const std::int64_t up = pings % 2 == 0 ? 4'000'000 : 100'000;
-    return {t1, t1 + up + kServerAhead, t1 + up + kServerAhead + 1000, t1 + up + 1000 + 100'000};
+    const std::int64_t t1 = 1'000'000'000 + ping * 10'000'000;
+    const std::int64_t up = ping % 2 == 0 ? 4'000'000 : 100'000;
+    return {t1, t1 + up + kServerAhead, t1 + up + kServerAhead + 1000, t1 + up + 1000 + 100'000, same_clock};
   }
   std::optional<protocol::BarrierRelease> barrier(const protocol::BarrierArrive& arrive,
                                                   std::chrono::milliseconds) override {
@@ -194,11 +197,27 @@ TEST_F(ClientTest, WriteErrorsCarryTheServersCode) {
 }
 
 TEST_F(ClientTest, StartupBurstEstimatesTheOffsetFromTheFastestPings) {
-  EXPECT_EQ(fake->pings, 8);
+  EXPECT_EQ(fake->pings.load(), 8);
   const auto estimate = client->clock_estimate();
   EXPECT_EQ(estimate.samples, 8u);
   EXPECT_EQ(estimate.offset_ns, kServerAhead);
   EXPECT_EQ(estimate.rtt_ns, 200'000);
+}
+
+TEST(ClientClockTest, OnTheServersClockOnlyTheFirstBurstIsPinged) {
+  for (const bool same_clock : {false, true}) {
+    auto transport = std::make_unique<FakeTransport>();
+    transport->same_clock = same_clock;
+    auto* fake = transport.get();
+    ClientOptions options;
+    options.clock_interval = std::chrono::milliseconds(5);
+    Client client(options, std::move(transport));
+    EXPECT_EQ(client.clock_estimate().same_clock, same_clock);
+    // Sixty intervals: a client on another clock has pinged again by then.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    if (same_clock) EXPECT_EQ(fake->pings.load(), 8) << "pinged a server on its own clock after the burst";
+    else EXPECT_GT(fake->pings.load(), 8) << "stopped pinging a server on another clock";
+  }
 }
 
 TEST_F(ClientTest, BarrierReturnsTheRelease) {

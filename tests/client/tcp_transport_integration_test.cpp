@@ -400,6 +400,29 @@ TEST(TcpTransportIntegrationTest, AFrameTheSocketTakesOnlyInPartsArrivesWholeBef
   transport.close();
 }
 
+TEST(TcpTransportIntegrationTest, AClientThatSendsNothingPingsWithinTheIdleTimeoutTheWelcomeGave) {
+  FakeServer server([](tcp::socket& socket) {
+    const protocol::Nonce server_nonce{4, 5, 6};
+    send(socket, 0, protocol::Challenge{server_nonce, "fake"});
+    const auto hello = receive(socket);
+    const auto& handshake = std::get<protocol::Handshake>(hello.message);
+    send(socket, hello.request_id,
+         protocol::Welcome{1, protocol::server_proof("", handshake.client_nonce, server_nonce), 300});
+    // Nobody calls: the client's first frame is its keep-alive, twice.
+    for (int twice = 0; twice < 2; ++twice) {
+      const auto ping = receive(socket);
+      ASSERT_TRUE(std::holds_alternative<protocol::ClockPing>(ping.message)) << protocol::message_type_name(
+          protocol::type_of(ping.message));
+      send(socket, ping.request_id, protocol::ClockPong{std::get<protocol::ClockPing>(ping.message).t1, 1, 2, {}});
+    }
+    receive(socket);  // Bye
+  });
+  TcpTransport transport(options_for(server.port()));
+  transport.connect();
+  std::this_thread::sleep_for(500ms);  // ample for two pings at a third of 300 ms; the server checks
+  transport.close();
+}
+
 TEST(TcpTransportIntegrationTest, AServerThatClosesDuringTheHandshakeFailsTheConnectWithConnectionClosed) {
   FakeServer server([](tcp::socket& socket) { socket.close(); });
   TcpTransport transport(options_for(server.port()));

@@ -160,6 +160,28 @@ TEST_F(ClientIntegrationTest, ReadOnlyRolesWriteIsRefusedAndChangesNothing) {
   EXPECT_EQ(uniform_value(reader.acquire()), 7.0f);
 }
 
+TEST(ClientKeepAliveIntegrationTest, AListenerOnTheServersClockStaysConnectedPastTheIdleTimeout) {
+  // On the server's own clock the client pings only its first burst; what keeps a
+  // connection that only listens open is the keep-alive the server's Welcome asks for.
+  ServerProcess server{{.config_json = kConfig, .token = kToken, .extra_args = {"--idle-timeout-ms", "900"}}};
+  std::atomic<int> drops{0};
+  auto node_options = options_for(server, "node", "node");
+  node_options.on_connection = [&drops](const ConnectionEvent& e) {
+    if (e.state == ConnectionState::Disconnected) drops += 1;
+  };
+  Client node(node_options);
+  ASSERT_TRUE(node.clock_estimate().same_clock);
+  Observed seen;
+  node.subscribe(node.attach("scene"), seen.callback());
+  // Three idle timeouts with nothing to read and nothing asked.
+  std::this_thread::sleep_for(2700ms);
+  Client writer(options_for(server, "writer", "writer"));
+  writer.write(writer.attach("scene"), uniform_batch(4.0f));
+  EXPECT_TRUE(seen.wait_for_value(4.0f));
+  EXPECT_EQ(drops.load(), 0) << "the server closed the listener as idle";
+  EXPECT_EQ(node.clock_estimate().samples, 8u) << "the listener went on pinging its clock";
+}
+
 TEST_F(ClientIntegrationTest, SubscriptionResumesAfterTheServerRestarts) {
   std::mutex events_mutex;
   std::vector<ConnectionEvent> events;

@@ -42,13 +42,15 @@ std::vector<Case> stream_cases() {
       {"whole header, wrong magic", header_bytes({.magic = 0x12345678, .type = 20}), ErrorCode::BadMagic,
        "the stream does not start with the AQPL magic"},
       {"version 1 (Stats as u64)", header_bytes({.version = 1, .type = 20}), ErrorCode::UnsupportedVersion,
-       "protocol version 1 is not supported (this side speaks 3)"},
+       "protocol version 1 is not supported (this side speaks 4)"},
       {"version 2 (ClockPong without its clock)", header_bytes({.version = 2, .type = 20}),
-       ErrorCode::UnsupportedVersion, "protocol version 2 is not supported (this side speaks 3)"},
-      {"version 4", header_bytes({.version = 4, .type = 20}), ErrorCode::UnsupportedVersion,
-       "protocol version 4 is not supported (this side speaks 3)"},
+       ErrorCode::UnsupportedVersion, "protocol version 2 is not supported (this side speaks 4)"},
+      {"version 3 (Welcome without the idle timeout)", header_bytes({.version = 3, .type = 3}),
+       ErrorCode::UnsupportedVersion, "protocol version 3 is not supported (this side speaks 4)"},
+      {"version 5", header_bytes({.version = 5, .type = 20}), ErrorCode::UnsupportedVersion,
+       "protocol version 5 is not supported (this side speaks 4)"},
       {"version 0", header_bytes({.version = 0, .type = 20}), ErrorCode::UnsupportedVersion,
-       "protocol version 0 is not supported (this side speaks 3)"},
+       "protocol version 0 is not supported (this side speaks 4)"},
       {"2 GiB payload, header only", header_bytes({.type = 11, .payload_length = 1u << 31}),
        ErrorCode::MessageTooLarge, "message of 2147483664 bytes exceeds the limit of 1048576",
        DecodeLimits{.max_message_size = 1u << 20}},
@@ -159,6 +161,11 @@ std::vector<Case> stream_cases() {
          w.raw(Bytes(8));
        }),
        ErrorCode::MalformedPayload, "Welcome: server proof needs 32 bytes, 8 left"},
+      {"a welcome without its idle timeout", raw_frame(MessageType::Welcome, [](ByteWriter& w) {
+         w.integer(std::uint64_t{1});
+         w.raw(Bytes(32));
+       }),
+       ErrorCode::MalformedPayload, "Welcome: idle timeout needs 4 bytes, 0 left"},
       {"empty payload for a clock ping", raw_frame(MessageType::ClockPing, [](ByteWriter&) {}),
        ErrorCode::MalformedPayload, "ClockPing: t1 needs 8 bytes, 0 left"},
   };

@@ -59,7 +59,7 @@ TEST(CodecRoundTripTest, EmptyContainersAndLongestNamesRoundTrip) {
 TEST(CodecRoundTripTest, SubscribeHasTheDocumentedBytes) {
   const Bytes wire = encode({0x0a0b0c0d, Subscribe{0x01020304}});
   const Bytes expected = bytes_of({'A', 'Q', 'P', 'L',    // magic
-                                   3, 0,                  // version
+                                   4, 0,                  // version
                                    9, 0,                  // type Subscribe
                                    0x0d, 0x0c, 0x0b, 0x0a,  // request id
                                    4, 0, 0, 0,            // payload length

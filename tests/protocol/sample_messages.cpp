@@ -31,7 +31,7 @@ std::vector<Envelope> all_messages() {
   return {
       {1, Challenge{counting_bytes<kNonceSize>(1), "aquapoold@table"}},
       {2, Handshake{"node-left", "renderer", counting_bytes<kNonceSize>(40), counting_bytes<kProofSize>(90)}},
-      {3, Welcome{0xfedcba9876543210, counting_bytes<kProofSize>(200)}},
+      {3, Welcome{0xfedcba9876543210, counting_bytes<kProofSize>(200), 30000}},
       {4, Allocate{"scene", PoolKind::Data, 512, 64}},
       {5, Attach{"projectors"}},
       {6, pool_info(7, "projectors", PoolKind::Projector)},
