@@ -401,7 +401,8 @@ TEST(TcpTransportIntegrationTest, AFrameTheSocketTakesOnlyInPartsArrivesWholeBef
 }
 
 TEST(TcpTransportIntegrationTest, AClientThatSendsNothingPingsWithinTheIdleTimeoutTheWelcomeGave) {
-  FakeServer server([](tcp::socket& socket) {
+  std::promise<void> pinged_twice;
+  FakeServer server([&pinged_twice](tcp::socket& socket) {
     const protocol::Nonce server_nonce{4, 5, 6};
     send(socket, 0, protocol::Challenge{server_nonce, "fake"});
     const auto hello = receive(socket);
@@ -415,11 +416,12 @@ TEST(TcpTransportIntegrationTest, AClientThatSendsNothingPingsWithinTheIdleTimeo
           protocol::type_of(ping.message));
       send(socket, ping.request_id, protocol::ClockPong{std::get<protocol::ClockPing>(ping.message).t1, 1, 2, {}});
     }
+    pinged_twice.set_value();
     receive(socket);  // Bye
   });
   TcpTransport transport(options_for(server.port()));
   transport.connect();
-  std::this_thread::sleep_for(500ms);  // ample for two pings at a third of 300 ms; the server checks
+  EXPECT_EQ(pinged_twice.get_future().wait_for(30s), std::future_status::ready) << "no keep-alive came";
   transport.close();
 }
 

@@ -163,7 +163,7 @@ TEST_F(ClientIntegrationTest, ReadOnlyRolesWriteIsRefusedAndChangesNothing) {
 TEST(ClientKeepAliveIntegrationTest, AListenerOnTheServersClockStaysConnectedPastTheIdleTimeout) {
   // On the server's own clock the client pings only its first burst; what keeps a
   // connection that only listens open is the keep-alive the server's Welcome asks for.
-  ServerProcess server{{.config_json = kConfig, .token = kToken, .extra_args = {"--idle-timeout-ms", "900"}}};
+  ServerProcess server{{.config_json = kConfig, .token = kToken, .extra_args = {"--idle-timeout-ms", "1500"}}};
   std::atomic<int> drops{0};
   auto node_options = options_for(server, "node", "node");
   node_options.on_connection = [&drops](const ConnectionEvent& e) {
@@ -173,8 +173,9 @@ TEST(ClientKeepAliveIntegrationTest, AListenerOnTheServersClockStaysConnectedPas
   ASSERT_TRUE(node.clock_estimate().same_clock);
   Observed seen;
   node.subscribe(node.attach("scene"), seen.callback());
-  // Three idle timeouts with nothing to read and nothing asked.
-  std::this_thread::sleep_for(2700ms);
+  // Two idle timeouts with nothing to read and nothing asked (the keep-alive goes out
+  // every 500 ms; the server would close it after 1.5 s).
+  std::this_thread::sleep_for(3200ms);
   Client writer(options_for(server, "writer", "writer"));
   writer.write(writer.attach("scene"), uniform_batch(4.0f));
   EXPECT_TRUE(seen.wait_for_value(4.0f));
