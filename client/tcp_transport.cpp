@@ -260,9 +260,7 @@ class TcpTransport::Session {
         if (on_reply) run_handler("reply handler", [&] { on_reply(message); });
         reply->set(message);
       };
-      const auto id = requests_.add({what, timeout, std::move(done), std::move(release)}, started);
-      connection_->send({id, std::move(request)});
-      schedule_expiry();
+      send_tracked(std::move(request), {what, timeout, std::move(done), std::move(release)}, started);
     });
     auto message = reply->wait_until(started + timeout + kIoThreadGrace);
     if (!message) throw timed_out(what, timeout);
@@ -344,6 +342,13 @@ class TcpTransport::Session {
     return true;
   }
 
+  // I/O thread: sends `request`, its reply awaited in the request table as `entry` says.
+  void send_tracked(Message request, tcp::RequestTable::Request entry, Clock::time_point started) {
+    const auto id = requests_.add(std::move(entry), started);
+    connection_->send({id, std::move(request)});
+    schedule_expiry();
+  }
+
   // One timer wakes the request table at its next deadline.
   void schedule_expiry() {
     const auto next = requests_.next_deadline();
@@ -415,10 +420,8 @@ class TcpTransport::Session {
       arm(keepalive_timer_, due, [this] { keep_alive(); });
       return;
     }
-    const auto id = requests_.add({"keep-alive ClockPing", options_.request_timeout, [](const Message&) {}, std::nullopt},
-                                  Clock::now());
-    connection_->send({id, protocol::ClockPing{protocol::steady_now_ns()}});
-    schedule_expiry();
+    send_tracked(protocol::ClockPing{protocol::steady_now_ns()},
+                 {"keep-alive ClockPing", options_.request_timeout, [](const Message&) {}, std::nullopt}, Clock::now());
     arm(keepalive_timer_, Clock::now() + keepalive_every_, [this] { keep_alive(); });
   }
 
@@ -462,11 +465,10 @@ class TcpTransport::Session {
       auto done = [this, pool = step.pool, resume](const Message& reply) {
         apply(resume ? resync_.resume_reply(pool, reply) : resync_.attach_reply(pool, reply));
       };
-      const auto id = requests_.add({type_name(step.request), options_.request_timeout, std::move(done), std::nullopt},
-                                    Clock::now());
-      connection_->send({id, std::move(step.request)});
+      const auto what = type_name(step.request);
+      send_tracked(std::move(step.request), {what, options_.request_timeout, std::move(done), std::nullopt},
+                   Clock::now());
     }
-    if (!steps.send.empty()) schedule_expiry();
     for (const auto& delivery : steps.deliver) {
       run_handler("resumed subscription of '" + delivery.pool + "'", [&] { delivery.raise(); });
     }

@@ -96,7 +96,7 @@ void Connection::send(const protocol::Envelope& envelope) {
     std::lock_guard lock(send_mutex_);
     const bool idle = write_queue_.empty();
     protocol::encode(envelope, write_queue_.emplace_back());
-    if (!idle) return;  // behind a held-up write, which readiness_ watches
+    if (!idle) return;  // behind frames already on their way: a flush posted, or a write readiness_ waits for
   }
   // Sent from the I/O thread's next turn, not from inside the caller's: a failure
   // then reaches on_failed outside whatever the owner was doing when it sent.
@@ -255,7 +255,8 @@ bool Connection::read_locked() {
     if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;  // another reader took it
     if (got < 0 && errno == EINTR) continue;
     auto why = got == 0 ? protocol::Error{ErrorCode::ConnectionClosed, "the server closed the connection"}
-                        : protocol::Error{ErrorCode::ConnectionClosed, std::string("read failed: ") + std::strerror(errno)};
+                        : protocol::Error{ErrorCode::ConnectionClosed,
+                                          std::string("read failed: ") + std::strerror(errno)};
     std::lock_guard lock(inbox_mutex_);
     read_failure_ = std::move(why);
     return false;
@@ -302,7 +303,8 @@ void Connection::write_queued() {
 int Connection::flush_locked() {
   while (!write_queue_.empty()) {
     const auto& front = write_queue_.front();
-    const auto sent = ::send(fd_, front.data() + write_offset_, front.size() - write_offset_, MSG_DONTWAIT | MSG_NOSIGNAL);
+    const auto sent =
+        ::send(fd_, front.data() + write_offset_, front.size() - write_offset_, MSG_DONTWAIT | MSG_NOSIGNAL);
     if (sent < 0 && errno == EINTR) continue;
     if (sent < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
       set_interest(Interest::Write, true);  // readiness_ wakes the I/O thread once the socket takes more

@@ -1,7 +1,7 @@
 #pragma once
 // One TCP connection to aquapoold, and the one part of the TCP transport that touches
-// a socket: it resolves the host, connects, writes frames from a queue (one write in
-// flight at a time) and decodes the frames it reads. What the messages mean is its
+// a socket: it resolves the host, connects, writes frames in order (a queue behind
+// the first the socket does not take whole) and decodes the frames it reads. What the messages mean is its
 // owner's business (client/tcp_transport.cpp).
 //
 // The socket is this object's own once connected, not Asio's: Asio waits on a small
@@ -152,7 +152,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   boost::asio::ip::tcp::socket socket_;  // until connected; then fd_
   boost::asio::ip::tcp::resolver resolver_;
   boost::asio::posix::stream_descriptor readiness_;  // the epoll set holding fd_
-  int fd_ = -1;  // the connected socket; set and closed on the I/O thread under both locks
+  int fd_ = -1;  // the connected socket; set and closed on the I/O thread under the three locks
   Target target_;
   std::string peer_;
   Handlers handlers_;
