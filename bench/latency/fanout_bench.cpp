@@ -18,6 +18,7 @@
 #include "bench/harness/stats.hpp"
 #include "bench/harness/table.hpp"
 #include "bench/latency/pingpong.hpp"
+#include "bench/latency/wake_floor.hpp"
 #include "client/client.hpp"
 #include "client/transport_cli.hpp"
 #include "pools/elements.hpp"
@@ -158,7 +159,17 @@ int run_fanout_bench(const FanoutOptions& options) {
   const auto paced = summarize(raw_tcp_pingpong(240, 64, options.rate_hz));
   std::cout << "raw loopback TCP ping-pong, 64 B: back to back RTT p50 " << fixed(rtt.p50, 1) << " us, p99 "
             << fixed(rtt.p99, 1) << " us; at " << options.rate_hz << " Hz RTT p50 " << fixed(paced.p50, 1)
-            << " us, p99 " << fixed(paced.p99, 1) << " us (one-way floor = RTT/2)\n\n";
+            << " us, p99 " << fixed(paced.p99, 1) << " us (one-way floor = RTT/2)\n";
+  // Where a woken thread runs decides whether the hops after a commit overlap (the ack
+  // waking the writer, the update waking a subscriber) or take turns on one CPU.
+  const auto same_cpu = wake_latency_us(WakeCpu::Same, 240, options.rate_hz);
+  const auto other_cpu = wake_latency_us(WakeCpu::Other, 240, options.rate_hz);
+  const auto wake_p50 = [](const auto& samples) {
+    return samples ? fixed(summarize(*samples).p50, 1) + " us" : std::string("(cannot pin)");
+  };
+  std::cout << "a wake-up while the waker keeps running: on its CPU p50 " << wake_p50(same_cpu)
+            << ", on another CPU p50 " << wake_p50(other_cpu)
+            << " (where the second is much the larger, the kernel keeps woken threads on the waker's CPU)\n\n";
 
   Table table({"subscribers", "floats", "elements", "commits", "samples", "p50_us", "p99_us", "max_us",
                "server_cpu_%", "bench_cpu_us_per_commit", "coalesced", "all_final"});
@@ -166,6 +177,14 @@ int run_fanout_bench(const FanoutOptions& options) {
                  fixed(rtt.p99 / 2, 1), fixed(rtt.max / 2, 1), "-", "-", "-", "-"});
   table.add_row({"raw-paced/2", "16", "1", std::to_string(paced.count), std::to_string(paced.count),
                  fixed(paced.p50 / 2, 1), fixed(paced.p99 / 2, 1), fixed(paced.max / 2, 1), "-", "-", "-", "-"});
+  const auto add_wake_row = [&table](const std::string& name, const std::optional<std::vector<double>>& samples) {
+    if (!samples) return;
+    const auto wake = summarize(*samples);
+    table.add_row({name, "-", "-", std::to_string(wake.count), std::to_string(wake.count), fixed(wake.p50, 1),
+                   fixed(wake.p99, 1), fixed(wake.max, 1), "-", "-", "-", "-"});
+  };
+  add_wake_row("wake-same-cpu", same_cpu);
+  add_wake_row("wake-other-cpu", other_cpu);
   for (auto floats : options.floats) {
     for (auto subscribers : options.subscribers) {
       std::cerr << "fanout: " << subscribers << " subscribers x " << floats << " floats at " << options.rate_hz

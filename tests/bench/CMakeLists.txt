@@ -1,7 +1,7 @@
 add_executable(bench_unit_test stats_test.cpp report_test.cpp pixel_classifier_test.cpp compare_sampler_test.cpp compare_link_test.cpp
-  accuracy_report_test.cpp cluster_knobs_test.cpp snow_flake_noise_test.cpp)
+  accuracy_report_test.cpp cluster_knobs_test.cpp snow_flake_noise_test.cpp wake_floor_test.cpp)
 target_link_libraries(bench_unit_test PRIVATE aquapool_bench_accuracy aquapool_bench_coherence aquapool_bench_compare
-  aquapool_bench_scenes aquapool_test_support GTest::gtest_main aquapool_warnings)
+  aquapool_bench_latency aquapool_bench_scenes aquapool_test_support GTest::gtest_main aquapool_warnings)
 gtest_discover_tests(bench_unit_test PROPERTIES LABELS "unit")
 
 # Tests that run the real aquapool-bench binary (tests/support/process.hpp) and read
