@@ -52,6 +52,21 @@ void arm(asio::steady_timer& timer, Clock::time_point at, std::function<void()> 
 
 void disarm(asio::steady_timer& timer) { timer.expires_at(Clock::time_point::max()); }
 
+// A direct call whose reply another reader brings (tcp::Connection::Call::Pending):
+// settled when the caller stops waiting for it, however it stops.
+class PendingReply {
+ public:
+  explicit PendingReply(std::shared_ptr<tcp::Connection> connection) : connection_(std::move(connection)) {}
+  ~PendingReply() {
+    if (connection_) connection_->reply_settled();
+  }
+  PendingReply(const PendingReply&) = delete;
+  PendingReply& operator=(const PendingReply&) = delete;
+
+ private:
+  std::shared_ptr<tcp::Connection> connection_;
+};
+
 }  // namespace
 
 // The wiring of the parts in client/tcp/: the I/O thread and its phases (connect,
@@ -294,13 +309,16 @@ class TcpTransport::Session {
     // The caller reads its reply itself unless another thread is reading: one wake-up,
     // not two.
     const auto deadline = started + timeout;
-    const bool sent = connection->call_now(
+    const auto call = connection->call_now(
         frame, [this](protocol::Envelope& arrived) { return take_direct_reply(arrived); },
         [&reply] { return reply->is_set(); }, deadline);
-    if (!sent && direct_calls_.forget(envelope.request_id)) {
+    if (call == tcp::Connection::Call::NotSent && direct_calls_.forget(envelope.request_id)) {
       request = std::move(envelope.message);
       return std::nullopt;
     }
+    // A reply left to another reader keeps the connection reading until the wait ends,
+    // however it ends.
+    const PendingReply pending(call == tcp::Connection::Call::Pending ? connection : nullptr);
     // Sent, or failed with the connection meanwhile: either way the reply comes.
     auto message = reply->wait_until(deadline);
     if (!message && direct_calls_.forget(envelope.request_id)) throw timed_out(what, timeout);
@@ -347,6 +365,7 @@ class TcpTransport::Session {
     const auto id = requests_.add(std::move(entry), started);
     connection_->send({id, std::move(request)});
     schedule_expiry();
+    update_reads();
   }
 
   // One timer wakes the request table at its next deadline.
@@ -358,6 +377,7 @@ class TcpTransport::Session {
       request_timer_at_.reset();
       requests_.expire(Clock::now());
       schedule_expiry();
+      update_reads();
     });
   }
 
@@ -384,12 +404,13 @@ class TcpTransport::Session {
 
   void on_message(protocol::Envelope&& envelope) {
     switch (phase_) {
-      case Phase::AwaitChallenge: return on_challenge(envelope.message);
-      case Phase::AwaitWelcome: return on_welcome(envelope.message);
+      case Phase::AwaitChallenge: on_challenge(envelope.message); break;
+      case Phase::AwaitWelcome: on_welcome(envelope.message); break;
       case Phase::Resyncing:
-      case Phase::Ready: return on_session_message(envelope);
+      case Phase::Ready: on_session_message(envelope); break;
       default: return;
     }
+    update_reads();  // a reply, a subscription or the end of the resync may change it
   }
 
   void on_challenge(const Message& message) {
@@ -423,6 +444,15 @@ class TcpTransport::Session {
     send_tracked(protocol::ClockPing{protocol::steady_now_ns()},
                  {"keep-alive ClockPing", options_.request_timeout, [](const Message&) {}, std::nullopt}, Clock::now());
     arm(keepalive_timer_, Clock::now() + keepalive_every_, [this] { keep_alive(); });
+  }
+
+  // The connection reads for the I/O thread while it expects a frame: in the handshake
+  // and the resync, while a request it sent is unanswered, and while a pool is
+  // subscribed. Otherwise the callers read their replies themselves, and a connection
+  // that only writes has no read interest to turn off and on around each call.
+  void update_reads() {
+    if (!connection_) return;
+    connection_->want_reads(phase_ != Phase::Ready || requests_.size() > 0 || resync_.subscribed_any());
   }
 
   // Any thread that read it: the reply to a request a caller sent itself goes to that
@@ -473,6 +503,7 @@ class TcpTransport::Session {
       run_handler("resumed subscription of '" + delivery.pool + "'", [&] { delivery.raise(); });
     }
     if (steps.ready) become_ready();
+    update_reads();
     if (steps.retry_after) {
       arm(pool_retry_timer_, Clock::now() + *steps.retry_after, [this] { apply(resync_.retry()); });
     }

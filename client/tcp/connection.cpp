@@ -69,25 +69,47 @@ bool Connection::take_socket() {
   readiness_.assign(set);
   std::scoped_lock lock(read_mutex_, send_mutex_, interest_mutex_);
   fd_ = socket;
-  interest_ = static_cast<std::uint32_t>(Interest::Read);
+  interest_ = watch.events;
   readable_ = true;
   sendable_ = true;
+  update_interest_locked();  // the owner may have said it expects nothing
   return true;
 }
 
-void Connection::set_interest(Interest which, bool on) {
-  std::lock_guard lock(interest_mutex_);
-  const auto bit = static_cast<std::uint32_t>(which);
-  auto wanted = on ? interest_ | bit : interest_ & ~bit;
-  if (reads_ended_) wanted &= ~static_cast<std::uint32_t>(Interest::Read);
+void Connection::update_interest_locked() {
+  // While a caller reads, data may not wake the I/O thread: it would find the read
+  // lock taken, and the set would report the same socket on every wait until the
+  // caller is done. The end of the stream stays watched for (so that a call does not
+  // turn it off and on): the caller that holds the lock sees it at once too, and lets
+  // go. Once finishing, nothing is read.
+  const bool reads = !reads_ended_ && !caller_reading_ && (owner_reads_ || pending_replies_ > 0);
+  const std::uint32_t wanted =
+      (reads_ended_ ? 0u : EPOLLRDHUP) | (reads ? EPOLLIN : 0u) | (write_held_up_ ? EPOLLOUT : 0u);
   if (wanted == interest_ || fd_ < 0) return;
   interest_ = wanted;
   epoll_event watch{};
-  if ((interest_ & static_cast<std::uint32_t>(Interest::Read)) != 0) watch.events |= EPOLLIN | EPOLLRDHUP;
-  if ((interest_ & static_cast<std::uint32_t>(Interest::Write)) != 0) watch.events |= EPOLLOUT;
+  watch.events = wanted;
   watch.data.fd = fd_;
   // Cannot fail for a socket in the set; a closed one is found by the next read or send.
   ::epoll_ctl(readiness_.native_handle(), EPOLL_CTL_MOD, fd_, &watch);
+}
+
+void Connection::set_write_interest(bool on) {
+  std::lock_guard lock(interest_mutex_);
+  write_held_up_ = on;
+  update_interest_locked();
+}
+
+void Connection::want_reads(bool wanted) {
+  std::lock_guard lock(interest_mutex_);
+  owner_reads_ = wanted;
+  update_interest_locked();
+}
+
+void Connection::reply_settled() {
+  std::lock_guard lock(interest_mutex_);
+  if (pending_replies_ > 0) --pending_replies_;
+  update_interest_locked();
 }
 
 void Connection::send(const protocol::Envelope& envelope) {
@@ -116,7 +138,7 @@ bool Connection::send_now(std::vector<std::byte>& frame) {
   // until then the queue keeps every other frame behind it.
   write_queue_.push_back(std::move(frame));
   write_offset_ = static_cast<std::size_t>(sent);
-  set_interest(Interest::Write, true);
+  set_write_interest(true);
   return true;
 }
 
@@ -138,8 +160,8 @@ void Connection::finish(const protocol::Envelope& last, std::function<void()> do
     // even when a caller that was reading turns them back on.
     std::lock_guard lock(interest_mutex_);
     reads_ended_ = true;
+    update_interest_locked();
   }
-  set_interest(Interest::Read, false);
   write_queued();
 }
 
@@ -148,23 +170,40 @@ void Connection::close() {
   close_socket();
 }
 
-bool Connection::call_now(std::vector<std::byte>& frame, const Take& take, const std::function<bool()>& done,
-                          std::chrono::steady_clock::time_point deadline) {
+Connection::Call Connection::call_now(std::vector<std::byte>& frame, const Take& take,
+                                     const std::function<bool()>& done,
+                                     std::chrono::steady_clock::time_point deadline) {
   std::unique_lock lock(read_mutex_, std::try_to_lock);
   if (!lock.owns_lock() || !readable_ || !handed_over()) {
     if (lock.owns_lock()) lock.unlock();
-    return send_now(frame);
+    // Another reader has the socket: the reply comes through it, or through the I/O
+    // thread, which must then be reading.
+    if (!send_now(frame)) return Call::NotSent;
+    std::lock_guard interest(interest_mutex_);
+    ++pending_replies_;
+    update_interest_locked();
+    return Call::Pending;
   }
-  // Off before the send, so that the reply cannot wake the I/O thread as well.
-  set_interest(Interest::Read, false);
+  {
+    // Before the send, so that the reply cannot wake the I/O thread as well.
+    std::lock_guard interest(interest_mutex_);
+    caller_reading_ = true;
+    update_interest_locked();
+  }
   const bool sent = send_now(frame);
   if (sent) read_own_reply(take, done, deadline);
-  set_interest(Interest::Read, true);
+  const bool answered = sent && done();
+  {
+    std::lock_guard interest(interest_mutex_);
+    caller_reading_ = false;
+    if (sent && !answered) ++pending_replies_;
+    update_interest_locked();
+  }
   lock.unlock();
   // What this caller leaves in the inbox, and a read failure, are the I/O thread's to
   // deliver and report; the socket may have nothing left to wake it for them.
   if (!handed_over()) asio::post(io_, [self = shared_from_this()] { self->pump(); });
-  return sent;
+  return !sent ? Call::NotSent : answered ? Call::Answered : Call::Pending;
 }
 
 bool Connection::handed_over() {
@@ -307,7 +346,7 @@ int Connection::flush_locked() {
         ::send(fd_, front.data() + write_offset_, front.size() - write_offset_, MSG_DONTWAIT | MSG_NOSIGNAL);
     if (sent < 0 && errno == EINTR) continue;
     if (sent < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-      set_interest(Interest::Write, true);  // readiness_ wakes the I/O thread once the socket takes more
+      set_write_interest(true);  // readiness_ wakes the I/O thread once the socket takes more
       return 0;
     }
     if (sent < 0) return errno;
@@ -318,7 +357,7 @@ int Connection::flush_locked() {
       last_sent_ = std::chrono::steady_clock::now().time_since_epoch().count();
     }
   }
-  set_interest(Interest::Write, false);
+  set_write_interest(false);
   return 0;
 }
 

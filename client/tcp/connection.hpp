@@ -6,12 +6,20 @@
 //
 // The socket is this object's own once connected, not Asio's: Asio waits on a small
 // epoll set of the connection's (readiness_), which holds the socket. That is what lets
-// a caller keep the reply to its own request from waking the I/O thread: it takes the
-// socket out of the set's read interest while it reads the socket itself (call_now),
-// so that the reply wakes the caller alone, and the I/O thread sleeps on. And an Asio
-// wait on a socket re-arms it with epoll_ctl each time, with the write interest it once
-// had, so that every wait returned at once for writability: the set never wants
-// writes but while a write is held up.
+// a caller keep the reply to its own request from waking the I/O thread: the set has
+// no read interest while a caller reads the socket itself (call_now), so that the
+// reply wakes the caller alone, and the I/O thread sleeps on. And an Asio wait on a
+// socket re-arms it with epoll_ctl each time, with the write interest it once had, so
+// that every wait returned at once for writability: the set never wants writes but
+// while a write is held up.
+//
+// The set wants reads only while a frame is expected that no caller reads: the owner
+// says when it expects frames (want_reads: a handshake, a request of its own, a
+// subscription), and a caller's reply left to the I/O thread counts until the caller
+// has it (reply_settled). A connection that only writes is then read by its callers
+// alone, and the interest needs no turning off and on around each call (two epoll_ctl
+// calls). The end of the stream is always watched for, so that a closing server is
+// seen all the same.
 //
 // Reading is shared. The I/O thread reads whenever the set says the socket is
 // readable; a caller thread that waits for the reply to a request it sent itself may
@@ -92,9 +100,18 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // it has not handed on yet (the caller's reply may be one), or when the connection
   // cannot be read: then the I/O thread reads. A read failure found here is reported by
   // the I/O thread. Either way the caller then waits as it would have.
+  //
+  // Pending: sent, and the reply is still to come through another reader; the set
+  // reads for it until the caller calls reply_settled().
+  enum class Call { NotSent, Answered, Pending };
   using Take = std::function<bool(protocol::Envelope& envelope)>;
-  bool call_now(std::vector<std::byte>& frame, const Take& take, const std::function<bool()>& done,
+  Call call_now(std::vector<std::byte>& frame, const Take& take, const std::function<bool()>& done,
                 std::chrono::steady_clock::time_point deadline);
+  // Any thread: the reply of a Pending call is in (or no longer awaited).
+  void reply_settled();
+  // I/O thread: whether the owner expects frames that no caller reads (at first it does:
+  // the handshake).
+  void want_reads(bool wanted);
   // Sends `last` after what is queued and then closes; `done` runs once the socket is
   // closed (at once when the connection is not up, also when the write fails).
   void finish(const protocol::Envelope& last, std::function<void()> done);
@@ -111,18 +128,19 @@ class Connection : public std::enable_shared_from_this<Connection> {
  private:
   enum class State { Starting, Open, Finishing, Closed };
   enum class Step { Resolve, Connect, Read, Write };
-  enum class Interest : std::uint32_t { Read = 1, Write = 2 };
 
   // I/O thread, on connect: takes the socket from Asio into readiness_. False (and
   // failed) when the set cannot be made.
   bool take_socket();
-  // Turns one interest of readiness_ on or off (any thread; a no-op once closed).
-  void set_interest(Interest which, bool on);
+  // Any thread, with interest_mutex_ held: gives readiness_ the events the flags below
+  // call for (a no-op once closed, or when they are set already).
+  void update_interest_locked();
+  void set_write_interest(bool on);
   bool send_now(std::vector<std::byte>& frame);
   // Whether the I/O thread has handed on all it read (and no read failed): only then
   // may a caller read in its place.
   bool handed_over();
-  // A caller that sent its request, with read_mutex_ held and the read interest off.
+  // A caller that sent its request, with read_mutex_ held and caller_reading_ set.
   void read_own_reply(const Take& take, const std::function<bool()>& done,
                       std::chrono::steady_clock::time_point deadline);
   // I/O thread: waits for readiness_, unless a wait is armed already.
@@ -162,8 +180,12 @@ class Connection : public std::enable_shared_from_this<Connection> {
   std::function<void()> finished_;
 
   std::mutex interest_mutex_;
-  std::uint32_t interest_ = 0;  // what readiness_ watches fd_ for (Interest bits)
-  bool reads_ended_ = false;    // finishing: the read interest stays off
+  std::uint32_t interest_ = 0;        // the epoll events readiness_ watches fd_ for
+  bool owner_reads_ = true;           // want_reads()
+  std::size_t pending_replies_ = 0;   // Pending calls not settled yet
+  bool caller_reading_ = false;       // a caller reads the socket itself: no read interest
+  bool write_held_up_ = false;        // a queued frame waits for the socket to take more
+  bool reads_ended_ = false;          // finishing: nothing is read any more
 
   // The read side, shared with call_now()'s callers: who reads the socket, and into
   // what. Held by a caller for as long as its reply takes.

@@ -75,6 +75,8 @@ std::shared_ptr<const SubscriptionHandlers> Resync::pushed(const protocol::Updat
   return subscription.handlers;
 }
 
+bool Resync::subscribed_any() const { return !subscribed_by_id_.empty(); }
+
 std::optional<std::uint32_t> Resync::pool_id(const std::string& pool_name) const {
   const auto it = pools_.find(pool_name);
   if (it == pools_.end()) return std::nullopt;

@@ -91,6 +91,9 @@ class Resync {
   std::shared_ptr<const SubscriptionHandlers> pushed(const protocol::Update& update);
   // The pool's id on this connection; nullopt while it is not attached on it.
   std::optional<std::uint32_t> pool_id(const std::string& pool) const;
+  // Whether a subscription is resumed on this connection (its updates may come at any
+  // time).
+  bool subscribed_any() const;
 
   // --- the connection's events ---
 

@@ -258,12 +258,14 @@ TEST(TcpTransportIntegrationTest, AnUpdateReadAlongWithACallersReplyStillReaches
   transport.close();
 }
 
-TEST(TcpTransportIntegrationTest, CallersOnSeveralThreadsEachGetTheReplyToTheirOwnRequest) {
-  // One caller at a time reads the socket; the others' replies reach them through it
-  // or through the I/O thread. Each write names its caller and its turn in its bytes,
-  // and the stand-in server answers with that as the version, now and then two
-  // replies in one send with an update between them, so that a reader also meets a
-  // reply that is not its own and a frame it leaves to the I/O thread.
+// One caller at a time reads the socket; the others' replies reach them through it
+// or through the I/O thread. Each write names its caller and its turn in its bytes,
+// and the stand-in server answers with that as the version, now and then two
+// replies in one send with an update between them, so that a reader also meets a
+// reply that is not its own and a frame it leaves to the I/O thread. Without a
+// subscription the connection has no read interest of its own: a reply that the
+// reading caller leaves behind must still reach its caller.
+void callers_on_several_threads_each_get_their_own_reply(bool subscribed) {
   static constexpr int kCallers = 4;
   static constexpr int kWrites = 150;
   const protocol::Bytes element{std::byte{1}, std::byte{2}, std::byte{3}, std::byte{4}};
@@ -275,9 +277,11 @@ TEST(TcpTransportIntegrationTest, CallersOnSeveralThreadsEachGetTheReplyToTheirO
   FakeServer server([&](tcp::socket& socket) {
     welcome(socket);
     attach_reply(socket, 4);
-    const auto resume = receive(socket);
-    send(socket, resume.request_id,
-         protocol::Resumed{protocol::ResumeMode::FullSnapshot, 1, 0, protocol::Update{7, 1, 0, 0, 1, {{0, 1, element}}}});
+    if (subscribed) {
+      const auto resume = receive(socket);
+      send(socket, resume.request_id,
+           protocol::Resumed{protocol::ResumeMode::FullSnapshot, 1, 0, protocol::Update{7, 1, 0, 0, 1, {{0, 1, element}}}});
+    }
     std::array<int, kCallers> left;
     left.fill(kWrites);
     std::optional<protocol::Envelope> held;
@@ -305,8 +309,10 @@ TEST(TcpTransportIntegrationTest, CallersOnSeveralThreadsEachGetTheReplyToTheirO
   transport.connect();
   transport.attach("p");
   std::atomic<std::uint64_t> updates_received{0};
-  transport.subscribe("p", {[](const protocol::Snapshot&, bool) {},
-                            [&updates_received](const protocol::Update&) { updates_received += 1; }});
+  if (subscribed) {
+    transport.subscribe("p", {[](const protocol::Snapshot&, bool) {},
+                              [&updates_received](const protocol::Update&) { updates_received += 1; }});
+  }
   std::vector<std::future<int>> callers;
   for (int caller = 0; caller < kCallers; ++caller) {
     callers.push_back(std::async(std::launch::async, [&, caller] {
@@ -322,9 +328,53 @@ TEST(TcpTransportIntegrationTest, CallersOnSeveralThreadsEachGetTheReplyToTheirO
   for (std::size_t caller = 0; caller < callers.size(); ++caller) EXPECT_EQ(callers[caller].get(), 0) << "caller " << caller;
   // Every update went out before the reply beside it, so all are sent by now.
   EXPECT_GT(updates_sent.load(), 0u) << "no two replies ever went out together";
-  const auto patience = std::chrono::steady_clock::now() + 30s;
-  while (updates_received < updates_sent && std::chrono::steady_clock::now() < patience) std::this_thread::sleep_for(1ms);
-  EXPECT_EQ(updates_received.load(), updates_sent.load()) << "updates read by a caller never reached their handler";
+  if (subscribed) {
+    const auto patience = std::chrono::steady_clock::now() + 30s;
+    while (updates_received < updates_sent && std::chrono::steady_clock::now() < patience) {
+      std::this_thread::sleep_for(1ms);
+    }
+    EXPECT_EQ(updates_received.load(), updates_sent.load()) << "updates read by a caller never reached their handler";
+  }
+  transport.close();
+}
+
+TEST(TcpTransportIntegrationTest, CallersOnSeveralThreadsEachGetTheReplyToTheirOwnRequest) {
+  callers_on_several_threads_each_get_their_own_reply(/*subscribed=*/true);
+}
+
+TEST(TcpTransportIntegrationTest, CallersOfAConnectionThatOnlyWritesEachGetTheReplyToTheirOwnRequest) {
+  callers_on_several_threads_each_get_their_own_reply(/*subscribed=*/false);
+}
+
+TEST(TcpTransportIntegrationTest, AConnectionThatOnlyWritesSeesTheServerCloseWithNothingInFlight) {
+  // Expecting no frame, the connection reads only when a caller does; it still
+  // watches for the end of the stream, so the drop is reported with no call to find it.
+  std::promise<void> writes_done;
+  auto go = writes_done.get_future();
+  FakeServer server([&go](tcp::socket& socket) {
+    welcome(socket);
+    attach_reply(socket, 4);
+    for (std::uint64_t version = 1; version <= 2; ++version) {
+      const auto write = receive(socket);
+      send(socket, write.request_id, protocol::WriteAck{7, version, 0});
+    }
+    go.wait_for(30s);
+    socket.close();
+  });
+  TcpTransport transport(options_for(server.port()));
+  std::promise<void> dropped;
+  std::atomic<bool> reported{false};
+  transport.set_connection_handler([&](const ConnectionEvent& event) {
+    if (event.state == ConnectionState::Disconnected && !reported.exchange(true)) dropped.set_value();
+  });
+  transport.connect();
+  transport.attach("p");
+  const protocol::Bytes element{std::byte{1}, std::byte{2}, std::byte{3}, std::byte{4}};
+  EXPECT_EQ(transport.write("p", 0, {{0, 1, element}}).version, 1u);
+  EXPECT_EQ(transport.write("p", 0, {{0, 1, element}}).version, 2u);  // the caller's own read
+  writes_done.set_value();
+  EXPECT_EQ(dropped.get_future().wait_for(30s), std::future_status::ready)
+      << "the server's close was not seen while nothing was in flight";
   transport.close();
 }
 
