@@ -1,6 +1,6 @@
 #include "client/tcp/connection.hpp"
 
-#include <poll.h>
+#include <fcntl.h>
 #include <sys/epoll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -66,6 +66,13 @@ bool Connection::take_socket() {
     fail({ErrorCode::Unreachable, "cannot watch the connection to " + peer_ + ": " + why});
     return false;
   }
+  // A caller waiting for its reply blocks in recv (one call, where poll and recv were
+  // two); every other read and send says MSG_DONTWAIT. The receive timeout lets a
+  // blocked caller look at its deadline now and then.
+  const timeval slice{0, static_cast<suseconds_t>(kReplyWaitSlice.count())};
+  const auto flags = ::fcntl(socket, F_GETFL);
+  if (flags >= 0) ::fcntl(socket, F_SETFL, flags & ~O_NONBLOCK);
+  ::setsockopt(socket, SOL_SOCKET, SO_RCVTIMEO, &slice, sizeof slice);
   readiness_.assign(set);
   std::scoped_lock lock(read_mutex_, send_mutex_, interest_mutex_);
   fd_ = socket;
@@ -208,7 +215,7 @@ Connection::Call Connection::call_now(std::vector<std::byte>& frame, const Take&
 
 bool Connection::handed_over() {
   // Frames the I/O thread has read but not yet handed on may hold a caller's reply:
-  // then the caller waits for it as it would have, or it would sleep in ppoll while
+  // then the caller waits for it as it would have, or it would sleep in recv while
   // the I/O thread sets the reply beside it.
   std::lock_guard lock(inbox_mutex_);
   return inbox_.empty() && !read_failure_ && !delivering_now_;
@@ -217,14 +224,8 @@ bool Connection::handed_over() {
 void Connection::read_own_reply(const Take& take, const std::function<bool()>& done,
                                 std::chrono::steady_clock::time_point deadline) {
   while (handed_over() && !done()) {
-    const auto left = deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::steady_clock::duration::zero()) return;
-    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(left);
-    const timespec wait{static_cast<time_t>(seconds.count()),
-                        static_cast<long>(std::chrono::nanoseconds(left - seconds).count())};
-    pollfd readable{fd_, POLLIN, 0};
-    if (::ppoll(&readable, 1, &wait, nullptr) <= 0) continue;  // the deadline, or a signal
-    if (!read_locked()) return;
+    if (std::chrono::steady_clock::now() >= deadline) return;
+    if (!read_locked(Read::WaitForData)) return;
     // The caller's own frames, and any other it can handle here; the rest stay queued
     // for the I/O thread, in order.
     std::lock_guard inbox_lock(inbox_mutex_);
@@ -252,7 +253,7 @@ void Connection::on_ready(const boost::system::error_code& ec) {
     // it is then read by that caller, or wakes this thread's next wait again, as the
     // set reports a socket that still holds data on every wait.
     std::unique_lock lock(read_mutex_, std::try_to_lock);
-    if (lock.owns_lock() && !read_failure_) read_locked();  // open (state_), so readable_ holds
+    if (lock.owns_lock() && !read_failure_) read_locked(Read::Available);  // open (state_), so readable_ holds
   }
   pump();
 }
@@ -278,12 +279,15 @@ void Connection::pump() {
   }
 }
 
-bool Connection::read_locked() {
+bool Connection::read_locked(Read how) {
   static constexpr std::size_t kReadChunk = 64 * 1024;
+  // Only the first recv may wait: what follows takes what the socket holds already.
+  int flags = how == Read::WaitForData ? 0 : MSG_DONTWAIT;
   while (true) {
     if (read_buffer_.size() < read_filled_ + kReadChunk) read_buffer_.resize(read_filled_ + kReadChunk);
     const auto room = read_buffer_.size() - read_filled_;
-    const auto got = ::recv(fd_, read_buffer_.data() + read_filled_, room, MSG_DONTWAIT);
+    const auto got = ::recv(fd_, read_buffer_.data() + read_filled_, room, flags);
+    flags = MSG_DONTWAIT;
     if (got > 0) {
       read_filled_ += static_cast<std::size_t>(got);
       if (!decode_locked()) return false;
@@ -291,7 +295,8 @@ bool Connection::read_locked() {
       if (static_cast<std::size_t>(got) < room) return true;
       continue;
     }
-    if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;  // another reader took it
+    // Another reader took it, or a waiting caller's slice passed.
+    if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
     if (got < 0 && errno == EINTR) continue;
     auto why = got == 0 ? protocol::Error{ErrorCode::ConnectionClosed, "the server closed the connection"}
                         : protocol::Error{ErrorCode::ConnectionClosed,

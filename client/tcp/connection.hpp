@@ -126,6 +126,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
   }
 
  private:
+  // How long a caller blocks in one recv before it looks at its deadline again.
+  static constexpr std::chrono::microseconds kReplyWaitSlice{50'000};
+
   enum class State { Starting, Open, Finishing, Closed };
   enum class Step { Resolve, Connect, Read, Write };
 
@@ -150,9 +153,10 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // A caller that leaves frames or a failure behind posts it.
   void pump();
   // With read_mutex_ held: reads what the socket holds and decodes every complete
-  // frame into the inbox. False once the connection cannot be read on (read_failure_
-  // says why).
-  bool read_locked();
+  // frame into the inbox; a caller first waits up to kReplyWaitSlice for data to come.
+  // False once the connection cannot be read on (read_failure_ says why).
+  enum class Read { Available, WaitForData };
+  bool read_locked(Read how);
   bool decode_locked();
   // I/O thread: sends what is queued, and acts on the outcome (a failure, or the last
   // frame of a finishing connection gone).
