@@ -1,8 +1,6 @@
 // aquapool-node: one render node per display. Subscribes to the pools, draws the
 // scene off-screen with OSMesa and presents every frame to a frame tap.
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -10,15 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "client/stop_signal.hpp"
 #include "client/transport_cli.hpp"
 #include "node/render_node.hpp"
-
-namespace {
-
-std::atomic<bool> stop_requested{false};
-extern "C" void request_stop(int) { stop_requested = true; }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace aquapool;
@@ -104,8 +96,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_level(spdlog::level::from_str(log_level));
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  client::stop_on_signals();
   try {
     unsigned w = 0, h = 0;
     char x = 0;
@@ -141,7 +132,7 @@ int main(int argc, char** argv) {
     o.client.client_name = name.empty() ? "node-" + std::to_string(o.display) : name;
     o.client.role = "node";
     o.client.clock_mode = clock == "auto" ? client::ClockMode::Auto : client::ClockMode::Estimate;
-    const auto frames = node::run_render_node(o, stop_requested);
+    const auto frames = node::run_render_node(o, client::stop_requested);
     spdlog::info("node: {} frames presented", frames);
     return 0;
   } catch (const std::exception& e) {

@@ -1,8 +1,6 @@
 // aquapool-relay: the fault relay as a process. See docs/FAULTS.md.
 
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,15 +8,12 @@
 #include <spdlog/spdlog.h>
 #include <thread>
 
+#include "client/stop_signal.hpp"
 #include "relay/relay.hpp"
 
 namespace {
 
 using namespace aquapool::relay;
-
-std::atomic<bool> stop_requested{false};
-
-void request_stop(int) { stop_requested = true; }
 
 void split_target(const std::string& target, RelayOptions& options) {
   const auto colon = target.rfind(':');
@@ -65,10 +60,9 @@ int run(int argc, char** argv) {
   spdlog::info("relay: {}:{} → {}:{}", options.listen_address, relay.port(), options.target_host, options.target_port);
   if (script) relay.run_script(std::move(*script));
 
-  std::signal(SIGTERM, request_stop);
-  std::signal(SIGINT, request_stop);
+  aquapool::client::stop_on_signals();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!stop_requested && (seconds == 0 || std::chrono::steady_clock::now() < deadline)) {
+  while (!aquapool::client::stop_requested && (seconds == 0 || std::chrono::steady_clock::now() < deadline)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   const auto stats = relay.stats();

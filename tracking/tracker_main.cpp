@@ -4,9 +4,7 @@
 // server-clock time it was taken, which is where motion-to-photon is measured from.
 // Malformed lines and datagrams are counted, the first few logged; none stops a feed.
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -16,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "client/client.hpp"
+#include "client/stop_signal.hpp"
 #include "client/transport_cli.hpp"
 #include "tracking/replay_file.hpp"
 #include "tracking/tracking_config.hpp"
@@ -24,9 +23,6 @@
 namespace {
 
 using namespace aquapool;
-
-std::atomic<bool> stop_requested{false};
-extern "C" void request_stop(int) { stop_requested = true; }
 
 constexpr std::size_t kLoggedMalformed = 10;
 
@@ -71,7 +67,7 @@ void run_walk(client::Client& client, SensorWriter& writer, const tracking::Trac
   std::int64_t tick = client.server_now_ns() / period_ns + 1;
   const std::int64_t start_ns = tick * period_ns;
   std::vector<tracking::Sample> samples(walks.size());
-  while (!stop_requested) {
+  while (!client::stop_requested) {
     const std::int64_t sample_ns = tick * period_ns;
     if (!time_left(end_ns, sample_ns)) break;
     const std::int64_t wait_ns = sample_ns - client.server_now_ns();
@@ -96,7 +92,7 @@ void run_replay(client::Client& client, SensorWriter& writer, const std::string&
   const std::int64_t start_ns = client.server_now_ns();
   const double first = recording.samples.front().time_s;
   for (const auto& sample : recording.samples) {
-    if (stop_requested) break;
+    if (client::stop_requested) break;
     const std::int64_t due_ns = start_ns + static_cast<std::int64_t>((sample.time_s - first) * 1e9);
     if (!time_left(end_ns, due_ns)) break;
     const std::int64_t wait_ns = due_ns - client.server_now_ns();
@@ -112,7 +108,7 @@ void run_udp(client::Client& client, SensorWriter& writer, const std::string& li
   spdlog::info("tracker: UDP on {}:{}", listen, receiver.port());
   if (!port_file.empty()) std::ofstream(port_file) << receiver.port() << "\n";
   std::uint64_t datagrams = 0;
-  while (!stop_requested && time_left(end_ns, client.server_now_ns())) {
+  while (!client::stop_requested && time_left(end_ns, client.server_now_ns())) {
     const auto datagram = receiver.receive(std::chrono::milliseconds(100));
     if (!datagram) continue;
     ++datagrams;
@@ -179,8 +175,7 @@ int main(int argc, char** argv) {
   udp->add_option("--port-file", port_file, "write the bound port here");
   CLI11_PARSE(app, argc, argv);
 
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  client::stop_on_signals();
   FeedCounts counts;
   try {
     tracking::TrackingConfig walk_config;

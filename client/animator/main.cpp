@@ -3,10 +3,8 @@
 // each commit is stamped (present_at) with the server-clock time its angles belong
 // to, which `locked` render nodes use to agree on what to draw.
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <iostream>
 #include <thread>
 
@@ -14,16 +12,10 @@
 #include <spdlog/spdlog.h>
 
 #include "client/client.hpp"
+#include "client/stop_signal.hpp"
 #include "client/transport_cli.hpp"
 #include "pools/elements.hpp"
 #include "protocol/rate_grid.hpp"
-
-namespace {
-
-std::atomic<bool> stop_requested{false};
-extern "C" void request_stop(int) { stop_requested = true; }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace aquapool;
@@ -48,8 +40,7 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "stop after this long (0: run until SIGTERM)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  client::stop_on_signals();
   try {
     auto options = client::client_options(transport);
     options.client_name = "aquapool-animator";
@@ -65,7 +56,7 @@ int main(int argc, char** argv) {
     const std::int64_t end_ns = seconds > 0 ? client.server_now_ns() + static_cast<std::int64_t>(seconds * 1e9) : 0;
     std::vector<float> values(std::size_t{objects} * element_floats, 0.0f);
     std::uint64_t commits = 0;
-    while (!stop_requested) {
+    while (!client::stop_requested) {
       const std::int64_t sample_ns = ticks.at(tick);
       if (end_ns != 0 && sample_ns > end_ns) break;
       const std::int64_t wait_ns = sample_ns - client.server_now_ns();
