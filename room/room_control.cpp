@@ -10,8 +10,8 @@
 #include "agent/agent_client.hpp"
 #include "client/client.hpp"
 #include "client/server_address.hpp"
-#include "pools/elements.hpp"
 #include "room/node_status_watch.hpp"
+#include "room/room_pools.hpp"
 
 namespace aquapool::room {
 
@@ -49,14 +49,6 @@ std::string last_lines(const std::string& text, std::size_t lines) {
   std::size_t at = text.size();
   for (std::size_t n = 0; n <= lines && at > 0; ++n) at = text.rfind('\n', at - 1);
   return at == std::string::npos ? text : text.substr(at + 1);
-}
-
-template <typename Element>
-void write_elements(client::Client& admin, const std::string& pool_name, const std::vector<Element>& elements) {
-  const auto pool = admin.attach(pool_name);
-  std::vector<protocol::ElementRange> ranges;
-  for (std::uint32_t i = 0; i < elements.size(); ++i) ranges.push_back({i, 1, pools::encode(elements[i])});
-  admin.write(pool, std::move(ranges));
 }
 
 }  // namespace
@@ -134,8 +126,7 @@ double RoomControl::up(std::ostream& out) {
         options.clock_sync = false;
         options.reconnect = false;
         client::Client admin(options);
-        write_elements(admin, "projectors", config_.projectors);
-        write_elements(admin, "pipes", config_.pipes);
+        write_room_pools(admin, config_, RoomPools::Attach);
         break;
       } catch (const std::exception& e) {
         if (Clock::now() >= deadline) {

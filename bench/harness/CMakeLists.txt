@@ -23,7 +23,7 @@ add_library(aquapool_bench_harness
 )
 # CLI11 is public: every bench adds its own subcommand (command.hpp).
 target_link_libraries(aquapool_bench_harness PUBLIC aquapool_client aquapool_room nlohmann_json::nlohmann_json Threads::Threads
-                      CLI11::CLI11 PRIVATE Boost::headers OpenSSL::Crypto aquapool_warnings)
+                      CLI11::CLI11 PRIVATE Boost::headers OpenSSL::Crypto aquapool_room_pools aquapool_warnings)
 # GCC 12's "potential null pointer dereference" inside Boost 1.74's Asio scheduler (as in server/).
 set_source_files_properties(headless_browser.cpp http_client.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 

@@ -4,26 +4,10 @@
 #include <iostream>
 
 #include "client/client.hpp"
-#include "pools/elements.hpp"
 #include "room/room_plan.hpp"
+#include "room/room_pools.hpp"
 
 namespace aquapool::bench::harness {
-namespace {
-
-// Writes a pool's elements, element i from entry i. Over TCP the server config
-// declares the pool (the room check made sure the counts agree); over DDS the writer
-// allocates it.
-template <typename Element>
-void write_elements(client::Client& admin, const std::string& pool_name, protocol::PoolKind kind,
-                    const std::vector<Element>& elements, bool allocate) {
-  const auto pool = allocate ? admin.allocate(pool_name, kind, static_cast<std::uint32_t>(elements.size()))
-                             : admin.attach(pool_name);
-  std::vector<protocol::ElementRange> ranges;
-  for (std::uint32_t i = 0; i < elements.size(); ++i) ranges.push_back({i, 1, pools::encode(elements[i])});
-  admin.write(pool, std::move(ranges));
-}
-
-}  // namespace
 
 Room::Room(const RoomSpec& spec) : spec_(spec), config_(room::load_room_config(spec.config)) {
   const auto& path = spec.config;
@@ -42,8 +26,7 @@ Room::Room(const RoomSpec& spec) : spec_(spec), config_(room::load_room_config(s
     options.client_name = "cluster-launcher";
     options.role = "admin";
     publisher_ = std::make_unique<client::Client>(options);
-    write_elements(*publisher_, "projectors", protocol::PoolKind::Projector, config_.projectors, true);
-    write_elements(*publisher_, "pipes", protocol::PoolKind::Pipe, config_.pipes, true);
+    room::write_room_pools(*publisher_, config_, room::RoomPools::Allocate);
   } else {
     const auto server_config = spec.out_dir / "server.json";
     std::ofstream(server_config) << config_.server.dump(1);
@@ -58,8 +41,7 @@ Room::Room(const RoomSpec& spec) : spec_(spec), config_(room::load_room_config(s
     admin_options.client_name = "cluster-launcher";
     admin_options.role = "admin";
     client::Client admin(admin_options);
-    write_elements(admin, "projectors", protocol::PoolKind::Projector, config_.projectors, false);
-    write_elements(admin, "pipes", protocol::PoolKind::Pipe, config_.pipes, false);
+    room::write_room_pools(admin, config_, room::RoomPools::Attach);
   }
 
   ChildSpec animator;
