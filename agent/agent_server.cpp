@@ -19,6 +19,7 @@
 #include <boost/asio/write.hpp>
 #include <spdlog/spdlog.h>
 
+#include "agent/argv_variables.hpp"
 #include "agent/control_protocol.hpp"
 #include "agent/plain_name.hpp"
 #include "protocol/auth_proof.hpp"
@@ -258,7 +259,7 @@ json AgentServer::start(const json& request) {
     }
   }
   for (auto& arg : argv) {
-    arg = substitute(substitute(std::move(arg), "${FILES}", folder.string()), "${TOKEN_FILE}",
+    arg = substitute(substitute(std::move(arg), kFilesVariable, folder.string()), kTokenFileVariable,
                      options_.token_file.string());
   }
   if (argv.front().find('/') == std::string::npos && !options_.program_dir.empty()) {

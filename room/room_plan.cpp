@@ -40,7 +40,8 @@ RoomPlan plan_room(const RoomConfig& room, const PlanOptions& options) {
   const std::string server_ip = host_part(agent_address(room, room.server_host));
   RoomPlan plan;
   plan.server_address = server_ip + ":" + std::to_string(room.server_port);
-  const std::vector<std::string> transport = {"--server", plan.server_address, "--token-file", kTokenFileVariable};
+  const std::vector<std::string> transport = {"--server", plan.server_address, "--token-file",
+                                              agent::kTokenFileVariable};
   const auto with_transport = [&](std::vector<std::string> argv, const std::vector<std::string>& rest) {
     argv.insert(argv.end(), transport.begin(), transport.end());
     argv.insert(argv.end(), rest.begin(), rest.end());
@@ -50,9 +51,10 @@ RoomPlan plan_room(const RoomConfig& room, const PlanOptions& options) {
   PlannedProcess server{"aquapoold", room.server_host, ProcessKind::Server, {}, {}, std::nullopt};
   // A journal in its own folder, so that aquapoold restarted by its agent after a crash
   // still holds the pipes and projectors written at `room up` (and the data).
+  const std::string files = agent::kFilesVariable;
   server.argv = {"aquapoold", "--listen", server_ip, "--port", std::to_string(room.server_port),
-                 "--config", std::string(kFilesVariable) + "/server.json", "--token-file", kTokenFileVariable,
-                 "--journal-dir", std::string(kFilesVariable) + "/journal"};
+                 "--config", files + "/server.json", "--token-file", agent::kTokenFileVariable,
+                 "--journal-dir", files + "/journal"};
   server.files["server.json"] = room.server.dump(1);
   plan.processes.push_back(std::move(server));
 

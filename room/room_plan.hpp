@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/argv_variables.hpp"
 #include "room/room_config.hpp"
 
 namespace aquapool::room {
@@ -44,11 +45,6 @@ struct RoomPlan {
   std::string server_address;  // HOST:PORT of aquapoold, as every node reaches it
   std::vector<PlannedProcess> processes;  // in start order: stop them in reverse
 };
-
-// What an agent puts in an argument: the process's own folder (PlannedProcess::files),
-// and the token file it holds itself.
-inline constexpr const char* kFilesVariable = "${FILES}";
-inline constexpr const char* kTokenFileVariable = "${TOKEN_FILE}";
 
 // The first display's node writes a stateful scene's checkpoint this often (ticks).
 inline constexpr std::uint64_t kCheckpointEveryTicks = 1800;
