@@ -410,7 +410,9 @@ class TcpTransport::Session {
       case Phase::Ready: on_session_message(envelope); break;
       default: return;
     }
-    update_reads();  // a reply, a subscription or the end of the resync may change it
+    // A reply, a subscription or the end of the resync may change it; an update, the
+    // frame a subscriber gets most, does not.
+    if (!std::holds_alternative<protocol::Update>(envelope.message)) update_reads();
   }
 
   void on_challenge(const Message& message) {

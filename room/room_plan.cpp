@@ -1,5 +1,7 @@
 #include "room/room_plan.hpp"
 
+#include "agent/argv_variables.hpp"
+
 namespace aquapool::room {
 
 namespace {

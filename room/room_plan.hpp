@@ -20,7 +20,6 @@
 #include <string>
 #include <vector>
 
-#include "agent/argv_variables.hpp"
 #include "room/room_config.hpp"
 
 namespace aquapool::room {

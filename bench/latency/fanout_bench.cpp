@@ -162,10 +162,15 @@ int run_fanout_bench(const FanoutOptions& options) {
             << " us, p99 " << fixed(paced.p99, 1) << " us (one-way floor = RTT/2)\n";
   // Where a woken thread runs decides whether the hops after a commit overlap (the ack
   // waking the writer, the update waking a subscriber) or take turns on one CPU.
-  const auto same_cpu = wake_latency_us(WakeCpu::Same, 240, options.rate_hz);
-  const auto other_cpu = wake_latency_us(WakeCpu::Other, 240, options.rate_hz);
-  const auto wake_p50 = [](const auto& samples) {
-    return samples ? fixed(summarize(*samples).p50, 1) + " us" : std::string("(cannot pin)");
+  const auto wake_summary = [&options](WakeCpu where) -> std::optional<Summary> {
+    auto samples = wake_latency_us(where, 240, options.rate_hz);
+    if (!samples) return std::nullopt;
+    return summarize(std::move(*samples));
+  };
+  const auto same_cpu = wake_summary(WakeCpu::Same);
+  const auto other_cpu = wake_summary(WakeCpu::Other);
+  const auto wake_p50 = [](const std::optional<Summary>& wake) {
+    return wake ? fixed(wake->p50, 1) + " us" : std::string("(cannot pin)");
   };
   std::cout << "a wake-up while the waker keeps running: on its CPU p50 " << wake_p50(same_cpu)
             << ", on another CPU p50 " << wake_p50(other_cpu)
@@ -177,11 +182,10 @@ int run_fanout_bench(const FanoutOptions& options) {
                  fixed(rtt.p99 / 2, 1), fixed(rtt.max / 2, 1), "-", "-", "-", "-"});
   table.add_row({"raw-paced/2", "16", "1", std::to_string(paced.count), std::to_string(paced.count),
                  fixed(paced.p50 / 2, 1), fixed(paced.p99 / 2, 1), fixed(paced.max / 2, 1), "-", "-", "-", "-"});
-  const auto add_wake_row = [&table](const std::string& name, const std::optional<std::vector<double>>& samples) {
-    if (!samples) return;
-    const auto wake = summarize(*samples);
-    table.add_row({name, "-", "-", std::to_string(wake.count), std::to_string(wake.count), fixed(wake.p50, 1),
-                   fixed(wake.p99, 1), fixed(wake.max, 1), "-", "-", "-", "-"});
+  const auto add_wake_row = [&table](const std::string& name, const std::optional<Summary>& wake) {
+    if (!wake) return;
+    table.add_row({name, "-", "-", std::to_string(wake->count), std::to_string(wake->count), fixed(wake->p50, 1),
+                   fixed(wake->p99, 1), fixed(wake->max, 1), "-", "-", "-", "-"});
   };
   add_wake_row("wake-same-cpu", same_cpu);
   add_wake_row("wake-other-cpu", other_cpu);

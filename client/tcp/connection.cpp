@@ -59,20 +59,21 @@ bool Connection::take_socket() {
   epoll_event watch{};
   watch.events = EPOLLIN | EPOLLRDHUP;
   watch.data.fd = socket;
-  if (set < 0 || ::epoll_ctl(set, EPOLL_CTL_ADD, socket, &watch) != 0) {
+  // A caller waiting for its reply blocks in recv (one call, where poll and recv were
+  // two); every other read and send says MSG_DONTWAIT. The receive timeout lets a
+  // blocked caller look at its deadline now and then. Without either, a caller would
+  // spin on recv or sleep past its deadline: the connection fails instead.
+  const timeval slice{0, static_cast<suseconds_t>(kReplyWaitSlice.count())};
+  const auto flags = ::fcntl(socket, F_GETFL);
+  if (set < 0 || ::epoll_ctl(set, EPOLL_CTL_ADD, socket, &watch) != 0 || flags < 0 ||
+      ::fcntl(socket, F_SETFL, flags & ~O_NONBLOCK) != 0 ||
+      ::setsockopt(socket, SOL_SOCKET, SO_RCVTIMEO, &slice, sizeof slice) != 0) {
     const auto why = std::string(std::strerror(errno));
     if (set >= 0) ::close(set);
     ::close(socket);
-    fail({ErrorCode::Unreachable, "cannot watch the connection to " + peer_ + ": " + why});
+    fail({ErrorCode::Unreachable, "cannot set up the connection to " + peer_ + ": " + why});
     return false;
   }
-  // A caller waiting for its reply blocks in recv (one call, where poll and recv were
-  // two); every other read and send says MSG_DONTWAIT. The receive timeout lets a
-  // blocked caller look at its deadline now and then.
-  const timeval slice{0, static_cast<suseconds_t>(kReplyWaitSlice.count())};
-  const auto flags = ::fcntl(socket, F_GETFL);
-  if (flags >= 0) ::fcntl(socket, F_SETFL, flags & ~O_NONBLOCK);
-  ::setsockopt(socket, SOL_SOCKET, SO_RCVTIMEO, &slice, sizeof slice);
   readiness_.assign(set);
   std::scoped_lock lock(read_mutex_, send_mutex_, interest_mutex_);
   fd_ = socket;
