@@ -18,6 +18,7 @@ add_library(aquapool_client
   tcp/client_handshake.cpp
   tcp/connection.cpp
   tcp/direct_calls.cpp
+  tcp/event_loop.cpp
   tcp/ready_gate.cpp
   tcp/request_table.cpp
   tcp/resync.cpp
@@ -26,7 +27,7 @@ add_library(aquapool_client
 )
 target_link_libraries(aquapool_client
   PUBLIC aquapool_pools aquapool_protocol aquapool_clock_sync aquapool_data_files Threads::Threads
-  PRIVATE Boost::headers CLI11::CLI11 spdlog::spdlog aquapool_warnings)
+  PRIVATE CLI11::CLI11 spdlog::spdlog aquapool_warnings)
 if(CycloneDDS_FOUND)
   add_subdirectory(dds)
 endif()

@@ -2,10 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <boost/asio/executor_work_guard.hpp>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/post.hpp>
-#include <boost/asio/steady_timer.hpp>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -14,6 +10,7 @@
 #include "client/tcp/client_handshake.hpp"
 #include "client/tcp/connection.hpp"
 #include "client/tcp/direct_calls.hpp"
+#include "client/tcp/event_loop.hpp"
 #include "client/tcp/ready_gate.hpp"
 #include "client/tcp/request_table.hpp"
 #include "client/tcp/resync.hpp"
@@ -23,7 +20,6 @@
 
 namespace aquapool::client {
 
-namespace asio = boost::asio;
 using protocol::ErrorCode;
 using protocol::ErrorMessage;
 using protocol::Message;
@@ -39,18 +35,6 @@ constexpr std::chrono::milliseconds kIoThreadGrace{1000};
 std::string type_name(const Message& message) {
   return std::string(protocol::message_type_name(protocol::type_of(message)));
 }
-
-// A timer's wait that completed just before the timer was re-armed or disarmed is
-// stale (as in server/session.cpp).
-void arm(asio::steady_timer& timer, Clock::time_point at, std::function<void()> on_expiry) {
-  timer.expires_at(at);
-  timer.async_wait([&timer, on_expiry = std::move(on_expiry)](const boost::system::error_code& ec) {
-    if (ec || timer.expiry() > Clock::now()) return;
-    on_expiry();
-  });
-}
-
-void disarm(asio::steady_timer& timer) { timer.expires_at(Clock::time_point::max()); }
 
 // A direct call whose reply another reader brings (tcp::Connection::Call::Pending):
 // settled when the caller stops waiting for it, however it stops.
@@ -80,12 +64,11 @@ class TcpTransport::Session {
   explicit Session(TransportOptions options)
       : options_(std::move(options)),
         peer_(options_.host + ":" + std::to_string(options_.port)),
-        work_(asio::make_work_guard(io_)),
-        phase_timer_(io_),
-        backoff_timer_(io_),
-        pool_retry_timer_(io_),
-        request_timer_(io_),
-        keepalive_timer_(io_),
+        phase_timer_(loop_),
+        backoff_timer_(loop_),
+        pool_retry_timer_(loop_),
+        request_timer_(loop_),
+        keepalive_timer_(loop_),
         gate_(peer_),
         backoff_(options_.backoff_initial),
         requests_(peer_),
@@ -94,7 +77,7 @@ class TcpTransport::Session {
 
   ~Session() {
     close();
-    io_.stop();
+    loop_.stop();
     thread_.join();
   }
 
@@ -104,7 +87,7 @@ class TcpTransport::Session {
   void connect() {
     check_not_io_thread("connect");
     auto reply = std::make_shared<tcp::Reply>();
-    asio::post(io_, [this, reply] {
+    loop_.post([this, reply] {
       connect_reply_ = reply;
       start_attempt();
     });
@@ -119,7 +102,7 @@ class TcpTransport::Session {
     if (!gate_.close()) return;
     if (std::this_thread::get_id() == thread_.get_id()) return;
     auto reply = std::make_shared<tcp::Reply>();
-    asio::post(io_, [this, reply] { shut_down(reply); });
+    loop_.post([this, reply] { shut_down(reply); });
     // A peer that stops reading must not hold the close up: past this, the
     // destructor stops the I/O context anyway.
     reply->wait_until(Clock::now() + std::chrono::milliseconds(500));
@@ -193,13 +176,12 @@ class TcpTransport::Session {
 
   TransportOptions options_;
   std::string peer_;
-  asio::io_context io_;
-  asio::executor_work_guard<asio::io_context::executor_type> work_;
-  asio::steady_timer phase_timer_;
-  asio::steady_timer backoff_timer_;
-  asio::steady_timer pool_retry_timer_;
-  asio::steady_timer request_timer_;
-  asio::steady_timer keepalive_timer_;
+  tcp::EventLoop loop_;
+  tcp::EventLoop::Timer phase_timer_;
+  tcp::EventLoop::Timer backoff_timer_;
+  tcp::EventLoop::Timer pool_retry_timer_;
+  tcp::EventLoop::Timer request_timer_;
+  tcp::EventLoop::Timer keepalive_timer_;
 
   // Shared with caller threads.
   tcp::ReadyGate gate_;
@@ -233,7 +215,7 @@ class TcpTransport::Session {
 
   void run() {
     try {
-      io_.run();
+      loop_.run();
     } catch (const std::exception& e) {
       spdlog::critical("aquapool client I/O thread stopped: {}", e.what());
     }
@@ -260,7 +242,7 @@ class TcpTransport::Session {
       if (auto reply = call_directly(request, pool, what, started, timeout)) return checked(std::move(*reply));
     }
     auto reply = std::make_shared<tcp::Reply>();
-    asio::post(io_, [this, what, started, timeout, reply, request = std::move(request), pool = std::move(pool),
+    loop_.post([this, what, started, timeout, reply, request = std::move(request), pool = std::move(pool),
                      on_reply = std::move(on_reply), release = std::move(release)]() mutable {
       if (phase_ != Phase::Ready) {
         reply->set(ErrorMessage{ErrorCode::ConnectionClosed, "connection to " + peer_ + " lost before the request"});
@@ -373,7 +355,7 @@ class TcpTransport::Session {
     const auto next = requests_.next_deadline();
     if (!next || (request_timer_at_ && *request_timer_at_ <= *next)) return;
     request_timer_at_ = *next;
-    arm(request_timer_, *next, [this] {
+    request_timer_.arm(*next, [this] {
       request_timer_at_.reset();
       requests_.expire(Clock::now());
       schedule_expiry();
@@ -388,7 +370,7 @@ class TcpTransport::Session {
     phase_ = Phase::Connecting;
     handshake_.reset();
     connection_ = std::make_shared<tcp::Connection>(
-        io_, tcp::Connection::Target{options_.host, options_.port, options_.max_message_size},
+        loop_, tcp::Connection::Target{options_.host, options_.port, options_.max_message_size},
         tcp::Connection::Handlers{[this] { phase_ = Phase::AwaitChallenge; },
                                   [this](protocol::Envelope&& envelope) { on_message(std::move(envelope)); },
                                   [this](const protocol::Error& why) { connection_failed(why); }});
@@ -397,7 +379,7 @@ class TcpTransport::Session {
   }
 
   void arm_phase_timer(std::chrono::milliseconds duration, const std::string& what) {
-    arm(phase_timer_, Clock::now() + duration, [this, duration, what] {
+    phase_timer_.arm(Clock::now() + duration, [this, duration, what] {
       connection_failed({ErrorCode::Timeout, what + " took longer than " + std::to_string(duration.count()) + " ms"});
     });
   }
@@ -440,12 +422,12 @@ class TcpTransport::Session {
     if (keepalive_every_ <= std::chrono::milliseconds::zero()) return;
     const auto due = connection_->last_sent() + keepalive_every_;
     if (Clock::now() < due) {
-      arm(keepalive_timer_, due, [this] { keep_alive(); });
+      keepalive_timer_.arm(due, [this] { keep_alive(); });
       return;
     }
     send_tracked(protocol::ClockPing{protocol::steady_now_ns()},
                  {"keep-alive ClockPing", options_.request_timeout, [](const Message&) {}, std::nullopt}, Clock::now());
-    arm(keepalive_timer_, Clock::now() + keepalive_every_, [this] { keep_alive(); });
+    keepalive_timer_.arm(Clock::now() + keepalive_every_, [this] { keep_alive(); });
   }
 
   // The connection reads for the I/O thread while it expects a frame: in the handshake
@@ -507,7 +489,7 @@ class TcpTransport::Session {
     if (steps.ready) become_ready();
     update_reads();
     if (steps.retry_after) {
-      arm(pool_retry_timer_, Clock::now() + *steps.retry_after, [this] { apply(resync_.retry()); });
+      pool_retry_timer_.arm(Clock::now() + *steps.retry_after, [this] { apply(resync_.retry()); });
     }
   }
 
@@ -517,9 +499,9 @@ class TcpTransport::Session {
     phase_ = Phase::Idle;
     close_route();
     connection_->close();
-    disarm(phase_timer_);
-    disarm(pool_retry_timer_);
-    disarm(keepalive_timer_);
+    phase_timer_.disarm();
+    pool_retry_timer_.disarm();
+    keepalive_timer_.disarm();
     // The gate first, so that a caller woken by its failed request finds it shut; the
     // machine next, so that the failed resync requests change nothing.
     gate_.shut(why, /*gave_up=*/!ever_connected_ || !options_.reconnect);
@@ -541,7 +523,7 @@ class TcpTransport::Session {
       spdlog::debug("aquapool client '{}': reconnect to {} failed: {}", options_.client_name, peer_, why.message);
     }
     if (!options_.reconnect) return;
-    arm(backoff_timer_, Clock::now() + backoff_, [this] {
+    backoff_timer_.arm(Clock::now() + backoff_, [this] {
       emit({ConnectionState::Connecting, "reconnecting to " + peer_, false});
       start_attempt();
     });
@@ -550,7 +532,7 @@ class TcpTransport::Session {
 
   void become_ready() {
     phase_ = Phase::Ready;
-    disarm(phase_timer_);
+    phase_timer_.disarm();
     backoff_ = options_.backoff_initial;
     const bool reconnected = ever_connected_;
     ever_connected_ = true;
@@ -596,17 +578,16 @@ class TcpTransport::Session {
     phase_ = Phase::Closed;
     close_route();
     for (auto* timer : {&phase_timer_, &backoff_timer_, &pool_retry_timer_, &request_timer_, &keepalive_timer_}) {
-      disarm(*timer);
+      timer->disarm();
     }
     resync_.closed();
     const ErrorMessage closing{ErrorCode::ShuttingDown, "the client is closing"};
     requests_.fail_all(closing);
     direct_calls_.fail_all(closing);
     if (connect_reply_) connect_reply_->set(closing);
-    auto closed = [this, reply] {
-      work_.reset();
-      reply->set(protocol::Ack{});
-    };
+    // The loop runs on until the destructor stops it: a request posted meanwhile still
+    // gets its answer (the client is closing).
+    auto closed = [reply] { reply->set(protocol::Ack{}); };
     if (connection_ && open) return connection_->finish({0, protocol::Bye{}}, std::move(closed));
     if (connection_) connection_->close();
     closed();

@@ -1,86 +1,162 @@
 #include "client/tcp/connection.hpp"
 
 #include <fcntl.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <sys/epoll.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-
-#include <boost/asio/connect.hpp>
-#include <boost/asio/post.hpp>
 #include <span>
+#include <thread>
 #include <utility>
 
 namespace aquapool::client::tcp {
 
-namespace asio = boost::asio;
-using tcp = asio::ip::tcp;
 using protocol::ErrorCode;
 
-Connection::Connection(asio::io_context& io, Target target, Handlers handlers)
-    : io_(io),
-      socket_(io),
-      resolver_(io),
-      readiness_(io),
+Connection::Connection(EventLoop& loop, Target target, Handlers handlers)
+    : loop_(loop),
       target_(std::move(target)),
       peer_(target_.host + ":" + std::to_string(target_.port)),
       handlers_(std::move(handlers)) {}
 
 Connection::~Connection() {
+  watch_.reset();
+  if (connecting_fd_ >= 0) ::close(connecting_fd_);
   if (fd_ >= 0) ::close(fd_);
 }
 
 void Connection::start() {
-  resolver_.async_resolve(
-      target_.host, std::to_string(target_.port),
-      [self = shared_from_this()](const boost::system::error_code& ec, const tcp::resolver::results_type& results) {
-        if (self->state_ != State::Starting) return;
-        if (ec) return self->fail(ec, Step::Resolve);
-        asio::async_connect(self->socket_, results,
-                            [self](const boost::system::error_code& error, const tcp::endpoint&) {
-                              if (self->state_ != State::Starting) return;
-                              if (error) return self->fail(error, Step::Connect);
-                              if (!self->take_socket()) return;
-                              self->state_ = State::Open;
-                              self->wait_ready();
-                              self->handlers_.on_connected();
-                            });
+  // An address needs no lookup, and no thread; it is handled on the next turn all the
+  // same, so that start() never reports a failure from inside the owner's call.
+  auto numeric = resolve(target_.host, target_.port, AI_NUMERICHOST);
+  if (!numeric.endpoints.empty()) {
+    loop_.post([self = shared_from_this(), numeric = std::move(numeric)]() mutable {
+      self->on_resolved(std::move(numeric));
+    });
+    return;
+  }
+  // A name may take the resolver seconds: on a thread of its own, which holds neither
+  // this object (it may be closed and gone by then) nor the loop (nor that).
+  try {
+    std::thread([host = target_.host, port = target_.port, weak = weak_from_this(), inbox = loop_.inbox()] {
+      auto resolved = std::make_shared<Resolved>(resolve(host, port, AI_ADDRCONFIG));
+      inbox->post([weak, resolved] {
+        if (const auto self = weak.lock()) self->on_resolved(std::move(*resolved));
       });
+    }).detach();
+  } catch (const std::system_error& e) {
+    loop_.post([self = shared_from_this(), why = std::string(e.what())] { self->fail(Step::Resolve, why); });
+  }
 }
 
-bool Connection::take_socket() {
-  boost::system::error_code ignored;
-  socket_.set_option(tcp::no_delay(true), ignored);
-  const auto set = ::epoll_create1(EPOLL_CLOEXEC);
-  const auto socket = socket_.release(ignored);
-  epoll_event watch{};
-  watch.events = EPOLLIN | EPOLLRDHUP;
-  watch.data.fd = socket;
+Connection::Resolved Connection::resolve(const std::string& host, std::uint16_t port, int flags) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = flags | AI_NUMERICSERV;
+  addrinfo* found = nullptr;
+  const int status = ::getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found);
+  Resolved resolved;
+  if (status != 0) {
+    resolved.error = status == EAI_SYSTEM ? std::strerror(errno) : ::gai_strerror(status);
+    return resolved;
+  }
+  for (const auto* at = found; at != nullptr; at = at->ai_next) {
+    if (at->ai_addrlen > sizeof(sockaddr_storage)) continue;
+    Endpoint endpoint;
+    std::memcpy(&endpoint.address, at->ai_addr, at->ai_addrlen);
+    endpoint.length = at->ai_addrlen;
+    endpoint.family = at->ai_family;
+    resolved.endpoints.push_back(endpoint);
+  }
+  ::freeaddrinfo(found);
+  return resolved;
+}
+
+void Connection::on_resolved(Resolved resolved) {
+  if (state_ != State::Starting) return;
+  if (resolved.endpoints.empty()) return fail(Step::Resolve, resolved.error);
+  endpoints_ = std::move(resolved.endpoints);
+  connect_next();
+}
+
+void Connection::connect_next() {
+  while (next_endpoint_ < endpoints_.size()) {
+    const auto& endpoint = endpoints_[next_endpoint_++];
+    const int socket = ::socket(endpoint.family, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    if (socket < 0) {
+      last_connect_error_ = std::strerror(errno);
+      continue;
+    }
+    if (::connect(socket, reinterpret_cast<const sockaddr*>(&endpoint.address), endpoint.length) != 0 &&
+        errno != EINPROGRESS) {
+      last_connect_error_ = std::strerror(errno);
+      ::close(socket);
+      continue;
+    }
+    // Connected or on its way: the socket says which once it is writable.
+    try {
+      watch_.emplace(loop_, socket, EPOLLOUT, [this](std::uint32_t events) { on_events(events); });
+    } catch (const std::system_error& e) {
+      ::close(socket);
+      return fail(Step::Connect, e.what());
+    }
+    connecting_fd_ = socket;
+    return;
+  }
+  fail(Step::Connect, last_connect_error_);
+}
+
+void Connection::on_events(std::uint32_t) {
+  // Kept alive through the handlers it calls, which may drop the owner's reference.
+  const auto self = shared_from_this();
+  if (state_ == State::Starting) return on_connect_done();
+  on_ready();
+}
+
+void Connection::on_connect_done() {
+  int error = 0;
+  socklen_t length = sizeof error;
+  if (::getsockopt(connecting_fd_, SOL_SOCKET, SO_ERROR, &error, &length) != 0) error = errno;
+  if (error != 0) {
+    watch_.reset();
+    ::close(std::exchange(connecting_fd_, -1));
+    last_connect_error_ = std::strerror(error);
+    return connect_next();
+  }
+  if (!take_socket(std::exchange(connecting_fd_, -1))) return;
+  state_ = State::Open;
+  handlers_.on_connected();
+}
+
+bool Connection::take_socket(int socket) {
+  const int one = 1;
+  ::setsockopt(socket, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);  // a latency hint; the connection works without
   // A caller waiting for its reply blocks in recv (one call, where poll and recv were
   // two); every other read and send says MSG_DONTWAIT. The receive timeout lets a
   // blocked caller look at its deadline now and then. Without either, a caller would
   // spin on recv or sleep past its deadline: the connection fails instead.
   const timeval slice{0, static_cast<suseconds_t>(kReplyWaitSlice.count())};
   const auto flags = ::fcntl(socket, F_GETFL);
-  if (set < 0 || ::epoll_ctl(set, EPOLL_CTL_ADD, socket, &watch) != 0 || flags < 0 ||
-      ::fcntl(socket, F_SETFL, flags & ~O_NONBLOCK) != 0 ||
+  if (flags < 0 || ::fcntl(socket, F_SETFL, flags & ~O_NONBLOCK) != 0 ||
       ::setsockopt(socket, SOL_SOCKET, SO_RCVTIMEO, &slice, sizeof slice) != 0) {
     const auto why = std::string(std::strerror(errno));
-    if (set >= 0) ::close(set);
+    watch_.reset();
     ::close(socket);
     fail({ErrorCode::Unreachable, "cannot set up the connection to " + peer_ + ": " + why});
     return false;
   }
-  readiness_.assign(set);
   std::scoped_lock lock(read_mutex_, send_mutex_, interest_mutex_);
   fd_ = socket;
-  interest_ = watch.events;
+  interest_ = EPOLLOUT;  // what the watch has while connecting
   readable_ = true;
   sendable_ = true;
-  update_interest_locked();  // the owner may have said it expects nothing
+  update_interest_locked();  // reads and the end of the stream, unless the owner said it expects nothing
   return true;
 }
 
@@ -95,11 +171,7 @@ void Connection::update_interest_locked() {
       (reads_ended_ ? 0u : EPOLLRDHUP) | (reads ? EPOLLIN : 0u) | (write_held_up_ ? EPOLLOUT : 0u);
   if (wanted == interest_ || fd_ < 0) return;
   interest_ = wanted;
-  epoll_event watch{};
-  watch.events = wanted;
-  watch.data.fd = fd_;
-  // Cannot fail for a socket in the set; a closed one is found by the next read or send.
-  ::epoll_ctl(readiness_.native_handle(), EPOLL_CTL_MOD, fd_, &watch);
+  watch_->want(wanted);
 }
 
 void Connection::set_write_interest(bool on) {
@@ -126,11 +198,11 @@ void Connection::send(const protocol::Envelope& envelope) {
     std::lock_guard lock(send_mutex_);
     const bool idle = write_queue_.empty();
     protocol::encode(envelope, write_queue_.emplace_back());
-    if (!idle) return;  // behind frames already on their way: a flush posted, or a write readiness_ waits for
+    if (!idle) return;  // behind frames already on their way: a flush posted, or a write the set waits for
   }
   // Sent from the I/O thread's next turn, not from inside the caller's: a failure
   // then reaches on_failed outside whatever the owner was doing when it sent.
-  asio::post(io_, [self = shared_from_this()] { self->write_queued(); });
+  loop_.post([self = shared_from_this()] { self->write_queued(); });
 }
 
 bool Connection::send_now(std::vector<std::byte>& frame) {
@@ -210,7 +282,7 @@ Connection::Call Connection::call_now(std::vector<std::byte>& frame, const Take&
   lock.unlock();
   // What this caller leaves in the inbox, and a read failure, are the I/O thread's to
   // deliver and report; the socket may have nothing left to wake it for them.
-  if (!handed_over()) asio::post(io_, [self = shared_from_this()] { self->pump(); });
+  if (!handed_over()) loop_.post([self = shared_from_this()] { self->pump(); });
   return !sent ? Call::NotSent : answered ? Call::Answered : Call::Pending;
 }
 
@@ -234,20 +306,10 @@ void Connection::read_own_reply(const Take& take, const std::function<bool()>& d
   }
 }
 
-void Connection::wait_ready() {
-  if (waiting_) return;
-  waiting_ = true;
-  readiness_.async_wait(asio::posix::stream_descriptor::wait_read,
-                        [self = shared_from_this()](const boost::system::error_code& ec) { self->on_ready(ec); });
-}
-
-void Connection::on_ready(const boost::system::error_code& ec) {
-  waiting_ = false;
+void Connection::on_ready() {
   if (state_ != State::Open && state_ != State::Finishing) return;
-  if (ec) return fail(ec, Step::Read);
   write_queued();
-  if (state_ == State::Finishing) return wait_ready();  // only the queue is left to send
-  if (state_ != State::Open) return;
+  if (state_ != State::Open) return;  // finishing: only the queue is left to send
   {
     // Held for a moment by a caller deciding whether to read, or for as long as its
     // reply takes by one that reads: this thread does not wait for either. What woke
@@ -265,7 +327,7 @@ void Connection::pump() {
     {
       std::lock_guard lock(inbox_mutex_);
       delivering_now_ = false;
-      if (inbox_.empty() && !read_failure_) return wait_ready();
+      if (inbox_.empty() && !read_failure_) return;
       delivering_.swap(inbox_);
       delivering_now_ = !delivering_.empty();
       failure = read_failure_;
@@ -337,7 +399,7 @@ void Connection::write_queued() {
     error = flush_locked();
     sent_all = write_queue_.empty();
   }
-  if (error != 0) return fail(boost::system::error_code(error, boost::system::system_category()), Step::Write);
+  if (error != 0) return fail(Step::Write, std::strerror(error));
   if (state_ == State::Finishing && sent_all) {
     // Everything up to the last frame is written: close, and say so.
     close();
@@ -352,7 +414,7 @@ int Connection::flush_locked() {
         ::send(fd_, front.data() + write_offset_, front.size() - write_offset_, MSG_DONTWAIT | MSG_NOSIGNAL);
     if (sent < 0 && errno == EINTR) continue;
     if (sent < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-      set_write_interest(true);  // readiness_ wakes the I/O thread once the socket takes more
+      set_write_interest(true);  // the set wakes the I/O thread once the socket takes more
       return 0;
     }
     if (sent < 0) return errno;
@@ -367,18 +429,13 @@ int Connection::flush_locked() {
   return 0;
 }
 
-void Connection::fail(const boost::system::error_code& ec, Step step) {
+void Connection::fail(Step step, const std::string& detail) {
   switch (step) {
     case Step::Resolve:
       return fail({ErrorCode::HostNotFound, "cannot resolve host '" + target_.host + "' (port " +
-                                                std::to_string(target_.port) + "): " + ec.message()});
-    case Step::Connect:
-      return fail({ErrorCode::Unreachable, "cannot connect to " + peer_ + ": " + ec.message()});
-    case Step::Read:
-      // The wait's own error; an end of stream is found by the read (read_locked).
-      return fail({ErrorCode::ConnectionClosed, "read failed: " + ec.message()});
-    case Step::Write:
-      return fail({ErrorCode::ConnectionClosed, "write failed: " + ec.message()});
+                                                std::to_string(target_.port) + "): " + detail});
+    case Step::Connect: return fail({ErrorCode::Unreachable, "cannot connect to " + peer_ + ": " + detail});
+    case Step::Write: return fail({ErrorCode::ConnectionClosed, "write failed: " + detail});
   }
 }
 
@@ -395,19 +452,17 @@ void Connection::fail(const protocol::Error& why) {
 }
 
 void Connection::close_socket() {
-  resolver_.cancel();
   // The shutdown first, outside the locks: it ends the wait of a caller reading in
   // call_now(), which then lets go of the read lock. fd_ changes on this thread only.
   if (fd_ >= 0) ::shutdown(fd_, SHUT_RDWR);
-  // Under the locks: a caller in call_now() must not use a closed (or reused) fd.
+  // Under the locks: a caller in call_now() must not use a closed (or reused) fd, nor
+  // change the interest of a watch that is gone.
   std::scoped_lock lock(read_mutex_, send_mutex_, interest_mutex_);
   readable_ = false;
   sendable_ = false;
-  boost::system::error_code ignored;
-  socket_.close(ignored);
-  readiness_.close(ignored);  // ends the I/O thread's wait
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
+  watch_.reset();  // out of the set before its descriptor closes
+  if (connecting_fd_ >= 0) ::close(std::exchange(connecting_fd_, -1));
+  if (fd_ >= 0) ::close(std::exchange(fd_, -1));
 }
 
 }  // namespace aquapool::client::tcp

@@ -4,16 +4,15 @@
 // the first the socket does not take whole) and decodes the frames it reads. What the messages mean is its
 // owner's business (client/tcp_transport.cpp).
 //
-// The socket is this object's own once connected, not Asio's: Asio waits on a small
-// epoll set of the connection's (readiness_), which holds the socket. That is what lets
-// a caller keep the reply to its own request from waking the I/O thread: the set has
-// no read interest while a caller reads the socket itself (call_now), so that the
-// reply wakes the caller alone, and the I/O thread sleeps on. And an Asio wait on a
-// socket re-arms it with epoll_ctl each time, with the write interest it once had, so
-// that every wait returned at once for writability: the set never wants writes but
-// while a write is held up.
+// The socket sits in the I/O thread's epoll set (client/tcp/event_loop.hpp) with the
+// events this object asks for, level-triggered, and they change only when what it
+// expects changes: an update costs the I/O thread one epoll_wait and one recv. That is
+// also what lets a caller keep the reply to its own request from waking the I/O
+// thread: there is no read interest while a caller reads the socket itself (call_now),
+// so that the reply wakes the caller alone, and the I/O thread sleeps on. Writes are
+// watched for only while a write is held up.
 //
-// The set wants reads only while a frame is expected that no caller reads: the owner
+// Reads are wanted only while a frame is expected that no caller reads: the owner
 // says when it expects frames (want_reads: a handshake, a request of its own, a
 // subscription), and a caller's reply left to the I/O thread counts until the caller
 // has it (reply_settled). A connection that only writes is then read by its callers
@@ -31,21 +30,19 @@
 // a caller (call_now), when nothing is queued before it; what the socket does not take
 // waits in the queue until the set says the socket takes more.
 //
-// One object per connection attempt, kept alive by its own pending operations.
-// Every failure goes through one sink, which closes the socket and reports once
-// through on_failed, saying what failed: the host did not resolve, the connect
-// failed, the server closed the connection or it broke, or the server sent a frame
-// that does not decode. After close(), finish() or a failure no handler of this
-// object runs again (except finish()'s `done`), so a dropped connection's late
-// completions cannot reach the next one.
+// One object per connection attempt. A host name is resolved on a thread of its own
+// (getaddrinfo blocks); an address needs none. Every failure goes through one sink,
+// which closes the socket and reports once through on_failed, saying what failed: the
+// host did not resolve, the connect failed, the server closed the connection or it
+// broke, or the server sent a frame that does not decode. After close(), finish() or a
+// failure no handler of this object runs again (except finish()'s `done`), so a dropped
+// connection's late completions cannot reach the next one.
 //
-// Not thread-safe, but for call_now(): create it, call it and get its handlers on the
-// io_context's one thread. Asio stays in client/tcp/ and client/tcp_transport.cpp; no
-// header outside them includes this one.
+// Not thread-safe, but for call_now() and reply_settled(): create it, call it, close it
+// and get its handlers on the loop's thread.
 
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/posix/stream_descriptor.hpp>
+#include <sys/socket.h>
+
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -58,6 +55,7 @@
 #include <string>
 #include <vector>
 
+#include "client/tcp/event_loop.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/error.hpp"
 
@@ -77,7 +75,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     std::function<void(const protocol::Error& why)> on_failed;
   };
 
-  Connection(boost::asio::io_context& io, Target target, Handlers handlers);
+  Connection(EventLoop& loop, Target target, Handlers handlers);
   ~Connection();
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;
@@ -130,12 +128,29 @@ class Connection : public std::enable_shared_from_this<Connection> {
   static constexpr std::chrono::microseconds kReplyWaitSlice{50'000};
 
   enum class State { Starting, Open, Finishing, Closed };
-  enum class Step { Resolve, Connect, Read, Write };
+  enum class Step { Resolve, Connect, Write };
+  // Where the host name led: the addresses to try in turn, or why there are none.
+  struct Endpoint {
+    sockaddr_storage address{};
+    socklen_t length = 0;
+    int family = 0;
+  };
+  struct Resolved {
+    std::vector<Endpoint> endpoints;
+    std::string error;
+  };
+  static Resolved resolve(const std::string& host, std::uint16_t port, int flags);
 
-  // I/O thread, on connect: takes the socket from Asio into readiness_. False (and
-  // failed) when the set cannot be made.
-  bool take_socket();
-  // Any thread, with interest_mutex_ held: gives readiness_ the events the flags below
+  void on_resolved(Resolved resolved);
+  // Starts connecting to the next address; fails with the last error once none is left.
+  void connect_next();
+  void on_events(std::uint32_t events);
+  // The connecting socket said it is writable: connected, or refused.
+  void on_connect_done();
+  // On connect: the socket becomes fd_, for reading and writing. False (and failed)
+  // when it cannot be set up.
+  bool take_socket(int socket);
+  // Any thread, with interest_mutex_ held: gives the watch the events the flags below
   // call for (a no-op once closed, or when they are set already).
   void update_interest_locked();
   void set_write_interest(bool on);
@@ -146,11 +161,10 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // A caller that sent its request, with read_mutex_ held and caller_reading_ set.
   void read_own_reply(const Take& take, const std::function<bool()>& done,
                       std::chrono::steady_clock::time_point deadline);
-  // I/O thread: waits for readiness_, unless a wait is armed already.
-  void wait_ready();
-  void on_ready(const boost::system::error_code& ec);
-  // I/O thread: hands the inbox to on_message until it stays empty, then waits again.
-  // A caller that leaves frames or a failure behind posts it.
+  // I/O thread: the socket is readable, writable or at its end.
+  void on_ready();
+  // I/O thread: hands the inbox to on_message until it stays empty. A caller that
+  // leaves frames or a failure behind posts it.
   void pump();
   // With read_mutex_ held: reads what the socket holds and decodes every complete
   // frame into the inbox; a caller first waits up to kReplyWaitSlice for data to come.
@@ -166,25 +180,27 @@ class Connection : public std::enable_shared_from_this<Connection> {
   int flush_locked();
   // The failure sink: closes and reports `why` once (a finishing connection just
   // closes, and says it is done).
-  void fail(const boost::system::error_code& ec, Step step);
+  void fail(Step step, const std::string& detail);
   void fail(const protocol::Error& why);
   void close_socket();
 
-  boost::asio::io_context& io_;
-  boost::asio::ip::tcp::socket socket_;  // until connected; then fd_
-  boost::asio::ip::tcp::resolver resolver_;
-  boost::asio::posix::stream_descriptor readiness_;  // the epoll set holding fd_
+  EventLoop& loop_;
+  std::optional<EventLoop::Watch> watch_;  // the socket in the loop's set, connecting or connected
   int fd_ = -1;  // the connected socket; set and closed on the I/O thread under the three locks
   Target target_;
   std::string peer_;
   Handlers handlers_;
   State state_ = State::Starting;
-  bool waiting_ = false;  // a wait on readiness_ is armed (I/O thread only)
+  // Connecting (I/O thread only).
+  std::vector<Endpoint> endpoints_;
+  std::size_t next_endpoint_ = 0;
+  int connecting_fd_ = -1;
+  std::string last_connect_error_;
   std::vector<protocol::Envelope> delivering_;  // the inbox taken, being handed to on_message (I/O thread only)
   std::function<void()> finished_;
 
   std::mutex interest_mutex_;
-  std::uint32_t interest_ = 0;        // the epoll events readiness_ watches fd_ for
+  std::uint32_t interest_ = 0;        // the epoll events the set watches fd_ for
   bool owner_reads_ = true;           // want_reads()
   std::size_t pending_replies_ = 0;   // Pending calls not settled yet
   bool caller_reading_ = false;       // a caller reads the socket itself: no read interest

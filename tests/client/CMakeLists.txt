@@ -4,6 +4,7 @@ add_executable(client_test
   clock_sync_test.cpp
   data_files_test.cpp
   direct_calls_test.cpp
+  event_loop_test.cpp
   ready_gate_test.cpp
   replica_test.cpp
   request_table_test.cpp
