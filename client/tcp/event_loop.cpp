@@ -36,6 +36,10 @@ EventLoop::EventLoop() {
 }
 
 EventLoop::~EventLoop() {
+  // Handlers never run may own Watches and Timers, which leave the loop as they go:
+  // dropped while the loop is whole.
+  local_.clear();
+  running_.clear();
   inbox_->close();
   ::close(set_);
 }

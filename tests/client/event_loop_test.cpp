@@ -188,6 +188,23 @@ TEST(EventLoopTest, StopFromAnotherThreadWakesTheWaitAndEndsRun) {
   runner.join();  // a stop that did not wake the wait hangs here, and the test times out
 }
 
+TEST(EventLoopTest, HandlersLeftUnrunThatOwnAWatchAreDroppedWhileTheLoopIsWhole) {
+  // As a connection's last write, posted by the loop to itself, owns the connection
+  // and so its watch. Under ASan a watch that leaves a loop already taken apart fails.
+  SocketPair pair;
+  {
+    EventLoop loop;
+    loop.post([&] {
+      auto watch = std::make_shared<EventLoop::Watch>(loop, pair.ends[0], EPOLLIN, [](std::uint32_t) {});
+      auto timer = std::make_shared<EventLoop::Timer>(loop);
+      loop.post([watch, timer] {});  // never runs: the loop stops first
+      loop.stop();
+    });
+    loop.run();
+  }
+  SUCCEED();
+}
+
 TEST(EventLoopTest, AnInboxThatOutlivesTheLoopDropsWhatIsPostedToIt) {
   auto kept = std::make_shared<int>(0);
   std::shared_ptr<EventLoop::Inbox> inbox;
