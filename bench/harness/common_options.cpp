@@ -9,7 +9,8 @@ CLI::Option* add_out_option(CLI::App& command, std::filesystem::path& out_dir, c
 }
 
 CLI::Option* add_seconds_option(CLI::App& command, double& seconds, const std::string& help) {
-  return command.add_option("--seconds", seconds, help)->capture_default_str();
+  // A run of no time measures nothing, and the rows' rates divide by it.
+  return command.add_option("--seconds", seconds, help)->capture_default_str()->check(CLI::Range(0.1, 86400.0));
 }
 
 }  // namespace aquapool::bench::harness

@@ -212,13 +212,19 @@ int run_fanout_bench(const FanoutOptions& options) {
 harness::Command add_fanout_command(CLI::App& app) {
   const auto options = std::make_shared<FanoutOptions>();
   auto* command = app.add_subcommand("fanout", "commit-to-callback latency for 1..30 subscribers");
-  command->add_option("--subscribers", options->subscribers, "subscriber counts")->capture_default_str();
-  command->add_option("--floats", options->floats, "floats in the pool")->capture_default_str();
+  command->add_option("--subscribers", options->subscribers, "subscriber counts")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 256u));
+  command->add_option("--floats", options->floats, "floats in the pool")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1u << 22));
   command->add_option("--elements", options->elements,
                       "elements the pool's floats are split into; each commit writes one of them, in turn")
       ->capture_default_str()
       ->check(CLI::Range(1u, 1u << 20));
-  command->add_option("--rate", options->rate_hz, "commits per second")->capture_default_str();
+  command->add_option("--rate", options->rate_hz, "commits per second")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10000.0));
   harness::add_seconds_option(*command, options->seconds, "measured seconds per configuration");
   harness::add_out_option(*command, options->out_dir, "where the CSV goes");
   client::add_transport_choice(*command, options->transport);

@@ -43,3 +43,7 @@ gtest_discover_tests(coherence_integration_test PROPERTIES LABELS "integration" 
 
 add_bench_run_test(compare_integration_test compare_integration_test.cpp)
 gtest_discover_tests(compare_integration_test PROPERTIES LABELS "integration" TIMEOUT 300)
+
+# Impossible parameters, refused before anything is measured.
+add_bench_run_test(bench_options_integration_test bench_options_integration_test.cpp)
+gtest_discover_tests(bench_options_integration_test PROPERTIES LABELS "integration" TIMEOUT 120)
