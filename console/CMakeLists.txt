@@ -3,7 +3,7 @@ add_library(aquapool_console console_room.cpp console_server.cpp display_view.cp
             node_status_feed.cpp page.cpp room_sampler.cpp step_watch.cpp tap_display_source.cpp thumbnail.cpp websocket_push.cpp)
 # node: the frame tap and the node status (and, through it, the client library); render: the one stb_image_write (the JPEG
 # encoder); server: the handshake's Authenticator and the token file.
-target_link_libraries(aquapool_console PUBLIC aquapool_node aquapool_server nlohmann_json::nlohmann_json
+target_link_libraries(aquapool_console PUBLIC aquapool_node aquapool_server aquapool_room nlohmann_json::nlohmann_json
                       PRIVATE aquapool_render Boost::headers spdlog::spdlog aquapool_warnings)
 
 add_executable(aquapool-console main.cpp)

@@ -1,32 +1,28 @@
 #pragma once
-// The room a console shows, read from a cluster config (deploy/aqua-room.json): the
-// displays in the config's order, each with its pipe's size and its place on the page
-// as the room's geometry says. The config itself is kept as loaded for /api/room.
+// The room a console shows, from the room config (deploy/aqua-room.json) as `room up`
+// and `room check` read it (room/room_config.hpp, strictly): the displays in the
+// config's order, each with its pipe's size and its place on the page as the room's
+// geometry says. The config itself is kept as written for /api/room.
 //
 // The place comes from the screen of each display's first channel (its projector's
 // corners). When every screen faces the same way (a wall), the screens are laid out
 // as seen from the front; otherwise (a CAVE, the AQUA room's table and corners) as
 // seen from above. Distinct positions along each page axis become grid columns and
-// rows, so the AQUA room is a 3×3 grid with the table in the middle cell. A config
-// without pipes or projectors lays its displays out in one row.
+// rows, so the AQUA room is a 3×3 grid with the table in the middle cell.
 //
-// Pure values: no I/O except load_console_room's one read of the file.
+// layout_console_room is a pure function of the parsed room; load_console_room reads
+// the file once.
 
 #include <cstdint>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-namespace aquapool::console {
+#include "room/room_config.hpp"
 
-// A config the console cannot show; the message names the file and the field.
-class RoomConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace aquapool::console {
 
 struct GridPlace {
   std::uint32_t column = 0, row = 0;  // from 0, left to right and top to bottom
@@ -42,11 +38,12 @@ struct ConsoleRoom {
   std::vector<ConsoleDisplay> displays;
   std::uint32_t columns = 1, rows = 1;
   bool plan_view = false;  // laid out from above (screens facing different ways)
-  nlohmann::json config;   // as loaded
+  nlohmann::json config;   // as written
 };
 
-// `source` names the config in errors (its path). Throws RoomConfigError.
-ConsoleRoom parse_console_room(const nlohmann::json& config, const std::string& source);
+// `config` is left empty.
+ConsoleRoom layout_console_room(const room::RoomConfig& room);
+// Throws room::RoomConfigError, which names the file and the field.
 ConsoleRoom load_console_room(const std::filesystem::path& path);
 
 }  // namespace aquapool::console

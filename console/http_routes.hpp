@@ -5,7 +5,7 @@
 //   GET  /api/displays                   JSON: one object per display (display_view.hpp)
 //                                        and the room's out-of-step counts
 //   GET  /api/displays/NAME/frame.jpg    the display's newest frame, full size
-//   GET  /api/room                       the room config as loaded
+//   GET  /api/room                       the room config as written
 //   GET  /login, GET|POST /api/login     the login page and its challenge (login_gate.hpp)
 //
 // When the gate requires a login, everything but the login routes answers 401 (the

@@ -281,20 +281,23 @@ RoomConfig parse_room_config(const json& room, const std::filesystem::path& root
   return config;
 }
 
-RoomConfig load_room_config(const std::filesystem::path& file) {
+LoadedRoom load_room_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw RoomConfigError(file.string() + ": cannot read");
-  json room;
+  LoadedRoom loaded;
   try {
-    room = json::parse(in);
+    loaded.written = json::parse(in);
   } catch (const json::parse_error& e) {
     throw RoomConfigError(file.string() + ": not JSON: " + e.what());
   }
   try {
-    return parse_room_config(room, std::filesystem::absolute(file).parent_path().parent_path());
+    loaded.config = parse_room_config(loaded.written, std::filesystem::absolute(file).parent_path().parent_path());
   } catch (const RoomConfigError& e) {
     throw RoomConfigError(file.string() + ": " + e.what());
   }
+  return loaded;
 }
+
+RoomConfig load_room_config(const std::filesystem::path& file) { return load_room_file(file).config; }
 
 }  // namespace aquapool::room

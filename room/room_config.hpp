@@ -63,4 +63,11 @@ RoomConfig parse_room_config(const nlohmann::json& json, const std::filesystem::
 // prefixed with the file's name.
 RoomConfig load_room_config(const std::filesystem::path& file);
 
+// The same, keeping the file as written beside what it says (the console serves it).
+struct LoadedRoom {
+  nlohmann::json written;
+  RoomConfig config;
+};
+LoadedRoom load_room_file(const std::filesystem::path& file);
+
 }  // namespace aquapool::room

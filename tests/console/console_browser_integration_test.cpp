@@ -11,6 +11,7 @@
 
 #include "bench/harness/headless_browser.hpp"
 #include "protocol/auth_proof.hpp"
+#include "tests/console/wall_room.hpp"
 #include "tests/support/process.hpp"
 
 namespace aquapool::test {
@@ -107,7 +108,7 @@ TEST(ConsoleBrowserIntegrationTest, TheLoginPageSignsAsTheHandshakeDoes) {
   if (!HeadlessBrowser::installed()) GTEST_SKIP() << HeadlessBrowser::kMissing << ": skipped";
   const auto dir = make_temp_directory("console-login");
   std::ofstream(dir / "token") << "a room's token\n";
-  std::ofstream(dir / "room.json") << R"({"displays": ["left"]})";
+  std::ofstream(dir / "room.json") << console::test::wall_room({"left"}, 1, 64, 32).dump();
   Process console({.argv = {AQUAPOOL_CONSOLE, "--config", (dir / "room.json").string(), "--port", "0", "--port-file",
                             (dir / "port").string(), "--token-file", (dir / "token").string()}});
   console.wait_until("the console's port file", [&] { return std::filesystem::exists(dir / "port"); });

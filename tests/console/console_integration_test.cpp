@@ -10,6 +10,7 @@
 
 #include "node/frame_tap.hpp"
 #include "bench/harness/http_client.hpp"
+#include "tests/console/wall_room.hpp"
 #include "tests/support/process.hpp"
 
 namespace aquapool::test {
@@ -19,14 +20,7 @@ using bench::harness::http_request;
 using nlohmann::json;
 
 // A wall of two 64x32 screens side by side, facing the same way.
-const json kWall = json::parse(R"({
-  "displays": ["left", "right"],
-  "pipes": [{"width": 64, "height": 32, "channels": [{"projector": 0}]},
-            {"width": 64, "height": 32, "channels": [{"projector": 1}]}],
-  "projectors": [
-    {"lower_left": [-2, 0, 0], "lower_right": [0, 0, 0], "upper_left": [-2, 1, 0]},
-    {"lower_left": [0, 0, 0], "lower_right": [2, 0, 0], "upper_left": [0, 1, 0]}]
-})");
+const json kWall = console::test::wall_room({"left", "right"}, 2, 64, 32);
 
 class Console {
  public:
@@ -147,18 +141,22 @@ TEST_F(ConsoleIntegrationTest, BadStartsFailWithClearErrors) {
   boost::asio::io_context io;
   boost::asio::ip::tcp::acceptor held(io, {boost::asio::ip::make_address("127.0.0.1"), 0});
   const std::string held_port = std::to_string(held.local_endpoint().port());
-  std::ofstream(dir_ / "no-displays.json") << R"({"scene": "scenes/fan.json"})";
+  auto no_displays = kWall;
+  no_displays.erase("displays");
+  std::ofstream(dir_ / "no-displays.json") << no_displays.dump();
   std::ofstream(dir_ / "not-json.json") << "{displays";
-  std::ofstream(dir_ / "bad-pipe.json") << R"({"displays": ["a"], "pipes": [{"width": 0, "height": 10}]})";
+  auto bad_pipe = kWall;
+  bad_pipe["pipes"][0]["width"] = 0;
+  std::ofstream(dir_ / "bad-pipe.json") << bad_pipe.dump();
   const std::string room = (dir_ / "room.json").string();
   const struct {
     std::vector<std::string> args;
     std::string error;
   } cases[] = {
-      {{"--config", (dir_ / "no-displays.json").string()}, "no-displays.json: 'displays' is missing"},
+      {{"--config", (dir_ / "no-displays.json").string()}, "no-displays.json: displays: missing"},
       {{"--config", (dir_ / "not-json.json").string()}, "not-json.json: not JSON"},
-      {{"--config", (dir_ / "bad-pipe.json").string()}, "'pipes[0].width' must be a whole number of pixels in 1..16384"},
-      {{"--config", (dir_ / "nowhere.json").string()}, "cannot read room config"},
+      {{"--config", (dir_ / "bad-pipe.json").string()}, "bad-pipe.json: pipes[0]: size 0x32 has no pixels"},
+      {{"--config", (dir_ / "nowhere.json").string()}, "nowhere.json: cannot read"},
       {{"--config", room, "--port", held_port}, "127.0.0.1:" + held_port + " is in use"},
       {{"--config", room, "--listen", "0.0.0.0"}, "--listen 0.0.0.0 is beyond loopback: give --token-file"},
       {{"--config", room, "--listen", "localhost"}, "--listen wants an IP address, got 'localhost'"},

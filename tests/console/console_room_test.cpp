@@ -1,6 +1,14 @@
 #include "console/console_room.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <vector>
+
+#include "tests/console/wall_room.hpp"
 
 namespace aquapool::console {
 namespace {
@@ -28,20 +36,11 @@ TEST(ConsoleRoomTest, TheAquaRoomIsSeenFromAboveWithTheTableInTheMiddle) {
   }
 }
 
-json wall_tile(double x, double y) {
-  return {{"lower_left", {x, y, 0}}, {"lower_right", {x + 1, y, 0}}, {"upper_left", {x, y + 1, 0}}};
-}
-
-json pipe(int projector) { return {{"width", 40}, {"height", 30}, {"channels", {{{"projector", projector}}}}}; }
+// Three by two tiles, listed bottom row first.
+json wall_room() { return test::wall_room({"a", "b", "c", "d", "e", "f"}, 3, 40, 30); }
 
 TEST(ConsoleRoomTest, AWallIsItsGridSeenFromTheFront) {
-  // Three by two tiles, listed bottom row first.
-  json config = {{"displays", {"a", "b", "c", "d", "e", "f"}}, {"pipes", json::array()}, {"projectors", json::array()}};
-  for (int i = 0; i < 6; ++i) {
-    config["pipes"].push_back(pipe(i));
-    config["projectors"].push_back(wall_tile(i % 3, i / 3));
-  }
-  const auto room = parse_console_room(config, "wall.json");
+  const auto room = layout_console_room(room::parse_room_config(wall_room(), "/nowhere"));
   EXPECT_FALSE(room.plan_view);
   EXPECT_EQ(room.columns, 3u);
   EXPECT_EQ(room.rows, 2u);
@@ -49,40 +48,59 @@ TEST(ConsoleRoomTest, AWallIsItsGridSeenFromTheFront) {
   EXPECT_EQ(room.displays[0].place.row, 1u);  // the bottom row is below
   EXPECT_EQ(room.displays[5].place.column, 2u);
   EXPECT_EQ(room.displays[5].place.row, 0u);
+  EXPECT_EQ(room.displays[5].width, 40u);
+  EXPECT_EQ(room.displays[5].height, 30u);
 }
 
-TEST(ConsoleRoomTest, DisplaysWithoutGeometryStandInOneRow) {
-  const auto room = parse_console_room({{"displays", {"x", "y", "z"}}}, "row.json");
-  EXPECT_EQ(room.columns, 3u);
-  EXPECT_EQ(room.rows, 1u);
-  EXPECT_EQ(room.displays[2].place.column, 2u);
-  EXPECT_EQ(room.displays[2].width, 0u);
+// The console reads a room as `room up` and `room check` do: what they refuse, it
+// refuses, with their message, and it keeps the file as written for /api/room.
+class ConsoleRoomFileTest : public ::testing::Test {
+ protected:
+  std::filesystem::path write(const json& room) {
+    const auto path = folder_ / ("room-" + std::to_string(written_++) + ".json");
+    std::ofstream(path) << room.dump();
+    return path;
+  }
+  ~ConsoleRoomFileTest() override { std::filesystem::remove_all(folder_); }
+
+ private:
+  std::filesystem::path folder_ = [] {
+    auto folder = std::filesystem::temp_directory_path() / ("aquapool-console-room-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    return folder;
+  }();
+  int written_ = 0;
+};
+
+TEST_F(ConsoleRoomFileTest, TheFileAsWrittenIsKeptBesideTheLayout) {
+  const auto room = load_console_room(write(wall_room()));
+  EXPECT_EQ(room.config, wall_room());
+  EXPECT_EQ(room.displays.size(), 6u);
 }
 
-TEST(ConsoleRoomTest, ABadConfigNamesTheFieldThatIsWrong) {
+TEST_F(ConsoleRoomFileTest, ABadRoomIsRefusedWithTheRoomParsersMessage) {
   const struct {
-    json config;
+    const char* what;
+    std::function<void(json&)> spoil;
     const char* error;
   } cases[] = {
-      {json::array(), "r.json: not a JSON object"},
-      {{{"scene", "x"}}, "r.json: 'displays' is missing"},
-      {{{"displays", json::array()}}, "r.json: 'displays' must list at least one display name"},
-      {{{"displays", {"a", 3}}}, "r.json: 'displays[1]' must be a non-empty name"},
-      {{{"displays", {"a", "a"}}}, "r.json: 'displays[1]' repeats the name 'a'"},
-      {{{"displays", {"a"}}, {"pipes", {{{"width", 10}}}}}, "r.json: 'pipes[0].height' must be a whole number"},
-      {{{"displays", {"a", "b"}}, {"pipes", {pipe(0)}}, {"projectors", {wall_tile(0, 0)}}},
-       "r.json: 'pipes[1]' is missing: each display needs a pipe"},
-      {{{"displays", {"a"}}, {"pipes", {pipe(4)}}, {"projectors", {wall_tile(0, 0)}}},
-       "r.json: 'pipes[0].channels[0].projector' must name one of the 1 projectors"},
-      {{{"displays", {"a"}}, {"pipes", {pipe(0)}}, {"projectors", {{{"lower_left", {0, 0}}}}}},
-       "r.json: 'projectors[0].lower_left' must be three numbers"},
+      {"an unknown field", [](json& r) { r["displayz"] = json::array(); }, "displayz"},
+      {"a display without a pipe", [](json& r) { r["displays"].push_back("g"); }, "displays[6]: no pipe element 6"},
+      {"a projector out of range", [](json& r) { r["pipes"][0]["channels"][0]["projector"] = 9; },
+       "pipes[0].channels[0].projector"},
+      {"collinear corners", [](json& r) { r["projectors"][0]["upper_left"] = {2, 0, 0}; }, "projectors[0]"},
   };
   for (const auto& c : cases) {
+    auto room = wall_room();
+    c.spoil(room);
+    const auto path = write(room);
     try {
-      parse_console_room(c.config, "r.json");
-      ADD_FAILURE() << "accepted " << c.config.dump();
-    } catch (const RoomConfigError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind(c.error, 0), 0u) << e.what() << "\n wanted " << c.error;
+      load_console_room(path);
+      ADD_FAILURE() << c.what << ": accepted";
+    } catch (const room::RoomConfigError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << c.what << ": " << message;
+      EXPECT_NE(message.find(c.error), std::string::npos) << c.what << ": " << message;
     }
   }
 }

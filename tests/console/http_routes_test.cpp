@@ -14,7 +14,10 @@ constexpr std::int64_t kNow = 5'000'000'000;
 
 struct Fixture {
   FakeDisplaySource source;
-  RoomSampler sampler{parse_console_room({{"displays", {"left", "right"}}}, "room.json"), source};
+  RoomSampler sampler{ConsoleRoom{.displays = {{.name = "left"}, {.name = "right"}},
+                                  .columns = 2,
+                                  .config = {{"displays", {"left", "right"}}}},
+                      source};
 };
 
 TEST(HttpRoutesTest, EachRouteAnswersWhatTheApiSays) {

@@ -25,7 +25,7 @@ TEST(WebsocketPushTest, AThumbnailMessageIsALengthAJsonHeaderAndTheJpeg) {
 
 TEST(WebsocketPushTest, APageIsSentEachNewFrameOnceAndAllAgainAfterAResize) {
   FakeDisplaySource source;
-  RoomSampler sampler(parse_console_room({{"displays", {"a", "b"}}}, "room.json"), source);
+  RoomSampler sampler(ConsoleRoom{.displays = {{.name = "a"}, {.name = "b"}}, .columns = 2, .config = {}}, source);
   source.show("a", 1, 100, 1);
   sampler.sample(200);
   ThumbnailPlan plan(320);
@@ -43,7 +43,7 @@ TEST(WebsocketPushTest, APageIsSentEachNewFrameOnceAndAllAgainAfterAResize) {
 
 TEST(WebsocketPushTest, TheRoomMessageIsTheApisDisplays) {
   FakeDisplaySource source;
-  RoomSampler sampler(parse_console_room({{"displays", {"a"}}}, "room.json"), source);
+  RoomSampler sampler(ConsoleRoom{.displays = {{.name = "a"}}, .config = {}}, source);
   sampler.sample(1);
   EXPECT_EQ(nlohmann::json::parse(room_message(sampler)), sampler.displays_json());
 }
