@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
-  libboost-dev libssl-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libcli11-dev
+  libboost-dev libssl-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libcli11-dev liburing-dev
   libeigen3-dev libosmesa6-dev libegl-dev libegl-mesa0 libglfw3-dev libx11-dev libxext-dev libxrandr-dev xvfb xauth libstb-dev
   libgtest-dev libgmock-dev libsystemd-dev
   clang libclang-rt-14-dev

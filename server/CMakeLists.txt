@@ -4,6 +4,10 @@ add_library(aquapool_server_config STATIC pool_shape.cpp server_config.cpp)
 target_link_libraries(aquapool_server_config PUBLIC aquapool_pools aquapool_protocol nlohmann_json::nlohmann_json
                       PRIVATE aquapool_warnings)
 
+# io_uring, for a commit's fan-out in one system call (send_batch.hpp).
+find_library(URING_LIBRARY uring REQUIRED)
+find_path(URING_INCLUDE_DIR liburing.h REQUIRED)
+
 add_library(aquapool_server
   authenticator.cpp
   barrier.cpp
@@ -16,6 +20,7 @@ add_library(aquapool_server
   metrics.cpp
   pool_registry.cpp
   port_file.cpp
+  send_batch.cpp
   server.cpp
   session.cpp
   session_manager.cpp
@@ -24,7 +29,7 @@ add_library(aquapool_server
 )
 target_link_libraries(aquapool_server
   PUBLIC aquapool_server_config aquapool_pools aquapool_protocol Boost::headers OpenSSL::Crypto spdlog::spdlog nlohmann_json::nlohmann_json
-         Threads::Threads
+         Threads::Threads ${URING_LIBRARY}
   PRIVATE aquapool_warnings)
 
 # The systemd notifications (service_notifier.hpp) are the daemons' (aquapoold,

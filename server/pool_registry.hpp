@@ -21,6 +21,7 @@
 namespace aquapool::server {
 
 using SharedBytes = std::shared_ptr<const protocol::Bytes>;
+class SendBatch;
 
 // The Update of one commit, encoded at most once however many subscribers send it.
 class CommitUpdate {
@@ -33,11 +34,17 @@ class CommitUpdate {
   // The framed Update (request id 0), encoded on first use.
   const SharedBytes& frame();
   bool encoded() const { return frame_ != nullptr; }
+  // Where the subscribers' sends go together (server/send_batch.hpp; opaque here): set
+  // for the fan-out, after the writer has had its own update and its ack. Null: each
+  // subscriber sends at once.
+  void send_through(SendBatch& batch) { batch_ = &batch; }
+  SendBatch* batch() const { return batch_; }
 
  private:
   const pools::Pool& pool_;
   std::span<const protocol::ElementRange> ranges_;
   SharedBytes frame_;
+  SendBatch* batch_ = nullptr;
 };
 
 class Subscriber {

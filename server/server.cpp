@@ -38,7 +38,7 @@ Server::Server(asio::io_context& io, ServerOptions options, const ServerConfig& 
                 [this](MemberId member, const protocol::BarrierRelease& release) {
                   if (Session* session = sessions_.find(member)) session->send_barrier_release(release);
                 }),
-      context_{options_, authenticator_, rights_, pools_, barriers_, sessions_, metrics_},
+      context_{options_, authenticator_, rights_, pools_, barriers_, sessions_, metrics_, fanout_sends_},
       listener_(io, listen_endpoint(options_, authenticator_.has_token()), context_),
       sweep_(io, sessions_, sweep_period(options_)) {
   if (!options_.journal_dir.empty()) {
@@ -57,6 +57,10 @@ Server::Server(asio::io_context& io, ServerOptions options, const ServerConfig& 
   listener_.start();
   spdlog::info("aquapoold listening on {}:{} ({} pools declared, {})", options_.listen_address, port(),
                config.pools.size(), authenticator_.has_token() ? "token required" : "no token, loopback only");
+  if (!fanout_sends_.batched()) {
+    spdlog::info("aquapoold: a commit's fan-out makes one send() per subscriber (no io_uring: {})",
+                 fanout_sends_.why_not_batched());
+  }
 }
 
 void Server::stop() {

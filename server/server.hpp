@@ -15,6 +15,7 @@
 #include "server/listener.hpp"
 #include "server/metrics.hpp"
 #include "server/pool_registry.hpp"
+#include "server/send_batch.hpp"
 #include "server/server_config.hpp"
 #include "server/server_context.hpp"
 #include "server/session_manager.hpp"
@@ -44,6 +45,7 @@ class Server {
   PoolRegistry pools_;
   SessionManager sessions_;
   BarrierService barriers_;
+  SendBatch fanout_sends_;
   ServerContext context_;
   Listener listener_;
   TimeoutSweep sweep_;

@@ -21,6 +21,7 @@ class Authenticator;
 class PoolRegistry;
 class BarrierService;
 class SessionManager;
+class SendBatch;
 struct Metrics;
 
 // When the journal is fsynced, as Redis's appendfsync: every commit before its ack,
@@ -65,6 +66,7 @@ struct ServerContext {
   BarrierService& barriers;
   SessionManager& sessions;
   Metrics& metrics;
+  SendBatch& fanout_sends;  // the sends of one commit's fan-out, made together
 };
 
 }  // namespace aquapool::server

@@ -319,7 +319,10 @@ void Session::on_write_batch(std::uint32_t request_id, const protocol::WriteBatc
   CommitUpdate update(*pool, request.ranges);
   on_commit(update);
   send(request_id, std::get<protocol::WriteAck>(result));
+  // The subscribers' sends in one system call, after the ack's own.
+  update.send_through(context_.fanout_sends);
   context_.pools.publish(update, this);
+  context_.fanout_sends.flush();
 }
 
 void Session::on_stats(std::uint32_t request_id) {
@@ -455,12 +458,33 @@ void Session::on_commit(CommitUpdate& update) {
   if (state_ != State::Ready) return;
   const auto it = dirty_.find(update.pool().info().pool_id);
   if (it == dirty_.end()) return;
-  if (!writing_) {
-    ++context_.metrics.updates_shared;
-    if (send_now(update.frame())) writing_ = false;
-  } else {
+  if (writing_) {
     it->second.mark(update.ranges());
+    return;
   }
+  ++context_.metrics.updates_shared;
+  if (SendBatch* batch = update.batch()) {
+    // With the fan-out's other sends; sent() takes it from there.
+    writing_ = true;
+    batch->add(socket_.native_handle(), update.frame(), *this);
+    return;
+  }
+  if (send_now(update.frame())) writing_ = false;
+}
+
+void Session::sent(SharedBytes frame, std::size_t bytes, int error) {
+  if (state_ == State::Stopped) return;
+  if (error != 0) {
+    fail_later(boost::system::error_code(error, boost::system::system_category()), "write");
+    return;
+  }
+  context_.metrics.bytes_out += bytes;
+  if (bytes == frame->size()) {
+    writing_ = false;
+    return;
+  }
+  // A short write, as in send_now.
+  start_async_write(std::move(frame), bytes);
 }
 
 SharedBytes Session::take_dirty_update() {

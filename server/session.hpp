@@ -31,6 +31,7 @@
 #include "pools/pool.hpp"
 #include "protocol/messages.hpp"
 #include "server/pool_registry.hpp"
+#include "server/send_batch.hpp"
 #include "server/server_context.hpp"
 
 namespace aquapool::protocol {
@@ -39,7 +40,7 @@ struct RoleRights;
 
 namespace aquapool::server {
 
-class Session : public std::enable_shared_from_this<Session>, public Subscriber {
+class Session : public std::enable_shared_from_this<Session>, public Subscriber, public SendBatch::Sender {
  public:
   Session(boost::asio::ip::tcp::socket socket, ServerContext& context, std::uint64_t id);
 
@@ -52,6 +53,8 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber 
 
   void send_barrier_release(const protocol::BarrierRelease& release);
   void on_commit(CommitUpdate& update) override;
+  // A fan-out's send of this session's update went (server/send_batch.hpp).
+  void sent(SharedBytes frame, std::size_t bytes, int error) override;
   // Acts on the wait that passed its deadline by `now_ns` (steady clock): handshake,
   // idle input, a write in flight, or the linger of a closing connection.
   void check_timeouts(std::int64_t now_ns);

@@ -6,6 +6,7 @@ add_executable(server_unit_tests
   pool_registry_test.cpp
   pool_registry_restore_test.cpp
   refusal_log_test.cpp
+  send_batch_test.cpp
   server_config_test.cpp
   timeout_sweep_test.cpp
   token_file_test.cpp
