@@ -27,16 +27,23 @@ SendBatch::~SendBatch() {
 }
 
 void SendBatch::add(int socket, SharedBytes frame, Sender& sender) {
-  if (!ring_ready_) {
-    const auto sent = ::send(socket, frame->data(), frame->size(), MSG_DONTWAIT | MSG_NOSIGNAL);
-    const int error = sent < 0 && errno != EAGAIN && errno != EWOULDBLOCK ? errno : 0;
-    sender.sent(std::move(frame), sent > 0 ? static_cast<std::size_t>(sent) : 0, error);
-    return;
-  }
+  if (!ring_ready_) return send_now(socket, std::move(frame), sender);
   pending_.push_back({socket, std::move(frame), &sender});
 }
 
+void SendBatch::send_now(int socket, SharedBytes frame, Sender& sender) {
+  const auto sent = ::send(socket, frame->data(), frame->size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+  const int error = sent < 0 && errno != EAGAIN && errno != EWOULDBLOCK ? errno : 0;
+  sender.sent(std::move(frame), sent > 0 ? static_cast<std::size_t>(sent) : 0, error);
+}
+
 void SendBatch::flush() {
+  if (pending_.size() == 1) {
+    // One send wakes one subscriber: a ring saves nothing, and costs its own setting up.
+    auto only = std::move(pending_.front());
+    pending_.clear();
+    return send_now(only.socket, std::move(only.frame), *only.sender);
+  }
   for (std::size_t first = 0; first < pending_.size(); first += depth_) {
     submit(first, std::min<std::size_t>(depth_, pending_.size() - first));
   }

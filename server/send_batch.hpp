@@ -57,7 +57,8 @@ class SendBatch {
   // Sends `frame` on `socket` (non-blocking, no SIGPIPE): at the next flush(), or at
   // once without a ring (then `sender` is told at once).
   void add(int socket, SharedBytes frame, Sender& sender);
-  // Makes the sends added since the last flush and tells each sender.
+  // Makes the sends added since the last flush and tells each sender (a lone send is a
+  // send()).
   void flush();
 
  private:
@@ -67,6 +68,7 @@ class SendBatch {
     Sender* sender;
     int result = 0;  // bytes sent, or -errno
   };
+  void send_now(int socket, SharedBytes frame, Sender& sender);
   void submit(std::size_t first, std::size_t count);
 
   unsigned depth_;

@@ -1,7 +1,8 @@
 // A commit's fan-out sends, with a ring (one system call) and without (one send()
 // each), over real loopback TCP: every frame reaches its socket in order, a socket
 // that cannot take it all is told how much it took, a reset peer is told its error,
-// and more sends than the ring holds go in several calls.
+// and more sends than the ring holds go in several calls. Each case sends to two
+// sockets at least, as a lone send is a plain send() either way.
 
 #include "server/send_batch.hpp"
 
@@ -129,9 +130,15 @@ TEST_P(SendBatchTest, ASocketThatCannotTakeTheWholeFrameIsToldHowMuchItTook) {
   ASSERT_EQ(::setsockopt(full.reader, SOL_SOCKET, SO_RCVBUF, &small, sizeof small), 0);
   std::vector<int> order;
   Recorder recorder(&order, 0);
+  // Beside another subscriber's send, so that the two go in one call where there is a ring.
+  Connection bystander;
+  Recorder beside(&order, 1);
   const auto big = frame_of(std::string(8 << 20, 'x'));  // far more than both buffers
   batch.add(full.writer, big, recorder);
+  batch.add(bystander.writer, frame_of("update"), beside);
   batch.flush();
+  ASSERT_EQ(beside.told.size(), 1u);
+  EXPECT_EQ(beside.told[0].bytes, 6u);
   ASSERT_EQ(recorder.told.size(), 1u);
   EXPECT_EQ(recorder.told[0].error, 0) << "a full socket is not an error";
   EXPECT_LT(recorder.told[0].bytes, big->size());
@@ -139,6 +146,7 @@ TEST_P(SendBatchTest, ASocketThatCannotTakeTheWholeFrameIsToldHowMuchItTook) {
   // side meanwhile): then a send takes nothing, and says so without waiting.
   for (int i = 0; i < 1000 && recorder.told.back().bytes > 0; ++i) {
     batch.add(full.writer, big, recorder);
+    batch.add(bystander.writer, frame_of("update"), beside);
     batch.flush();
     EXPECT_EQ(recorder.told.back().error, 0);
   }
@@ -154,11 +162,16 @@ TEST_P(SendBatchTest, AResetPeerIsToldItsError) {
   reset.reader = -1;
   std::vector<int> order;
   Recorder recorder(&order, 0);
-  // The reset arrives with the first send at the latest; the one after it fails.
+  Connection bystander;
+  Recorder beside(&order, 1);
+  // The reset arrives with the first send at the latest; the one after it fails. The
+  // other subscriber's send in the same call is not hurt by it.
   for (int i = 0; i < 3 && (recorder.told.empty() || recorder.told.back().error == 0); ++i) {
     batch.add(reset.writer, frame_of("update"), recorder);
+    batch.add(bystander.writer, frame_of("update"), beside);
     batch.flush();
   }
+  for (const auto& told : beside.told) EXPECT_EQ(told.error, 0);
   ASSERT_FALSE(recorder.told.empty());
   const int error = recorder.told.back().error;
   EXPECT_TRUE(error == ECONNRESET || error == EPIPE) << std::strerror(error);
