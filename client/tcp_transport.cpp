@@ -104,7 +104,7 @@ class TcpTransport::Session {
     auto reply = std::make_shared<tcp::Reply>();
     loop_.post([this, reply] { shut_down(reply); });
     // A peer that stops reading must not hold the close up: past this, the
-    // destructor stops the I/O context anyway.
+    // destructor stops the event loop anyway.
     reply->wait_until(Clock::now() + std::chrono::milliseconds(500));
   }
 
@@ -243,7 +243,7 @@ class TcpTransport::Session {
     }
     auto reply = std::make_shared<tcp::Reply>();
     loop_.post([this, what, started, timeout, reply, request = std::move(request), pool = std::move(pool),
-                     on_reply = std::move(on_reply), release = std::move(release)]() mutable {
+                on_reply = std::move(on_reply), release = std::move(release)]() mutable {
       if (phase_ != Phase::Ready) {
         reply->set(ErrorMessage{ErrorCode::ConnectionClosed, "connection to " + peer_ + " lost before the request"});
         return;

@@ -1,11 +1,12 @@
 #pragma once
 // Transport over TCP to aquapoold (docs/PROTOCOL.md). One I/O thread per transport
-// runs Boost.Asio and wires the parts in client/tcp/: the Connection (the socket:
-// resolve, connect, framing, write queue, read loop), the ClientHandshake, the
-// RequestTable (replies matched to requests by id, deadlines, barrier releases) and
-// the Resync machine (pools by name; attach again, resume and retry after a drop).
+// runs its event loop (client/tcp/event_loop.hpp) and wires the parts in client/tcp/:
+// the Connection (the socket: resolve, connect, framing, write queue, read loop), the
+// ClientHandshake, the RequestTable (replies matched to requests by id, deadlines,
+// barrier releases) and the Resync machine (pools by name; attach again, resume and
+// retry after a drop).
 // It reconnects with bounded backoff after a drop. Callers block on their reply
-// with a timeout; Asio stays inside the .cpp files.
+// with a timeout.
 
 #include <memory>
 

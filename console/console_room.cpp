@@ -24,10 +24,9 @@ struct Screen {
   Vec centre, across, up, normal;
 };
 
-// The screen a display shows: its pipe's first channel's projector. The room's parse
-// has checked that the pipe, its channel and the projector are there.
-Screen screen_of(const room::RoomConfig& room, const room::Display& display) {
-  const auto& pipe = room.pipes.at(display.pipe);
+// The screen a display's pipe shows: its first channel's projector. The room's parse
+// has checked that the channel and the projector are there.
+Screen screen_of(const room::RoomConfig& room, const pools::PipeElement& pipe) {
   const auto& projector = room.projectors.at(pipe.channels.at(0).projector);
   const Vec ll = vec(projector.lower_left), lr = vec(projector.lower_right), ul = vec(projector.upper_left);
   const Vec across = minus(lr, ll), up = minus(ul, ll);
@@ -61,7 +60,7 @@ ConsoleRoom layout_console_room(const room::RoomConfig& room) {
   for (const auto& display : room.displays) {
     const auto& pipe = room.pipes.at(display.pipe);
     layout.displays.push_back({.name = display.name, .width = pipe.width, .height = pipe.height});
-    screens.push_back(screen_of(room, display));
+    screens.push_back(screen_of(room, pipe));
   }
   if (screens.empty()) return layout;
   const Screen& first = screens.front();

@@ -29,8 +29,9 @@ add_library(aquapool_server
 )
 target_link_libraries(aquapool_server
   PUBLIC aquapool_server_config aquapool_pools aquapool_protocol Boost::headers OpenSSL::Crypto spdlog::spdlog nlohmann_json::nlohmann_json
-         Threads::Threads ${URING_LIBRARY}
-  PRIVATE aquapool_warnings)
+         Threads::Threads
+  PRIVATE ${URING_LIBRARY} aquapool_warnings)
+target_include_directories(aquapool_server PRIVATE ${URING_INCLUDE_DIR})
 
 # The systemd notifications (service_notifier.hpp) are the daemons' (aquapoold,
 # aquapool-agent), not the pool library's.

@@ -1,5 +1,6 @@
 #include "server/send_batch.hpp"
 
+#include <liburing.h>
 #include <sys/socket.h>
 
 #include <algorithm>
@@ -14,27 +15,33 @@ SendBatch::SendBatch(unsigned depth, bool use_ring) : depth_(std::max(depth, 1u)
     why_not_ = "not asked for";
     return;
   }
-  const int status = ::io_uring_queue_init(depth_, &ring_, 0);
+  auto ring = std::make_unique<io_uring>();
+  const int status = ::io_uring_queue_init(depth_, ring.get(), 0);
   if (status < 0) {
     why_not_ = std::string("io_uring_queue_init: ") + std::strerror(-status);
     return;
   }
-  ring_ready_ = true;
+  ring_ = std::move(ring);
 }
 
 SendBatch::~SendBatch() {
-  if (ring_ready_) ::io_uring_queue_exit(&ring_);
+  if (ring_) ::io_uring_queue_exit(ring_.get());
 }
 
 void SendBatch::add(int socket, SharedBytes frame, Sender& sender) {
-  if (!ring_ready_) return send_now(socket, std::move(frame), sender);
+  if (!ring_) return send_now(socket, std::move(frame), sender);
   pending_.push_back({socket, std::move(frame), &sender});
 }
 
 void SendBatch::send_now(int socket, SharedBytes frame, Sender& sender) {
   const auto sent = ::send(socket, frame->data(), frame->size(), MSG_DONTWAIT | MSG_NOSIGNAL);
-  const int error = sent < 0 && errno != EAGAIN && errno != EWOULDBLOCK ? errno : 0;
-  sender.sent(std::move(frame), sent > 0 ? static_cast<std::size_t>(sent) : 0, error);
+  tell(sender, std::move(frame), sent >= 0 ? static_cast<long>(sent) : -errno);
+}
+
+void SendBatch::tell(Sender& sender, SharedBytes frame, long result) {
+  // A socket that would block took nothing: not an error.
+  const int error = result < 0 && result != -EAGAIN && result != -EWOULDBLOCK ? static_cast<int>(-result) : 0;
+  sender.sent(std::move(frame), result > 0 ? static_cast<std::size_t>(result) : 0, error);
 }
 
 void SendBatch::flush() {
@@ -49,17 +56,14 @@ void SendBatch::flush() {
   }
   // The senders last, in order, once every send has gone. A sender does not add here
   // (a short send goes on asynchronously, a failure is reported later).
-  for (auto& send : pending_) {
-    const int error = send.result < 0 && send.result != -EAGAIN && send.result != -EWOULDBLOCK ? -send.result : 0;
-    send.sender->sent(std::move(send.frame), send.result > 0 ? static_cast<std::size_t>(send.result) : 0, error);
-  }
+  for (auto& send : pending_) tell(*send.sender, std::move(send.frame), send.result);
   pending_.clear();  // its storage kept for the next commit
 }
 
 void SendBatch::submit(std::size_t first, std::size_t count) {
   for (std::size_t i = first; i < first + count; ++i) {
     auto& send = pending_[i];
-    io_uring_sqe* sqe = ::io_uring_get_sqe(&ring_);  // the ring holds depth_ entries, and count <= depth_
+    io_uring_sqe* sqe = ::io_uring_get_sqe(ring_.get());  // the ring holds depth_ entries, and count <= depth_
     // MSG_DONTWAIT makes a send the socket cannot take fail with EAGAIN at once,
     // where io_uring would otherwise wait for the socket to take it.
     ::io_uring_prep_send(sqe, send.socket, send.frame->data(), send.frame->size(), MSG_DONTWAIT | MSG_NOSIGNAL);
@@ -69,12 +73,12 @@ void SendBatch::submit(std::size_t first, std::size_t count) {
   // non-blocking socket completes at once).
   int status = 0;
   do {
-    status = ::io_uring_submit_and_wait(&ring_, static_cast<unsigned>(count));
+    status = ::io_uring_submit_and_wait(ring_.get(), static_cast<unsigned>(count));
   } while (status == -EINTR);
   std::size_t seen = 0;
   while (seen < count) {
     io_uring_cqe* cqe = nullptr;
-    if (status < 0 || ::io_uring_wait_cqe(&ring_, &cqe) != 0) {
+    if (status < 0 || ::io_uring_wait_cqe(ring_.get(), &cqe) != 0) {
       // The ring failed (it cannot, short of memory): what has no completion is told
       // so, and the connections fail as a failed send() would make them.
       for (std::size_t i = first; i < first + count; ++i) {
@@ -83,7 +87,7 @@ void SendBatch::submit(std::size_t first, std::size_t count) {
       return;
     }
     pending_[::io_uring_cqe_get_data64(cqe)].result = cqe->res;
-    ::io_uring_cqe_seen(&ring_, cqe);
+    ::io_uring_cqe_seen(ring_.get(), cqe);
     ++seen;
   }
 }

@@ -2,8 +2,8 @@
 // The sends of one commit's fan-out, made in one system call (io_uring) where the
 // kernel allows it.
 //
-// Why: on a kernel that does not preempt inside system calls (PREEMPT_NONE, Debian's
-// default), a subscriber that a send() wakes runs as soon as that send() returns to
+// Why: on a kernel that does not preempt inside system calls (PREEMPT_NONE, as the
+// development machine's), a subscriber that a send() wakes runs as soon as that send() returns to
 // user space, before the server sends to the next one: at 30 subscribers the server
 // was switched out 15 times a commit, and each switch is CPU on both sides. One
 // io_uring_enter carrying every send returns once, after the last; the woken
@@ -18,14 +18,14 @@
 // One thread: the server's. No socket is owned here; the caller keeps each frame and
 // its socket alive until flush() returns.
 
-#include <liburing.h>
-
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "protocol/codec.hpp"
+
+struct io_uring;  // liburing's, kept out of this header
 
 namespace aquapool::server {
 
@@ -51,7 +51,7 @@ class SendBatch {
   SendBatch& operator=(const SendBatch&) = delete;
 
   // Whether sends go out together; why not, when they do not.
-  bool batched() const { return ring_ready_; }
+  bool batched() const { return ring_ != nullptr; }
   const std::string& why_not_batched() const { return why_not_; }
 
   // Sends `frame` on `socket` (non-blocking, no SIGPIPE): at the next flush(), or at
@@ -70,10 +70,11 @@ class SendBatch {
   };
   void send_now(int socket, SharedBytes frame, Sender& sender);
   void submit(std::size_t first, std::size_t count);
+  // Tells `sender` how its send went from the kernel's answer: bytes sent, or -errno.
+  static void tell(Sender& sender, SharedBytes frame, long result);
 
   unsigned depth_;
-  io_uring ring_{};
-  bool ring_ready_ = false;
+  std::unique_ptr<io_uring> ring_;  // null without a ring
   std::string why_not_;
   std::vector<Pending> pending_;
 };

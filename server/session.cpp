@@ -417,6 +417,10 @@ bool Session::send_now(SharedBytes frame) {
     ec = {};
     sent = 0;
   }
+  return after_send(std::move(frame), sent, ec);
+}
+
+bool Session::after_send(SharedBytes frame, std::size_t sent, const boost::system::error_code& ec) {
   if (ec) {
     fail_later(ec, "write");
     return false;
@@ -474,17 +478,9 @@ void Session::on_commit(CommitUpdate& update) {
 
 void Session::sent(SharedBytes frame, std::size_t bytes, int error) {
   if (state_ == State::Stopped) return;
-  if (error != 0) {
-    fail_later(boost::system::error_code(error, boost::system::system_category()), "write");
-    return;
-  }
-  context_.metrics.bytes_out += bytes;
-  if (bytes == frame->size()) {
+  if (after_send(std::move(frame), bytes, boost::system::error_code(error, boost::system::system_category()))) {
     writing_ = false;
-    return;
   }
-  // A short write, as in send_now.
-  start_async_write(std::move(frame), bytes);
 }
 
 SharedBytes Session::take_dirty_update() {

@@ -102,6 +102,9 @@ class Session : public std::enable_shared_from_this<Session>, public Subscriber,
   // Sends the frame now; false when (the rest of) it is left in flight, or the send
   // failed, which is handled after the caller returns (see fail_later).
   bool send_now(SharedBytes frame);
+  // What a send of `frame` leaves, whoever made it (send_now, or a fan-out's batch):
+  // `sent` bytes taken or `ec` failed. True when the frame went whole.
+  bool after_send(SharedBytes frame, std::size_t sent, const boost::system::error_code& ec);
   void start_async_write(SharedBytes frame, std::size_t offset);
   void on_write(const boost::system::error_code& ec, std::size_t bytes);
   SharedBytes take_dirty_update();
